@@ -1,0 +1,57 @@
+//! One row of a speed-against-error experiment.
+
+use std::path::Path;
+
+use crate::output::{CsvTable, OutputError};
+use crate::stats::efficiency;
+
+/// One strategy at one sample count.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Measurement {
+    /// The strategy's name, spelt as the command line spells it (`mt19937`, `disc-naive`, …).
+    pub strategy: String,
+    /// Samples per estimate.
+    pub n: u64,
+    /// Mean wall-clock seconds per estimate.
+    pub seconds: f64,
+    /// Root-mean-square error of the estimates against the exact value.
+    pub rmse: f64,
+}
+
+impl Measurement {
+    /// Monte Carlo efficiency `1 / (MSE × seconds)`; infinite for an exact, instant estimate.
+    #[must_use]
+    pub fn efficiency(&self) -> f64 {
+        efficiency(self.rmse * self.rmse, self.seconds)
+    }
+}
+
+/// The strategies that `rows` measure, each once, in the order they first appear.
+#[must_use]
+pub fn strategies(rows: &[Measurement]) -> Vec<&str> {
+    let mut names: Vec<&str> = Vec::new();
+    for m in rows {
+        if !names.contains(&m.strategy.as_str()) {
+            names.push(&m.strategy);
+        }
+    }
+    names
+}
+
+/// Writes measurements as CSV with the header `strategy,n,seconds,rmse,efficiency`.
+///
+/// # Errors
+/// When the file cannot be written.
+pub fn write_measurements_csv(path: &Path, rows: &[Measurement]) -> Result<(), OutputError> {
+    let mut table = CsvTable::new(&["strategy", "n", "seconds", "rmse", "efficiency"]);
+    for m in rows {
+        table.push_row(vec![
+            m.strategy.clone(),
+            m.n.to_string(),
+            format!("{:.6e}", m.seconds),
+            format!("{:.6e}", m.rmse),
+            format!("{:.6e}", m.efficiency()),
+        ]);
+    }
+    table.write(path)
+}

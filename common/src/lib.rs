@@ -1,0 +1,17 @@
+//! What every chapter of the distribution ray tracer stands on and that is not the lecture's
+//! subject: deterministic RNG streams, bits-to-float conversion, statistics, atomic output of
+//! images, plots and tables, the speed-against-error bookkeeping and the command-line conventions.
+//!
+//! Chapters extend this crate through its traits; they do not edit it for their own sake.
+
+pub mod chapter;
+pub mod cli;
+pub mod experiment;
+pub mod output;
+pub mod rng;
+pub mod stats;
+
+/// The math library of the workspace, re-exported so every chapter uses the same version.
+pub use glam;
+/// The RNG traits of the workspace (rand's core), re-exported for the same reason.
+pub use rand_core;

@@ -1,0 +1,184 @@
+//! Linear RGB images, written as EXR (linear, for numbers) or PNG (sRGB-encoded, for eyes).
+
+use std::io::{Cursor, Write};
+use std::path::Path;
+
+use glam::Vec3;
+use image::{ImageFormat, Rgb32FImage, RgbImage};
+
+use super::{OutputError, write_atomically};
+
+/// An image of linear RGB radiance, row by row from the top.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearImage {
+    width: u32,
+    height: u32,
+    pixels: Vec<Vec3>,
+}
+
+/// The sRGB transfer function (IEC 61966-2-1) from linear `[0, 1]` to encoded `[0, 1]`:
+/// linear below 0.003 130 8, a 1/2.4 power above.
+#[must_use]
+pub fn linear_to_srgb(linear: f32) -> f32 {
+    let c = linear.clamp(0.0, 1.0);
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+impl LinearImage {
+    /// A black image.
+    #[must_use]
+    pub fn new(width: u32, height: u32) -> Self {
+        Self {
+            width,
+            height,
+            pixels: vec![Vec3::ZERO; width as usize * height as usize],
+        }
+    }
+
+    /// Width in pixels.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The pixel at column `x`, row `y` (row 0 at the top).
+    #[must_use]
+    pub fn get(&self, x: u32, y: u32) -> Vec3 {
+        self.pixels[self.index(x, y)]
+    }
+
+    /// Sets the pixel at column `x`, row `y`.
+    pub fn set(&mut self, x: u32, y: u32, value: Vec3) {
+        let i = self.index(x, y);
+        self.pixels[i] = value;
+    }
+
+    /// All pixels, row by row.
+    #[must_use]
+    pub fn pixels(&self) -> &[Vec3] {
+        &self.pixels
+    }
+
+    fn index(&self, x: u32, y: u32) -> usize {
+        assert!(
+            x < self.width && y < self.height,
+            "pixel ({x}, {y}) outside the image"
+        );
+        y as usize * self.width as usize + x as usize
+    }
+
+    /// Writes the image as `.png` (sRGB-encoded, 8 bits) or `.exr` (linear, 32-bit float),
+    /// chosen by the extension, atomically.
+    ///
+    /// # Errors
+    /// When the extension is neither, a pixel is NaN or infinite (a bug upstream that must not
+    /// be hidden by the encoder), or the file cannot be written.
+    pub fn write(&self, path: &Path) -> Result<(), OutputError> {
+        let format = match path.extension().and_then(|e| e.to_str()) {
+            Some(e) if e.eq_ignore_ascii_case("png") => ImageFormat::Png,
+            Some(e) if e.eq_ignore_ascii_case("exr") => ImageFormat::OpenExr,
+            _ => {
+                return Err(OutputError::UnknownFormat {
+                    path: path.to_path_buf(),
+                    expected: ".png or .exr",
+                });
+            }
+        };
+        if let Some(i) = self.pixels.iter().position(|p| !p.is_finite()) {
+            return Err(OutputError::Encode {
+                path: path.to_path_buf(),
+                message: format!(
+                    "pixel ({}, {}) is {} (not finite)",
+                    i % self.width as usize,
+                    i / self.width as usize,
+                    self.pixels[i]
+                ),
+            });
+        }
+        let mut bytes = Cursor::new(Vec::new());
+        let encoded = match format {
+            ImageFormat::Png => self.to_srgb8().write_to(&mut bytes, format),
+            _ => self.to_rgb32f().write_to(&mut bytes, format),
+        };
+        encoded.map_err(|e| OutputError::Encode {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        write_atomically(path, |w: &mut dyn Write| {
+            w.write_all(bytes.get_ref())
+                .map_err(|source| OutputError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                })
+        })
+    }
+
+    fn to_srgb8(&self) -> RgbImage {
+        RgbImage::from_fn(self.width, self.height, |x, y| {
+            let p = self.get(x, y);
+            let encode = |c: f32| (linear_to_srgb(c) * 255.0).round() as u8;
+            image::Rgb([encode(p.x), encode(p.y), encode(p.z)])
+        })
+    }
+
+    fn to_rgb32f(&self) -> Rgb32FImage {
+        Rgb32FImage::from_fn(self.width, self.height, |x, y| {
+            let p = self.get(x, y);
+            image::Rgb([p.x, p.y, p.z])
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_transfer_matches_the_standard() {
+        assert_eq!(linear_to_srgb(0.0), 0.0);
+        assert!((linear_to_srgb(1.0) - 1.0).abs() < 1e-6);
+        // 18 % grey encodes to about 0.461 (118 of 255).
+        assert!((linear_to_srgb(0.18) - 0.4613).abs() < 1e-3);
+        // The linear segment and the power segment meet at the threshold.
+        assert!((linear_to_srgb(0.003_130_8) - 0.040_45).abs() < 1e-4);
+    }
+
+    #[test]
+    fn png_and_exr_round_trip() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut img = LinearImage::new(3, 2);
+        img.set(1, 0, Vec3::new(0.18, 1.0, 0.0));
+        let png = dir.path().join("a.png");
+        let exr = dir.path().join("a.exr");
+        img.write(&png).unwrap();
+        img.write(&exr).unwrap();
+        let back = image::open(&png).unwrap().to_rgb8();
+        assert_eq!(back.get_pixel(1, 0).0, [118, 255, 0]);
+        let back = image::open(&exr).unwrap().to_rgb32f();
+        assert_eq!(back.get_pixel(1, 0).0, [0.18, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn non_finite_pixels_and_unknown_formats_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut img = LinearImage::new(2, 2);
+        img.set(1, 1, Vec3::new(f32::NAN, 0.0, 0.0));
+        let err = img.write(&dir.path().join("a.png")).unwrap_err();
+        assert!(err.to_string().contains("pixel (1, 1)"), "{err}");
+        let err = LinearImage::new(1, 1)
+            .write(&dir.path().join("a.jpg"))
+            .unwrap_err();
+        assert!(matches!(err, OutputError::UnknownFormat { .. }));
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+}

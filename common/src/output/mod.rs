@@ -1,0 +1,12 @@
+//! Files the workspace writes: images, plots and tables, each written atomically (to a temporary
+//! file beside the target, then renamed), so a failed run never leaves half a file behind.
+
+mod atomic;
+mod csv;
+mod image;
+mod plot;
+
+pub use atomic::{OutputError, write_atomically, write_text};
+pub use csv::CsvTable;
+pub use image::{LinearImage, linear_to_srgb};
+pub use plot::{LogLogPlot, ScatterPlot, Series};

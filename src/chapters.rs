@@ -1,0 +1,6 @@
+//! The chapters, in lecture order: the one list that the whole-workspace jobs walk.
+
+use drt_common::chapter::Chapter;
+
+/// Every chapter of the workspace, in lecture order.
+pub const CHAPTERS: &[&dyn Chapter] = &[&ch01_random::Random, &ch02_sampling::Sampling];

@@ -1,0 +1,54 @@
+//! `drt`: every chapter of the distribution ray tracer as one command, plus the jobs that span the
+//! whole workspace (the gallery of figures, the speed-against-error report, assignments).
+
+mod chapters;
+mod gallery;
+mod report;
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+/// Distribution ray tracing, step by step.
+#[derive(Debug, Parser)]
+#[command(name = "drt", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Chapter 01: random numbers, speed against evenness.
+    Random(ch01_random::Args),
+    /// Chapter 02: sampling shapes, naive against uniform.
+    Sampling(ch02_sampling::Args),
+    /// Write every chapter's figures into a folder.
+    Gallery {
+        /// The folder that receives one sub-folder per chapter.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Show no progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Run every chapter's speed-against-error experiment: CSV, plot and table per chapter.
+    Report {
+        /// The folder that receives the CSV files, plots and `report.md`.
+        #[arg(long)]
+        out: PathBuf,
+        /// Show no progress bar.
+        #[arg(long)]
+        quiet: bool,
+    },
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    drt_common::cli::exit_code(match cli.command {
+        Command::Random(args) => ch01_random::run(args),
+        Command::Sampling(args) => ch02_sampling::run(args),
+        Command::Gallery { out, quiet } => gallery::run(&out, quiet),
+        Command::Report { out, quiet } => report::run(&out, quiet),
+    })
+}
