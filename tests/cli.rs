@@ -1,0 +1,158 @@
+//! The `drt` command as a user meets it: subcommands, outputs that others can check, and bad input
+//! that ends with a message and a non-zero exit, never a panic.
+
+use std::process::{Command, Output};
+
+fn drt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_drt"))
+        .args(args)
+        .output()
+        .expect("the drt binary runs")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8(out.stdout.clone()).expect("stdout is UTF-8")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
+}
+
+/// A failure the user can act on: non-zero exit, a message, and no panic.
+fn assert_clear_error(out: &Output, expected: &str) {
+    let err = stderr(out);
+    assert!(
+        !out.status.success(),
+        "expected failure, got success: {err}"
+    );
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    assert!(
+        err.to_lowercase().contains(&expected.to_lowercase()),
+        "expected {expected:?} in: {err}"
+    );
+}
+
+#[test]
+fn help_lists_one_subcommand_per_chapter_and_the_workspace_jobs() {
+    let out = drt(&["--help"]);
+    assert!(out.status.success());
+    let help = stdout(&out);
+    for sub in ["random", "sampling", "gallery", "report", "assignment"] {
+        assert!(
+            help.lines().any(|l| l.trim_start().starts_with(sub)),
+            "{sub} missing from:\n{help}"
+        );
+    }
+}
+
+#[test]
+fn mt19937_dump_starts_with_the_reference_output() {
+    let out = drt(&[
+        "random", "dump", "--rng", "mt19937", "--seed", "5489", "--count", "3",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let lines: Vec<String> = stdout(&out).lines().map(str::to_owned).collect();
+    assert_eq!(lines.len(), 3);
+    assert_eq!(lines[0], "3499211612");
+}
+
+#[test]
+fn randu_dump_prints_its_first_output_not_its_seed() {
+    let out = drt(&[
+        "random", "dump", "--rng", "randu", "--seed", "1", "--count", "2",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // 65539 = 65539·1; then 65539² mod 2^31 = 393225.
+    assert_eq!(stdout(&out), "65539\n393225\n");
+}
+
+#[test]
+fn every_named_generator_dumps() {
+    for rng in ["mt19937", "minstd", "randu", "lcg64", "pcg32"] {
+        let out = drt(&[
+            "random", "dump", "--rng", rng, "--seed", "7", "--count", "4",
+        ]);
+        assert!(out.status.success(), "{rng}: {}", stderr(&out));
+        let text = stdout(&out);
+        assert_eq!(text.lines().count(), 4, "{rng}");
+        assert!(
+            text.lines().all(|l| l.parse::<u32>().is_ok()),
+            "{rng}: {text}"
+        );
+    }
+}
+
+#[test]
+fn unknown_generator_is_a_clear_error() {
+    let out = drt(&[
+        "random", "dump", "--rng", "nope", "--seed", "1", "--count", "1",
+    ]);
+    assert_clear_error(&out, "nope");
+}
+
+#[test]
+fn an_even_randu_seed_is_a_clear_error() {
+    let out = drt(&[
+        "random", "dump", "--rng", "randu", "--seed", "2", "--count", "1",
+    ]);
+    assert_clear_error(&out, "odd");
+}
+
+#[test]
+fn sampling_dump_prints_csv_inside_each_shape() {
+    let inside: [(&str, fn(f64, f64) -> bool); 5] = [
+        ("parallelogram", |x, y| {
+            (0.0..=1.0).contains(&y) && x >= y && x <= 2.0 + y
+        }),
+        ("triangle", |x, y| {
+            y >= 0.0 && y <= x / 2.0 + 1e-6 && y <= 2.0 - x + 1e-6
+        }),
+        ("disc-naive", |x, y| x * x + y * y <= 1.0 + 1e-6),
+        ("disc-uniform", |x, y| x * x + y * y <= 1.0 + 1e-6),
+        ("disc-concentric", |x, y| x * x + y * y <= 1.0 + 1e-6),
+    ];
+    for (shape, contains) in inside {
+        let out = drt(&[
+            "sampling", "dump", "--shape", shape, "--seed", "3", "--count", "200",
+        ]);
+        assert!(out.status.success(), "{shape}: {}", stderr(&out));
+        let text = stdout(&out);
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("x,y"), "{shape}");
+        let points: Vec<(f64, f64)> = lines
+            .map(|l| {
+                let (x, y) = l.split_once(',').expect("two columns");
+                (x.parse().unwrap(), y.parse().unwrap())
+            })
+            .collect();
+        assert_eq!(points.len(), 200, "{shape}");
+        for (x, y) in points {
+            assert!(contains(x, y), "{shape}: ({x}, {y}) outside");
+        }
+    }
+}
+
+#[test]
+fn sampling_dump_is_deterministic() {
+    let args = [
+        "sampling", "dump", "--shape", "triangle", "--seed", "9", "--count", "50",
+    ];
+    assert_eq!(stdout(&drt(&args)), stdout(&drt(&args)));
+}
+
+#[test]
+fn unknown_shape_is_a_clear_error() {
+    let out = drt(&[
+        "sampling", "dump", "--shape", "hexagon", "--seed", "1", "--count", "1",
+    ]);
+    assert_clear_error(&out, "hexagon");
+}
+
+#[test]
+fn gallery_into_a_path_that_is_a_file_is_a_clear_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("taken");
+    std::fs::write(&file, "").unwrap();
+    let out = drt(&["gallery", "--quiet", "--out", file.to_str().unwrap()]);
+    assert_clear_error(&out, "cannot create the folder");
+}
