@@ -1,64 +1,25 @@
 //! Chapter 02 — shape sampling: naive against uniform.
+//!
+//! The lecture's estimate `R = ∫_D f(x) dx ≈ (|D|/n)·Σ f(x_i)` holds only when the `x_i` are
+//! uniform in D. This crate samples the lecture's shapes (parallelogram, triangle by folding,
+//! disc naive and uniform, Shirley & Chiu's concentric disc) and the directions later chapters
+//! need (sphere, hemisphere, cosine-weighted hemisphere), checks each against its density with a
+//! χ² test, and measures what the naive disc's clustering costs: a bias that no sample count
+//! removes.
+//!
+//! References: P. Shirley and K. Chiu, "A Low Distortion Map Between Disk and Square", Journal of
+//! Graphics Tools 2(3), 1997; M. Pharr, W. Jakob and G. Humphreys, *Physically Based Rendering:
+//! From Theory to Implementation*, 4th edition, 2023 (pbrt-v4), whose sampler names this crate
+//! follows.
 
-use std::path::{Path, PathBuf};
+mod chapter;
+mod cli;
+pub mod demo;
+pub mod experiment;
+pub mod gallery;
+mod shape_name;
+pub mod shapes;
 
-use clap::{Parser, Subcommand};
-use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::Progress;
-
-/// Chapter 02: sampling points on shapes.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch02-sampling",
-    about = "Shape sampling: naive against uniform"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
-
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Print samples of a shape as CSV x,y.
-    Dump,
-}
-
-/// Runs the chapter's command line.
-///
-/// # Errors
-/// When the command fails.
-pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Dump => Ok(()),
-    }
-}
-
-/// The chapter as the whole-workspace jobs see it.
-pub struct Sampling;
-
-impl Chapter for Sampling {
-    fn crate_name(&self) -> &'static str {
-        "ch02-sampling"
-    }
-
-    fn title(&self) -> &'static str {
-        "Shape sampling"
-    }
-
-    fn gallery_steps(&self) -> u64 {
-        0
-    }
-
-    fn gallery(&self, _dir: &Path, _progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
-        Ok(Vec::new())
-    }
-
-    fn experiment(&self, _progress: &Progress) -> anyhow::Result<Experiment> {
-        Ok(Experiment {
-            description: String::new(),
-            measurements: Vec::new(),
-        })
-    }
-}
+pub use chapter::Sampling;
+pub use cli::{Args, Command, dump_csv, run};
+pub use shape_name::ShapeName;
