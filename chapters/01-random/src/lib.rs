@@ -1,36 +1,28 @@
 //! Chapter 01 — random numbers: speed against evenness.
+//!
+//! Monte Carlo integration wants numbers ξ uniformly distributed in `[0, 1)`, and tuples of
+//! them for higher dimensions. Pseudo-random generators trade speed against evenness: the
+//! linear congruential generators ([`generators::Minstd`], [`generators::Randu`],
+//! [`generators::Lcg64`]; Park & Miller 1988, Knuth TAOCP vol. 2) are a multiply and an add,
+//! but their tuples lie on lattices (Marsaglia 1968); the Mersenne Twister (Matsumoto &
+//! Nishimura 1998) and the small modern generators ([`generators::Pcg32`], O'Neill 2014;
+//! [`generators::Xoshiro128PlusPlus`]) are even in many dimensions and still fast.
+//!
+//! [`evenness`] holds the tests that tell them apart, [`experiment`] the speed-against-error
+//! experiment, [`figures`] the gallery, and [`cli`] the command line.
+
+pub mod cli;
+pub mod evenness;
+pub mod experiment;
+pub mod figures;
+pub mod generators;
 
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, Subcommand};
 use drt_common::chapter::{Chapter, Experiment};
 use drt_common::cli::Progress;
 
-/// Chapter 01: pseudo-random number generators.
-#[derive(Debug, Parser)]
-#[command(name = "ch01-random", about = "Random numbers: speed against evenness")]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
-
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Print a generator's raw 32-bit outputs, one decimal number per line.
-    Dump,
-}
-
-/// Runs the chapter's command line.
-///
-/// # Errors
-/// When the command fails.
-pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Dump => Ok(()),
-    }
-}
+pub use cli::{Args, Command, run};
 
 /// The chapter as the whole-workspace jobs see it.
 pub struct Random;
@@ -45,17 +37,14 @@ impl Chapter for Random {
     }
 
     fn gallery_steps(&self) -> u64 {
-        0
+        figures::FIGURES.len() as u64
     }
 
-    fn gallery(&self, _dir: &Path, _progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
-        Ok(Vec::new())
+    fn gallery(&self, dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+        figures::write_all(dir, progress)
     }
 
-    fn experiment(&self, _progress: &Progress) -> anyhow::Result<Experiment> {
-        Ok(Experiment {
-            description: String::new(),
-            measurements: Vec::new(),
-        })
+    fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
+        experiment::run(progress)
     }
 }

@@ -1,0 +1,209 @@
+//! Speed against error: every generator estimates the same known integral at growing n.
+//!
+//! The integrand is aimed at RANDU's lattice: the indicator of the set of points of the unit
+//! cube whose offset `w = 9x − 6y + z` has its fractional part in `[1/4, 3/4)` — the middle
+//! halves of the slabs between RANDU's planes. Its volume is exactly 1/2 (for fixed y and z,
+//! `x ↦ 9x + c mod 1` maps the uniform measure to itself), so every good generator's estimate
+//! converges as `1/√n`, while RANDU's triples, all on the planes (`w` an integer), never fall
+//! inside: its estimate is always 0 and its error stays at 1/2.
+
+use std::path::{Path, PathBuf};
+
+use drt_common::chapter::Experiment;
+use drt_common::cli::Progress;
+use drt_common::experiment::{
+    Measurement, efficiency_table, markdown_table, time_estimates, write_measurements_csv,
+};
+use drt_common::output::{LogLogPlot, write_text};
+use drt_common::rng::{UnitInterval, stream_rng};
+use rand_core::Rng;
+
+use crate::evenness::randu_plane_offset;
+use crate::generators::{RngName, dispatch};
+
+/// The exact value of [`slab_integrand`] over the unit cube.
+pub const EXACT: f64 = 0.5;
+/// Independent estimates per (generator, n).
+pub const REPETITIONS: u64 = 64;
+/// The sample counts: 2^6, 2^7, …, 2^16 points (three numbers each).
+pub const SAMPLE_COUNTS: [u64; 11] = [
+    1 << 6,
+    1 << 7,
+    1 << 8,
+    1 << 9,
+    1 << 10,
+    1 << 11,
+    1 << 12,
+    1 << 13,
+    1 << 14,
+    1 << 15,
+    1 << 16,
+];
+/// The master seed of the repetitions' seeds.
+const SEED: u64 = 0x0c01_5eed;
+
+// ANCHOR: integrand
+/// 1 when the fractional part of `9x − 6y + z` lies in `[1/4, 3/4)`, else 0.
+#[must_use]
+#[inline]
+pub fn slab_integrand(t: [f64; 3]) -> f64 {
+    let w = randu_plane_offset(t);
+    let fraction = w - w.floor();
+    if (0.25..0.75).contains(&fraction) {
+        1.0
+    } else {
+        0.0
+    }
+}
+// ANCHOR_END: integrand
+
+/// The Monte Carlo estimate of the slab's volume from `n` consecutive triples of `rng`.
+pub fn estimate<R: Rng + ?Sized>(rng: &mut R, n: u64) -> f64 {
+    let mut sum = 0.0;
+    for _ in 0..n {
+        sum += slab_integrand([rng.unit_f64(), rng.unit_f64(), rng.unit_f64()]);
+    }
+    sum / n as f64
+}
+
+/// The seed of repetition `repetition` for `name`: drawn from a stream keyed by the repetition
+/// (the same for every generator, so they see comparable seeds) and mapped into the seeds
+/// `name` accepts.
+#[must_use]
+pub fn repetition_seed(name: RngName, repetition: u64) -> u64 {
+    name.seed_from_bits(stream_rng(SEED, &[repetition]).next_u64())
+}
+
+/// RMSE and seconds per estimate of `name` at each of `counts`, `repetitions` estimates each.
+///
+/// # Errors
+/// Never for the seeds [`repetition_seed`] makes; the error is kept for the seeding contract.
+pub fn measure(
+    name: RngName,
+    counts: &[u64],
+    repetitions: u64,
+    progress: &Progress,
+) -> anyhow::Result<Vec<Measurement>> {
+    let mut rows = Vec::with_capacity(counts.len());
+    for &n in counts {
+        let mut failure = None;
+        let timed = time_estimates(repetitions, EXACT, |r| {
+            match name.build(repetition_seed(name, r)) {
+                Ok(mut rng) => dispatch!(&mut rng, g => estimate(g, n)),
+                Err(e) => {
+                    failure = Some(e);
+                    f64::NAN
+                }
+            }
+        });
+        if let Some(e) = failure {
+            return Err(e.into());
+        }
+        rows.push(Measurement {
+            strategy: name.as_str().to_owned(),
+            n,
+            seconds: timed.seconds,
+            rmse: timed.rmse,
+        });
+        progress.step();
+    }
+    Ok(rows)
+}
+
+/// The chapter's experiment: every generator, every sample count of [`SAMPLE_COUNTS`].
+///
+/// # Errors
+/// As [`measure`].
+pub fn run(progress: &Progress) -> anyhow::Result<Experiment> {
+    progress.extend((RngName::ALL.len() * SAMPLE_COUNTS.len()) as u64);
+    let mut measurements = Vec::new();
+    for name in RngName::ALL {
+        measurements.extend(measure(name, &SAMPLE_COUNTS, REPETITIONS, progress)?);
+    }
+    Ok(Experiment {
+        description: format!(
+            "Each generator estimates the volume (exactly 1/2) of the points of the unit cube \
+             whose 9x − 6y + z has its fractional part in [1/4, 3/4), from n consecutive \
+             triples; RMSE over {REPETITIONS} independently seeded estimates. The set lies \
+             between RANDU's planes, which RANDU's triples never leave."
+        ),
+        measurements,
+    })
+}
+
+/// Writes the experiment as `ch01-random.csv` (every measurement), `ch01-random.svg` (RMSE
+/// against seconds per estimate, log–log) and `ch01-random.md` (the description and the
+/// tables) into `dir`, which must exist; returns the three paths.
+///
+/// # Errors
+/// When a file cannot be written.
+pub fn write_outputs(dir: &Path, experiment: &Experiment) -> anyhow::Result<Vec<PathBuf>> {
+    let rows = &experiment.measurements;
+    let [csv, svg, md] = ["csv", "svg", "md"].map(|ext| dir.join(format!("ch01-random.{ext}")));
+    write_measurements_csv(&csv, rows)?;
+    let mut plot = LogLogPlot::new(
+        "Random numbers: RMSE against time",
+        "seconds per estimate",
+        "RMSE",
+    );
+    for name in RngName::ALL {
+        let points = rows
+            .iter()
+            .filter(|m| m.strategy == name.as_str())
+            .map(|m| (m.seconds, m.rmse))
+            .collect();
+        plot = plot.series(name.as_str(), points);
+    }
+    plot.write_svg(&svg)?;
+    let page = format!(
+        "{}\n\n{}\n<details><summary>Every measurement</summary>\n\n{}\n</details>\n",
+        experiment.description,
+        efficiency_table(rows),
+        markdown_table(rows)
+    );
+    write_text(&md, &page)?;
+    Ok(vec![csv, svg, md])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generators::Randu;
+
+    #[test]
+    fn integrand_marks_the_middle_of_each_slab() {
+        assert_eq!(slab_integrand([0.0, 0.0, 0.0]), 0.0);
+        assert_eq!(slab_integrand([0.0, 0.0, 0.5]), 1.0);
+        assert_eq!(slab_integrand([0.0, 0.0, 0.25]), 1.0);
+        assert_eq!(slab_integrand([0.0, 0.0, 0.75]), 0.0);
+        // w = 9·0.5 − 6·0.25 + 0.1 = 3.1: fraction 0.1, outside.
+        assert_eq!(slab_integrand([0.5, 0.25, 0.1]), 0.0);
+    }
+
+    #[test]
+    fn randu_never_enters_the_slabs() {
+        assert_eq!(estimate(&mut Randu::new(1).unwrap(), 10_000), 0.0);
+    }
+
+    #[test]
+    fn good_generators_are_within_four_sigma_of_the_volume() {
+        // n Bernoulli(1/2) trials: σ = 1/(2√n). Seven generators, each |error| < 4σ except with
+        // probability 6.3e-5 (normal tails); the Šidák-corrected α is far below 0.01.
+        let n = 1 << 14;
+        let sigma = 0.5 / (n as f64).sqrt();
+        for name in RngName::ALL.into_iter().filter(|&g| g != RngName::Randu) {
+            let mut rng = name.build(repetition_seed(name, 0)).unwrap();
+            let e = estimate(&mut rng, n);
+            assert!((e - EXACT).abs() < 4.0 * sigma, "{}: {e}", name.as_str());
+        }
+    }
+
+    #[test]
+    fn rmse_of_randu_is_the_whole_volume_and_others_fall() {
+        let progress = Progress::hidden();
+        let randu = measure(RngName::Randu, &[64, 4096], 8, &progress).unwrap();
+        assert!(randu.iter().all(|m| m.rmse == EXACT));
+        let mt = measure(RngName::Mt19937, &[64, 4096], 8, &progress).unwrap();
+        assert!(mt[1].rmse < mt[0].rmse && mt[1].rmse < 0.05, "{mt:?}");
+    }
+}
