@@ -36,3 +36,19 @@ impl Chapter for Sampling {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gallery_writes_one_file_per_step() {
+        let dir = tempfile::tempdir().unwrap();
+        let written = Sampling.gallery(dir.path(), &Progress::hidden()).unwrap();
+        assert_eq!(written.len() as u64, Sampling.gallery_steps());
+        for (path, name) in written.iter().zip(gallery::FIGURES) {
+            assert_eq!(path, &dir.path().join(name));
+            assert!(path.is_file(), "{}", path.display());
+        }
+    }
+}
