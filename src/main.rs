@@ -1,6 +1,7 @@
 //! `drt`: every chapter of the distribution ray tracer as one command, plus the jobs that span the
 //! whole workspace (the gallery of figures, the speed-against-error report, assignments).
 
+mod assignment;
 mod chapters;
 mod gallery;
 mod report;
@@ -41,6 +42,8 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
+    Assignment(assignment::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -50,5 +53,6 @@ fn main() -> std::process::ExitCode {
         Command::Sampling(args) => ch02_sampling::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
+        Command::Assignment(args) => assignment::run(args),
     })
 }

@@ -1,0 +1,144 @@
+//! A standalone copy of the workspace: the files that make it build and nothing it produces
+//! (no `target/`, `out/`, `.git/`, built book or generated figures).
+
+use std::fs;
+use std::path::Path;
+
+use anyhow::{Context, bail};
+
+use super::markers::{Selection, stub};
+use super::workspace::Chapter;
+
+/// The top-level entries a copy holds, when they exist; `Cargo.toml` must.
+const ENTRIES: &[&str] = &[
+    "Cargo.toml",
+    "Cargo.lock",
+    "src",
+    "tests",
+    "common",
+    "chapters",
+    "book",
+    "README.md",
+    ".ci",
+    ".gitignore",
+    "rustfmt.toml",
+    ".rustfmt.toml",
+    "clippy.toml",
+    ".clippy.toml",
+    "rust-toolchain.toml",
+];
+
+/// Paths below the root that a copy leaves out: what `mdbook` and `drt gallery` produce.
+const SKIPPED: &[&str] = &["book/book", "book/src/generated"];
+
+/// Folder names a copy leaves out at any depth: build output and version control.
+const SKIPPED_NAMES: &[&str] = &["target", ".git"];
+
+/// Checks that `out` does not exist or is an empty folder.
+///
+/// # Errors
+/// When `out` is a file, a non-empty folder, or cannot be listed.
+pub fn check_out_is_free(out: &Path) -> anyhow::Result<()> {
+    if !out.exists() {
+        return Ok(());
+    }
+    if !out.is_dir() {
+        bail!("{} exists and is not a folder", out.display());
+    }
+    let mut entries =
+        fs::read_dir(out).with_context(|| format!("cannot list {}", out.display()))?;
+    if entries.next().is_some() {
+        bail!(
+            "{} exists and is not empty; choose a new or empty folder",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+/// Copies the workspace at `root` into `out` (which must not exist or be empty).
+///
+/// # Errors
+/// When `out` is not free, `root` has no `Cargo.toml`, or a file cannot be copied.
+pub fn copy_workspace(root: &Path, out: &Path) -> anyhow::Result<()> {
+    check_out_is_free(out)?;
+    if !root.join("Cargo.toml").is_file() {
+        bail!("{} has no Cargo.toml", root.display());
+    }
+    if let Some(entry) = ENTRIES.iter().find(|e| out.starts_with(root.join(e))) {
+        bail!(
+            "{} lies inside {entry}, which the copy copies; choose a folder elsewhere",
+            out.display()
+        );
+    }
+    fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    for entry in ENTRIES {
+        let from = root.join(entry);
+        if from.exists() {
+            copy_tree(&from, &out.join(entry), Path::new(entry))?;
+        }
+    }
+    Ok(())
+}
+
+/// Copies `from` to `to`, a file or a whole folder; `relative` is `from` relative to the root.
+fn copy_tree(from: &Path, to: &Path, relative: &Path) -> anyhow::Result<()> {
+    if SKIPPED.iter().any(|s| relative == Path::new(s)) {
+        return Ok(());
+    }
+    if from.is_dir() {
+        fs::create_dir_all(to).with_context(|| format!("cannot create {}", to.display()))?;
+        let entries =
+            fs::read_dir(from).with_context(|| format!("cannot list {}", from.display()))?;
+        for entry in entries {
+            let name = entry
+                .with_context(|| format!("cannot list {}", from.display()))?
+                .file_name();
+            if SKIPPED_NAMES.iter().any(|s| name == *s) {
+                continue;
+            }
+            copy_tree(&from.join(&name), &to.join(&name), &relative.join(&name))?;
+        }
+    } else {
+        fs::copy(from, to)
+            .with_context(|| format!("cannot copy {} to {}", from.display(), to.display()))?;
+    }
+    Ok(())
+}
+
+/// Which solution regions of a chapter a copy shows as stubs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stubs {
+    /// Every solution in place.
+    None,
+    /// Every region of the chapter stubbed.
+    All,
+    /// One region alone stubbed: region `region` of the chapter's file `file`.
+    One {
+        /// The index of the file in the chapter's list.
+        file: usize,
+        /// The index of the region in that file.
+        region: usize,
+    },
+}
+
+/// Writes every marked file of `chapter` into the copy at `out`, stubbed as `stubs` says.
+///
+/// # Errors
+/// When a file cannot be written.
+pub fn write_chapter(out: &Path, chapter: &Chapter, stubs: Stubs) -> anyhow::Result<()> {
+    for (index, marked) in chapter.files.iter().enumerate() {
+        let selection = match stubs {
+            Stubs::None => None,
+            Stubs::All => Some(Selection::All),
+            Stubs::One { file, region } => (file == index).then_some(Selection::One(region)),
+        };
+        let text = match selection {
+            Some(selection) => stub(&marked.text, &marked.regions, selection),
+            None => marked.text.clone(),
+        };
+        let path = out.join(&marked.path);
+        fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}

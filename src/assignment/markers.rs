@@ -1,0 +1,581 @@
+//! Solution regions: the marked tail of a function body that a student copy replaces by a stub.
+//!
+//! A region opens with `// SOLUTION: <hint>`, may continue its hint on the plain `//` comment
+//! lines right after, and closes with `// END SOLUTION` at the same indentation, on the line
+//! before the function's closing brace. The stub keeps the hint as a `// TODO:` comment and ends
+//! the body with `todo!("<first hint line>")`, so it compiles with the signature alone. The
+//! marker style follows the assignments of the Dartmouth teaching renderer darts, reduced to one
+//! form, and the exercise checks of rustlings.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// The opening marker, followed by the first hint line.
+const OPEN: &str = "// SOLUTION:";
+/// The closing marker, alone on its line.
+const CLOSE: &str = "// END SOLUTION";
+
+/// One solution region of a source text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Region {
+    /// The 1-based line of the `// SOLUTION:` marker.
+    pub open_line: usize,
+    /// The 1-based line of the `// END SOLUTION` marker.
+    pub end_line: usize,
+    /// The whitespace before both markers: the indentation of the function body.
+    pub indent: String,
+    /// The hint, one entry per comment line, without the comment slashes and the label.
+    pub hint: Vec<String>,
+    /// The name of the function whose body the region ends.
+    pub function: String,
+}
+
+/// Which regions of a text a stub replaces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Selection {
+    /// Every region of the text.
+    All,
+    /// The region at this 0-based index of the parsed list, and no other.
+    One(usize),
+}
+
+/// What is wrong with the markers at one line.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Problem {
+    /// An opening marker has no closing marker.
+    Unclosed,
+    /// An opening marker stands inside the region opened at the given line.
+    Nested {
+        /// The line of the region that is still open.
+        outer: usize,
+    },
+    /// A closing marker has no opening marker.
+    EndWithoutOpening,
+    /// The closing marker's indentation differs from its opening marker's.
+    IndentMismatch {
+        /// The line of the opening marker.
+        open_line: usize,
+    },
+    /// The opening marker has no hint text.
+    EmptyHint,
+    /// No code stands between the hint and the closing marker.
+    EmptyRegion,
+    /// The closing marker is not followed by the function's closing brace.
+    NotFunctionTail,
+    /// No function precedes the opening marker.
+    NoFunction,
+    /// The region is in a `const fn`.
+    ConstFn,
+    /// An mdBook anchor line stands inside the region, so the stub would delete it.
+    AnchorInside,
+    /// The line looks like a marker but is not one of the two forms.
+    Malformed,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Unclosed => write!(f, "the solution region opened here has no `{CLOSE}`"),
+            Self::Nested { outer } => write!(
+                f,
+                "a solution region opens inside the one opened at line {outer}; regions do not nest"
+            ),
+            Self::EndWithoutOpening => write!(f, "`{CLOSE}` without an opening `{OPEN}` line"),
+            Self::IndentMismatch { open_line } => write!(
+                f,
+                "`{CLOSE}` is not at the indentation of its `{OPEN}` line {open_line}"
+            ),
+            Self::EmptyHint => write!(
+                f,
+                "`{OPEN}` has an empty hint; the hint is what students read"
+            ),
+            Self::EmptyRegion => write!(f, "the solution region holds no code before `{CLOSE}`"),
+            Self::NotFunctionTail => write!(
+                f,
+                "`{CLOSE}` must be followed by the closing brace of its function: a region is the \
+                 whole tail of a function body"
+            ),
+            Self::NoFunction => write!(f, "the solution region is not inside a function"),
+            Self::ConstFn => write!(f, "a solution region cannot stand in a `const fn`"),
+            Self::AnchorInside => write!(
+                f,
+                "an mdBook anchor line inside a solution region would vanish from the stub"
+            ),
+            Self::Malformed => write!(
+                f,
+                "this looks like a solution marker but is neither `{OPEN} <hint>` nor `{CLOSE}`"
+            ),
+        }
+    }
+}
+
+/// A marker problem, located by file and 1-based line.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MarkerError {
+    /// The file, as the caller named it.
+    pub file: PathBuf,
+    /// The 1-based line of the problem.
+    pub line: usize,
+    /// What is wrong.
+    pub problem: Problem,
+}
+
+impl fmt::Display for MarkerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}: {}", self.file.display(), self.line, self.problem)
+    }
+}
+
+impl std::error::Error for MarkerError {}
+
+/// What one line of source is, as far as markers go.
+enum Line<'a> {
+    Open(&'a str),
+    Close,
+    Malformed,
+    Other,
+}
+
+fn classify(code: &str) -> Line<'_> {
+    if let Some(hint) = code.strip_prefix(OPEN) {
+        return Line::Open(hint.trim());
+    }
+    if code == CLOSE {
+        return Line::Close;
+    }
+    let Some(body) = code.strip_prefix("//").map(str::trim_start) else {
+        return Line::Other;
+    };
+    let first_word = body.split([' ', ':']).next().unwrap_or_default();
+    if first_word == "SOLUTION" || body.starts_with("END SOLUTION") {
+        Line::Malformed
+    } else {
+        Line::Other
+    }
+}
+
+/// The text of a plain `//` comment (not `///` nor `//!`), or `None` for any other line.
+fn plain_comment(code: &str) -> Option<&str> {
+    let body = code.strip_prefix("//")?;
+    (!body.starts_with('/') && !body.starts_with('!')).then(|| body.trim())
+}
+
+/// The leading whitespace of `line` and the rest, without trailing whitespace.
+fn split_indent(line: &str) -> (&str, &str) {
+    let code = line.trim_start();
+    (&line[..line.len() - code.len()], code.trim_end())
+}
+
+/// The function named on `line`, with whether it is a `const fn`; `None` when no `fn` is there.
+fn function_on(line: &str) -> Option<(&str, bool)> {
+    let code = line.trim_start();
+    if code.starts_with("//") {
+        return None;
+    }
+    code.match_indices("fn ").find_map(|(at, _)| {
+        let before = &code[..at];
+        if !(before.is_empty() || before.ends_with(char::is_whitespace)) {
+            return None;
+        }
+        let rest = code[at + 3..].trim_start();
+        let end = rest
+            .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .unwrap_or(rest.len());
+        (end > 0).then(|| {
+            (
+                &rest[..end],
+                before.split_whitespace().any(|w| w == "const"),
+            )
+        })
+    })
+}
+
+/// A region whose opening marker has been read.
+struct Open {
+    line: usize,
+    indent: String,
+    hint: Vec<String>,
+    in_hint: bool,
+    code_lines: usize,
+}
+
+/// Parses the solution regions of `text`, in order; `file` only names the text in errors.
+///
+/// # Errors
+/// The first marker problem, with its file and line: an unclosed or nested region, a closing
+/// marker without opening or at another indentation, an empty hint or body, a region that does
+/// not end its function body, a region in a `const fn`, an anchor inside a region, or a
+/// malformed marker.
+pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError> {
+    let error = |line, problem| MarkerError {
+        file: file.to_path_buf(),
+        line,
+        problem,
+    };
+    let lines: Vec<&str> = text.lines().collect();
+    let mut regions = Vec::new();
+    let mut open: Option<Open> = None;
+    for (index, raw) in lines.iter().enumerate() {
+        let number = index + 1;
+        let (indent, code) = split_indent(raw);
+        match classify(code) {
+            Line::Open(hint) => {
+                if let Some(outer) = &open {
+                    return Err(error(number, Problem::Nested { outer: outer.line }));
+                }
+                if hint.is_empty() {
+                    return Err(error(number, Problem::EmptyHint));
+                }
+                open = Some(Open {
+                    line: number,
+                    indent: indent.to_owned(),
+                    hint: vec![hint.to_owned()],
+                    in_hint: true,
+                    code_lines: 0,
+                });
+            }
+            Line::Close => {
+                let Some(region) = open.take() else {
+                    return Err(error(number, Problem::EndWithoutOpening));
+                };
+                if indent != region.indent {
+                    let problem = Problem::IndentMismatch {
+                        open_line: region.line,
+                    };
+                    return Err(error(number, problem));
+                }
+                if region.code_lines == 0 {
+                    return Err(error(number, Problem::EmptyRegion));
+                }
+                let closes_function = lines.get(index + 1).is_some_and(|next| {
+                    let (next_indent, next_code) = split_indent(next);
+                    next_code.starts_with('}') && next_indent.len() < indent.len()
+                });
+                if !closes_function {
+                    return Err(error(number, Problem::NotFunctionTail));
+                }
+                let function = lines[..region.line - 1]
+                    .iter()
+                    .rev()
+                    .find_map(|l| function_on(l));
+                let Some((function, is_const)) = function else {
+                    return Err(error(region.line, Problem::NoFunction));
+                };
+                if is_const {
+                    return Err(error(region.line, Problem::ConstFn));
+                }
+                regions.push(Region {
+                    open_line: region.line,
+                    end_line: number,
+                    indent: region.indent,
+                    hint: region.hint,
+                    function: function.to_owned(),
+                });
+            }
+            Line::Malformed => return Err(error(number, Problem::Malformed)),
+            Line::Other => {
+                let Some(region) = &mut open else { continue };
+                if code.starts_with("// ANCHOR") {
+                    return Err(error(number, Problem::AnchorInside));
+                }
+                match plain_comment(code) {
+                    Some(text) if region.in_hint && indent == region.indent => {
+                        region.hint.push(text.to_owned());
+                    }
+                    _ => {
+                        region.in_hint = false;
+                        region.code_lines += usize::from(!code.is_empty());
+                    }
+                }
+            }
+        }
+    }
+    match open {
+        Some(region) => Err(error(region.line, Problem::Unclosed)),
+        None => Ok(regions),
+    }
+}
+
+/// `text` with the selected `regions` (as parsed from that very text) replaced by their stubs;
+/// every other line, and every line ending, is kept.
+///
+/// An index past the end of `regions` in [`Selection::One`] selects nothing.
+#[must_use]
+pub fn stub(text: &str, regions: &[Region], selection: Selection) -> String {
+    let chosen: Vec<&Region> = match selection {
+        Selection::All => regions.iter().collect(),
+        Selection::One(index) => regions.get(index).into_iter().collect(),
+    };
+    let mut out = String::with_capacity(text.len());
+    for (index, raw) in text.split_inclusive('\n').enumerate() {
+        let number = index + 1;
+        match chosen
+            .iter()
+            .find(|r| (r.open_line..=r.end_line).contains(&number))
+        {
+            Some(region) if region.open_line == number => {
+                let eol = if raw.ends_with("\r\n") { "\r\n" } else { "\n" };
+                push_stub(&mut out, region, eol);
+            }
+            Some(_) => {}
+            None => out.push_str(raw),
+        }
+    }
+    out
+}
+
+/// The 1-based line at which each region's stub starts once every region of the text is
+/// stubbed: the opening line, moved up by what the stubs of earlier regions saved.
+#[must_use]
+pub fn stub_lines(regions: &[Region]) -> Vec<usize> {
+    let mut saved = 0;
+    regions
+        .iter()
+        .map(|r| {
+            let line = r.open_line - saved;
+            saved += (r.end_line - r.open_line + 1) - (r.hint.len() + 1);
+            line
+        })
+        .collect()
+}
+
+/// Appends the stub of `region`: the hint as a `// TODO:` comment, then `todo!`.
+fn push_stub(out: &mut String, region: &Region, eol: &str) {
+    let indent = &region.indent;
+    for (k, line) in region.hint.iter().enumerate() {
+        let label = if k == 0 { " TODO:" } else { "" };
+        let sep = if k == 0 || !line.is_empty() { " " } else { "" };
+        out.push_str(&format!("{indent}//{label}{sep}{line}{eol}"));
+    }
+    let message = todo_message(&region.hint[0]);
+    out.push_str(&format!("{indent}todo!(\"{message}\"){eol}"));
+}
+
+/// `hint` as the contents of a string literal that is also a format string: backslashes and
+/// quotes escaped, braces doubled.
+fn todo_message(hint: &str) -> String {
+    let mut message = String::with_capacity(hint.len());
+    for c in hint.chars() {
+        match c {
+            '\\' => message.push_str("\\\\"),
+            '"' => message.push_str("\\\""),
+            '{' => message.push_str("{{"),
+            '}' => message.push_str("}}"),
+            c => message.push(c),
+        }
+    }
+    message
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TRIANGLE: &str = "\
+/// Samples a triangle.
+pub fn sample_triangle(p0: Vec2, p1: Vec2, p2: Vec2, u: Vec2) -> Vec2 {
+    // SOLUTION: fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),
+    // then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.
+    let (u, v) = if u.x + u.y > 1.0 { (1.0 - u.x, 1.0 - u.y) } else { (u.x, u.y) };
+    (1.0 - u - v) * p0 + u * p1 + v * p2
+    // END SOLUTION
+}
+
+impl Disc {
+    /// The area.
+    #[must_use]
+    pub fn area(&self) -> f32 {
+        // SOLUTION: π r² with \"std::f32::consts::PI\"; {r} is a \\field
+        std::f32::consts::PI * self.r * self.r
+        // END SOLUTION
+    }
+}
+";
+
+    fn parse(text: &str) -> Result<Vec<Region>, MarkerError> {
+        parse_regions(Path::new("src/x.rs"), text)
+    }
+
+    fn problem(text: &str) -> (usize, Problem) {
+        let e = parse(text).expect_err("the markers are wrong");
+        (e.line, e.problem)
+    }
+
+    #[test]
+    fn regions_are_found_with_lines_hint_indent_and_function() {
+        let regions = parse(TRIANGLE).unwrap();
+        assert_eq!(regions.len(), 2);
+        assert_eq!(
+            regions[0],
+            Region {
+                open_line: 3,
+                end_line: 7,
+                indent: "    ".into(),
+                hint: vec![
+                    "fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),".into(),
+                    "then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.".into(),
+                ],
+                function: "sample_triangle".into(),
+            }
+        );
+        assert_eq!((regions[1].open_line, regions[1].end_line), (14, 16));
+        assert_eq!(regions[1].indent, "        ");
+        assert_eq!(regions[1].function, "area");
+    }
+
+    #[test]
+    fn stubbing_all_regions_gives_todo_with_escaped_hint() {
+        let regions = parse(TRIANGLE).unwrap();
+        let expected = "\
+/// Samples a triangle.
+pub fn sample_triangle(p0: Vec2, p1: Vec2, p2: Vec2, u: Vec2) -> Vec2 {
+    // TODO: fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),
+    // then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.
+    todo!(\"fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),\")
+}
+
+impl Disc {
+    /// The area.
+    #[must_use]
+    pub fn area(&self) -> f32 {
+        // TODO: π r² with \"std::f32::consts::PI\"; {r} is a \\field
+        todo!(\"π r² with \\\"std::f32::consts::PI\\\"; {{r}} is a \\\\field\")
+    }
+}
+";
+        assert_eq!(stub(TRIANGLE, &regions, Selection::All), expected);
+    }
+
+    #[test]
+    fn stub_lines_are_where_the_stubs_start_in_the_stubbed_text() {
+        let regions = parse(TRIANGLE).unwrap();
+        let stubbed = stub(TRIANGLE, &regions, Selection::All);
+        let lines = stub_lines(&regions);
+        assert_eq!(lines, vec![3, 12]);
+        for line in lines {
+            let text = stubbed.lines().nth(line - 1).unwrap();
+            assert!(text.trim_start().starts_with("// TODO: "), "{text}");
+        }
+    }
+
+    #[test]
+    fn stubbing_one_region_keeps_the_other_solution() {
+        let regions = parse(TRIANGLE).unwrap();
+        let one = stub(TRIANGLE, &regions, Selection::One(1));
+        assert!(one.contains("(1.0 - u - v) * p0 + u * p1 + v * p2\n    // END SOLUTION\n"));
+        assert!(!one.contains("std::f32::consts::PI * self.r"));
+        assert_eq!(one.matches("todo!(").count(), 1);
+        assert_eq!(stub(TRIANGLE, &regions, Selection::One(2)), TRIANGLE);
+    }
+
+    #[test]
+    fn stub_keeps_crlf_line_endings() {
+        let text =
+            "fn f() -> u8 {\r\n    // SOLUTION: one\r\n    1\r\n    // END SOLUTION\r\n}\r\n";
+        let regions = parse(text).unwrap();
+        assert_eq!(
+            stub(text, &regions, Selection::All),
+            "fn f() -> u8 {\r\n    // TODO: one\r\n    todo!(\"one\")\r\n}\r\n"
+        );
+    }
+
+    #[test]
+    fn hint_ends_at_the_first_code_line_and_body_comments_stay_code() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: a\n    // b\n    let x = 1;\n    // why\n    \
+                    x\n    // END SOLUTION\n}\n";
+        let regions = parse(text).unwrap();
+        assert_eq!(regions[0].hint, vec!["a", "b"]);
+    }
+
+    #[test]
+    fn text_without_markers_has_no_regions() {
+        let text = "/// SOLUTION: in a doc comment, words are fine\nfn f() {}\n// SOLUTIONS vary\n";
+        assert_eq!(parse(text).unwrap(), vec![]);
+    }
+
+    #[test]
+    fn unclosed_region_is_an_error_at_its_opening() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: one\n    1\n}\n";
+        assert_eq!(problem(text), (2, Problem::Unclosed));
+    }
+
+    #[test]
+    fn nested_region_is_an_error_naming_the_outer_one() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: a\n    // SOLUTION: b\n    1\n    \
+                    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (3, Problem::Nested { outer: 2 }));
+    }
+
+    #[test]
+    fn end_without_opening_is_an_error() {
+        let text = "fn f() -> u8 {\n    1\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (3, Problem::EndWithoutOpening));
+    }
+
+    #[test]
+    fn end_at_another_indentation_is_an_error() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: one\n    1\n  // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (4, Problem::IndentMismatch { open_line: 2 }));
+    }
+
+    #[test]
+    fn empty_hint_is_an_error() {
+        let text = "fn f() -> u8 {\n    // SOLUTION:   \n    1\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (2, Problem::EmptyHint));
+    }
+
+    #[test]
+    fn region_without_code_is_an_error() {
+        let text = "fn f() {\n    // SOLUTION: nothing\n    // more\n\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (5, Problem::EmptyRegion));
+    }
+
+    #[test]
+    fn region_that_does_not_end_the_body_is_an_error() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: one\n    let x = 1;\n    // END SOLUTION\n    \
+                    x\n}\n";
+        assert_eq!(problem(text), (4, Problem::NotFunctionTail));
+    }
+
+    #[test]
+    fn region_outside_a_function_is_an_error() {
+        let text = "mod m {\n    // SOLUTION: one\n    const X: u8 = 1;\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (2, Problem::NoFunction));
+    }
+
+    #[test]
+    fn region_in_const_fn_is_an_error() {
+        let text =
+            "pub const fn f() -> u8 {\n    // SOLUTION: one\n    1\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (2, Problem::ConstFn));
+    }
+
+    #[test]
+    fn anchor_inside_region_is_an_error() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: one\n    1\n    // ANCHOR_END: f\n    \
+                    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (4, Problem::AnchorInside));
+    }
+
+    #[test]
+    fn malformed_markers_are_errors() {
+        for bad in [
+            "// SOLUTION one",
+            "//SOLUTION: one",
+            "// END SOLUTION.",
+            "// END SOLUTION x",
+        ] {
+            let text = format!("fn f() -> u8 {{\n    {bad}\n    1\n}}\n");
+            assert_eq!(problem(&text), (2, Problem::Malformed), "{bad}");
+        }
+    }
+
+    #[test]
+    fn error_message_names_file_line_and_problem() {
+        let e = parse("fn f() {\n    // END SOLUTION\n}\n").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "src/x.rs:2: `// END SOLUTION` without an opening `// SOLUTION:` line"
+        );
+    }
+}

@@ -1,0 +1,92 @@
+//! `drt assignment`: student copies of the workspace generated from the one real source, and the
+//! check that proves the tests test.
+//!
+//! The chapters mark the lecture's key functions with solution regions (see [`markers`]). A
+//! copy replaces the regions of the chosen chapters by stubs that keep the hint and compile;
+//! `--check` proves, rustlings style, that the solutions pass and that every stub makes at least
+//! one test fail.
+
+mod check;
+mod copy;
+mod markers;
+mod readme;
+mod workspace;
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+
+use self::copy::{Stubs, copy_workspace, write_chapter};
+use self::workspace::{Chapter, check_root, find_root, select_chapters};
+
+/// The options of `drt assignment`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The chapter whose solution regions become stubs: its number (`01`) or `all`.
+    #[arg(long)]
+    chapter: String,
+    /// The folder that receives the copy; it must not exist or be empty. With `--check` it is
+    /// optional (a temporary folder, removed at the end) and keeps the solutions.
+    #[arg(long, required_unless_present = "check")]
+    out: Option<PathBuf>,
+    /// Instead of writing a student copy, prove that the solutions pass the chapter's tests,
+    /// that the stubs compile and that each region alone stubbed makes a test fail.
+    #[arg(long)]
+    check: bool,
+    /// The workspace to copy [default: the one around the current folder].
+    #[arg(long)]
+    workspace: Option<PathBuf>,
+    /// Cargo's target folder for `--check`, reused across steps and runs
+    /// [default: <workspace>/target/assignment-check].
+    #[arg(long, requires = "check")]
+    target_dir: Option<PathBuf>,
+}
+
+/// Writes the student copy, or runs the check, as `args` says.
+///
+/// # Errors
+/// When the workspace or the chapter cannot be found, a marker is wrong, the copy cannot be
+/// written, or (with `--check`) a requirement is violated.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let root = match &args.workspace {
+        Some(path) => {
+            let root = absolute(path)?;
+            check_root(&root)?;
+            root
+        }
+        None => find_root(&std::env::current_dir().context("cannot read the current folder")?)?,
+    };
+    let chapters = select_chapters(&root, &args.chapter)?;
+    let out = args.out.as_deref().map(absolute).transpose()?;
+    if args.check {
+        let target_dir = match &args.target_dir {
+            Some(dir) => absolute(dir)?,
+            None => root.join("target").join("assignment-check"),
+        };
+        let places = check::Places {
+            root,
+            out,
+            target_dir,
+        };
+        return check::run(&places, &chapters);
+    }
+    let out = out.context("--out is required without --check")?;
+    generate(&root, &chapters, &out)
+}
+
+/// Writes the copy with every region of `chapters` stubbed, and its `ASSIGNMENT.md`.
+fn generate(root: &Path, chapters: &[Chapter], out: &Path) -> anyhow::Result<()> {
+    copy_workspace(root, out)?;
+    for chapter in chapters {
+        write_chapter(out, chapter, Stubs::All)?;
+    }
+    let readme = out.join("ASSIGNMENT.md");
+    std::fs::write(&readme, readme::assignment_readme(chapters))
+        .with_context(|| format!("cannot write {}", readme.display()))?;
+    println!("{}", readme::summary(chapters, &out.display().to_string()));
+    Ok(())
+}
+
+fn absolute(path: &Path) -> anyhow::Result<PathBuf> {
+    std::path::absolute(path).with_context(|| format!("cannot resolve {}", path.display()))
+}

@@ -1,0 +1,134 @@
+//! `ASSIGNMENT.md`: the student's README of a generated copy, and the one-line summary the
+//! command prints.
+
+use std::fmt::Write as _;
+
+use super::markers::stub_lines;
+use super::workspace::Chapter;
+
+/// The student README for a copy in which every region of `chapters` is stubbed.
+#[must_use]
+pub fn assignment_readme(chapters: &[Chapter]) -> String {
+    let mut page = format!("# Assignment: {}\n\n", chapter_list(chapters));
+    page.push_str(
+        "This is a copy of the distribution ray tracing workspace in which some of the lecture's \
+         key functions have lost their bodies. Each one now holds a `// TODO:` hint and a \
+         `todo!()` that panics when called; replace both with your code. Everything else, \
+         including the other chapters, works as before.\n",
+    );
+    for chapter in chapters {
+        let _ = write!(
+            page,
+            "\n## Chapter {} ({})\n\nThe functions to write, at the line of their hint:\n\n",
+            chapter.number, chapter.package
+        );
+        for file in &chapter.files {
+            for (region, line) in file.regions.iter().zip(stub_lines(&file.regions)) {
+                let _ = writeln!(
+                    page,
+                    "- `{}:{line}` `{}`: {}",
+                    file.path.display(),
+                    region.function,
+                    region.hint.join(" ")
+                );
+            }
+        }
+        let _ = write!(
+            page,
+            "\nRun the chapter's tests:\n\n    cargo test -p {package}\n\nThey fail while a \
+             `todo!()` is left, and pass when the work is done. See the chapter's figures:\n\n    \
+             cargo run --release -p {package} -- figures --out out\n",
+            package = chapter.package
+        );
+    }
+    page.push_str(
+        "\n## Every chapter's figures\n\n    cargo run --release -- gallery\n\nwrites them all \
+         into `out/`, one folder per chapter.\n",
+    );
+    page
+}
+
+/// The one-line summary of a generated copy: how many regions were stubbed in which files.
+#[must_use]
+pub fn summary(chapters: &[Chapter], out: &str) -> String {
+    let regions: usize = chapters.iter().map(Chapter::region_count).sum();
+    let files: Vec<String> = chapters
+        .iter()
+        .flat_map(|c| c.files.iter().map(|f| f.path.display().to_string()))
+        .collect();
+    format!(
+        "stubbed {regions} {} of {} in {}; wrote {out}",
+        plural(regions, "region"),
+        chapter_list(chapters),
+        files.join(", ")
+    )
+}
+
+/// `chapter 02 (ch02-sampling)` or `chapters 01 (ch01-random), 02 (ch02-sampling)`.
+fn chapter_list(chapters: &[Chapter]) -> String {
+    let names: Vec<String> = chapters
+        .iter()
+        .map(|c| format!("{} ({})", c.number, c.package))
+        .collect();
+    format!("{} {}", plural(chapters.len(), "chapter"), names.join(", "))
+}
+
+/// `word`, with an `s` unless `n` is 1.
+pub(super) fn plural(n: usize, word: &str) -> String {
+    if n == 1 {
+        word.to_owned()
+    } else {
+        format!("{word}s")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::{Path, PathBuf};
+
+    use super::*;
+    use crate::assignment::markers::parse_regions;
+    use crate::assignment::workspace::MarkedFile;
+
+    fn demo() -> Chapter {
+        let text = "fn one() -> u8 {\n    // SOLUTION: return one,\n    // not two\n    1\n    \
+                    // END SOLUTION\n}\n\nfn two() -> u8 {\n    // SOLUTION: return two\n    \
+                    2\n    // END SOLUTION\n}\n";
+        let path = PathBuf::from("chapters/01-demo/src/lib.rs");
+        let regions = parse_regions(Path::new("lib.rs"), text).unwrap();
+        Chapter {
+            number: "01".into(),
+            package: "ch01-demo".into(),
+            files: vec![MarkedFile {
+                path,
+                text: text.into(),
+                regions,
+            }],
+        }
+    }
+
+    #[test]
+    fn readme_lists_each_region_at_its_stub_line_and_the_commands() {
+        let page = assignment_readme(&[demo()]);
+        assert!(
+            page.starts_with("# Assignment: chapter 01 (ch01-demo)\n"),
+            "{page}"
+        );
+        assert!(page.contains("- `chapters/01-demo/src/lib.rs:2` `one`: return one, not two\n"));
+        assert!(
+            page.contains("- `chapters/01-demo/src/lib.rs:8` `two`: return two\n"),
+            "{page}"
+        );
+        assert!(page.contains("    cargo test -p ch01-demo\n"));
+        assert!(page.contains("    cargo run --release -p ch01-demo -- figures --out out\n"));
+        assert!(page.contains("    cargo run --release -- gallery\n"));
+    }
+
+    #[test]
+    fn summary_counts_regions_and_names_files() {
+        assert_eq!(
+            summary(&[demo()], "copy"),
+            "stubbed 2 regions of chapter 01 (ch01-demo) in chapters/01-demo/src/lib.rs; wrote copy"
+        );
+    }
+}

@@ -1,0 +1,259 @@
+//! `drt assignment` on a tiny fixture workspace: one chapter `chapters/01-demo` without
+//! dependencies, whose lib holds a region that its test covers and, when asked, a second region
+//! that no test covers.
+
+use std::fs;
+use std::path::Path;
+use std::process::{Command, Output};
+
+use tempfile::TempDir;
+
+const MANIFEST: &str = "[workspace]\nmembers = [\"chapters/*\"]\nresolver = \"3\"\n";
+
+const CHAPTER_MANIFEST: &str = "[package]\nname = \"ch01-demo\"\nversion = \"0.1.0\"\n\
+                                edition = \"2024\"\n\n[dependencies]\n";
+
+const COVERED: &str = "\
+//! A demo chapter.
+
+/// The answer.
+#[must_use]
+pub fn answer() -> u32 {
+    // SOLUTION: multiply \"six\" by seven
+    6 * 7
+    // END SOLUTION
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn answer_is_42() {
+        assert_eq!(super::answer(), 42);
+    }
+}
+";
+
+const UNCOVERED: &str = "
+/// Twice `x`; no test calls it.
+#[must_use]
+pub fn twice(x: u32) -> u32 {
+    // SOLUTION: add x to itself
+    x + x
+    // END SOLUTION
+}
+";
+
+/// A fixture workspace in a temp dir; `uncovered` adds the region that no test covers.
+fn fixture(uncovered: bool) -> TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path().join("ws");
+    let chapter = root.join("chapters/01-demo");
+    fs::create_dir_all(chapter.join("src")).unwrap();
+    fs::create_dir_all(root.join("target/debug")).unwrap();
+    fs::create_dir_all(root.join(".git")).unwrap();
+    fs::write(root.join("Cargo.toml"), MANIFEST).unwrap();
+    fs::write(root.join("README.md"), "# Demo\n").unwrap();
+    fs::write(root.join("target/debug/junk"), "built").unwrap();
+    fs::write(root.join(".git/HEAD"), "ref").unwrap();
+    fs::write(chapter.join("Cargo.toml"), CHAPTER_MANIFEST).unwrap();
+    let lib = if uncovered {
+        format!("{COVERED}{UNCOVERED}")
+    } else {
+        COVERED.to_owned()
+    };
+    fs::write(chapter.join("src/lib.rs"), lib).unwrap();
+    dir
+}
+
+fn drt(current_dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_drt"))
+        .arg("assignment")
+        .args(args)
+        .current_dir(current_dir)
+        .output()
+        .unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
+    let dir = fixture(true);
+    let out = dir.path().join("copy");
+    let run = drt(
+        &dir.path().join("ws/chapters/01-demo/src"),
+        &["--chapter", "01", "--out", out.to_str().unwrap()],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let stdout = text(&run.stdout);
+    assert!(
+        stdout.contains("stubbed 2 regions of chapter 01 (ch01-demo)"),
+        "{stdout}"
+    );
+
+    let lib = fs::read_to_string(out.join("chapters/01-demo/src/lib.rs")).unwrap();
+    assert!(
+        lib.contains("    // TODO: multiply \"six\" by seven\n"),
+        "{lib}"
+    );
+    assert!(
+        lib.contains("    todo!(\"multiply \\\"six\\\" by seven\")\n"),
+        "{lib}"
+    );
+    assert!(lib.contains("todo!(\"add x to itself\")"), "{lib}");
+    assert!(!lib.contains("6 * 7") && !lib.contains("x + x"), "{lib}");
+    assert!(!lib.contains("SOLUTION"), "{lib}");
+
+    assert!(out.join("Cargo.toml").is_file() && out.join("README.md").is_file());
+    assert!(!out.join("target").exists() && !out.join(".git").exists());
+    let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
+    assert!(
+        readme.contains("`chapters/01-demo/src/lib.rs:6` `answer`"),
+        "{readme}"
+    );
+    assert!(readme.contains("cargo test -p ch01-demo"), "{readme}");
+}
+
+#[test]
+fn check_passes_when_every_region_is_covered() {
+    let dir = fixture(false);
+    let target = dir.path().join("target");
+    let run = drt(
+        &dir.path().join("ws"),
+        &[
+            "--chapter",
+            "all",
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+        ],
+    );
+    let stdout = text(&run.stdout);
+    assert!(run.status.success(), "{stdout}\n{}", text(&run.stderr));
+    assert!(
+        stdout.contains("ch01-demo  solution  tests pass  ok"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("ch01-demo  all 1 regions  tests fail  ok"),
+        "{stdout}"
+    );
+    let region = "ch01-demo  region 1/1 chapters/01-demo/src/lib.rs:6 answer  tests fail  ok";
+    assert!(stdout.contains(region), "{stdout}");
+    assert!(stdout.contains("every requirement holds"), "{stdout}");
+}
+
+#[test]
+fn check_reports_the_uncovered_region_and_fails() {
+    let dir = fixture(true);
+    let target = dir.path().join("target");
+    let run = drt(
+        &dir.path().join("ws"),
+        &[
+            "--chapter",
+            "01",
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+        ],
+    );
+    let stdout = text(&run.stdout);
+    let stderr = text(&run.stderr);
+    assert!(!run.status.success(), "{stdout}");
+    let covered = "ch01-demo  region 1/2 chapters/01-demo/src/lib.rs:6 answer  tests fail  ok";
+    assert!(stdout.contains(covered), "{stdout}");
+    let uncovered = "ch01-demo  region 2/2 chapters/01-demo/src/lib.rs:22 twice  tests fail  \
+                     VIOLATED: the tests pass with this region stubbed: no test covers it";
+    assert!(stdout.contains(uncovered), "{stdout}");
+    assert!(stderr.contains("1 of 4 requirements violated"), "{stderr}");
+    assert!(
+        stderr.contains("region 2/2 chapters/01-demo/src/lib.rs:22 twice"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn unknown_chapter_is_a_clear_error() {
+    let dir = fixture(false);
+    let out = dir.path().join("copy");
+    let run = drt(
+        &dir.path().join("ws"),
+        &["--chapter", "99", "--out", out.to_str().unwrap()],
+    );
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(stderr.contains("there is no chapter 99"), "{stderr}");
+    assert!(stderr.contains("the chapters are 01"), "{stderr}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn non_empty_out_is_a_clear_error() {
+    let dir = fixture(false);
+    let out = dir.path().join("copy");
+    fs::create_dir_all(&out).unwrap();
+    fs::write(out.join("keep.txt"), "mine").unwrap();
+    let run = drt(
+        &dir.path().join("ws"),
+        &["--chapter", "01", "--out", out.to_str().unwrap()],
+    );
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(stderr.contains("exists and is not empty"), "{stderr}");
+    assert_eq!(fs::read_dir(&out).unwrap().count(), 1);
+}
+
+#[test]
+fn chapter_without_regions_is_a_clear_error() {
+    let dir = fixture(false);
+    let lib = dir.path().join("ws/chapters/01-demo/src/lib.rs");
+    fs::write(&lib, "//! Nothing marked.\n").unwrap();
+    let run = drt(&dir.path().join("ws"), &["--chapter", "01", "--check"]);
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(
+        stderr.contains("chapter 01 has no solution regions"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn folder_outside_any_workspace_is_a_clear_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = drt(
+        dir.path(),
+        &[
+            "--workspace",
+            dir.path().to_str().unwrap(),
+            "--chapter",
+            "01",
+            "--check",
+        ],
+    );
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(
+        stderr.contains("is not a workspace: it has no Cargo.toml"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn marker_errors_name_file_and_line() {
+    let dir = fixture(false);
+    let lib = dir.path().join("ws/chapters/01-demo/src/lib.rs");
+    fs::write(&lib, COVERED.replace("    // END SOLUTION\n", "")).unwrap();
+    let out = dir.path().join("copy");
+    let run = drt(
+        &dir.path().join("ws"),
+        &["--chapter", "01", "--out", out.to_str().unwrap()],
+    );
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(
+        stderr.contains("chapters/01-demo/src/lib.rs:6: the solution region opened here"),
+        "{stderr}"
+    );
+}
