@@ -10,6 +10,7 @@ const TWO_POW_MINUS_24: f32 = 1.0 / (1u32 << 24) as f32;
 const TWO_POW_MINUS_32: f64 = 1.0 / (1u64 << 32) as f64;
 const TWO_POW_MINUS_53: f64 = 1.0 / (1u64 << 53) as f64;
 
+// ANCHOR: unit
 /// The top 24 bits of `u` as an f32 in `[0, 1)`; the largest result is `1 − 2^-24`.
 #[must_use]
 #[inline]
@@ -23,6 +24,7 @@ pub fn unit_f32_from_u32(u: u32) -> f32 {
 pub fn unit_f64_from_u32(u: u32) -> f64 {
     f64::from(u) * TWO_POW_MINUS_32
 }
+// ANCHOR_END: unit
 
 /// The top 53 bits of `u` as an f64 in `[0, 1)`; the largest result is `1 − 2^-53`.
 #[must_use]
