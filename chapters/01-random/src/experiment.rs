@@ -49,11 +49,9 @@ const SEED: u64 = 0x0c01_5eed;
 pub fn slab_integrand(t: [f64; 3]) -> f64 {
     let w = randu_plane_offset(t);
     let fraction = w - w.floor();
-    if (0.25..0.75).contains(&fraction) {
-        1.0
-    } else {
-        0.0
-    }
+    // A bool turned into a number, not an `if`: a branch would be mispredicted half of the time
+    // for a good generator and never for RANDU, and the timings would measure that instead.
+    f64::from(u8::from((0.25..0.75).contains(&fraction)))
 }
 // ANCHOR_END: integrand
 

@@ -7,8 +7,8 @@ use rand_core::Rng;
 // ANCHOR: uniform_bin
 /// The bin of ξ among `bins` equal bins of `[0, 1)`.
 ///
-/// `xi` must lie in `[0, 1)` and `bins` must be positive; a ξ that rounds up to `bins` (it
-/// cannot for ξ < 1, but float products near the top edge deserve the guard) goes to the last bin.
+/// `xi` should lie in `[0, 1)` and `bins` must be positive. The index is clamped to the last
+/// bin, so that even ξ = 1 (a caller's bug) cannot index past the end.
 #[must_use]
 #[inline]
 pub fn uniform_bin(xi: f64, bins: usize) -> usize {
@@ -61,6 +61,8 @@ mod tests {
         assert_eq!(uniform_bin(0.1, 10), 1);
         assert_eq!(uniform_bin(0.55, 10), 5);
         assert_eq!(uniform_bin(1.0 - f64::EPSILON, 10), 9);
+        assert_eq!(uniform_bin(1.0 - f64::EPSILON / 2.0, 1009), 1008);
+        assert_eq!(uniform_bin(1.0, 10), 9);
         assert_eq!(uniform_bin(0.75, 4), 3);
     }
 

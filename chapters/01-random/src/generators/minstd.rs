@@ -66,9 +66,15 @@ impl Generator for Minstd {
     #[inline]
     fn next_raw(&mut self) -> u32 {
         // SOLUTION: x_{n+1} = a·x_n mod (2^31 − 1). Multiply in u64 (the product needs up to
-        // 47 bits and would overflow u32), reduce by MODULUS, store the new state and return it.
+        // 47 bits and would overflow u32). Reduce without a division: 2^31 ≡ 1 (mod 2^31 − 1),
+        // so p = hi·2^31 + lo ≡ hi + lo; subtract MODULUS once if that sum reaches it.
         let product = u64::from(self.state) * u64::from(self.multiplier);
-        self.state = (product % u64::from(MODULUS)) as u32;
+        let folded = (product & u64::from(MODULUS)) + (product >> 31);
+        self.state = if folded >= u64::from(MODULUS) {
+            (folded - u64::from(MODULUS)) as u32
+        } else {
+            folded as u32
+        };
         self.state
         // END SOLUTION
     }
