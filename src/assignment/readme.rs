@@ -6,6 +6,9 @@ use std::fmt::Write as _;
 use super::markers::stub_lines;
 use super::workspace::Chapter;
 
+/// Up to how many files the summary names one by one.
+const NAMED_FILES: usize = 3;
+
 /// The student README for a copy in which every region of `chapters` is stubbed.
 #[must_use]
 pub fn assignment_readme(chapters: &[Chapter]) -> String {
@@ -48,7 +51,8 @@ pub fn assignment_readme(chapters: &[Chapter]) -> String {
     page
 }
 
-/// The one-line summary of a generated copy: how many regions were stubbed in which files.
+/// The one-line summary of a generated copy: how many regions were stubbed in which files
+/// (named when there are at most [`NAMED_FILES`], counted otherwise).
 #[must_use]
 pub fn summary(chapters: &[Chapter], out: &str) -> String {
     let regions: usize = chapters.iter().map(Chapter::region_count).sum();
@@ -56,11 +60,15 @@ pub fn summary(chapters: &[Chapter], out: &str) -> String {
         .iter()
         .flat_map(|c| c.files.iter().map(|f| f.path.display().to_string()))
         .collect();
+    let files = if files.len() <= NAMED_FILES {
+        files.join(", ")
+    } else {
+        format!("{} files (listed in ASSIGNMENT.md)", files.len())
+    };
     format!(
-        "stubbed {regions} {} of {} in {}; wrote {out}",
+        "stubbed {regions} {} of {} in {files}; wrote {out}",
         plural(regions, "region"),
         chapter_list(chapters),
-        files.join(", ")
     )
 }
 
@@ -122,6 +130,17 @@ mod tests {
         assert!(page.contains("    cargo test -p ch01-demo\n"));
         assert!(page.contains("    cargo run --release -p ch01-demo -- figures --out out\n"));
         assert!(page.contains("    cargo run --release -- gallery\n"));
+    }
+
+    #[test]
+    fn summary_counts_files_when_there_are_many() {
+        let mut chapter = demo();
+        chapter.files = vec![chapter.files[0].clone(); NAMED_FILES + 1];
+        assert_eq!(
+            summary(&[chapter], "copy"),
+            "stubbed 8 regions of chapter 01 (ch01-demo) in 4 files (listed in ASSIGNMENT.md); \
+             wrote copy"
+        );
     }
 
     #[test]
