@@ -7,8 +7,13 @@
 //! marker style follows the assignments of the Dartmouth teaching renderer darts, reduced to one
 //! form, and the exercise checks of rustlings.
 
-use std::fmt;
-use std::path::{Path, PathBuf};
+mod error;
+mod stub;
+
+use std::path::Path;
+
+pub use self::error::{MarkerError, Problem};
+pub use self::stub::{Selection, stub, stub_lines};
 
 /// The opening marker, followed by the first hint line.
 const OPEN: &str = "// SOLUTION:";
@@ -29,104 +34,6 @@ pub struct Region {
     /// The name of the function whose body the region ends.
     pub function: String,
 }
-
-/// Which regions of a text a stub replaces.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Selection {
-    /// Every region of the text.
-    All,
-    /// The region at this 0-based index of the parsed list, and no other.
-    One(usize),
-}
-
-/// What is wrong with the markers at one line.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Problem {
-    /// An opening marker has no closing marker.
-    Unclosed,
-    /// An opening marker stands inside the region opened at the given line.
-    Nested {
-        /// The line of the region that is still open.
-        outer: usize,
-    },
-    /// A closing marker has no opening marker.
-    EndWithoutOpening,
-    /// The closing marker's indentation differs from its opening marker's.
-    IndentMismatch {
-        /// The line of the opening marker.
-        open_line: usize,
-    },
-    /// The opening marker has no hint text.
-    EmptyHint,
-    /// No code stands between the hint and the closing marker.
-    EmptyRegion,
-    /// The closing marker is not followed by the function's closing brace.
-    NotFunctionTail,
-    /// No function precedes the opening marker.
-    NoFunction,
-    /// The region is in a `const fn`.
-    ConstFn,
-    /// An mdBook anchor line stands inside the region, so the stub would delete it.
-    AnchorInside,
-    /// The line looks like a marker but is not one of the two forms.
-    Malformed,
-}
-
-impl fmt::Display for Problem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Unclosed => write!(f, "the solution region opened here has no `{CLOSE}`"),
-            Self::Nested { outer } => write!(
-                f,
-                "a solution region opens inside the one opened at line {outer}; regions do not nest"
-            ),
-            Self::EndWithoutOpening => write!(f, "`{CLOSE}` without an opening `{OPEN}` line"),
-            Self::IndentMismatch { open_line } => write!(
-                f,
-                "`{CLOSE}` is not at the indentation of its `{OPEN}` line {open_line}"
-            ),
-            Self::EmptyHint => write!(
-                f,
-                "`{OPEN}` has an empty hint; the hint is what students read"
-            ),
-            Self::EmptyRegion => write!(f, "the solution region holds no code before `{CLOSE}`"),
-            Self::NotFunctionTail => write!(
-                f,
-                "`{CLOSE}` must be followed by the closing brace of its function: a region is the \
-                 whole tail of a function body"
-            ),
-            Self::NoFunction => write!(f, "the solution region is not inside a function"),
-            Self::ConstFn => write!(f, "a solution region cannot stand in a `const fn`"),
-            Self::AnchorInside => write!(
-                f,
-                "an mdBook anchor line inside a solution region would vanish from the stub"
-            ),
-            Self::Malformed => write!(
-                f,
-                "this looks like a solution marker but is neither `{OPEN} <hint>` nor `{CLOSE}`"
-            ),
-        }
-    }
-}
-
-/// A marker problem, located by file and 1-based line.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct MarkerError {
-    /// The file, as the caller named it.
-    pub file: PathBuf,
-    /// The 1-based line of the problem.
-    pub line: usize,
-    /// What is wrong.
-    pub problem: Problem,
-}
-
-impl fmt::Display for MarkerError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}:{}: {}", self.file.display(), self.line, self.problem)
-    }
-}
-
-impl std::error::Error for MarkerError {}
 
 /// What one line of source is, as far as markers go.
 enum Line<'a> {
@@ -296,82 +203,9 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
     }
 }
 
-/// `text` with the selected `regions` (as parsed from that very text) replaced by their stubs;
-/// every other line, and every line ending, is kept.
-///
-/// An index past the end of `regions` in [`Selection::One`] selects nothing.
-#[must_use]
-pub fn stub(text: &str, regions: &[Region], selection: Selection) -> String {
-    let chosen: Vec<&Region> = match selection {
-        Selection::All => regions.iter().collect(),
-        Selection::One(index) => regions.get(index).into_iter().collect(),
-    };
-    let mut out = String::with_capacity(text.len());
-    for (index, raw) in text.split_inclusive('\n').enumerate() {
-        let number = index + 1;
-        match chosen
-            .iter()
-            .find(|r| (r.open_line..=r.end_line).contains(&number))
-        {
-            Some(region) if region.open_line == number => {
-                let eol = if raw.ends_with("\r\n") { "\r\n" } else { "\n" };
-                push_stub(&mut out, region, eol);
-            }
-            Some(_) => {}
-            None => out.push_str(raw),
-        }
-    }
-    out
-}
-
-/// The 1-based line at which each region's stub starts once every region of the text is
-/// stubbed: the opening line, moved up by what the stubs of earlier regions saved.
-#[must_use]
-pub fn stub_lines(regions: &[Region]) -> Vec<usize> {
-    let mut saved = 0;
-    regions
-        .iter()
-        .map(|r| {
-            let line = r.open_line - saved;
-            saved += (r.end_line - r.open_line + 1) - (r.hint.len() + 1);
-            line
-        })
-        .collect()
-}
-
-/// Appends the stub of `region`: the hint as a `// TODO:` comment, then `todo!`.
-fn push_stub(out: &mut String, region: &Region, eol: &str) {
-    let indent = &region.indent;
-    for (k, line) in region.hint.iter().enumerate() {
-        let label = if k == 0 { " TODO:" } else { "" };
-        let sep = if k == 0 || !line.is_empty() { " " } else { "" };
-        out.push_str(&format!("{indent}//{label}{sep}{line}{eol}"));
-    }
-    let message = todo_message(&region.hint[0]);
-    out.push_str(&format!("{indent}todo!(\"{message}\"){eol}"));
-}
-
-/// `hint` as the contents of a string literal that is also a format string: backslashes and
-/// quotes escaped, braces doubled.
-fn todo_message(hint: &str) -> String {
-    let mut message = String::with_capacity(hint.len());
-    for c in hint.chars() {
-        match c {
-            '\\' => message.push_str("\\\\"),
-            '"' => message.push_str("\\\""),
-            '{' => message.push_str("{{"),
-            '}' => message.push_str("}}"),
-            c => message.push(c),
-        }
-    }
-    message
-}
-
+/// Two regions, one with a hint of two lines and one whose hint needs escaping.
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    const TRIANGLE: &str = "\
+const TRIANGLE: &str = "\
 /// Samples a triangle.
 pub fn sample_triangle(p0: Vec2, p1: Vec2, p2: Vec2, u: Vec2) -> Vec2 {
     // SOLUTION: fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),
@@ -391,6 +225,10 @@ impl Disc {
     }
 }
 ";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
 
     fn parse(text: &str) -> Result<Vec<Region>, MarkerError> {
         parse_regions(Path::new("src/x.rs"), text)
@@ -421,62 +259,6 @@ impl Disc {
         assert_eq!((regions[1].open_line, regions[1].end_line), (14, 16));
         assert_eq!(regions[1].indent, "        ");
         assert_eq!(regions[1].function, "area");
-    }
-
-    #[test]
-    fn stubbing_all_regions_gives_todo_with_escaped_hint() {
-        let regions = parse(TRIANGLE).unwrap();
-        let expected = "\
-/// Samples a triangle.
-pub fn sample_triangle(p0: Vec2, p1: Vec2, p2: Vec2, u: Vec2) -> Vec2 {
-    // TODO: fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),
-    // then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.
-    todo!(\"fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),\")
-}
-
-impl Disc {
-    /// The area.
-    #[must_use]
-    pub fn area(&self) -> f32 {
-        // TODO: π r² with \"std::f32::consts::PI\"; {r} is a \\field
-        todo!(\"π r² with \\\"std::f32::consts::PI\\\"; {{r}} is a \\\\field\")
-    }
-}
-";
-        assert_eq!(stub(TRIANGLE, &regions, Selection::All), expected);
-    }
-
-    #[test]
-    fn stub_lines_are_where_the_stubs_start_in_the_stubbed_text() {
-        let regions = parse(TRIANGLE).unwrap();
-        let stubbed = stub(TRIANGLE, &regions, Selection::All);
-        let lines = stub_lines(&regions);
-        assert_eq!(lines, vec![3, 12]);
-        for line in lines {
-            let text = stubbed.lines().nth(line - 1).unwrap();
-            assert!(text.trim_start().starts_with("// TODO: "), "{text}");
-        }
-    }
-
-    #[test]
-    fn stubbing_one_region_keeps_the_other_solution() {
-        let regions = parse(TRIANGLE).unwrap();
-        let one = stub(TRIANGLE, &regions, Selection::One(1));
-        assert!(one.contains("(1.0 - u - v) * p0 + u * p1 + v * p2\n    // END SOLUTION\n"));
-        assert!(!one.contains("std::f32::consts::PI * self.r"));
-        assert_eq!(one.matches("todo!(").count(), 1);
-        assert_eq!(stub(TRIANGLE, &regions, Selection::One(2)), TRIANGLE);
-    }
-
-    #[test]
-    fn stub_keeps_crlf_line_endings() {
-        let text =
-            "fn f() -> u8 {\r\n    // SOLUTION: one\r\n    1\r\n    // END SOLUTION\r\n}\r\n";
-        let regions = parse(text).unwrap();
-        assert_eq!(
-            stub(text, &regions, Selection::All),
-            "fn f() -> u8 {\r\n    // TODO: one\r\n    todo!(\"one\")\r\n}\r\n"
-        );
     }
 
     #[test]
