@@ -32,6 +32,8 @@ pub enum Problem {
     NoFunction,
     /// The region is in a `const fn`.
     ConstFn,
+    /// The region's function returns `impl Trait`, for which `todo!()` has no type.
+    ImplTraitReturn,
     /// An mdBook anchor line stands inside the region, so the stub would delete it.
     AnchorInside,
     /// The line looks like a marker but is not one of the two forms.
@@ -63,6 +65,11 @@ impl fmt::Display for Problem {
             ),
             Self::NoFunction => write!(f, "the solution region is not inside a function"),
             Self::ConstFn => write!(f, "a solution region cannot stand in a `const fn`"),
+            Self::ImplTraitReturn => write!(
+                f,
+                "a solution region cannot end a function that returns `impl Trait`: its stub \
+                 `todo!()` would give the function no type to return"
+            ),
             Self::AnchorInside => write!(
                 f,
                 "an mdBook anchor line inside a solution region would vanish from the stub"

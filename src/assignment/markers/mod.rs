@@ -97,6 +97,29 @@ fn function_on(line: &str) -> Option<(&str, bool)> {
     })
 }
 
+/// Whether the function whose text starts `signature` returns `impl Trait`: the text after the
+/// parameter list, with nested parentheses skipped, starts with `-> impl`.
+fn returns_impl_trait(signature: &str) -> bool {
+    let Some(start) = signature.find('(') else {
+        return false;
+    };
+    let mut depth = 0_usize;
+    for (at, c) in signature[start..].char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if depth == 0 {
+            let rest = signature[start + at + 1..].trim_start();
+            return rest
+                .strip_prefix("->")
+                .is_some_and(|r| r.trim_start().starts_with("impl "));
+        }
+    }
+    false
+}
+
 /// A region whose opening marker has been read.
 struct Open {
     line: usize,
@@ -161,15 +184,20 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
                 if !closes_function {
                     return Err(error(number, Problem::NotFunctionTail));
                 }
-                let function = lines[..region.line - 1]
+                let before = &lines[..region.line - 1];
+                let function = before
                     .iter()
+                    .enumerate()
                     .rev()
-                    .find_map(|l| function_on(l));
-                let Some((function, is_const)) = function else {
+                    .find_map(|(at, l)| function_on(l).map(|f| (at, f)));
+                let Some((at, (function, is_const))) = function else {
                     return Err(error(region.line, Problem::NoFunction));
                 };
                 if is_const {
                     return Err(error(region.line, Problem::ConstFn));
+                }
+                if returns_impl_trait(&before[at..].join("\n")) {
+                    return Err(error(region.line, Problem::ImplTraitReturn));
                 }
                 regions.push(Region {
                     open_line: region.line,
@@ -330,6 +358,16 @@ mod tests {
         let text =
             "pub const fn f() -> u8 {\n    // SOLUTION: one\n    1\n    // END SOLUTION\n}\n";
         assert_eq!(problem(text), (2, Problem::ConstFn));
+    }
+
+    #[test]
+    fn region_in_function_returning_impl_trait_is_an_error() {
+        let text = "pub fn f(\n    g: impl Fn(u8) -> u8,\n) -> impl Iterator<Item = u8> {\n    \
+                    // SOLUTION: one\n    std::iter::once(g(1))\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(text), (4, Problem::ImplTraitReturn));
+        let fine = "fn f(g: impl Fn(u8) -> u8) -> u8 {\n    // SOLUTION: one\n    g(1)\n    \
+                    // END SOLUTION\n}\n";
+        assert_eq!(parse(fine).unwrap().len(), 1);
     }
 
     #[test]
