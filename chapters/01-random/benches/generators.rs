@@ -45,7 +45,7 @@ fn generators(c: &mut Criterion) {
     bench_one(&mut group, "randu", Randu::new(1).expect("valid seed"));
     bench_one(&mut group, "lcg64", Lcg64::new(1));
     bench_one(&mut group, "mt19937", Mt19937::new(Mt19937::DEFAULT_SEED));
-    bench_one(&mut group, "pcg32", Pcg32::from_seed(1));
+    bench_one(&mut group, "pcg32", Pcg32::with_default_stream(1));
     bench_one(
         &mut group,
         "xoshiro128pp",

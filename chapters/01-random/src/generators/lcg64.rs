@@ -57,7 +57,7 @@ mod tests {
 
     #[test]
     fn low_bits_of_the_state_have_short_periods() {
-        // Bits 0..k of an LCG modulo 2^64 form an LCG modulo 2^k: period 2^k, not more.
+        // The low k bits of an LCG modulo 2^64 form an LCG modulo 2^k: period 2^k at most.
         let mut g = Lcg64::new(2024);
         let low: Vec<u64> = (0..512)
             .map(|_| {

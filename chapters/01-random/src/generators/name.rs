@@ -75,7 +75,7 @@ impl RngName {
                 })?;
                 AnyRng::Mt19937(Box::new(Mt19937::new(seed32)))
             }
-            Self::Pcg32 => AnyRng::Pcg32(Pcg32::from_seed(seed)),
+            Self::Pcg32 => AnyRng::Pcg32(Pcg32::with_default_stream(seed)),
             Self::Xoshiro128pp => {
                 AnyRng::Xoshiro128PlusPlus(Xoshiro128PlusPlus::seed_from_u64(seed))
             }

@@ -36,7 +36,7 @@ impl Pcg32 {
 
     /// The generator on the default stream, started from `seed`; every 64-bit seed is valid.
     #[must_use]
-    pub fn from_seed(seed: u64) -> Self {
+    pub fn with_default_stream(seed: u64) -> Self {
         Self::new(seed, DEFAULT_STREAM)
     }
 }
