@@ -55,6 +55,11 @@ fn fixture(uncovered: bool) -> TempDir {
     fs::write(root.join("README.md"), "# Demo\n").unwrap();
     fs::write(root.join("target/debug/junk"), "built").unwrap();
     fs::write(root.join(".git/HEAD"), "ref").unwrap();
+    for dir in ["book/src/generated", "book/book", ".ci", "out"] {
+        fs::create_dir_all(root.join(dir)).unwrap();
+        fs::write(root.join(dir).join("file"), "made").unwrap();
+    }
+    fs::write(root.join("book/src/page.md"), "# Page\n").unwrap();
     fs::write(chapter.join("Cargo.toml"), CHAPTER_MANIFEST).unwrap();
     let lib = if uncovered {
         format!("{COVERED}{UNCOVERED}")
@@ -107,7 +112,10 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     assert!(!lib.contains("SOLUTION"), "{lib}");
 
     assert!(out.join("Cargo.toml").is_file() && out.join("README.md").is_file());
-    assert!(!out.join("target").exists() && !out.join(".git").exists());
+    assert!(out.join(".ci/file").is_file() && out.join("book/src/page.md").is_file());
+    for left_out in ["target", ".git", "out", "book/book", "book/src/generated"] {
+        assert!(!out.join(left_out).exists(), "{left_out} was copied");
+    }
     let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
     assert!(
         readme.contains("`chapters/01-demo/src/lib.rs:6` `answer`"),
