@@ -4,12 +4,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use drt_common::chapter::{Chapter, Experiment};
 use drt_common::cli::{Progress, ensure_folder};
-use drt_common::experiment::{
-    efficiency_table, markdown_table, strategies, write_measurements_csv,
-};
-use drt_common::output::{LogLogPlot, write_text};
+use drt_common::experiment::{efficiency_table, write_experiment_files};
+use drt_common::output::write_text;
 
 use crate::chapters::CHAPTERS;
 
@@ -26,7 +23,7 @@ pub fn run(out: &Path, quiet: bool) -> anyhow::Result<()> {
     for chapter in CHAPTERS {
         progress.label(chapter.crate_name());
         let experiment = chapter.experiment(&progress)?;
-        write_chapter(out, *chapter, &experiment)?;
+        write_experiment_files(out, *chapter, &experiment)?;
         let _ = write!(
             report,
             "\n## {} ({})\n\n{}\n\n{}",
@@ -39,35 +36,5 @@ pub fn run(out: &Path, quiet: bool) -> anyhow::Result<()> {
     progress.finish();
     write_text(&out.join("report.md"), &report)?;
     println!("wrote the report into {}", out.display());
-    Ok(())
-}
-
-fn write_chapter(out: &Path, chapter: &dyn Chapter, experiment: &Experiment) -> anyhow::Result<()> {
-    let name = chapter.crate_name();
-    let rows = &experiment.measurements;
-    write_measurements_csv(&out.join(format!("{name}.csv")), rows)?;
-
-    let mut plot = LogLogPlot::new(
-        &format!("{}: RMSE against time", chapter.title()),
-        "seconds per estimate",
-        "RMSE",
-    );
-    for s in strategies(rows) {
-        let points = rows
-            .iter()
-            .filter(|m| m.strategy == s)
-            .map(|m| (m.seconds, m.rmse))
-            .collect();
-        plot = plot.series(s, points);
-    }
-    plot.write_svg(&out.join(format!("{name}.svg")))?;
-
-    let page = format!(
-        "{}\n\n{}\n<details><summary>Every measurement</summary>\n\n{}\n</details>\n",
-        experiment.description,
-        efficiency_table(rows),
-        markdown_table(rows)
-    );
-    write_text(&out.join(format!("{name}.md")), &page)?;
     Ok(())
 }

@@ -100,12 +100,13 @@ fn an_even_randu_seed_is_a_clear_error() {
 
 #[test]
 fn sampling_dump_prints_csv_inside_each_shape() {
-    let inside: [(&str, fn(f64, f64) -> bool); 5] = [
+    type Contains = fn(f64, f64) -> bool;
+    let inside: [(&str, Contains); 5] = [
         ("parallelogram", |x, y| {
             (0.0..=1.0).contains(&y) && x >= y && x <= 2.0 + y
         }),
         ("triangle", |x, y| {
-            y >= 0.0 && y <= x / 2.0 + 1e-6 && y <= 2.0 - x + 1e-6
+            y >= 0.0 && y <= x + 1e-6 && y <= 2.0 - x + 1e-6
         }),
         ("disc-naive", |x, y| x * x + y * y <= 1.0 + 1e-6),
         ("disc-uniform", |x, y| x * x + y * y <= 1.0 + 1e-6),

@@ -1,16 +1,13 @@
 //! The chapter's command line: `dump`, `figures` and `experiment`.
 
 use std::io::{self, BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use drt_common::chapter::{Chapter, Experiment};
+use drt_common::chapter::Chapter;
 use drt_common::cli::{Progress, ensure_folder};
-use drt_common::experiment::{
-    efficiency_table, markdown_table, strategies, write_measurements_csv,
-};
-use drt_common::output::{LogLogPlot, write_text};
+use drt_common::experiment::{efficiency_table, write_experiment_files};
 use drt_common::rng::{UnitInterval, stream_rng};
 
 use crate::demo::{DemoPoint, DemoShapes};
@@ -94,7 +91,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             let progress = Progress::new(0, "experiment", quiet);
             let experiment = Sampling.experiment(&progress)?;
             progress.finish();
-            write_experiment(&out, &experiment)?;
+            write_experiment_files(&out, &Sampling, &experiment)?;
             print!("{}", efficiency_table(&experiment.measurements));
             Ok(())
         }
@@ -116,34 +113,5 @@ pub fn dump_csv(shape: ShapeName, seed: u64, count: u64, out: &mut impl Write) -
             DemoPoint::Direction(w) => writeln!(out, "{},{},{}", w.x, w.y, w.z)?,
         }
     }
-    Ok(())
-}
-
-/// Writes `ch02-sampling.csv`, `ch02-sampling.md` and `ch02-sampling.svg` into `out`.
-fn write_experiment(out: &Path, experiment: &Experiment) -> anyhow::Result<()> {
-    let name = Sampling.crate_name();
-    let rows = &experiment.measurements;
-    write_measurements_csv(&out.join(format!("{name}.csv")), rows)?;
-    let table = format!(
-        "{}\n\n{}\n{}",
-        experiment.description,
-        efficiency_table(rows),
-        markdown_table(rows)
-    );
-    write_text(&out.join(format!("{name}.md")), &table)?;
-    let mut plot = LogLogPlot::new(
-        "Shape sampling: RMSE against time",
-        "seconds per estimate",
-        "RMSE",
-    );
-    for s in strategies(rows) {
-        let points = rows
-            .iter()
-            .filter(|m| m.strategy == s)
-            .map(|m| (m.seconds, m.rmse))
-            .collect();
-        plot = plot.series(s, points);
-    }
-    plot.write_svg(&out.join(format!("{name}.svg")))?;
     Ok(())
 }

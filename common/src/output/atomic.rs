@@ -64,11 +64,12 @@ pub fn write_atomically(
         path: path.to_path_buf(),
         source,
     };
-    let temp = tempfile::Builder::new()
-        .prefix(".drt-")
-        .suffix(".part")
-        .tempfile_in(&folder)
-        .map_err(io)?;
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".drt-").suffix(".part");
+    // A temporary file is private (0600); the finished one is an ordinary, readable output.
+    #[cfg(unix)]
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o644));
+    let temp = builder.tempfile_in(&folder).map_err(io)?;
     {
         let mut writer = BufWriter::new(temp.as_file());
         write(&mut writer)?;
@@ -102,6 +103,12 @@ mod tests {
         let path = dir.path().join("a.txt");
         write_text(&path, "hello").unwrap();
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "hello");
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&path).unwrap().permissions().mode();
+            assert_eq!(mode & 0o044, 0o044, "outputs are readable by all: {mode:o}");
+        }
     }
 
     #[test]
