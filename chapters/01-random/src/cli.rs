@@ -1,4 +1,4 @@
-//! The chapter's command line: `dump`, `figures` and `experiment`.
+//! The chapter's command line: `dump`, `evenness`, `figures` and `experiment`.
 
 use std::io::{BufWriter, ErrorKind, Write};
 use std::path::{Path, PathBuf};
@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::{Parser, Subcommand};
 use drt_common::cli::{Progress, ensure_folder};
 
+use crate::evenness::run_battery;
 use crate::generators::{Generator, RngName};
 use crate::{experiment, figures};
 
@@ -39,6 +40,15 @@ pub enum Command {
         #[arg(long, default_value_t = 10)]
         count: u64,
     },
+    /// Run the evenness tests on one generator: 1-D, 2-D and 3-D χ², and RANDU's planes.
+    Evenness {
+        /// The generator.
+        #[arg(long, value_enum)]
+        rng: RngName,
+        /// The seed (the rules of `dump`).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+    },
     /// Write the chapter's figures (SVG) into a folder.
     Figures {
         /// The folder for the figures (created if needed).
@@ -67,6 +77,10 @@ pub enum Command {
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.command {
         Command::Dump { rng, seed, count } => dump(rng, seed, count),
+        Command::Evenness { rng, seed } => {
+            print!("{}", run_battery(rng, seed)?);
+            Ok(())
+        }
         Command::Figures { out, quiet } => write_figures(&out, quiet),
         Command::Experiment { out, quiet } => run_experiment(&out, quiet),
     }
@@ -98,7 +112,7 @@ fn write_figures(out: &Path, quiet: bool) -> anyhow::Result<()> {
 fn run_experiment(out: &Path, quiet: bool) -> anyhow::Result<()> {
     ensure_folder(out)?;
     let progress = Progress::new(0, "ch01-random experiment", quiet);
-    let result = experiment::run(&progress)?;
+    let result = experiment::run(&progress);
     progress.finish();
     let written = experiment::write_outputs(out, &result)?;
     for path in written {

@@ -19,7 +19,7 @@ use drt_common::rng::{UnitInterval, stream_rng};
 use rand_core::Rng;
 
 use crate::evenness::randu_plane_offset;
-use crate::generators::{RngName, dispatch};
+use crate::generators::{AnyRng, RngName, dispatch};
 
 /// The exact value of [`slab_integrand`] over the unit cube.
 pub const EXACT: f64 = 0.5;
@@ -64,39 +64,30 @@ pub fn estimate<R: Rng + ?Sized>(rng: &mut R, n: u64) -> f64 {
     sum / n as f64
 }
 
-/// The seed of repetition `repetition` for `name`: drawn from a stream keyed by the repetition
-/// (the same for every generator, so they see comparable seeds) and mapped into the seeds
-/// `name` accepts.
+/// The generator of repetition `repetition` for `name`: its seed is drawn from a stream keyed
+/// by the repetition (the same for every generator, so they see comparable seeds) and mapped
+/// into the seeds `name` accepts.
 #[must_use]
-pub fn repetition_seed(name: RngName, repetition: u64) -> u64 {
-    name.seed_from_bits(stream_rng(SEED, &[repetition]).next_u64())
+pub fn repetition_rng(name: RngName, repetition: u64) -> AnyRng {
+    let seed = name.seed_from_bits(stream_rng(SEED, &[repetition]).next_u64());
+    name.build(seed)
+        .expect("seed_from_bits only makes seeds that build accepts")
 }
 
-/// RMSE and seconds per estimate of `name` at each of `counts`, `repetitions` estimates each.
-///
-/// # Errors
-/// Never for the seeds [`repetition_seed`] makes; the error is kept for the seeding contract.
+/// RMSE and seconds per estimate of `name` at each of `counts`, `repetitions` estimates each;
+/// the time includes seeding the generator, a real cost of MT19937 at small n.
 pub fn measure(
     name: RngName,
     counts: &[u64],
     repetitions: u64,
     progress: &Progress,
-) -> anyhow::Result<Vec<Measurement>> {
+) -> Vec<Measurement> {
     let mut rows = Vec::with_capacity(counts.len());
     for &n in counts {
-        let mut failure = None;
         let timed = time_estimates(repetitions, EXACT, |r| {
-            match name.build(repetition_seed(name, r)) {
-                Ok(mut rng) => dispatch!(&mut rng, g => estimate(g, n)),
-                Err(e) => {
-                    failure = Some(e);
-                    f64::NAN
-                }
-            }
+            let mut rng = repetition_rng(name, r);
+            dispatch!(&mut rng, g => estimate(g, n))
         });
-        if let Some(e) = failure {
-            return Err(e.into());
-        }
         rows.push(Measurement {
             strategy: name.as_str().to_owned(),
             n,
@@ -105,20 +96,18 @@ pub fn measure(
         });
         progress.step();
     }
-    Ok(rows)
+    rows
 }
 
 /// The chapter's experiment: every generator, every sample count of [`SAMPLE_COUNTS`].
-///
-/// # Errors
-/// As [`measure`].
-pub fn run(progress: &Progress) -> anyhow::Result<Experiment> {
+#[must_use]
+pub fn run(progress: &Progress) -> Experiment {
     progress.extend((RngName::ALL.len() * SAMPLE_COUNTS.len()) as u64);
     let mut measurements = Vec::new();
     for name in RngName::ALL {
-        measurements.extend(measure(name, &SAMPLE_COUNTS, REPETITIONS, progress)?);
+        measurements.extend(measure(name, &SAMPLE_COUNTS, REPETITIONS, progress));
     }
-    Ok(Experiment {
+    Experiment {
         description: format!(
             "Each generator estimates the volume (exactly 1/2) of the points of the unit cube \
              whose 9x − 6y + z has its fractional part in [1/4, 3/4), from n consecutive \
@@ -126,7 +115,7 @@ pub fn run(progress: &Progress) -> anyhow::Result<Experiment> {
              between RANDU's planes, which RANDU's triples never leave."
         ),
         measurements,
-    })
+    }
 }
 
 /// Writes the experiment as `ch01-random.csv` (every measurement), `ch01-random.svg` (RMSE
@@ -190,7 +179,7 @@ mod tests {
         let n = 1 << 14;
         let sigma = 0.5 / (n as f64).sqrt();
         for name in RngName::ALL.into_iter().filter(|&g| g != RngName::Randu) {
-            let mut rng = name.build(repetition_seed(name, 0)).unwrap();
+            let mut rng = repetition_rng(name, 0);
             let e = estimate(&mut rng, n);
             assert!((e - EXACT).abs() < 4.0 * sigma, "{}: {e}", name.as_str());
         }
@@ -199,9 +188,9 @@ mod tests {
     #[test]
     fn rmse_of_randu_is_the_whole_volume_and_others_fall() {
         let progress = Progress::hidden();
-        let randu = measure(RngName::Randu, &[64, 4096], 8, &progress).unwrap();
+        let randu = measure(RngName::Randu, &[64, 4096], 8, &progress);
         assert!(randu.iter().all(|m| m.rmse == EXACT));
-        let mt = measure(RngName::Mt19937, &[64, 4096], 8, &progress).unwrap();
+        let mt = measure(RngName::Mt19937, &[64, 4096], 8, &progress);
         assert!(mt[1].rmse < mt[0].rmse && mt[1].rmse < 0.05, "{mt:?}");
     }
 }

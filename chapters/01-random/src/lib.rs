@@ -45,6 +45,6 @@ impl Chapter for Random {
     }
 
     fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
-        experiment::run(progress)
+        Ok(experiment::run(progress))
     }
 }

@@ -70,6 +70,27 @@ fn unknown_generators_and_bad_counts_are_refused_by_the_parser() {
 }
 
 #[test]
+fn evenness_finds_randus_planes_and_not_pcgs() {
+    let randu = chapter(&["evenness", "--rng", "randu", "--seed", "1"]);
+    assert!(randu.status.success());
+    let text = String::from_utf8_lossy(&randu.stdout);
+    assert!(
+        text.contains("15 planes, [-5, -4, -3, -2, -1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9]"),
+        "{text}"
+    );
+    let pcg = chapter(&["evenness", "--rng", "pcg32", "--seed", "1"]);
+    let text = String::from_utf8_lossy(&pcg.stdout);
+    assert!(text.contains("the triples do not lie on them"), "{text}");
+    assert_eq!(
+        text.lines().filter(|l| l.contains("χ² =")).count(),
+        3,
+        "{text}"
+    );
+    let bad = chapter(&["evenness", "--rng", "minstd", "--seed", "0"]);
+    assert_eq!(bad.status.code(), Some(1));
+}
+
+#[test]
 fn a_closed_pipe_ends_the_dump_quietly() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_ch01-random"))
         .args(["dump", "--rng", "xoshiro128pp", "--count", "100000000"])
