@@ -4,11 +4,13 @@ use std::io::{BufWriter, ErrorKind, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
+use drt_common::chapter::Chapter;
 use drt_common::cli::{Progress, ensure_folder};
+use drt_common::experiment::{efficiency_table, write_experiment_files};
 
 use crate::evenness::run_battery;
 use crate::generators::{Generator, RngName};
-use crate::{experiment, figures};
+use crate::{Random, figures};
 
 /// Chapter 01: pseudo-random number generators.
 #[derive(Debug, Parser)]
@@ -112,11 +114,9 @@ fn write_figures(out: &Path, quiet: bool) -> anyhow::Result<()> {
 fn run_experiment(out: &Path, quiet: bool) -> anyhow::Result<()> {
     ensure_folder(out)?;
     let progress = Progress::new(0, "ch01-random experiment", quiet);
-    let result = experiment::run(&progress);
+    let result = Random.experiment(&progress)?;
     progress.finish();
-    let written = experiment::write_outputs(out, &result)?;
-    for path in written {
-        println!("wrote {}", path.display());
-    }
+    write_experiment_files(out, &Random, &result)?;
+    print!("{}", efficiency_table(&result.measurements));
     Ok(())
 }

@@ -7,14 +7,9 @@
 //! converges as `1/√n`, while RANDU's triples, all on the planes (`w` an integer), never fall
 //! inside: its estimate is always 0 and its error stays at 1/2.
 
-use std::path::{Path, PathBuf};
-
 use drt_common::chapter::Experiment;
 use drt_common::cli::Progress;
-use drt_common::experiment::{
-    Measurement, efficiency_table, markdown_table, time_estimates, write_measurements_csv,
-};
-use drt_common::output::{LogLogPlot, write_text};
+use drt_common::experiment::{Measurement, time_estimates};
 use drt_common::rng::{UnitInterval, stream_rng};
 use rand_core::Rng;
 
@@ -116,40 +111,6 @@ pub fn run(progress: &Progress) -> Experiment {
         ),
         measurements,
     }
-}
-
-/// Writes the experiment as `ch01-random.csv` (every measurement), `ch01-random.svg` (RMSE
-/// against seconds per estimate, log–log) and `ch01-random.md` (the description and the
-/// tables) into `dir`, which must exist; returns the three paths.
-///
-/// # Errors
-/// When a file cannot be written.
-pub fn write_outputs(dir: &Path, experiment: &Experiment) -> anyhow::Result<Vec<PathBuf>> {
-    let rows = &experiment.measurements;
-    let [csv, svg, md] = ["csv", "svg", "md"].map(|ext| dir.join(format!("ch01-random.{ext}")));
-    write_measurements_csv(&csv, rows)?;
-    let mut plot = LogLogPlot::new(
-        "Random numbers: RMSE against time",
-        "seconds per estimate",
-        "RMSE",
-    );
-    for name in RngName::ALL {
-        let points = rows
-            .iter()
-            .filter(|m| m.strategy == name.as_str())
-            .map(|m| (m.seconds, m.rmse))
-            .collect();
-        plot = plot.series(name.as_str(), points);
-    }
-    plot.write_svg(&svg)?;
-    let page = format!(
-        "{}\n\n{}\n<details><summary>Every measurement</summary>\n\n{}\n</details>\n",
-        experiment.description,
-        efficiency_table(rows),
-        markdown_table(rows)
-    );
-    write_text(&md, &page)?;
-    Ok(vec![csv, svg, md])
 }
 
 #[cfg(test)]
