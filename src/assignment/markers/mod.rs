@@ -134,8 +134,8 @@ struct Open {
 /// # Errors
 /// The first marker problem, with its file and line: an unclosed or nested region, a closing
 /// marker without opening or at another indentation, an empty hint or body, a region that does
-/// not end its function body, a region in a `const fn`, an anchor inside a region, or a
-/// malformed marker.
+/// not end its function body, a region in a `const fn` or in a function returning
+/// `impl Trait`, an anchor inside a region, or a malformed marker.
 pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError> {
     let error = |line, problem| MarkerError {
         file: file.to_path_buf(),
@@ -168,44 +168,9 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
                 let Some(region) = open.take() else {
                     return Err(error(number, Problem::EndWithoutOpening));
                 };
-                if indent != region.indent {
-                    let problem = Problem::IndentMismatch {
-                        open_line: region.line,
-                    };
-                    return Err(error(number, problem));
-                }
-                if region.code_lines == 0 {
-                    return Err(error(number, Problem::EmptyRegion));
-                }
-                let closes_function = lines.get(index + 1).is_some_and(|next| {
-                    let (next_indent, next_code) = split_indent(next);
-                    next_code.starts_with('}') && next_indent.len() < indent.len()
-                });
-                if !closes_function {
-                    return Err(error(number, Problem::NotFunctionTail));
-                }
-                let before = &lines[..region.line - 1];
-                let function = before
-                    .iter()
-                    .enumerate()
-                    .rev()
-                    .find_map(|(at, l)| function_on(l).map(|f| (at, f)));
-                let Some((at, (function, is_const))) = function else {
-                    return Err(error(region.line, Problem::NoFunction));
-                };
-                if is_const {
-                    return Err(error(region.line, Problem::ConstFn));
-                }
-                if returns_impl_trait(&before[at..].join("\n")) {
-                    return Err(error(region.line, Problem::ImplTraitReturn));
-                }
-                regions.push(Region {
-                    open_line: region.line,
-                    end_line: number,
-                    indent: region.indent,
-                    hint: region.hint,
-                    function: function.to_owned(),
-                });
+                let region = close(&lines, index, indent, region)
+                    .map_err(|(line, problem)| error(line, problem))?;
+                regions.push(region);
             }
             Line::Malformed => return Err(error(number, Problem::Malformed)),
             Line::Other => {
@@ -229,6 +194,57 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
         Some(region) => Err(error(region.line, Problem::Unclosed)),
         None => Ok(regions),
     }
+}
+
+/// The region `open` that the marker on the 0-based line `index`, indented by `indent`, closes,
+/// once it is checked; a problem comes with its 1-based line.
+fn close(
+    lines: &[&str],
+    index: usize,
+    indent: &str,
+    open: Open,
+) -> Result<Region, (usize, Problem)> {
+    let number = index + 1;
+    if indent != open.indent {
+        return Err((
+            number,
+            Problem::IndentMismatch {
+                open_line: open.line,
+            },
+        ));
+    }
+    if open.code_lines == 0 {
+        return Err((number, Problem::EmptyRegion));
+    }
+    let closes_function = lines.get(index + 1).is_some_and(|next| {
+        let (next_indent, next_code) = split_indent(next);
+        next_code.starts_with('}') && next_indent.len() < indent.len()
+    });
+    if !closes_function {
+        return Err((number, Problem::NotFunctionTail));
+    }
+    let before = &lines[..open.line - 1];
+    let function = before
+        .iter()
+        .enumerate()
+        .rev()
+        .find_map(|(at, l)| function_on(l).map(|f| (at, f)));
+    let Some((at, (function, is_const))) = function else {
+        return Err((open.line, Problem::NoFunction));
+    };
+    if is_const {
+        return Err((open.line, Problem::ConstFn));
+    }
+    if returns_impl_trait(&before[at..].join("\n")) {
+        return Err((open.line, Problem::ImplTraitReturn));
+    }
+    Ok(Region {
+        open_line: open.line,
+        end_line: number,
+        indent: open.indent,
+        hint: open.hint,
+        function: function.to_owned(),
+    })
 }
 
 /// Two regions, one with a hint of two lines and one whose hint needs escaping.
