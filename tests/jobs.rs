@@ -1,0 +1,102 @@
+//! The whole-workspace jobs: `drt gallery` writes every chapter's figures, `drt report` every
+//! chapter's CSV, plot and table, named as the rest of the workspace names them.
+
+use std::path::Path;
+use std::process::Command;
+
+fn drt(args: &[&str]) {
+    let out = Command::new(env!("CARGO_BIN_EXE_drt"))
+        .args(args)
+        .output()
+        .expect("the drt binary runs");
+    assert!(
+        out.status.success(),
+        "drt {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+const CHAPTERS: [&str; 2] = ["ch01-random", "ch02-sampling"];
+
+#[test]
+fn gallery_writes_figures_for_every_chapter() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("gallery");
+    drt(&["gallery", "--quiet", "--out", out.to_str().unwrap()]);
+    for chapter in CHAPTERS {
+        let figures: Vec<_> = std::fs::read_dir(out.join(chapter))
+            .unwrap_or_else(|e| panic!("{chapter}: {e}"))
+            .map(|e| e.unwrap().path())
+            .collect();
+        assert!(!figures.is_empty(), "{chapter} wrote no figure");
+        for f in figures {
+            let text = std::fs::read_to_string(&f).unwrap();
+            assert!(text.starts_with("<svg"), "{} is not an SVG", f.display());
+        }
+    }
+}
+
+fn csv_strategies(path: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header = lines.next().expect("a header line");
+    assert!(
+        header.starts_with("strategy,n,seconds,rmse"),
+        "{}: header {header}",
+        path.display()
+    );
+    let mut names: Vec<String> = Vec::new();
+    for line in lines {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), 5, "{line}");
+        let rmse: f64 = fields[3].parse().unwrap();
+        let seconds: f64 = fields[2].parse().unwrap();
+        assert!(rmse.is_finite() && rmse >= 0.0 && seconds > 0.0, "{line}");
+        if !names.iter().any(|n| n == fields[0]) {
+            names.push(fields[0].to_owned());
+        }
+    }
+    names
+}
+
+#[test]
+fn report_writes_csv_plot_and_table_per_chapter() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path();
+    drt(&["report", "--quiet", "--out", out.to_str().unwrap()]);
+    for chapter in CHAPTERS {
+        assert!(
+            out.join(format!("{chapter}.svg")).is_file(),
+            "{chapter} plot"
+        );
+        assert!(
+            out.join(format!("{chapter}.md")).is_file(),
+            "{chapter} table"
+        );
+    }
+    // Strategy names are spelt as the command line spells them.
+    let random = csv_strategies(&out.join("ch01-random.csv"));
+    for name in ["mt19937", "minstd", "randu", "lcg64", "pcg32"] {
+        assert!(
+            random.iter().any(|s| s == name),
+            "{name} missing: {random:?}"
+        );
+    }
+    let sampling = csv_strategies(&out.join("ch02-sampling.csv"));
+    for name in [
+        "parallelogram",
+        "triangle",
+        "disc-naive",
+        "disc-uniform",
+        "disc-concentric",
+    ] {
+        assert!(
+            sampling.iter().any(|s| s == name),
+            "{name} missing: {sampling:?}"
+        );
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for chapter in CHAPTERS {
+        assert!(report.contains(chapter), "report.md lacks {chapter}");
+    }
+}
