@@ -1,16 +1,13 @@
 //! The chapter's command line: `dump`, `evenness`, `figures` and `experiment`.
 
 use std::io::{BufWriter, ErrorKind, Write};
-use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
-use drt_common::chapter::Chapter;
-use drt_common::cli::{Progress, ensure_folder};
-use drt_common::experiment::{efficiency_table, write_experiment_files};
+use drt_common::cli::ChapterJob;
 
+use crate::Random;
 use crate::evenness::run_battery;
 use crate::generators::{Generator, RngName};
-use crate::{Random, figures};
 
 /// Chapter 01: pseudo-random number generators.
 #[derive(Debug, Parser)]
@@ -51,24 +48,9 @@ pub enum Command {
         #[arg(long, default_value_t = 1)]
         seed: u64,
     },
-    /// Write the chapter's figures (SVG) into a folder.
-    Figures {
-        /// The folder for the figures (created if needed).
-        #[arg(long)]
-        out: PathBuf,
-        /// Show no progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
-    /// Run the speed-against-error experiment; write its CSV, plot and table into a folder.
-    Experiment {
-        /// The folder for ch01-random.csv, .svg and .md (created if needed).
-        #[arg(long)]
-        out: PathBuf,
-        /// Show no progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
+    /// The jobs every chapter has: `figures` and `experiment`.
+    #[command(flatten)]
+    Job(ChapterJob),
 }
 
 /// Runs the chapter's command line.
@@ -83,8 +65,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             print!("{}", run_battery(rng, seed)?);
             Ok(())
         }
-        Command::Figures { out, quiet } => write_figures(&out, quiet),
-        Command::Experiment { out, quiet } => run_experiment(&out, quiet),
+        Command::Job(job) => job.run(&Random),
     }
 }
 
@@ -100,23 +81,4 @@ fn dump(name: RngName, seed: u64, count: u64) -> anyhow::Result<()> {
         Err(e) if e.kind() == ErrorKind::BrokenPipe => Ok(()),
         other => Ok(other?),
     }
-}
-
-fn write_figures(out: &Path, quiet: bool) -> anyhow::Result<()> {
-    ensure_folder(out)?;
-    let progress = Progress::new(figures::FIGURES.len() as u64, "ch01-random figures", quiet);
-    let written = figures::write_all(out, &progress)?;
-    progress.finish();
-    println!("wrote {} figures into {}", written.len(), out.display());
-    Ok(())
-}
-
-fn run_experiment(out: &Path, quiet: bool) -> anyhow::Result<()> {
-    ensure_folder(out)?;
-    let progress = Progress::new(0, "ch01-random experiment", quiet);
-    let result = Random.experiment(&progress)?;
-    progress.finish();
-    write_experiment_files(out, &Random, &result)?;
-    print!("{}", efficiency_table(&result.measurements));
-    Ok(())
 }

@@ -9,42 +9,14 @@
 //! [`generators::Xoshiro128PlusPlus`]) are even in many dimensions and still fast.
 //!
 //! [`evenness`] holds the tests that tell them apart, [`experiment`] the speed-against-error
-//! experiment, [`figures`] the gallery, and [`cli`] the command line.
+//! experiment, [`gallery`] the figures, and [`cli`] the command line.
 
+mod chapter;
 pub mod cli;
 pub mod evenness;
 pub mod experiment;
-pub mod figures;
+pub mod gallery;
 pub mod generators;
 
-use std::path::{Path, PathBuf};
-
-use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::Progress;
-
+pub use chapter::Random;
 pub use cli::{Args, Command, run};
-
-/// The chapter as the whole-workspace jobs see it.
-pub struct Random;
-
-impl Chapter for Random {
-    fn crate_name(&self) -> &'static str {
-        "ch01-random"
-    }
-
-    fn title(&self) -> &'static str {
-        "Random numbers"
-    }
-
-    fn gallery_steps(&self) -> u64 {
-        figures::FIGURES.len() as u64
-    }
-
-    fn gallery(&self, dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
-        figures::write_all(dir, progress)
-    }
-
-    fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
-        Ok(experiment::run(progress))
-    }
-}

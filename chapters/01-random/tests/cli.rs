@@ -127,7 +127,7 @@ fn figures_are_written_with_their_documented_names() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    for name in ch01_random::figures::FIGURES {
+    for name in ch01_random::gallery::FIGURES {
         let svg = std::fs::read_to_string(out.join(name)).expect(name);
         assert!(svg.starts_with("<svg"), "{name}");
     }

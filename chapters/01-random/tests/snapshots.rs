@@ -7,7 +7,7 @@ use std::fmt::Write;
 use ch01_random::evenness::{
     cube_test, l2_star_discrepancy, random_l2_star_discrepancy, serial_pair_test, uniformity_test,
 };
-use ch01_random::figures::discrepancy_curve;
+use ch01_random::gallery::discrepancy_curve;
 use ch01_random::generators::{Generator, RngName};
 
 #[test]

@@ -1,13 +1,10 @@
 //! The chapter's command line: `dump`, `figures` and `experiment`.
 
 use std::io::{self, BufWriter, Write};
-use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use drt_common::chapter::Chapter;
-use drt_common::cli::{Progress, ensure_folder};
-use drt_common::experiment::{efficiency_table, write_experiment_files};
+use drt_common::cli::ChapterJob;
 use drt_common::rng::{UnitInterval, stream_rng};
 
 use crate::demo::{DemoPoint, DemoShapes};
@@ -41,24 +38,9 @@ pub enum Command {
         #[arg(long, default_value_t = 1000)]
         count: u64,
     },
-    /// Write the chapter's figures (SVG) into a folder.
-    Figures {
-        /// The folder, created if needed.
-        #[arg(long)]
-        out: PathBuf,
-        /// Show no progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
-    /// Run the speed-against-error experiment; write CSV, Markdown table and SVG plot.
-    Experiment {
-        /// The folder, created if needed.
-        #[arg(long)]
-        out: PathBuf,
-        /// Show no progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
+    /// The jobs every chapter has: `figures` and `experiment`.
+    #[command(flatten)]
+    Job(ChapterJob),
 }
 
 /// Runs the chapter's command line.
@@ -77,24 +59,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 _ => Ok(()),
             }
         }
-        Command::Figures { out, quiet } => {
-            ensure_folder(&out)?;
-            let chapter = Sampling;
-            let progress = Progress::new(chapter.gallery_steps(), "figures", quiet);
-            let written = chapter.gallery(&out, &progress)?;
-            progress.finish();
-            println!("wrote {} figures into {}", written.len(), out.display());
-            Ok(())
-        }
-        Command::Experiment { out, quiet } => {
-            ensure_folder(&out)?;
-            let progress = Progress::new(0, "experiment", quiet);
-            let experiment = Sampling.experiment(&progress)?;
-            progress.finish();
-            write_experiment_files(&out, &Sampling, &experiment)?;
-            print!("{}", efficiency_table(&experiment.measurements));
-            Ok(())
-        }
+        Command::Job(job) => job.run(&Sampling),
     }
 }
 

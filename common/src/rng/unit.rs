@@ -6,6 +6,10 @@
 
 use rand_core::Rng;
 
+/// The largest f32 below 1, `1 − 2⁻²⁴`: the largest ξ that [`unit_f32_from_u32`] returns, and so
+/// the largest a sampler ever receives (pbrt-v4's `OneMinusEpsilon`).
+pub const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
+
 const TWO_POW_MINUS_24: f32 = 1.0 / (1u32 << 24) as f32;
 const TWO_POW_MINUS_32: f64 = 1.0 / (1u64 << 32) as f64;
 const TWO_POW_MINUS_53: f64 = 1.0 / (1u64 << 53) as f64;
@@ -65,7 +69,7 @@ mod tests {
     #[test]
     fn largest_inputs_stay_below_one() {
         assert!(unit_f32_from_u32(u32::MAX) < 1.0);
-        assert_eq!(unit_f32_from_u32(u32::MAX), 1.0 - f32::EPSILON / 2.0);
+        assert_eq!(unit_f32_from_u32(u32::MAX), ONE_MINUS_EPSILON);
         assert!(unit_f64_from_u32(u32::MAX) < 1.0);
         assert!(unit_f64_from_u64(u64::MAX) < 1.0);
         assert_eq!(unit_f64_from_u64(u64::MAX), 1.0 - f64::EPSILON / 2.0);

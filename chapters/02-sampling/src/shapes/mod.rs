@@ -34,9 +34,9 @@ use std::f32::consts::PI;
 
 use glam::Vec2;
 
-/// The largest f32 below 1, `1 − 2⁻²⁴`: the largest ξ a sampler ever receives (pbrt-v4's
-/// `OneMinusEpsilon`).
-pub const ONE_MINUS_EPSILON: f32 = 1.0 - f32::EPSILON / 2.0;
+/// The largest f32 below 1, the largest ξ a sampler ever receives (defined with the bits-to-float
+/// conversion in common).
+pub use drt_common::rng::ONE_MINUS_EPSILON;
 
 /// The lecture's parametric form `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`, which the
 /// parallelogram and the triangle share.

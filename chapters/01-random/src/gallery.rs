@@ -127,7 +127,7 @@ fn discrepancy(path: &Path) -> anyhow::Result<()> {
 ///
 /// # Errors
 /// When a figure cannot be written.
-pub fn write_all(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let writers: [fn(&Path) -> anyhow::Result<()>; 4] = [planes, pairs, minstd_lines, discrepancy];
     let mut written = Vec::with_capacity(FIGURES.len());
     for (file, write) in FIGURES.iter().zip(writers) {

@@ -1,8 +1,6 @@
-//! Conventions every command of the workspace shares: how progress is shown and how a count or
-//! an output folder is checked before any work starts.
+//! Progress bars that show on a terminal and stay out of logs.
 
 use std::io::IsTerminal;
-use std::path::Path;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -55,26 +53,5 @@ impl Progress {
     /// Removes the bar from the terminal.
     pub fn finish(&self) {
         self.bar.finish_and_clear();
-    }
-}
-
-/// Creates `dir` (and its parents) if needed, with an error that names it.
-///
-/// # Errors
-/// When the folder cannot be created.
-pub fn ensure_folder(dir: &Path) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| anyhow::anyhow!("cannot create the folder {}: {e}", dir.display()))
-}
-
-/// Runs a command's body and turns its error into a message on standard error and exit code 1,
-/// so that bad input ends with a sentence, never a panic or a debug dump.
-pub fn exit_code(result: anyhow::Result<()>) -> std::process::ExitCode {
-    match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            std::process::ExitCode::FAILURE
-        }
     }
 }
