@@ -1,13 +1,17 @@
 //! What every chapter of the distribution ray tracer stands on and that is not the lecture's
 //! subject: deterministic RNG streams, bits-to-float conversion, statistics, atomic output of
-//! images, plots and tables, the speed-against-error bookkeeping and the command-line conventions.
+//! images, plots and tables, the speed-against-error bookkeeping, the command-line conventions,
+//! and the renderer's interfaces and machinery: rays, cameras, pixel patterns and filters.
 //!
 //! Chapters extend this crate through its traits; they do not edit it for their own sake.
 
+pub mod camera;
 pub mod chapter;
 pub mod cli;
 pub mod experiment;
+pub mod geometry;
 pub mod output;
+pub mod render;
 pub mod rng;
 pub mod stats;
 

@@ -1,0 +1,42 @@
+//! The camera interface: how a point of the film (and, later, of the lens and the shutter
+//! interval) becomes a ray.
+//!
+//! The random inputs of one camera ray travel together in [`CameraSample`] (as in pbrt-v4), with
+//! neutral defaults, so each chapter gives one field its meaning without changing the render
+//! loop: chapter 03 the film position, chapter 04 the lens point, chapter 05 the time.
+
+use glam::Vec2;
+
+use crate::geometry::Ray;
+
+/// The random inputs of one camera ray.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CameraSample {
+    /// The point of the film, in pixels: `(x + 0.5, y + 0.5)` is the centre of pixel `(x, y)`,
+    /// with `x` to the right and `y` down from the top-left corner.
+    pub film: Vec2,
+    /// The point of the lens as canonical uniforms in `[0, 1)²`; `(0.5, 0.5)` is its centre,
+    /// which is all a pinhole camera has.
+    pub lens: Vec2,
+    /// The instant within the shutter interval as a canonical uniform in `[0, 1)`; 0 for a
+    /// static scene.
+    pub time: f32,
+}
+
+impl CameraSample {
+    /// The sample at film point `film`, through the lens centre, at time 0.
+    #[must_use]
+    pub fn at_film(film: Vec2) -> Self {
+        Self {
+            film,
+            lens: Vec2::splat(0.5),
+            time: 0.0,
+        }
+    }
+}
+
+/// A camera: turns a camera sample into a primary ray.
+pub trait Camera: Sync {
+    /// The ray for `sample`. Its direction need not be normalised.
+    fn generate_ray(&self, sample: &CameraSample) -> Ray;
+}
