@@ -13,6 +13,7 @@ pub mod geometry;
 pub mod output;
 pub mod render;
 pub mod rng;
+pub mod scene;
 pub mod stats;
 
 /// The math library of the workspace, re-exported so every chapter uses the same version.

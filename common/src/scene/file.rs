@@ -1,0 +1,173 @@
+//! Reading a TOML file into a chapter's scene type.
+
+use std::path::{Path, PathBuf};
+
+use serde::de::DeserializeOwned;
+
+/// Why a scene file could not be read: the file, and where in it, and what was expected.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SceneFileError {
+    /// The file could not be read at all.
+    #[error("cannot read {path}: {message}")]
+    Unreadable {
+        /// The scene file.
+        path: PathBuf,
+        /// What the operating system said.
+        message: String,
+    },
+    /// The text is not valid TOML, or does not fit the scene type.
+    #[error("{path}:{line}:{column}: {message}")]
+    Invalid {
+        /// The scene file.
+        path: PathBuf,
+        /// The line of the offending text, from 1.
+        line: usize,
+        /// The column of the offending text, from 1 (in characters).
+        column: usize,
+        /// What was wrong and what was expected.
+        message: String,
+    },
+}
+
+/// The line and column (both from 1, the column in characters) of byte `offset` in `text`.
+fn line_and_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    (line, before[line_start..].chars().count() + 1)
+}
+
+/// Parses `text`, the contents of `path`, as a `T`.
+///
+/// # Errors
+/// [`SceneFileError::Invalid`] with the line and column of the offending text.
+pub fn parse_toml<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, SceneFileError> {
+    toml::from_str(text).map_err(|e| {
+        let (line, column) = e.span().map_or((1, 1), |s| line_and_column(text, s.start));
+        SceneFileError::Invalid {
+            path: path.to_path_buf(),
+            line,
+            column,
+            message: e.message().trim().to_owned(),
+        }
+    })
+}
+
+/// Reads and parses the scene file at `path` as a `T`.
+///
+/// # Errors
+/// [`SceneFileError::Unreadable`] when the file cannot be read, [`SceneFileError::Invalid`]
+/// when its contents do not parse.
+pub fn load_toml<T: DeserializeOwned>(path: &Path) -> Result<T, SceneFileError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneFileError::Unreadable {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    parse_toml(path, &text)
+}
+
+/// `file` as named inside the scene file `scene`: relative paths are relative to the folder
+/// that holds the scene file, not to the current folder.
+#[must_use]
+pub fn relative_to(scene: &Path, file: &Path) -> PathBuf {
+    if file.is_absolute() {
+        return file.to_path_buf();
+    }
+    scene.parent().unwrap_or(Path::new("")).join(file)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    #[serde(deny_unknown_fields)]
+    struct Film {
+        width: u32,
+        height: u32,
+    }
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    #[serde(deny_unknown_fields)]
+    struct Scene {
+        film: Film,
+    }
+
+    fn error(text: &str) -> SceneFileError {
+        parse_toml::<Scene>(Path::new("scene.toml"), text).unwrap_err()
+    }
+
+    #[test]
+    fn a_valid_file_parses() {
+        let scene: Scene =
+            parse_toml(Path::new("s.toml"), "[film]\nwidth = 4\nheight = 2\n").unwrap();
+        assert_eq!(
+            scene.film,
+            Film {
+                width: 4,
+                height: 2
+            }
+        );
+    }
+
+    #[test]
+    fn an_unknown_key_is_an_error_at_its_line_and_column() {
+        let e = error("[film]\nwidth = 4\n  heigth = 2\n");
+        let SceneFileError::Invalid {
+            line,
+            column,
+            message,
+            ..
+        } = &e
+        else {
+            panic!("{e}");
+        };
+        assert_eq!((*line, *column), (3, 3), "{e}");
+        assert!(message.contains("heigth"), "{e}");
+        assert!(e.to_string().starts_with("scene.toml:3:3: "), "{e}");
+    }
+
+    #[test]
+    fn a_wrong_type_names_what_was_expected() {
+        let e = error("[film]\nwidth = \"wide\"\nheight = 2\n");
+        assert!(e.to_string().starts_with("scene.toml:2:9: "), "{e}");
+        assert!(e.to_string().contains("expected u32"), "{e}");
+    }
+
+    #[test]
+    fn broken_syntax_and_missing_keys_are_errors() {
+        assert!(
+            error("[film\nwidth = 4\n")
+                .to_string()
+                .starts_with("scene.toml:1:")
+        );
+        assert!(error("[film]\nwidth = 4\n").to_string().contains("height"));
+    }
+
+    #[test]
+    fn a_missing_file_is_an_error_naming_it() {
+        let e = load_toml::<Scene>(Path::new("no/such/scene.toml")).unwrap_err();
+        assert!(matches!(e, SceneFileError::Unreadable { .. }));
+        assert!(e.to_string().contains("no/such/scene.toml"), "{e}");
+    }
+
+    #[test]
+    fn paths_are_relative_to_the_scene_file() {
+        let scene = Path::new("chapters/03/scenes/edge.toml");
+        assert_eq!(
+            relative_to(scene, Path::new("meshes/bunny.obj")),
+            Path::new("chapters/03/scenes/meshes/bunny.obj")
+        );
+        assert_eq!(
+            relative_to(Path::new("edge.toml"), Path::new("a.obj")),
+            Path::new("a.obj")
+        );
+    }
+
+    #[test]
+    fn columns_count_characters_not_bytes() {
+        assert_eq!(line_and_column("ξ = 1\nab", 8), (2, 2));
+        assert_eq!(line_and_column("ξξ", 2), (1, 2));
+    }
+}

@@ -1,0 +1,9 @@
+//! Scene files: TOML read with serde, with errors that name the file, line and column.
+//!
+//! Each chapter's scene types say what its scenes may hold (and derive `Deserialize` with
+//! `#[serde(deny_unknown_fields)]`, so a misspelt key is an error rather than silently
+//! ignored); this module only reads the text and places the errors.
+
+mod file;
+
+pub use file::{SceneFileError, load_toml, parse_toml, relative_to};
