@@ -1,0 +1,56 @@
+//! The chapter as the whole-workspace jobs (`drt gallery`, `drt report`) see it.
+
+use std::path::{Path, PathBuf};
+
+use drt_common::chapter::{Chapter, Experiment};
+use drt_common::cli::Progress;
+
+use crate::experiment::{self, Plan};
+use crate::gallery;
+
+/// Chapter 03, anti-aliasing with pixel patterns and filters.
+pub struct AntiAliasing;
+
+impl Chapter for AntiAliasing {
+    fn crate_name(&self) -> &'static str {
+        "ch03-antialiasing"
+    }
+
+    fn title(&self) -> &'static str {
+        "Anti-aliasing"
+    }
+
+    fn gallery_steps(&self) -> u64 {
+        gallery::FIGURES.len() as u64
+    }
+
+    fn gallery(&self, dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+        gallery::write_figures(dir, progress)
+    }
+
+    fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
+        let plan = Plan::default();
+        Ok(Experiment {
+            description: experiment::description(&plan),
+            measurements: experiment::measure(&plan, progress)?,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gallery_writes_one_file_per_step() {
+        let dir = tempfile::tempdir().unwrap();
+        let written = AntiAliasing
+            .gallery(dir.path(), &Progress::hidden())
+            .unwrap();
+        assert_eq!(written.len() as u64, AntiAliasing.gallery_steps());
+        for (path, name) in written.iter().zip(gallery::FIGURES) {
+            assert_eq!(path, &dir.path().join(name));
+            assert!(path.is_file(), "{}", path.display());
+        }
+    }
+}

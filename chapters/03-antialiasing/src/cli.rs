@@ -1,0 +1,91 @@
+//! The chapter's command line: `render`, `figures` and `experiment`.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand};
+use drt_common::cli::ChapterJob;
+use glam::UVec2;
+
+use crate::AntiAliasing;
+use crate::filter::FilterName;
+use crate::gallery::render_scene;
+use crate::pattern::PatternName;
+use crate::scene::SceneName;
+
+/// Chapter 03: anti-aliasing with pixel patterns and filters.
+#[derive(Debug, Parser)]
+#[command(
+    name = "ch03-antialiasing",
+    about = "Anti-aliasing: pixel sample patterns and reconstruction filters"
+)]
+pub struct Args {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The chapter's commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Render the edge or the zone plate seen by the pinhole camera into a PNG or EXR file.
+    Render {
+        /// What to render.
+        #[arg(long, value_enum, default_value_t = SceneName::Edge)]
+        scene: SceneName,
+        /// Where in each pixel the samples go.
+        #[arg(long, value_enum, default_value_t = PatternName::Stratified)]
+        pattern: PatternName,
+        /// How samples are weighted into pixels.
+        #[arg(long, value_enum, default_value_t = FilterName::Box)]
+        filter: FilterName,
+        /// Samples per pixel (a square for the stratified pattern).
+        #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..))]
+        spp: u32,
+        /// The seed of the pixels' streams.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// The image's width in pixels.
+        #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..))]
+        width: u32,
+        /// The image's height in pixels.
+        #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..))]
+        height: u32,
+        /// The output file, `.png` (sRGB) or `.exr` (linear).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// The jobs every chapter has: `figures` and `experiment`.
+    #[command(flatten)]
+    Job(ChapterJob),
+}
+
+/// Runs the chapter's command line.
+///
+/// # Errors
+/// When the settings are invalid (a non-square spp for the stratified pattern) or a file or
+/// folder cannot be written.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.command {
+        Command::Render {
+            scene,
+            pattern,
+            filter,
+            spp,
+            seed,
+            width,
+            height,
+            out,
+        } => {
+            let pattern = pattern.build(spp, seed)?;
+            let resolution = UVec2::new(width, height);
+            let image = render_scene(scene, resolution, &pattern, filter.build(), seed)?;
+            image
+                .write(&out)
+                .with_context(|| format!("cannot save the render to {}", out.display()))?;
+            println!("wrote {}", out.display());
+            Ok(())
+        }
+        Command::Job(job) => job.run(&AntiAliasing),
+    }
+}

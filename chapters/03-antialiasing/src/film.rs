@@ -1,0 +1,191 @@
+//! The lecture's weighted average as a film: `L = Σ f(ξ_i)·L(ξ_i) / Σ f(ξ_i)` per pixel, where
+//! every sample contributes to every pixel whose centre lies within the filter's radius.
+//!
+//! A sample is *splatted*: added, with the weight `f(p − c)`, to each pixel centre `c` near its
+//! film position `p`. pbrt-v4 instead draws the offsets from the filter (filter importance
+//! sampling), so each sample lands in one pixel with weight `f/pdf`; that is cheaper per sample
+//! and needs no margin between tiles, but it makes the pixel pattern depend on the filter, and the
+//! lecture's comparison is of patterns under one filter. Splatting keeps the two independent.
+//!
+//! Filters with negative lobes (Mitchell, Lanczos) can make `Σ f` of a pixel almost 0 while its
+//! `Σ |f|` is not, and then the quotient explodes. The resolve guards against it: when
+//! `|Σ f| < GUARD · Σ |f|`, it returns the average with the weights `|f|` instead.
+
+use drt_common::output::LinearImage;
+use drt_common::render::{Film, Filter, PixelRect};
+use glam::{IVec2, UVec2, Vec2, Vec3};
+
+/// The fraction of `Σ |f|` below which `|Σ f|` is deemed too small to divide by (1/1000).
+pub const GUARD: f32 = 1e-3;
+
+/// What one pixel has received: `Σ f·L`, `Σ f`, and the same with `|f|` for the guard.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PixelSums {
+    /// `Σ f·L`.
+    pub weighted: Vec3,
+    /// `Σ f`.
+    pub weight: f32,
+    /// `Σ |f|·L`.
+    pub abs_weighted: Vec3,
+    /// `Σ |f|`.
+    pub abs_weight: f32,
+}
+
+impl PixelSums {
+    /// Adds a sample of radiance `radiance` with weight `f`.
+    #[inline]
+    pub fn add(&mut self, f: f32, radiance: Vec3) {
+        self.weighted += f * radiance;
+        self.weight += f;
+        self.abs_weighted += f.abs() * radiance;
+        self.abs_weight += f.abs();
+    }
+
+    /// Adds another pixel's sums.
+    #[inline]
+    pub fn merge(&mut self, other: &Self) {
+        self.weighted += other.weighted;
+        self.weight += other.weight;
+        self.abs_weighted += other.abs_weighted;
+        self.abs_weight += other.abs_weight;
+    }
+}
+
+// ANCHOR: resolve
+/// The pixel's value `Σ f·L / Σ f`; with the guard, `Σ |f|·L / Σ |f|` when
+/// `|Σ f| < GUARD · Σ |f|`; black for a pixel that no sample reached (`Σ |f| = 0`).
+///
+/// Always finite for finite sums.
+#[must_use]
+pub fn resolve(sums: &PixelSums) -> Vec3 {
+    // SOLUTION: black when sums.abs_weight is 0 (no weight at all); the plain quotient
+    // weighted / weight when |weight| ≥ GUARD · abs_weight; otherwise the |f|-weighted average
+    // abs_weighted / abs_weight. Never divide by a weight that the guard has not checked.
+    if sums.abs_weight <= 0.0 {
+        Vec3::ZERO
+    } else if sums.weight.abs() >= GUARD * sums.abs_weight {
+        sums.weighted / sums.weight
+    } else {
+        sums.abs_weighted / sums.abs_weight
+    }
+    // END SOLUTION
+}
+// ANCHOR_END: resolve
+
+/// The accumulator of one tile: the tile plus a margin of `⌈radius⌉` pixels (clipped to the
+/// image), since the filter carries the tile's samples that far.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilmTile {
+    rect: PixelRect,
+    pixels: Vec<PixelSums>,
+}
+
+impl FilmTile {
+    /// The pixels it covers, margin included.
+    #[must_use]
+    pub fn rect(&self) -> PixelRect {
+        self.rect
+    }
+}
+
+/// A film that resolves each pixel as the filter-weighted average of the samples around it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilteredFilm<F: Filter> {
+    filter: F,
+    resolution: UVec2,
+    pixels: Vec<PixelSums>,
+}
+
+impl<F: Filter> FilteredFilm<F> {
+    /// An empty film of `resolution` pixels weighting samples with `filter`.
+    #[must_use]
+    pub fn new(resolution: UVec2, filter: F) -> Self {
+        Self {
+            filter,
+            resolution,
+            pixels: vec![PixelSums::default(); resolution.x as usize * resolution.y as usize],
+        }
+    }
+
+    /// The sums of pixel `(x, y)`, which must lie in the image.
+    #[must_use]
+    pub fn sums(&self, x: u32, y: u32) -> PixelSums {
+        self.pixels[y as usize * self.resolution.x as usize + x as usize]
+    }
+
+    /// The filter.
+    #[must_use]
+    pub fn filter(&self) -> &F {
+        &self.filter
+    }
+}
+
+// ANCHOR: splat
+impl<F: Filter> Film for FilteredFilm<F> {
+    type Tile = FilmTile;
+
+    fn resolution(&self) -> UVec2 {
+        self.resolution
+    }
+
+    fn tile(&self, rect: PixelRect) -> FilmTile {
+        let margin = self.filter.radius().ceil().as_uvec2();
+        let rect = PixelRect {
+            min: rect.min.saturating_sub(margin),
+            max: (rect.max + margin).min(self.resolution),
+        };
+        FilmTile {
+            rect,
+            pixels: vec![PixelSums::default(); rect.area() as usize],
+        }
+    }
+
+    fn add_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3) {
+        // Pixel centres (i + 1/2, j + 1/2) within the radius r of p: i from ⌈p − 1/2 − r⌉ to
+        // ⌊p − 1/2 + r⌋, clipped to the tile's accumulator.
+        let r = self.filter.radius();
+        let lo = (film - 0.5 - r)
+            .ceil()
+            .as_ivec2()
+            .max(tile.rect.min.as_ivec2());
+        let hi = (film - 0.5 + r)
+            .floor()
+            .as_ivec2()
+            .min(tile.rect.max.as_ivec2() - 1);
+        let width = tile.rect.size().x as usize;
+        for y in lo.y..=hi.y {
+            for x in lo.x..=hi.x {
+                let centre = IVec2::new(x, y).as_vec2() + 0.5;
+                let f = self.filter.evaluate(film - centre);
+                let local = (IVec2::new(x, y) - tile.rect.min.as_ivec2()).as_uvec2();
+                tile.pixels[local.y as usize * width + local.x as usize].add(f, radiance);
+            }
+        }
+    }
+
+    fn merge(&mut self, tile: FilmTile) {
+        let size = tile.rect.size();
+        for row in 0..size.y {
+            let y = tile.rect.min.y + row;
+            let start = y as usize * self.resolution.x as usize + tile.rect.min.x as usize;
+            let from = &tile.pixels[(row * size.x) as usize..((row + 1) * size.x) as usize];
+            for (to, from) in self.pixels[start..start + size.x as usize]
+                .iter_mut()
+                .zip(from)
+            {
+                to.merge(from);
+            }
+        }
+    }
+
+    fn image(&self) -> LinearImage {
+        let mut image = LinearImage::new(self.resolution.x, self.resolution.y);
+        for y in 0..self.resolution.y {
+            for x in 0..self.resolution.x {
+                image.set(x, y, resolve(&self.sums(x, y)));
+            }
+        }
+        image
+    }
+}
+// ANCHOR_END: splat

@@ -1,0 +1,47 @@
+//! The tent filter: `f(x, y) = max(0, 1 − |x|/r_x)·max(0, 1 − |y|/r_y)`, the bilinear hat.
+
+use drt_common::render::Filter;
+use glam::Vec2;
+
+use super::FilterIntegral;
+
+/// The separable tent of half-width `radius`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tent {
+    radius: Vec2,
+}
+
+impl Tent {
+    /// The tent of half-width `radius` per axis (both positive).
+    #[must_use]
+    pub fn new(radius: Vec2) -> Self {
+        Self { radius }
+    }
+}
+
+impl Default for Tent {
+    /// Radius 1: each sample reaches the centres of its pixel's neighbours, with weight 0 there.
+    fn default() -> Self {
+        Self::new(Vec2::ONE)
+    }
+}
+
+impl Filter for Tent {
+    fn radius(&self) -> Vec2 {
+        self.radius
+    }
+
+    fn evaluate(&self, offset: Vec2) -> f32 {
+        // SOLUTION: the product of two 1-D hats max(0, 1 − |x|/r): (Vec2::ONE − offset.abs() /
+        // self.radius).max(Vec2::ZERO), then multiply its two components.
+        let hat = (Vec2::ONE - offset.abs() / self.radius).max(Vec2::ZERO);
+        hat.x * hat.y
+        // END SOLUTION
+    }
+}
+
+impl FilterIntegral for Tent {
+    fn integral(&self) -> f64 {
+        f64::from(self.radius.x) * f64::from(self.radius.y)
+    }
+}

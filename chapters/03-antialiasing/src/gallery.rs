@@ -1,0 +1,166 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `edge-patterns.png`: a 16 × 16 crop of the edge scene at 4 samples per pixel, magnified
+//!   8×, left to right: the exact coverage, then the centre, uniform, stratified and Halton
+//!   patterns (box filter).
+//! - `zone-plate-filters.png`: the zone plate at 96 × 96 pixels, magnified 2×, left to right: one
+//!   ray through each pixel centre, then 16 stratified samples per pixel under the box, tent,
+//!   Gaussian, Mitchell and Lanczos filters — aliasing against blur.
+//! - `filter-profiles.svg`: each filter's profile `f(x, 0)`.
+
+use std::path::{Path, PathBuf};
+
+use drt_common::cli::Progress;
+use drt_common::output::{LinearImage, ScatterPlot};
+use drt_common::render::{Film, Filter};
+use glam::{UVec2, Vec2, Vec3};
+
+use crate::experiment::edge_reference;
+use crate::film::FilteredFilm;
+use crate::filter::{AnyFilter, BoxFilter, FilterName};
+use crate::pattern::{AnyPattern, PatternName};
+use crate::render_loop::render;
+use crate::scene::SceneName;
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 3] = [
+    "edge-patterns.png",
+    "zone-plate-filters.png",
+    "filter-profiles.svg",
+];
+
+/// The seed of every figure's render.
+const SEED: u64 = 3;
+
+/// The grey between panels.
+const GAP_GREY: f32 = 0.25;
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a figure cannot be rendered or written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    edge_patterns()?.write(&paths[0])?;
+    progress.step();
+    zone_plate_filters()?.write(&paths[1])?;
+    progress.step();
+    filter_profiles().write_svg(&paths[2])?;
+    progress.step();
+    Ok(paths)
+}
+
+/// Renders `scene` at `resolution` with `pattern` and `filter`.
+///
+/// # Errors
+/// When the image is empty.
+pub fn render_scene(
+    scene: SceneName,
+    resolution: UVec2,
+    pattern: &AnyPattern,
+    filter: AnyFilter,
+    seed: u64,
+) -> anyhow::Result<LinearImage> {
+    let (camera, plane) = scene.build(resolution)?;
+    let mut film = FilteredFilm::new(resolution, filter);
+    render(&camera, pattern, &mut film, &plane, seed);
+    Ok(film.image())
+}
+
+/// The `size × size` crop of `image` at `min`, each pixel repeated `scale × scale` times.
+#[must_use]
+fn magnified_crop(image: &LinearImage, min: UVec2, size: u32, scale: u32) -> LinearImage {
+    let mut out = LinearImage::new(size * scale, size * scale);
+    for y in 0..size * scale {
+        for x in 0..size * scale {
+            out.set(x, y, image.get(min.x + x / scale, min.y + y / scale));
+        }
+    }
+    out
+}
+
+/// The panels side by side, of equal height, separated and framed by grey gaps.
+#[must_use]
+fn side_by_side(panels: &[LinearImage], gap: u32) -> LinearImage {
+    let height = panels.iter().map(LinearImage::height).max().unwrap_or(0) + 2 * gap;
+    let width = panels.iter().map(|p| p.width() + gap).sum::<u32>() + gap;
+    let mut out = LinearImage::new(width, height);
+    for y in 0..height {
+        for x in 0..width {
+            out.set(x, y, Vec3::splat(GAP_GREY));
+        }
+    }
+    let mut left = gap;
+    for panel in panels {
+        for y in 0..panel.height() {
+            for x in 0..panel.width() {
+                out.set(left + x, gap + y, panel.get(x, y));
+            }
+        }
+        left += panel.width() + gap;
+    }
+    out
+}
+
+fn edge_patterns() -> anyhow::Result<LinearImage> {
+    const SIZE: u32 = 64;
+    const CROP: u32 = 16;
+    const SCALE: u32 = 8;
+    let resolution = UVec2::splat(SIZE);
+    let min = UVec2::splat((SIZE - CROP) / 2);
+    let mut exact = LinearImage::new(SIZE, SIZE);
+    for (i, c) in edge_reference(resolution).into_iter().enumerate() {
+        exact.set(i as u32 % SIZE, i as u32 / SIZE, Vec3::splat(c as f32));
+    }
+    let mut panels = vec![magnified_crop(&exact, min, CROP, SCALE)];
+    for pattern in PatternName::ALL {
+        let pattern = pattern.build(4, SEED)?;
+        let filter = AnyFilter::Box(BoxFilter::default());
+        let image = render_scene(SceneName::Edge, resolution, &pattern, filter, SEED)?;
+        panels.push(magnified_crop(&image, min, CROP, SCALE));
+    }
+    Ok(side_by_side(&panels, 8))
+}
+
+fn zone_plate_filters() -> anyhow::Result<LinearImage> {
+    const SIZE: u32 = 96;
+    let resolution = UVec2::splat(SIZE);
+    let whole = |image: &LinearImage| magnified_crop(image, UVec2::ZERO, SIZE, 2);
+    let centre = PatternName::Center.build(1, SEED)?;
+    let aliased = render_scene(
+        SceneName::ZonePlate,
+        resolution,
+        &centre,
+        AnyFilter::Box(BoxFilter::default()),
+        SEED,
+    )?;
+    let mut panels = vec![whole(&aliased)];
+    let stratified = PatternName::Stratified.build(16, SEED)?;
+    for filter in FilterName::ALL {
+        let image = render_scene(
+            SceneName::ZonePlate,
+            resolution,
+            &stratified,
+            filter.build(),
+            SEED,
+        )?;
+        panels.push(whole(&image));
+    }
+    Ok(side_by_side(&panels, 8))
+}
+
+fn filter_profiles() -> ScatterPlot {
+    const STEPS: u32 = 600;
+    let mut plot = ScatterPlot::new(-3.2..3.2, -0.2..1.1).panel_size(260);
+    for name in FilterName::ALL {
+        let filter = name.build();
+        let points = (0..=STEPS)
+            .map(|i| {
+                let x = -3.2 + 6.4 * f64::from(i) / f64::from(STEPS);
+                (x, f64::from(filter.evaluate(Vec2::new(x as f32, 0.0))))
+            })
+            .collect();
+        plot = plot.panel(&format!("{} f(x, 0)", name.name()), points);
+    }
+    plot
+}
