@@ -1,0 +1,10 @@
+//! The render loop's promises: every pixel gets exactly its samples, from its own stream; the
+//! image does not depend on the thread count; non-finite radiance never reaches the film; bad
+//! settings are refused with a sentence.
+
+mod coverage;
+mod determinism;
+mod films;
+mod non_finite;
+mod scenes;
+mod settings;

@@ -1,0 +1,121 @@
+//! The scene side of the test renders: a camera, pixel patterns and integrators small enough
+//! to check by hand.
+
+use drt_common::camera::{Camera, CameraSample};
+use drt_common::cli::Progress;
+use drt_common::geometry::Ray;
+use drt_common::glam::{UVec2, Vec2, Vec3};
+use drt_common::render::{
+    Film, Integrator, PixelPattern, RenderError, RenderSettings, RenderStats, render,
+};
+use drt_common::rng::{StreamRng, UnitInterval};
+
+/// Rays from the film point `(x, y, 0)` straight down −z, so the integrator sees where on the
+/// film each sample landed.
+pub struct Orthographic;
+
+impl Camera for Orthographic {
+    fn generate_ray(&self, sample: &CameraSample) -> Ray {
+        assert_eq!(
+            sample.lens,
+            Vec2::splat(0.5),
+            "the loop draws no lens point yet"
+        );
+        assert_eq!(sample.time, 0.0, "the loop draws no time yet");
+        Ray::new(sample.film.extend(0.0), Vec3::NEG_Z)
+    }
+}
+
+/// `spp` uniform random offsets per pixel, from the pixel's stream.
+pub struct UniformPattern {
+    pub spp: u32,
+}
+
+impl PixelPattern for UniformPattern {
+    fn samples_per_pixel(&self) -> u32 {
+        self.spp
+    }
+
+    fn offset(&self, _pixel: UVec2, _index: u32, rng: &mut StreamRng) -> Vec2 {
+        rng.unit_pair()
+    }
+}
+
+/// `spp` samples at the pixel centre.
+pub struct CentrePattern {
+    pub spp: u32,
+}
+
+impl PixelPattern for CentrePattern {
+    fn samples_per_pixel(&self) -> u32 {
+        self.spp
+    }
+
+    fn offset(&self, _pixel: UVec2, _index: u32, _rng: &mut StreamRng) -> Vec2 {
+        Vec2::splat(0.5)
+    }
+}
+
+/// Radiance `(x, y, 1)` at film point `(x, y)`: a pixel's exact value is known.
+pub struct FilmPosition;
+
+impl Integrator for FilmPosition {
+    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+        ray.origin.truncate().extend(1.0)
+    }
+}
+
+/// Radiance from the sample's stream, drawing a varying number of uniforms (a Russian roulette
+/// of continuation probability 1/2), so any mix-up of streams or of their order shows.
+pub struct Roulette;
+
+impl Integrator for Roulette {
+    fn radiance(&self, ray: &Ray, rng: &mut StreamRng) -> Vec3 {
+        let mut sum = Vec3::new(rng.unit_f32(), 0.01 * ray.origin.x, 0.01 * ray.origin.y);
+        while rng.unit_f32() < 0.5 {
+            sum.y += rng.unit_f32();
+        }
+        sum
+    }
+}
+
+/// Radiance 1, except NaN in column 2, +∞ in pixel (3, 1) and −∞ in the first half of pixel
+/// (4, 0).
+pub struct Broken;
+
+impl Broken {
+    /// The samples it spoils in an image of `height` rows at `spp` samples per pixel, with
+    /// `left_half` of pixel (4, 0)'s samples in its left half.
+    pub fn spoiled(height: u32, spp: u32, left_half: u32) -> u64 {
+        u64::from(height * spp + spp + left_half)
+    }
+}
+
+impl Integrator for Broken {
+    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+        let film = ray.origin.truncate();
+        match film.as_uvec2().to_array() {
+            [2, _] => Vec3::new(1.0, f32::NAN, 1.0),
+            [3, 1] => Vec3::splat(f32::INFINITY),
+            [4, 0] if film.x < 4.5 => Vec3::new(f32::NEG_INFINITY, 1.0, 1.0),
+            _ => Vec3::ONE,
+        }
+    }
+}
+
+/// Renders with the test camera and a hidden progress bar.
+pub fn run(
+    pattern: &impl PixelPattern,
+    film: &mut impl Film,
+    integrator: &impl Integrator,
+    settings: &RenderSettings,
+) -> Result<RenderStats, RenderError> {
+    render(
+        &Orthographic,
+        pattern,
+        film,
+        integrator,
+        settings,
+        &Progress::hidden(),
+    )
+}
