@@ -94,12 +94,13 @@ pub fn render(
         integrator,
         seed: settings.seed,
     };
-    let shared: &_ = film;
+    // The tiles only read the film; it is written by the merge below, on this thread alone.
+    let film_to_read: &_ = film;
     let render_all = || {
         tiles
             .par_iter()
             .map(|&rect| {
-                let rendered = render_tile(&scene, shared, rect);
+                let rendered = render_tile(&scene, film_to_read, rect);
                 progress.step();
                 rendered
             })
