@@ -7,9 +7,10 @@ use std::time::Duration;
 use ch03_antialiasing::film::FilteredFilm;
 use ch03_antialiasing::filter::{AnyFilter, BoxFilter, FilterName};
 use ch03_antialiasing::pattern::PatternName;
-use ch03_antialiasing::render_loop::render;
 use ch03_antialiasing::scene::SceneName;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use drt_common::cli::Progress;
+use drt_common::render::{RenderSettings, render};
 use glam::UVec2;
 
 const SIZE: u32 = 32;
@@ -18,6 +19,7 @@ const SPP: u32 = 16;
 fn renders(c: &mut Criterion) {
     let resolution = UVec2::splat(SIZE);
     let (camera, scene) = SceneName::Edge.build(resolution).expect("a valid camera");
+    let (settings, progress) = (RenderSettings::new(1), Progress::hidden());
     let mut group = c.benchmark_group("render");
     group
         .sample_size(10)
@@ -29,7 +31,8 @@ fn renders(c: &mut Criterion) {
         group.bench_function(format!("pattern/{name}"), |b| {
             b.iter(|| {
                 let mut film = FilteredFilm::new(resolution, AnyFilter::Box(BoxFilter::default()));
-                render(&camera, &pattern, &mut film, &scene, 1);
+                render(&camera, &pattern, &mut film, &scene, &settings, &progress)
+                    .expect("valid settings");
                 film
             });
         });
@@ -41,7 +44,8 @@ fn renders(c: &mut Criterion) {
         group.bench_function(format!("filter/{name}"), |b| {
             b.iter(|| {
                 let mut film = FilteredFilm::new(resolution, name.build());
-                render(&camera, &pattern, &mut film, &scene, 1);
+                render(&camera, &pattern, &mut film, &scene, &settings, &progress)
+                    .expect("valid settings");
                 film
             });
         });

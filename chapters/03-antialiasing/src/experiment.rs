@@ -12,16 +12,14 @@ use std::time::Instant;
 
 use drt_common::cli::Progress;
 use drt_common::experiment::Measurement;
-use drt_common::render::Film;
 use drt_common::rng::stream_rng;
 use glam::{DVec2, UVec2};
 use rand_core::Rng;
 
 use crate::coverage::{pixel_coverage, square_coverage};
-use crate::film::FilteredFilm;
-use crate::filter::BoxFilter;
+use crate::filter::{AnyFilter, BoxFilter};
+use crate::gallery::render_scene;
 use crate::pattern::PatternName;
-use crate::render_loop::render;
 use crate::scene::{SceneName, edge_half_plane};
 
 /// How the experiment is run.
@@ -80,11 +78,9 @@ pub fn edge_mse(
     resolution: UVec2,
     reference: &[f64],
 ) -> anyhow::Result<f64> {
-    let (camera, scene) = SceneName::Edge.build(resolution)?;
     let pattern = pattern.build(spp, seed)?;
-    let mut film = FilteredFilm::new(resolution, BoxFilter::default());
-    render(&camera, &pattern, &mut film, &scene, seed);
-    let image = film.image();
+    let filter = AnyFilter::Box(BoxFilter::default());
+    let image = render_scene(SceneName::Edge, resolution, &pattern, filter, seed)?;
     let squared: f64 = image
         .pixels()
         .iter()

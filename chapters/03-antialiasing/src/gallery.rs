@@ -12,14 +12,13 @@ use std::path::{Path, PathBuf};
 
 use drt_common::cli::Progress;
 use drt_common::output::{LinearImage, ScatterPlot};
-use drt_common::render::{Film, Filter};
+use drt_common::render::{Film, Filter, RenderSettings, render};
 use glam::{UVec2, Vec2, Vec3};
 
 use crate::experiment::edge_reference;
 use crate::film::FilteredFilm;
 use crate::filter::{AnyFilter, BoxFilter, FilterName};
 use crate::pattern::{AnyPattern, PatternName};
-use crate::render_loop::render;
 use crate::scene::SceneName;
 
 /// The file names of the figures, in the order they are written.
@@ -53,7 +52,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
 /// Renders `scene` at `resolution` with `pattern` and `filter`.
 ///
 /// # Errors
-/// When the image is empty.
+/// When the image is empty or the render loop refuses the settings.
 pub fn render_scene(
     scene: SceneName,
     resolution: UVec2,
@@ -63,7 +62,15 @@ pub fn render_scene(
 ) -> anyhow::Result<LinearImage> {
     let (camera, plane) = scene.build(resolution)?;
     let mut film = FilteredFilm::new(resolution, filter);
-    render(&camera, pattern, &mut film, &plane, seed);
+    let settings = RenderSettings::new(seed);
+    render(
+        &camera,
+        pattern,
+        &mut film,
+        &plane,
+        &settings,
+        &Progress::hidden(),
+    )?;
     Ok(film.image())
 }
 

@@ -24,7 +24,6 @@ pub mod filter;
 pub mod gallery;
 pub mod pattern;
 pub mod pinhole;
-pub mod render_loop;
 pub mod scene;
 
 pub use chapter::AntiAliasing;
