@@ -5,6 +5,7 @@
 //!
 //! Chapters extend this crate through its traits; they do not edit it for their own sake.
 
+pub mod accel;
 pub mod camera;
 pub mod chapter;
 pub mod cli;
@@ -14,6 +15,7 @@ pub mod output;
 pub mod render;
 pub mod rng;
 pub mod scene;
+pub mod shapes;
 pub mod stats;
 
 /// The math library of the workspace, re-exported so every chapter uses the same version.

@@ -1,0 +1,143 @@
+//! The bounding volume hierarchy over a scene's bounded primitives, built and traversed by obvhs.
+//!
+//! Built with obvhs's PLOC builder (Meister & Bittner, "Parallel Locally-Ordered Clustering for
+//! Bounding Volume Hierarchy Construction", IEEE TVCG 2018) and its reinsertion optimiser, then
+//! either kept as a binary BVH or compressed into an 8-wide CWBVH (Ylitie, Karras & Laine,
+//! "Efficient Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017).
+//! obvhs only sees boxes: the primitives are intersected by our own code in the traversal's
+//! callback (obvhs's triangle test is not watertight).
+//!
+//! Neither traversal allocates per ray: the CWBVH keeps its stack in a fixed array of 32 entries,
+//! the BVH2 in a fixed array of 96 or 192 entries chosen from the tree's depth (obvhs's
+//! `fast_stack!`; only a tree deeper than 192 would fall back to a heap stack).
+
+use std::time::Duration;
+
+use obvhs::{BvhBuildParams, aabb::Aabb, bvh2::Bvh2, cwbvh::CwBvh, ray::RayHit};
+
+use crate::geometry::{Bounds3, Intersection, Ray};
+use crate::shapes::Primitive;
+
+/// Which of obvhs's trees a scene is traversed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BvhLayout {
+    /// The 8-wide compressed BVH, its nodes tested four at a time with SIMD; the faster on our
+    /// bench (see `benches/bvh.rs`), so the default.
+    #[default]
+    Cwbvh,
+    /// The binary BVH.
+    Bvh2,
+}
+
+/// A built tree, or nothing for a scene without bounded primitives.
+#[derive(Clone)]
+pub(crate) enum Bvh {
+    /// No bounded primitives.
+    Empty,
+    /// An 8-wide compressed BVH.
+    Cwbvh(CwBvh),
+    /// A binary BVH.
+    Bvh2(Box<Bvh2>),
+}
+
+impl std::fmt::Debug for Bvh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Empty => write!(f, "Empty"),
+            Self::Cwbvh(bvh) => write!(f, "Cwbvh {{ {} nodes }}", bvh.nodes.len()),
+            Self::Bvh2(bvh) => write!(f, "Bvh2 {{ {} nodes }}", bvh.nodes.len()),
+        }
+    }
+}
+
+fn to_aabb(bounds: Bounds3) -> Aabb {
+    let padded = bounds.padded();
+    Aabb::new(padded.min.into(), padded.max.into())
+}
+
+/// obvhs's ray for ours: same origin, direction and range.
+///
+/// Adding `+0.0` turns a direction component of `−0.0` (as in `-Vec3::Z`) into `+0.0`: obvhs's
+/// CWBVH node test takes the octant from `d < 0` but the slab from `1/d`, which disagree for
+/// `−0.0` and would lose every hit of such a ray.
+fn to_obvhs(ray: &Ray) -> obvhs::ray::Ray {
+    let direction = ray.direction + glam::Vec3::ZERO;
+    obvhs::ray::Ray::new(ray.origin.into(), direction.into(), 0.0, ray.t_max)
+}
+
+impl Bvh {
+    /// The tree of `layout` over the (padded) boxes of `primitives`.
+    pub(crate) fn build(primitives: &[Primitive], layout: BvhLayout) -> Self {
+        if primitives.is_empty() {
+            return Self::Empty;
+        }
+        let boxes: Vec<Aabb> = primitives.iter().map(|p| to_aabb(p.bounds())).collect();
+        let params = BvhBuildParams::medium_build();
+        let mut build_time = Duration::ZERO;
+        match layout {
+            BvhLayout::Cwbvh => Self::Cwbvh(obvhs::cwbvh::builder::build_cwbvh(
+                &boxes,
+                params,
+                &mut build_time,
+            )),
+            BvhLayout::Bvh2 => Self::Bvh2(Box::new(obvhs::bvh2::builder::build_bvh2(
+                &boxes,
+                params,
+                &mut build_time,
+            ))),
+        }
+    }
+
+    /// The closest crossing of `ray` with one of `primitives`, with its primitive's index.
+    pub(crate) fn closest(
+        &self,
+        primitives: &[Primitive],
+        ray: &Ray,
+    ) -> Option<(usize, Intersection)> {
+        let mut closest = None;
+        let mut test = |indices: &[u32], traversed: &obvhs::ray::Ray, slot: usize| {
+            let index = indices[slot] as usize;
+            let bounded = ray.with_t_max(traversed.tmax);
+            match primitives[index].intersect(&bounded) {
+                Some(crossing) => {
+                    closest = Some((index, crossing));
+                    crossing.t
+                }
+                None => f32::INFINITY,
+            }
+        };
+        let mut record = RayHit::none();
+        match self {
+            Self::Empty => {}
+            Self::Cwbvh(bvh) => {
+                bvh.ray_traverse(to_obvhs(ray), &mut record, |r, slot| {
+                    test(&bvh.primitive_indices, r, slot)
+                });
+            }
+            Self::Bvh2(bvh) => {
+                bvh.ray_traverse(to_obvhs(ray), &mut record, |r, slot| {
+                    test(&bvh.primitive_indices, r, slot)
+                });
+            }
+        }
+        closest
+    }
+
+    /// Whether `ray` crosses any of `primitives` in `(0, t_max)`; stops at the first found.
+    pub(crate) fn occluded(&self, primitives: &[Primitive], ray: &Ray) -> bool {
+        let test = |indices: &[u32], slot: usize| {
+            primitives[indices[slot] as usize]
+                .intersect(ray)
+                .map_or(f32::INFINITY, |crossing| crossing.t)
+        };
+        match self {
+            Self::Empty => false,
+            Self::Cwbvh(bvh) => {
+                !bvh.ray_traverse_miss(to_obvhs(ray), |_, slot| test(&bvh.primitive_indices, slot))
+            }
+            Self::Bvh2(bvh) => {
+                !bvh.ray_traverse_miss(to_obvhs(ray), |_, slot| test(&bvh.primitive_indices, slot))
+            }
+        }
+    }
+}

@@ -1,0 +1,275 @@
+//! The scene's geometry and its queries: the closest hit and occlusion.
+//!
+//! [`Geometry`] keeps the bounded primitives in a BVH (see the `bvh` module: obvhs's PLOC build,
+//! our own watertight primitive tests inside its traversal) and the unbounded planes beside it,
+//! tested one by one. [`GeometryBuilder`] collects both.
+
+mod bvh;
+
+use std::ops::Range;
+
+pub use bvh::BvhLayout;
+
+use bvh::Bvh;
+
+use crate::geometry::{Hit, Intersection, Ray};
+use crate::shapes::{Plane, Primitive, ShapeError, TriangleMesh};
+
+/// Collects a scene's shapes and their material indices, then builds its [`Geometry`].
+///
+/// Every shape gets the next id in the order of the `push` calls, primitives and planes alike;
+/// [`Hit::primitive`] is that id.
+#[derive(Debug, Clone, Default)]
+pub struct GeometryBuilder {
+    primitives: Vec<Primitive>,
+    planes: Vec<Plane>,
+    ids: Ids,
+}
+
+/// Per shape, its id and material, for primitives and planes apart.
+#[derive(Debug, Clone, Default)]
+struct Ids {
+    next: u32,
+    primitives: Vec<(u32, u32)>,
+    planes: Vec<(u32, u32)>,
+}
+
+impl GeometryBuilder {
+    /// An empty scene.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a bounded shape with `material`; returns its id.
+    pub fn push(&mut self, primitive: impl Into<Primitive>, material: u32) -> u32 {
+        self.primitives.push(primitive.into());
+        let id = self.ids.next;
+        self.ids.primitives.push((id, material));
+        self.ids.next += 1;
+        id
+    }
+
+    /// Adds an infinite plane with `material`; returns its id.
+    pub fn push_plane(&mut self, plane: Plane, material: u32) -> u32 {
+        self.planes.push(plane);
+        let id = self.ids.next;
+        self.ids.planes.push((id, material));
+        self.ids.next += 1;
+        id
+    }
+
+    /// Adds every triangle of `mesh` with `material`; returns their ids.
+    ///
+    /// # Errors
+    /// [`ShapeError`] for a degenerate triangle or a bad index; nothing is added then.
+    pub fn push_mesh(
+        &mut self,
+        mesh: &TriangleMesh,
+        material: u32,
+    ) -> Result<Range<u32>, ShapeError> {
+        let triangles = mesh.shapes()?;
+        let first = self.ids.next;
+        for triangle in triangles {
+            self.push(triangle, material);
+        }
+        Ok(first..self.ids.next)
+    }
+
+    /// How many bounded primitives have been added.
+    #[must_use]
+    pub fn primitives_len(&self) -> usize {
+        self.primitives.len()
+    }
+
+    /// The geometry, traversed with the default layout.
+    #[must_use]
+    pub fn build(self) -> Geometry {
+        self.build_with(BvhLayout::default())
+    }
+
+    /// The geometry, traversed with `layout`.
+    #[must_use]
+    pub fn build_with(self, layout: BvhLayout) -> Geometry {
+        Geometry {
+            bvh: Bvh::build(&self.primitives, layout),
+            primitives: self.primitives,
+            planes: self.planes,
+            ids: self.ids,
+        }
+    }
+}
+
+/// Which shape a crossing belongs to: an index into the primitives or the planes.
+#[derive(Clone, Copy)]
+enum Shape {
+    Primitive(usize),
+    Plane(usize),
+}
+
+/// A scene's shapes, ready for ray queries.
+#[derive(Debug, Clone)]
+pub struct Geometry {
+    primitives: Vec<Primitive>,
+    planes: Vec<Plane>,
+    ids: Ids,
+    bvh: Bvh,
+}
+
+/// Whether the traversal can take `ray`: finite origin and direction, a non-zero direction and a
+/// positive range. Anything else hits nothing.
+fn traceable(ray: &Ray) -> bool {
+    ray.origin.is_finite()
+        && ray.direction.is_finite()
+        && ray.direction != glam::Vec3::ZERO
+        && ray.t_max > 0.0
+}
+
+impl Geometry {
+    /// The bounded primitives, in the order they were added.
+    #[must_use]
+    pub fn primitives(&self) -> &[Primitive] {
+        &self.primitives
+    }
+
+    /// The planes, in the order they were added.
+    #[must_use]
+    pub fn planes(&self) -> &[Plane] {
+        &self.planes
+    }
+
+    /// The closest hit with `0 < t < ray.t_max`, through the BVH.
+    ///
+    /// A ray that is not finite, has a zero direction or an empty range hits nothing.
+    #[must_use]
+    pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        if !traceable(ray) {
+            return None;
+        }
+        let (mut closest, bounded) = self.closest_plane(ray);
+        if let Some((index, crossing)) = self.bvh.closest(&self.primitives, &bounded) {
+            closest = Some((Shape::Primitive(index), crossing));
+        }
+        closest.map(|(shape, crossing)| self.hit(shape, ray, crossing))
+    }
+
+    /// Whether anything lies on `ray` with `0 < t < ray.t_max` (a shadow ray's test); stops at
+    /// the first primitive found.
+    #[must_use]
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        traceable(ray)
+            && (self.planes.iter().any(|p| p.intersect(ray).is_some())
+                || self.bvh.occluded(&self.primitives, ray))
+    }
+
+    /// The closest hit found by testing every shape, without the BVH.
+    ///
+    /// The reference the BVH is checked against in the tests and benches; linear in the number
+    /// of shapes, so not for rendering.
+    #[must_use]
+    pub fn intersect_brute_force(&self, ray: &Ray) -> Option<Hit> {
+        if !traceable(ray) {
+            return None;
+        }
+        let (mut closest, mut bounded) = self.closest_plane(ray);
+        for (index, primitive) in self.primitives.iter().enumerate() {
+            if let Some(crossing) = primitive.intersect(&bounded) {
+                bounded.t_max = crossing.t;
+                closest = Some((Shape::Primitive(index), crossing));
+            }
+        }
+        closest.map(|(shape, crossing)| self.hit(shape, ray, crossing))
+    }
+
+    /// Whether anything lies on `ray`, by testing every shape without the BVH; the reference for
+    /// [`Geometry::occluded`] in tests.
+    #[must_use]
+    pub fn occluded_brute_force(&self, ray: &Ray) -> bool {
+        traceable(ray)
+            && (self.planes.iter().any(|p| p.intersect(ray).is_some())
+                || self.primitives.iter().any(|p| p.intersect(ray).is_some()))
+    }
+
+    /// The closest plane crossing, and the ray bounded to it.
+    fn closest_plane(&self, ray: &Ray) -> (Option<(Shape, Intersection)>, Ray) {
+        let mut bounded = *ray;
+        let mut closest = None;
+        for (index, plane) in self.planes.iter().enumerate() {
+            if let Some(crossing) = plane.intersect(&bounded) {
+                bounded.t_max = crossing.t;
+                closest = Some((Shape::Plane(index), crossing));
+            }
+        }
+        (closest, bounded)
+    }
+
+    /// The full hit record of `crossing` on `shape`, with the shape's id and material.
+    fn hit(&self, shape: Shape, ray: &Ray, crossing: Intersection) -> Hit {
+        let (hit, (primitive, material)) = match shape {
+            Shape::Primitive(i) => (
+                self.primitives[i].hit(ray, crossing),
+                self.ids.primitives[i],
+            ),
+            Shape::Plane(i) => (self.planes[i].hit(ray, crossing), self.ids.planes[i]),
+        };
+        Hit {
+            primitive,
+            material,
+            ..hit
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::{Disc, Sphere};
+    use glam::Vec3;
+
+    fn scene(layout: BvhLayout) -> Geometry {
+        let mut builder = GeometryBuilder::new();
+        builder.push_plane(Plane::new(-Vec3::Y, Vec3::Y).expect("plane"), 7);
+        builder.push(Sphere::new(Vec3::ZERO, 0.5).expect("sphere"), 3);
+        builder.push(
+            Disc::new(Vec3::new(0.0, 0.0, -2.0), Vec3::Z, 1.0).expect("disc"),
+            5,
+        );
+        builder.build_with(layout)
+    }
+
+    #[test]
+    fn hits_carry_the_id_and_material_of_their_shape() {
+        for layout in [BvhLayout::Cwbvh, BvhLayout::Bvh2] {
+            let geometry = scene(layout);
+            let sphere = geometry.intersect(&Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z));
+            assert_eq!(sphere.map(|h| (h.primitive, h.material)), Some((1, 3)));
+            let disc = geometry.intersect(&Ray::new(Vec3::new(0.7, 0.0, 5.0), -Vec3::Z));
+            assert_eq!(disc.map(|h| (h.primitive, h.material)), Some((2, 5)));
+            let plane = geometry.intersect(&Ray::new(Vec3::new(3.0, 0.0, 0.0), -Vec3::Y));
+            assert_eq!(plane.map(|h| (h.primitive, h.material)), Some((0, 7)));
+        }
+    }
+
+    #[test]
+    fn occlusion_respects_the_range() {
+        let geometry = scene(BvhLayout::default());
+        let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+        assert!(geometry.occluded(&ray.with_t_max(4.6)));
+        assert!(!geometry.occluded(&ray.with_t_max(4.4)));
+    }
+
+    #[test]
+    fn untraceable_rays_and_empty_scenes_hit_nothing() {
+        let geometry = scene(BvhLayout::default());
+        for ray in [
+            Ray::new(Vec3::NAN, -Vec3::Z),
+            Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO),
+            Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).with_t_max(0.0),
+        ] {
+            assert!(geometry.intersect(&ray).is_none());
+            assert!(!geometry.occluded(&ray));
+        }
+        let empty = GeometryBuilder::new().build();
+        assert!(empty.intersect(&Ray::new(Vec3::ZERO, Vec3::X)).is_none());
+    }
+}

@@ -1,0 +1,41 @@
+//! Why a shape could not be built.
+
+/// A shape's constructor refused its input.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ShapeError {
+    /// A coordinate, radius or normal was NaN or infinite.
+    #[error("{shape}: {what} is not finite")]
+    NonFinite {
+        /// The kind of shape.
+        shape: &'static str,
+        /// Which input.
+        what: &'static str,
+    },
+    /// The shape has no area (zero radius, collinear corners, a zero normal).
+    #[error("{shape} is degenerate: {why}")]
+    Degenerate {
+        /// The kind of shape.
+        shape: &'static str,
+        /// What makes it so.
+        why: &'static str,
+    },
+    /// A mesh triangle indexes a position or normal the mesh does not have.
+    #[error("mesh triangle {triangle} indexes a vertex or normal the mesh does not have")]
+    IndexOutOfRange {
+        /// The triangle's index in the mesh.
+        triangle: usize,
+    },
+}
+
+/// `Ok(())` when every vector is finite, else the `NonFinite` error for `what`.
+pub(crate) fn check_finite(
+    shape: &'static str,
+    what: &'static str,
+    values: &[glam::Vec3],
+) -> Result<(), ShapeError> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(ShapeError::NonFinite { shape, what })
+    }
+}

@@ -1,0 +1,199 @@
+//! Wavefront OBJ meshes: `v`, `vn` and `f` records; polygons are triangulated as fans.
+//!
+//! A small reader of our own rather than a crate, so that every malformed record is reported with
+//! its file and line. Faces may be written `v`, `v/vt`, `v/vt/vn` or `v//vn`, with 1-based or
+//! negative (relative) indices; texture coordinates, groups, smoothing groups and materials are
+//! read past. A face whose corners all carry a normal gets shading normals.
+
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+
+use super::TriangleMesh;
+
+/// Why an OBJ file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum ObjError {
+    /// The file could not be read.
+    #[error("cannot read the mesh {}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// A record is malformed.
+    #[error("{}:{line}: {message}", path.display())]
+    Malformed {
+        /// The file.
+        path: PathBuf,
+        /// The 1-based line number.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl TriangleMesh {
+    /// The mesh in the OBJ file at `path`.
+    ///
+    /// # Errors
+    /// [`ObjError::Io`] when the file cannot be read; [`ObjError::Malformed`] with the line for a
+    /// bad number, an index out of range, a face with fewer than three corners, or a face of zero
+    /// area.
+    pub fn load_obj(path: &Path) -> Result<Self, ObjError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ObjError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::parse_obj(&text, path)
+    }
+
+    /// The mesh in the OBJ text `text`; `path` names it in errors.
+    ///
+    /// # Errors
+    /// As [`TriangleMesh::load_obj`], less the reading.
+    pub fn parse_obj(text: &str, path: &Path) -> Result<Self, ObjError> {
+        let mut mesh = Self::default();
+        for (index, line) in text.lines().enumerate() {
+            let malformed = |message: String| ObjError::Malformed {
+                path: path.to_owned(),
+                line: index + 1,
+                message,
+            };
+            let mut fields = line.split_whitespace();
+            match fields.next() {
+                Some("v") => mesh
+                    .positions
+                    .push(parse_vector(fields).map_err(malformed)?),
+                Some("vn") => mesh.normals.push(parse_vector(fields).map_err(malformed)?),
+                Some("f") => add_face(&mut mesh, fields).map_err(malformed)?,
+                _ => {}
+            }
+        }
+        if mesh.triangle_normals.iter().all(Option::is_none) {
+            mesh.triangle_normals.clear();
+        }
+        Ok(mesh)
+    }
+}
+
+/// Three finite numbers (a fourth, `w`, is allowed and ignored).
+fn parse_vector<'a>(mut fields: impl Iterator<Item = &'a str>) -> Result<Vec3, String> {
+    let mut coordinate = || -> Result<f32, String> {
+        let field = fields.next().ok_or("expected three coordinates")?;
+        let value: f32 = field
+            .parse()
+            .map_err(|_| format!("`{field}` is not a number"))?;
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(format!("`{field}` is not finite"))
+        }
+    };
+    Ok(Vec3::new(coordinate()?, coordinate()?, coordinate()?))
+}
+
+/// The 0-based index of the 1-based or negative OBJ index `field` into a list of `count` items.
+fn resolve(field: &str, count: usize, what: &str) -> Result<u32, String> {
+    let index: i64 = field
+        .parse()
+        .map_err(|_| format!("`{field}` is not a {what} index"))?;
+    let count = count as i64;
+    let resolved = if index > 0 { index - 1 } else { count + index };
+    if index == 0 || resolved < 0 || resolved >= count {
+        return Err(format!(
+            "{what} index {index} is out of range (there are {count})"
+        ));
+    }
+    u32::try_from(resolved).map_err(|_| format!("{what} index {index} is too large"))
+}
+
+/// Adds the face's fan of triangles.
+fn add_face<'a>(
+    mesh: &mut TriangleMesh,
+    fields: impl Iterator<Item = &'a str>,
+) -> Result<(), String> {
+    let mut corners = Vec::new();
+    for field in fields {
+        let mut parts = field.split('/');
+        let position = resolve(parts.next().unwrap_or(""), mesh.positions.len(), "vertex")?;
+        let normal = match parts.nth(1) {
+            Some(n) if !n.is_empty() => Some(resolve(n, mesh.normals.len(), "normal")?),
+            _ => None,
+        };
+        corners.push((position, normal));
+    }
+    if corners.len() < 3 {
+        return Err(format!(
+            "a face needs three corners, this one has {}",
+            corners.len()
+        ));
+    }
+    for i in 1..corners.len() - 1 {
+        let fan = [corners[0], corners[i], corners[i + 1]];
+        let [p0, p1, p2] = fan.map(|(p, _)| mesh.positions[p as usize]);
+        if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
+            return Err("the face has zero area".into());
+        }
+        mesh.triangles.push(fan.map(|(p, _)| p));
+        let normals = match fan.map(|(_, n)| n) {
+            [Some(a), Some(b), Some(c)] => Some([a, b, c]),
+            _ => None,
+        };
+        mesh.triangle_normals.push(normals);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<TriangleMesh, ObjError> {
+        TriangleMesh::parse_obj(text, Path::new("test.obj"))
+    }
+
+    #[test]
+    fn a_quad_with_normals_becomes_two_triangles_with_shading_normals() {
+        let mesh = parse(
+            "# quad\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\n\
+             f 1//1 2//1 3//1 -1//-1\n",
+        )
+        .expect("a valid mesh");
+        assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(mesh.triangle_normals, vec![Some([0, 0, 0]); 2]);
+        assert_eq!(mesh.shapes().expect("valid triangles").len(), 2);
+    }
+
+    #[test]
+    fn malformed_records_name_their_file_and_line() {
+        let cases = [
+            ("v 0 0 0\nv 1 x 0\n", "test.obj:2: `x` is not a number"),
+            (
+                "v 0 0 0\nv 1 0 0\nf 1 2 3\n",
+                "test.obj:3: vertex index 3 is out of range",
+            ),
+            (
+                "v 0 0 0\nv 1 0 0\nf 1 2\n",
+                "test.obj:3: a face needs three corners",
+            ),
+            (
+                "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n",
+                "test.obj:4: the face has zero area",
+            ),
+            ("v 0 0\n", "test.obj:1: expected three coordinates"),
+            ("v 0 0 inf\n", "test.obj:1: `inf` is not finite"),
+        ];
+        for (text, expected) in cases {
+            let message = parse(text).expect_err(text).to_string();
+            assert!(message.starts_with(expected), "{message}");
+        }
+    }
+
+    #[test]
+    fn a_missing_file_is_an_error_naming_it() {
+        let error = TriangleMesh::load_obj(Path::new("no-such-mesh.obj")).expect_err("missing");
+        assert!(error.to_string().contains("no-such-mesh.obj"), "{error}");
+    }
+}

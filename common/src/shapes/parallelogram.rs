@@ -1,0 +1,142 @@
+//! A parallelogram in the lecture's form `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`, u, v ∈ [0, 1].
+//!
+//! It spans `p0 → p1` and `p0 → p2`; its fourth corner is `p3 = p1 + p2 − p0`. It is intersected
+//! as the two triangles `(p0, p1, p2)` and `(p3, p2, p1)` with the watertight test of Woop,
+//! Benthin & Wald (JCGT 2013), so no ray slips through its diagonal, and rays through its outer
+//! edges are decided as consistently as for a triangle.
+
+use glam::{Vec2, Vec3};
+
+use super::error::{ShapeError, check_finite};
+use super::triangle::intersect_watertight;
+use crate::geometry::{Bounds3, Hit, Intersection, Ray};
+
+/// A parallelogram with corner `p0` spanning `p0 → p1` and `p0 → p2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parallelogram {
+    p0: Vec3,
+    p1: Vec3,
+    p2: Vec3,
+    p3: Vec3,
+}
+
+impl Parallelogram {
+    /// The parallelogram `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`; its geometric normal is
+    /// `(p1 − p0) × (p2 − p0)` normalised.
+    ///
+    /// # Errors
+    /// [`ShapeError`] when a corner is not finite or the corners are collinear (zero area).
+    pub fn new(p0: Vec3, p1: Vec3, p2: Vec3) -> Result<Self, ShapeError> {
+        check_finite("parallelogram", "a corner", &[p0, p1, p2])?;
+        if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
+            return Err(ShapeError::Degenerate {
+                shape: "parallelogram",
+                why: "its corners are collinear (zero area)",
+            });
+        }
+        Ok(Self {
+            p0,
+            p1,
+            p2,
+            p3: p1 + p2 - p0,
+        })
+    }
+
+    /// The corners `p0, p1, p2` it was built from.
+    #[must_use]
+    pub fn corners(&self) -> [Vec3; 3] {
+        [self.p0, self.p1, self.p2]
+    }
+
+    /// The point `p(u, v)`.
+    #[must_use]
+    pub fn point_at(&self, uv: Vec2) -> Vec3 {
+        (1.0 - uv.x - uv.y) * self.p0 + uv.x * self.p1 + uv.y * self.p2
+    }
+
+    /// The crossing with `0 < t < ray.t_max`, seen from either side, with the lecture's `(u, v)`.
+    #[must_use]
+    pub fn intersect(&self, ray: &Ray) -> Option<Intersection> {
+        if let Some(first) = intersect_watertight([self.p0, self.p1, self.p2], ray) {
+            return Some(first);
+        }
+        // In (p3, p2, p1) barycentrics (a, b) of p2, p1: p = p0 + (1 − a)·e1 + (1 − b)·e2.
+        intersect_watertight([self.p3, self.p2, self.p1], ray).map(|second| Intersection {
+            t: second.t,
+            uv: Vec2::new(1.0 - second.uv.x, 1.0 - second.uv.y),
+        })
+    }
+
+    /// The full hit record of a crossing found by [`Parallelogram::intersect`].
+    #[must_use]
+    pub fn hit(&self, _ray: &Ray, crossing: Intersection) -> Hit {
+        let normal = (self.p1 - self.p0).cross(self.p2 - self.p0).normalize();
+        Hit {
+            t: crossing.t,
+            point: self.point_at(crossing.uv),
+            geometric_normal: normal,
+            shading_normal: normal,
+            uv: crossing.uv,
+            primitive: 0,
+            material: 0,
+        }
+    }
+
+    /// The box of the four corners.
+    #[must_use]
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3::from_points([self.p0, self.p1, self.p2, self.p3])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Parallelogram {
+        Parallelogram::new(Vec3::ZERO, Vec3::X, Vec3::Y).expect("a valid parallelogram")
+    }
+
+    #[test]
+    fn both_halves_report_the_lectures_coordinates() {
+        for uv in [
+            Vec2::new(0.25, 0.5),
+            Vec2::new(0.75, 0.5),
+            Vec2::new(0.9, 0.8),
+        ] {
+            let ray = Ray::new(uv.extend(1.0), -Vec3::Z);
+            let crossing = square().intersect(&ray).expect("a hit");
+            assert!(
+                (crossing.uv - uv).abs().max_element() < 1e-6,
+                "{uv} → {}",
+                crossing.uv
+            );
+            let hit = square().hit(&ray, crossing);
+            assert!((hit.point - uv.extend(0.0)).length() < 1e-6);
+            assert_eq!(hit.geometric_normal, Vec3::Z);
+        }
+    }
+
+    #[test]
+    fn rays_beside_it_or_in_its_plane_miss() {
+        let p = square();
+        assert!(
+            p.intersect(&Ray::new(Vec3::new(1.1, 0.5, 1.0), -Vec3::Z))
+                .is_none()
+        );
+        assert!(
+            p.intersect(&Ray::new(Vec3::new(-0.1, 0.5, 1.0), -Vec3::Z))
+                .is_none()
+        );
+        assert!(
+            p.intersect(&Ray::new(Vec3::new(-1.0, 0.5, 0.0), Vec3::X))
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn collinear_corners_are_refused() {
+        assert!(Parallelogram::new(Vec3::ZERO, Vec3::X, -Vec3::X).is_err());
+        assert!(Parallelogram::new(Vec3::ZERO, Vec3::INFINITY, Vec3::Y).is_err());
+    }
+}

@@ -1,0 +1,197 @@
+//! A sphere, intersected with the quadratic in the form that avoids cancellation.
+//!
+//! Haines, Günther, Akenine-Möller & Wald, "Precision Improvements for Ray/Sphere
+//! Intersection", Ray Tracing Gems (2019), ch. 7, and pbrt-v4's `Sphere`: the discriminant is
+//! computed from the ray's closest approach to the centre (no `b² − 4ac` of two nearly equal
+//! terms), the two roots as `c/q` and `q/a` with `q = b' + sign(b')·√Δ` (no subtraction of nearly
+//! equal terms), and the hit point is re-projected onto the surface.
+
+use std::f32::consts::{PI, TAU};
+
+use glam::{Vec2, Vec3};
+
+use super::error::{ShapeError, check_finite};
+use crate::geometry::{Bounds3, Hit, Intersection, Ray};
+
+/// A sphere of centre `centre` and radius `radius > 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sphere {
+    centre: Vec3,
+    radius: f32,
+}
+
+impl Sphere {
+    /// The sphere of `centre` and `radius`.
+    ///
+    /// # Errors
+    /// [`ShapeError`] when the radius is not positive or an input is not finite.
+    pub fn new(centre: Vec3, radius: f32) -> Result<Self, ShapeError> {
+        check_finite("sphere", "the centre", &[centre])?;
+        if !radius.is_finite() {
+            return Err(ShapeError::NonFinite {
+                shape: "sphere",
+                what: "the radius",
+            });
+        }
+        if radius <= 0.0 {
+            return Err(ShapeError::Degenerate {
+                shape: "sphere",
+                why: "its radius is not positive",
+            });
+        }
+        Ok(Self { centre, radius })
+    }
+
+    /// The centre.
+    #[must_use]
+    pub fn centre(&self) -> Vec3 {
+        self.centre
+    }
+
+    /// The radius.
+    #[must_use]
+    pub fn radius(&self) -> f32 {
+        self.radius
+    }
+
+    /// The nearest crossing with `0 < t < ray.t_max`, from outside or inside.
+    ///
+    /// A zero direction, a tangent ray from the surface itself or non-finite input give `None`.
+    #[must_use]
+    pub fn intersect(&self, ray: &Ray) -> Option<Intersection> {
+        let d = ray.direction;
+        let f = ray.origin - self.centre;
+        let a = d.length_squared();
+        let b = -f.dot(d); // b' = −b/2 of the textbook quadratic
+        let c = f.length_squared() - self.radius * self.radius;
+        // Δ/4 = a·(r² − |f + (b'/a)·d|²): the squared distance of the closest approach.
+        let closest = f + (b / a) * d;
+        let discriminant = a * (self.radius * self.radius - closest.length_squared());
+        // Written so that NaN (a non-finite input) also returns.
+        if !(discriminant.is_finite() && discriminant >= 0.0 && a > 0.0) {
+            return None;
+        }
+        let q = b + discriminant.sqrt().copysign(b);
+        if q == 0.0 {
+            return None; // both roots are t = 0: the origin touches the sphere tangentially
+        }
+        let (t0, t1) = {
+            let (r0, r1) = (c / q, q / a);
+            if r0 <= r1 { (r0, r1) } else { (r1, r0) }
+        };
+        let t = if t0 > 0.0 { t0 } else { t1 };
+        (t > 0.0 && t < ray.t_max).then(|| Intersection {
+            t,
+            uv: self.uv_at(self.project(ray.at(t))),
+        })
+    }
+
+    /// `point` moved radially onto the surface.
+    fn project(&self, point: Vec3) -> Vec3 {
+        let r = point - self.centre;
+        let length = r.length();
+        if length > 0.0 {
+            self.centre + r * (self.radius / length)
+        } else {
+            self.centre + Vec3::Z * self.radius
+        }
+    }
+
+    /// `(φ/2π, θ/π)` of a point on the surface, with φ ∈ [0, 2π) about +z and θ from +z.
+    fn uv_at(&self, point: Vec3) -> Vec2 {
+        let n = (point - self.centre) / self.radius;
+        let phi = n.y.atan2(n.x);
+        let phi = if phi < 0.0 { phi + TAU } else { phi };
+        Vec2::new(phi / TAU, n.z.clamp(-1.0, 1.0).acos() / PI)
+    }
+
+    /// The full hit record of a crossing found by [`Sphere::intersect`].
+    #[must_use]
+    pub fn hit(&self, ray: &Ray, crossing: Intersection) -> Hit {
+        let point = self.project(ray.at(crossing.t));
+        let normal = (point - self.centre) / self.radius;
+        Hit {
+            t: crossing.t,
+            point,
+            geometric_normal: normal,
+            shading_normal: normal,
+            uv: crossing.uv,
+            primitive: 0,
+            material: 0,
+        }
+    }
+
+    /// The bounding box `centre ± radius`.
+    #[must_use]
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3 {
+            min: self.centre - Vec3::splat(self.radius),
+            max: self.centre + Vec3::splat(self.radius),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit() -> Sphere {
+        Sphere::new(Vec3::ZERO, 1.0).expect("a valid sphere")
+    }
+
+    #[test]
+    fn a_ray_from_outside_hits_the_near_side_with_an_outward_normal() {
+        let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(0.0, 0.0, -2.0));
+        let crossing = unit().intersect(&ray).expect("a hit");
+        assert!((crossing.t - 2.0).abs() < 1e-6);
+        let hit = unit().hit(&ray, crossing);
+        assert_eq!(hit.geometric_normal, Vec3::Z);
+        assert!(hit.faces(&ray));
+    }
+
+    #[test]
+    fn a_ray_from_inside_hits_the_far_side_from_behind() {
+        let ray = Ray::new(Vec3::new(0.2, 0.0, 0.0), Vec3::X);
+        let crossing = unit().intersect(&ray).expect("a hit");
+        assert!((crossing.t - 0.8).abs() < 1e-6);
+        assert!(!unit().hit(&ray, crossing).faces(&ray));
+    }
+
+    #[test]
+    fn far_rays_keep_precision_that_the_textbook_formula_loses() {
+        // A small sphere seen from 1e4 away: b² and a·c agree in most of their digits.
+        let s = Sphere::new(Vec3::ZERO, 0.01).expect("a valid sphere");
+        let ray = Ray::new(Vec3::new(0.0, 0.0, 1e4), -Vec3::Z);
+        let t = s.intersect(&ray).expect("a hit").t;
+        assert_eq!(t, 1e4 - 0.01);
+    }
+
+    #[test]
+    fn misses_tangents_and_bounded_rays_report_nothing() {
+        let s = unit();
+        assert!(
+            s.intersect(&Ray::new(Vec3::new(0.0, 2.0, 5.0), -Vec3::Z))
+                .is_none()
+        );
+        assert!(
+            s.intersect(&Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::Z))
+                .is_none()
+        );
+        let short = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).with_t_max(3.0);
+        assert!(s.intersect(&short).is_none());
+        assert!(
+            s.intersect(&Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO))
+                .is_none()
+        );
+        // Tangent from a point on the surface: both roots are 0.
+        assert!(s.intersect(&Ray::new(Vec3::Z, Vec3::X)).is_none());
+    }
+
+    #[test]
+    fn degenerate_spheres_are_refused() {
+        assert!(Sphere::new(Vec3::ZERO, 0.0).is_err());
+        assert!(Sphere::new(Vec3::ZERO, -1.0).is_err());
+        assert!(Sphere::new(Vec3::NAN, 1.0).is_err());
+        assert!(Sphere::new(Vec3::ZERO, f32::INFINITY).is_err());
+    }
+}

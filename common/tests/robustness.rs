@@ -1,0 +1,204 @@
+//! Secondary rays do not hit the surface they leave, at any distance from the origin, and no
+//! intersection returns NaN or infinity.
+//!
+//! The scene (a sphere, a triangle, a parallelogram and a disc, each about 1 across) is moved to
+//! distances 1e-4 … 1e5 from the origin. From hits of random primary rays, reflection-side rays in
+//! random directions and shadow rays toward random points on the same side are spawned with
+//! Wächter & Binder's offset and, for comparison, with a fixed epsilon of 1e-4 along the normal;
+//! any hit on the primitive the ray left is a self-intersection.
+
+use drt_common::geometry::{Hit, Ray, offset_ray_origin, spawn_ray, spawn_ray_to};
+use drt_common::glam::Vec3;
+use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
+use drt_common::shapes::{Disc, Parallelogram, Plane, Primitive, Sphere, Triangle};
+
+const SEED: u64 = 0x5e1f;
+const PRIMARY_RAYS: u64 = 300;
+const SECONDARY_RAYS: u64 = 8;
+const FIXED_EPSILON: f32 = 1e-4;
+const DISTANCES: [f32; 10] = [1e-4, 1e-3, 1e-2, 1e-1, 1.0, 1e1, 1e2, 1e3, 1e4, 1e5];
+
+fn uniform_direction(rng: &mut StreamRng) -> Vec3 {
+    let z = 1.0 - 2.0 * rng.unit_f32();
+    let phi = std::f32::consts::TAU * rng.unit_f32();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+/// A random unit direction in the hemisphere around `n`.
+fn direction_around(rng: &mut StreamRng, n: Vec3) -> Vec3 {
+    let d = uniform_direction(rng);
+    if d.dot(n) < 0.0 { -d } else { d }
+}
+
+/// A random point 1 to 3 away from `p` on the side of `n`, as f32 computes it: far from the
+/// origin, rounding `p + r·d` can carry a nearly tangent target across the tangent plane, and a
+/// target on the wrong side is no test of the offset.
+fn light_on_side(rng: &mut StreamRng, p: Vec3, n: Vec3) -> Vec3 {
+    loop {
+        let light = p + (1.0 + 2.0 * rng.unit_f32()) * direction_around(rng, n);
+        if (light - p).dot(n) > 0.0 {
+            return light;
+        }
+    }
+}
+
+/// The four shapes, around `centre`.
+fn shapes(centre: Vec3) -> [Primitive; 4] {
+    let c = |x: f32, y: f32, z: f32| centre + Vec3::new(x, y, z);
+    [
+        Sphere::new(c(0.0, 0.0, 0.0), 0.7).expect("sphere").into(),
+        Triangle::new(c(-0.6, -0.5, 0.1), c(0.7, -0.4, -0.2), c(0.1, 0.8, 0.3))
+            .expect("triangle")
+            .into(),
+        Parallelogram::new(c(-0.5, -0.5, 0.2), c(0.6, -0.3, -0.1), c(-0.4, 0.7, 0.1))
+            .expect("parallelogram")
+            .into(),
+        Disc::new(c(0.0, 0.0, 0.0), Vec3::new(0.3, -0.5, 0.8), 0.6)
+            .expect("disc")
+            .into(),
+    ]
+}
+
+/// Self-intersections of secondary rays (Wächter–Binder, fixed epsilon) from hits on the shapes
+/// around `centre`.
+fn self_intersections(centre: Vec3, scene: u64) -> (usize, usize, usize) {
+    let (mut robust, mut fixed, mut rays) = (0, 0, 0);
+    for (k, shape) in shapes(centre).iter().enumerate() {
+        let mut rng = stream_rng(SEED, &[scene, k as u64]);
+        for _ in 0..PRIMARY_RAYS {
+            let origin = centre + 3.0 * uniform_direction(&mut rng);
+            let target = centre + 0.5 * (Vec3::new(rng.unit_f32(), rng.unit_f32(), 0.5) - 0.5);
+            let primary = Ray::new(origin, target - origin);
+            let Some(hit) = shape.intersect_hit(&primary) else {
+                continue;
+            };
+            let side = hit.oriented_towards(-primary.direction).geometric_normal;
+            for _ in 0..SECONDARY_RAYS {
+                let direction = direction_around(&mut rng, side);
+                let light = light_on_side(&mut rng, hit.point, side);
+                let rays_from_hit = [spawn_ray(&hit, direction), spawn_ray_to(&hit, light)];
+                let fixed_origin = hit.point + FIXED_EPSILON * side;
+                let fixed_rays = [
+                    Ray::new(fixed_origin, direction),
+                    Ray::new(fixed_origin, light - fixed_origin).with_t_max(1.0),
+                ];
+                robust += rays_from_hit
+                    .iter()
+                    .filter(|r| shape.intersect(r).is_some())
+                    .count();
+                fixed += fixed_rays
+                    .iter()
+                    .filter(|r| shape.intersect(r).is_some())
+                    .count();
+                rays += 2;
+            }
+        }
+    }
+    (robust, fixed, rays)
+}
+
+#[test]
+fn wachter_binder_offsets_never_self_intersect_where_a_fixed_epsilon_does() {
+    let axis = Vec3::new(1.0, -0.6, 0.8).normalize();
+    eprintln!("distance  rays  self-hits(Wächter–Binder)  self-hits(ε = 1e-4)");
+    let mut fixed_far = 0;
+    for (i, &distance) in DISTANCES.iter().enumerate() {
+        let (robust, fixed, rays) = self_intersections(distance * axis, i as u64);
+        eprintln!("{distance:8.0e}  {rays}  {robust}  {fixed}");
+        assert!(
+            rays > 2_000,
+            "too few primary hits at {distance}: {rays} secondary rays"
+        );
+        assert_eq!(
+            robust, 0,
+            "{robust} self-intersections at distance {distance}"
+        );
+        if distance >= 1e4 {
+            fixed_far += fixed;
+        }
+    }
+    // The test must be able to tell the two apart: ε = 1e-4 is below the float spacing far away.
+    assert!(
+        fixed_far > 0,
+        "the fixed epsilon never self-intersected far from the origin"
+    );
+}
+
+/// Whether a shape's answer is free of NaN and infinity.
+fn finite(hit: Option<Hit>) -> bool {
+    hit.is_none_or(|h| {
+        h.t.is_finite()
+            && h.point.is_finite()
+            && h.geometric_normal.is_finite()
+            && h.shading_normal.is_finite()
+            && h.uv.is_finite()
+    })
+}
+
+#[test]
+fn grazing_parallel_and_inside_rays_give_no_nan() {
+    let plane = Plane::new(Vec3::ZERO, Vec3::Z).expect("plane");
+    let primitives = shapes(Vec3::ZERO);
+    let all_finite = |ray: &Ray| {
+        primitives.iter().all(|p| finite(p.intersect_hit(ray)))
+            && finite(plane.intersect(ray).map(|c| plane.hit(ray, c)))
+    };
+    let mut rng = stream_rng(SEED, &[99]);
+    let tilts = [0.0, f32::MIN_POSITIVE, 1e-30, 1e-20, 1e-7, 1e-3];
+    let mut checked = 0;
+    for _ in 0..2_000 {
+        let origin = 0.8 * (Vec3::new(rng.unit_f32(), rng.unit_f32(), rng.unit_f32()) - 0.5);
+        let along = uniform_direction(&mut rng);
+        for tilt in tilts {
+            for normal in [
+                Vec3::Z,
+                Vec3::new(0.3, -0.5, 0.8).normalize(),
+                along.any_orthonormal_vector(),
+            ] {
+                let tangent = (along - normal * along.dot(normal)).normalize_or(Vec3::X);
+                for scale in [1e-20, 1.0, 1e20] {
+                    let ray = Ray::new(origin, scale * (tangent + tilt * normal));
+                    assert!(all_finite(&ray), "{ray:?}");
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 2_000 * 6 * 3 * 3);
+}
+
+#[test]
+fn every_ray_from_inside_a_sphere_hits_it_once_from_behind() {
+    let sphere = Sphere::new(Vec3::new(1e3, 0.0, 0.0), 2.0).expect("sphere");
+    let mut rng = stream_rng(SEED, &[7]);
+    for _ in 0..10_000 {
+        let origin = sphere.centre() + 1.9 * rng.unit_f32() * uniform_direction(&mut rng);
+        let ray = Ray::new(origin, uniform_direction(&mut rng));
+        let crossing = sphere
+            .intersect(&ray)
+            .expect("a ray from inside always leaves");
+        let hit = sphere.hit(&ray, crossing);
+        assert!(finite(Some(hit)) && !hit.faces(&ray), "{ray:?} → {hit:?}");
+        // The ray leaves through the far side: beyond it, it meets the sphere no more.
+        assert!(
+            sphere.intersect(&spawn_ray(&hit, ray.direction)).is_none(),
+            "{ray:?}"
+        );
+    }
+}
+
+#[test]
+fn offsets_near_zero_and_far_away_leave_the_surface_on_the_normals_side() {
+    for p in [
+        Vec3::ZERO,
+        Vec3::splat(1e-30),
+        Vec3::new(-1e5, 3e4, 0.01),
+        Vec3::splat(-7.0),
+    ] {
+        for n in [Vec3::X, -Vec3::Y, Vec3::new(0.6, 0.0, -0.8)] {
+            let o = offset_ray_origin(p, n);
+            assert!((o - p).dot(n) > 0.0, "{p} along {n} → {o}");
+        }
+    }
+}
