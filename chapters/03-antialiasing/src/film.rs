@@ -120,7 +120,6 @@ impl<F: Filter> FilteredFilm<F> {
     }
 }
 
-// ANCHOR: splat
 impl<F: Filter> Film for FilteredFilm<F> {
     type Tile = FilmTile;
 
@@ -140,6 +139,7 @@ impl<F: Filter> Film for FilteredFilm<F> {
         }
     }
 
+    // ANCHOR: splat
     fn add_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3) {
         // Pixel centres (i + 1/2, j + 1/2) within the radius r of p: i from ⌈p − 1/2 − r⌉ to
         // ⌊p − 1/2 + r⌋, clipped to the tile's accumulator.
@@ -162,6 +162,7 @@ impl<F: Filter> Film for FilteredFilm<F> {
             }
         }
     }
+    // ANCHOR_END: splat
 
     fn merge(&mut self, tile: FilmTile) {
         let size = tile.rect.size();
@@ -188,4 +189,3 @@ impl<F: Filter> Film for FilteredFilm<F> {
         image
     }
 }
-// ANCHOR_END: splat

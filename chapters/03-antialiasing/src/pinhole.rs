@@ -144,6 +144,7 @@ impl Pinhole {
         self.resolution.as_uvec2()
     }
 
+    // ANCHOR: direction
     /// The direction `d = f + p_x·s_x + p_y·s_y` through film point `film` (in pixels).
     #[must_use]
     pub fn direction(&self, film: Vec2) -> Vec3 {
@@ -153,6 +154,7 @@ impl Pinhole {
         self.focal + p.x * self.s_x + p.y * self.s_y
         // END SOLUTION
     }
+    // ANCHOR_END: direction
 }
 
 impl Camera for Pinhole {

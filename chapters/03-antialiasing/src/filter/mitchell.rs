@@ -21,6 +21,7 @@ impl Mitchell {
         Self { b, c }
     }
 
+    // ANCHOR: kernel
     /// The published 1-D polynomial `k(x)` (Mitchell & Netravali 1988, eq. 8), zero for |x| ≥ 2:
     ///
     /// ```text
@@ -47,6 +48,7 @@ impl Mitchell {
         value / 6.0
         // END SOLUTION
     }
+    // ANCHOR_END: kernel
 }
 
 impl Default for Mitchell {
