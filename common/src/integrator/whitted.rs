@@ -1,0 +1,110 @@
+//! Whitted-style ray tracing: Whitted, "An Improved Illumination Model for Shaded Display",
+//! Communications of the ACM 23(6), 1980.
+//!
+//! At the closest hit a ray collects the surface's emission, the light of every light source
+//! that a shadow ray finds unblocked, weighted by the BRDF and `cos θ`, and what comes back along
+//! the one direction the material may send the ray on (a mirror's reflection), to a fixed depth.
+//! A ray that hits nothing sees the background. There is no indirect diffuse light: that is what
+//! distribution ray tracing adds.
+
+use glam::Vec3;
+
+use crate::accel::Geometry;
+use crate::geometry::{Hit, Ray, spawn_ray, spawn_ray_to};
+use crate::light::{Background, Light};
+use crate::material::Material;
+use crate::render::Integrator;
+use crate::rng::StreamRng;
+
+/// The Whitted integrator over a scene of materials `M` and lights `L`.
+///
+/// Generic rather than `dyn`: materials and lights are matched or called statically per ray,
+/// and a chapter extends the scene by choosing its own enums for `M` and `L`.
+///
+/// # Panics
+/// A hit on a shape whose material index is not below `materials.len()` panics; build the
+/// geometry with indices into `materials`.
+#[derive(Debug, Clone)]
+pub struct Whitted<M, L> {
+    /// The scene's shapes; each shape's material index points into `materials`.
+    pub geometry: Geometry,
+    /// The materials, by index.
+    pub materials: Vec<M>,
+    /// The lights sampled at every diffuse hit; empty costs nothing.
+    pub lights: Vec<L>,
+    /// What rays that leave the scene see.
+    pub background: Background,
+    /// How many times a path may continue after the camera ray's hit (mirror bounces). A path
+    /// that has reached it still gets its last surface's emission and direct light, but what
+    /// would come back along the next bounce counts as black; 0 means no reflections.
+    pub max_depth: u32,
+}
+
+impl<M: Material, L: Light> Whitted<M, L> {
+    /// The light reaching `hit` directly from every light, reflected toward `wo`: the sum over
+    /// lights of `f_r · L_i · cos θ / pdf` for the samples a shadow ray finds unblocked.
+    fn direct_light(
+        &self,
+        material: &M,
+        hit: &Hit,
+        wo: Vec3,
+        time: f32,
+        rng: &mut StreamRng,
+    ) -> Vec3 {
+        let mut sum = Vec3::ZERO;
+        for light in &self.lights {
+            let Some(sample) = light.sample_incident(hit.point, rng) else {
+                continue;
+            };
+            let cos_theta = sample.direction.dot(hit.shading_normal);
+            // A light behind the surface (by either normal) sends nothing to this side.
+            if cos_theta <= 0.0 || sample.direction.dot(hit.geometric_normal) <= 0.0 {
+                continue;
+            }
+            let brdf = material.brdf(hit, wo, sample.direction);
+            if brdf == Vec3::ZERO {
+                continue;
+            }
+            let shadow = spawn_ray_to(hit, sample.point).with_time(time);
+            if !self.geometry.occluded(&shadow) {
+                sum += brdf * sample.radiance * (cos_theta / sample.pdf);
+            }
+        }
+        sum
+    }
+}
+
+impl<M: Material, L: Light> Integrator for Whitted<M, L> {
+    fn radiance(&self, ray: &Ray, rng: &mut StreamRng) -> Vec3 {
+        let mut radiance = Vec3::ZERO;
+        let mut throughput = Vec3::ONE;
+        let mut ray = *ray;
+        let mut depth = 0;
+        loop {
+            let Some(hit) = self.geometry.intersect(&ray) else {
+                return radiance + throughput * self.background.radiance();
+            };
+            // A direction too short to normalise in f32 has no defined outgoing direction.
+            let Some(wo) = (-ray.direction).try_normalize() else {
+                return radiance;
+            };
+            let hit = hit.oriented_towards(wo);
+            let material = &self.materials[hit.material as usize];
+            let local =
+                material.emitted(&hit, wo) + self.direct_light(material, &hit, wo, ray.time, rng);
+            radiance += throughput * local;
+            if depth == self.max_depth {
+                return radiance;
+            }
+            let Some(scatter) = material.scatter(&hit, wo, rng) else {
+                return radiance;
+            };
+            throughput *= scatter.weight;
+            if throughput == Vec3::ZERO {
+                return radiance;
+            }
+            ray = spawn_ray(&hit, scatter.direction).with_time(ray.time);
+            depth += 1;
+        }
+    }
+}
