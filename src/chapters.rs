@@ -3,4 +3,8 @@
 use drt_common::chapter::Chapter;
 
 /// Every chapter of the workspace, in lecture order.
-pub const CHAPTERS: &[&dyn Chapter] = &[&ch01_random::Random, &ch02_sampling::Sampling];
+pub const CHAPTERS: &[&dyn Chapter] = &[
+    &ch01_random::Random,
+    &ch02_sampling::Sampling,
+    &ch03_antialiasing::AntiAliasing,
+];

@@ -24,6 +24,8 @@ enum Command {
     Random(ch01_random::Args),
     /// Chapter 02: sampling shapes, naive against uniform.
     Sampling(ch02_sampling::Args),
+    /// Chapter 03: anti-aliasing with pixel filters.
+    Antialiasing(ch03_antialiasing::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -51,6 +53,7 @@ fn main() -> std::process::ExitCode {
     drt_common::cli::exit_code(match cli.command {
         Command::Random(args) => ch01_random::run(args),
         Command::Sampling(args) => ch02_sampling::run(args),
+        Command::Antialiasing(args) => ch03_antialiasing::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Assignment(args) => assignment::run(args),

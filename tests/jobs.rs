@@ -16,7 +16,7 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 2] = ["ch01-random", "ch02-sampling"];
+const CHAPTERS: [&str; 3] = ["ch01-random", "ch02-sampling", "ch03-antialiasing"];
 
 #[test]
 fn gallery_writes_figures_for_every_chapter() {
@@ -30,8 +30,16 @@ fn gallery_writes_figures_for_every_chapter() {
             .collect();
         assert!(!figures.is_empty(), "{chapter} wrote no figure");
         for f in figures {
-            let text = std::fs::read_to_string(&f).unwrap();
-            assert!(text.starts_with("<svg"), "{} is not an SVG", f.display());
+            let bytes = std::fs::read(&f).unwrap();
+            match f.extension().and_then(|e| e.to_str()) {
+                Some("svg") => assert!(bytes.starts_with(b"<svg"), "{} is not an SVG", f.display()),
+                Some("png") => assert!(
+                    bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
+                    "{} is not a PNG",
+                    f.display()
+                ),
+                _ => panic!("{}: a figure is an SVG or a PNG", f.display()),
+            }
         }
     }
 }
@@ -93,6 +101,13 @@ fn report_writes_csv_plot_and_table_per_chapter() {
         assert!(
             sampling.iter().any(|s| s == name),
             "{name} missing: {sampling:?}"
+        );
+    }
+    let antialiasing = csv_strategies(&out.join("ch03-antialiasing.csv"));
+    for name in ["center", "uniform", "stratified", "halton"] {
+        assert!(
+            antialiasing.iter().any(|s| s == name),
+            "{name} missing: {antialiasing:?}"
         );
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
