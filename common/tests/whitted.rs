@@ -12,7 +12,7 @@ use drt_common::accel::{Geometry, GeometryBuilder};
 use drt_common::geometry::{Hit, Ray};
 use drt_common::glam::{Vec3, Vec3Swizzles};
 use drt_common::integrator::Whitted;
-use drt_common::light::{Background, PointLight};
+use drt_common::light::{Background, Light, PointLight};
 use drt_common::material::{
     Emissive, Lambertian, Material, Mirror, Scatter, WhittedMaterial, reflect,
 };
@@ -408,6 +408,54 @@ fn grazing_and_degenerate_rays_give_finite_non_negative_radiance() {
             "{ray:?} → {radiance}"
         );
     }
+}
+
+#[test]
+fn a_point_light_gives_the_inverse_square_and_draws_no_random_numbers() {
+    let light = point_light(Vec3::new(1.0, 2.0, 2.0));
+    let mut rng = stream_rng(SEED, &[11]);
+    let before = rng.clone();
+    let sample = light
+        .sample_incident(Vec3::ZERO, &mut rng)
+        .expect("a sample");
+    assert_eq!(rng, before, "the point light drew random numbers");
+    assert_eq!(sample.point, light.position());
+    assert!((sample.direction - Vec3::new(1.0, 2.0, 2.0) / 3.0).length() < F32_TOLERANCE);
+    assert!(relative_error(sample.radiance, INTENSITY / 9.0) < F32_TOLERANCE);
+    assert_eq!(sample.pdf, 1.0);
+    assert_eq!(light.sample_incident(light.position(), &mut rng), None);
+}
+
+/// A hit on the plane `y = 0` seen from above, with `shading_normal` as given.
+fn hit_with_shading_normal(shading_normal: Vec3) -> Hit {
+    Hit {
+        t: 1.0,
+        point: Vec3::ZERO,
+        geometric_normal: Vec3::Y,
+        shading_normal,
+        uv: Default::default(),
+        primitive: 0,
+        material: 0,
+    }
+}
+
+#[test]
+fn a_mirror_reflects_about_the_shading_normal_but_never_through_its_surface() {
+    let mirror = Mirror::new(Vec3::splat(0.5)).expect("a valid mirror");
+    let mut rng = stream_rng(SEED, &[12]);
+    let wo = Vec3::new(-0.6, 0.8, 0.0);
+    let flat = mirror.scatter(&hit_with_shading_normal(Vec3::Y), wo, &mut rng);
+    let flat = flat.expect("a reflection");
+    assert!((flat.direction - Vec3::new(0.6, 0.8, 0.0)).length() < F32_TOLERANCE);
+    assert_eq!(flat.weight, Vec3::splat(0.5));
+    // A shading normal tilted away from a grazing viewer sends the reflection below the plane.
+    let tilted = Vec3::new(0.5, 1.0, 0.0).normalize();
+    let grazing = Vec3::new(-1.0, 0.05, 0.0).normalize();
+    assert!(reflect(-grazing, tilted).y < 0.0);
+    assert_eq!(
+        mirror.scatter(&hit_with_shading_normal(tilted), grazing, &mut rng),
+        None
+    );
 }
 
 #[test]
