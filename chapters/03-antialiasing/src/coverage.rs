@@ -1,6 +1,7 @@
 //! Exact pixel coverage: the fraction of a square that a half-plane covers, by clipping the
 //! square against the half-plane's line (one step of Sutherland & Hodgman 1974) and taking the
-//! clipped polygon's area by the shoelace formula.
+//! clipped polygon's area by the shoelace formula; and the fraction that a disc covers, by the
+//! closed-form area of a disc within a rectangle.
 //!
 //! With the box filter over one pixel, a pixel's exact value is the fraction of it that a shape
 //! covers; so these are the reference values of the chapter's edge experiment. Computed in f64.
@@ -100,4 +101,46 @@ pub fn square_coverage(half_plane: &HalfPlane, min: DVec2, side: f64) -> f64 {
 #[must_use]
 pub fn pixel_coverage(half_plane: &HalfPlane, x: u32, y: u32) -> f64 {
     square_coverage(half_plane, DVec2::new(f64::from(x), f64::from(y)), 1.0)
+}
+
+/// The area of the disc of radius `radius` about the origin within `[0, a] × [0, b]`, for
+/// `a, b ≥ 0`: `a·b` when the corner lies inside, otherwise the rectangle up to where the circle
+/// crosses `y = b`, plus the circular segment beyond, `∫ √(R² − t²) dt`.
+#[must_use]
+fn disc_quadrant_area(radius: f64, a: f64, b: f64) -> f64 {
+    let (a, b) = (a.min(radius), b.min(radius));
+    if a * a + b * b <= radius * radius {
+        return a * b;
+    }
+    // ∫₀ᵗ √(R² − u²) du = (t·√(R² − t²) + R²·asin(t/R)) / 2.
+    let chord_integral = |t: f64| {
+        let t = t.min(radius);
+        (t * (radius * radius - t * t).max(0.0).sqrt() + radius * radius * (t / radius).asin())
+            / 2.0
+    };
+    let crossing = (radius * radius - b * b).max(0.0).sqrt();
+    b * crossing + chord_integral(a) - chord_integral(crossing)
+}
+
+/// The signed area of the disc about the origin within the rectangle spanned by the origin and
+/// `(x, y)`: negative when exactly one of them is; additive, so that rectangles follow by
+/// inclusion and exclusion of their corners.
+#[must_use]
+fn signed_corner_area(radius: f64, x: f64, y: f64) -> f64 {
+    (x.signum() * y.signum()) * disc_quadrant_area(radius, x.abs(), y.abs())
+}
+
+/// The fraction of the square `[min, min + side]²` that the disc of `radius` about `centre`
+/// covers, exactly, in `[0, 1]`. A radius of 0 covers nothing.
+#[must_use]
+pub fn disc_square_coverage(centre: DVec2, radius: f64, min: DVec2, side: f64) -> f64 {
+    if radius <= 0.0 {
+        return 0.0;
+    }
+    let (lo, hi) = (min - centre, min + DVec2::splat(side) - centre);
+    let area = signed_corner_area(radius, hi.x, hi.y)
+        - signed_corner_area(radius, lo.x, hi.y)
+        - signed_corner_area(radius, hi.x, lo.y)
+        + signed_corner_area(radius, lo.x, lo.y);
+    (area / (side * side)).clamp(0.0, 1.0)
 }

@@ -1,8 +1,11 @@
 //! Exact coverage of a pixel by a half-plane: 1/2 through the centre at any angle, symmetric
 //! cases, complements that sum to 1, and values checked against geometry by hand.
 
-use ch03_antialiasing::coverage::{HalfPlane, clip_square, pixel_coverage, polygon_area};
+use ch03_antialiasing::coverage::{
+    HalfPlane, clip_square, disc_square_coverage, pixel_coverage, polygon_area,
+};
 use glam::DVec2;
+use std::f64::consts::PI;
 
 const CENTRE: DVec2 = DVec2::new(3.5, 7.5);
 
@@ -72,4 +75,72 @@ fn coverage_matches_hand_computed_shapes() {
     let polygon = clip_square(&through_corner, DVec2::new(3.0, 7.0), 1.0);
     assert_eq!(polygon, [DVec2::new(3.0, 7.0)]);
     assert_eq!(polygon_area(&polygon), 0.0);
+}
+
+#[test]
+fn disc_coverage_matches_the_areas_of_simple_cases() {
+    let pixel = DVec2::new(3.0, 7.0);
+    // Wholly inside: πR².
+    let inside = disc_square_coverage(CENTRE, 0.3, pixel, 1.0);
+    assert!((inside - PI * 0.09).abs() < 1e-12, "{inside}");
+    // The inscribed disc: π/4.
+    let inscribed = disc_square_coverage(CENTRE, 0.5, pixel, 1.0);
+    assert!((inscribed - PI / 4.0).abs() < 1e-12, "{inscribed}");
+    // Centred on a corner: a quarter disc.
+    let quarter = disc_square_coverage(pixel, 0.8, pixel, 1.0);
+    assert!((quarter - PI * 0.64 / 4.0).abs() < 1e-12, "{quarter}");
+    // Large enough to cover the pixel, or far away, or of radius 0.
+    assert_eq!(disc_square_coverage(CENTRE, 0.75, pixel, 1.0), 1.0);
+    assert_eq!(
+        disc_square_coverage(DVec2::splat(50.0), 2.0, pixel, 1.0),
+        0.0
+    );
+    assert_eq!(disc_square_coverage(CENTRE, 0.0, pixel, 1.0), 0.0);
+    // Centred on an edge's midpoint with radius 1/2: half the inscribed disc.
+    let half = disc_square_coverage(DVec2::new(3.5, 7.0), 0.5, pixel, 1.0);
+    assert!((half - PI / 8.0).abs() < 1e-12, "{half}");
+}
+
+#[test]
+fn disc_coverage_over_a_grid_of_pixels_sums_to_the_disc_area() {
+    // A disc off the grid's symmetry, radius 3.3, over the 10 × 10 pixels around it.
+    let centre = DVec2::new(5.17, 4.91);
+    let radius = 3.3;
+    let mut total = 0.0;
+    for y in 0..10 {
+        for x in 0..10 {
+            let c =
+                disc_square_coverage(centre, radius, DVec2::new(f64::from(x), f64::from(y)), 1.0);
+            assert!((0.0..=1.0).contains(&c));
+            total += c;
+        }
+    }
+    assert!((total - PI * radius * radius).abs() < 1e-9, "{total}");
+}
+
+#[test]
+fn disc_coverage_agrees_with_a_fine_midpoint_count() {
+    // A disc cutting the pixel through two sides: count the cells of an n × n grid whose centres
+    // lie inside. Only cells that the circle crosses can be miscounted; its four monotone quarter
+    // arcs cross at most 2R/h + 1 cells each (h = 1/n), so the error is at most
+    // (8R·n + 4)/n² ≈ 2.8e-3 for R = 0.7, n = 2000.
+    let pixel = DVec2::new(3.0, 7.0);
+    let centre = DVec2::new(3.9, 8.2);
+    let radius = 0.7;
+    let n = 2000;
+    let mut inside = 0u64;
+    for j in 0..n {
+        for i in 0..n {
+            let p = pixel + (DVec2::new(f64::from(i), f64::from(j)) + 0.5) / f64::from(n);
+            if p.distance_squared(centre) <= radius * radius {
+                inside += 1;
+            }
+        }
+    }
+    let counted = inside as f64 / f64::from(n * n);
+    let exact = disc_square_coverage(centre, radius, pixel, 1.0);
+    assert!(
+        (counted - exact).abs() <= (8.0 * radius * f64::from(n) + 4.0) / f64::from(n * n),
+        "{counted} against {exact}"
+    );
 }
