@@ -2,7 +2,8 @@
 //! triangles in a unit cube: which traversal the renderer should default to.
 //!
 //! Rays start on a sphere around the cube and aim at random points inside it, so most of them
-//! hit; each batch is 2^20 rays, for the closest-hit and the occlusion query.
+//! hit; each batch is 2^17 rays, and ten batches (about 1.3M rays) make a measurement of the
+//! closest-hit and of the occlusion query. Quick settings: the whole bench takes about a minute.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -15,7 +16,7 @@ use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
 use drt_common::shapes::Triangle;
 
 const TRIANGLES: usize = 100_000;
-const RAYS: usize = 1 << 20;
+const RAYS: usize = 1 << 17;
 const SEED: u64 = 2013;
 
 fn random_point(rng: &mut StreamRng) -> Vec3 {
@@ -56,7 +57,7 @@ fn bench(c: &mut Criterion) {
         group
             .sample_size(10)
             .warm_up_time(Duration::from_millis(500));
-        group.measurement_time(Duration::from_secs(3));
+        group.measurement_time(Duration::from_secs(2));
         group.bench_function(format!("build {TRIANGLES} triangles"), |b| {
             b.iter_batched(
                 || scene.clone(),
@@ -66,7 +67,7 @@ fn bench(c: &mut Criterion) {
         });
         let geometry = scene.clone().build_with(layout);
         group.throughput(Throughput::Elements(RAYS as u64));
-        group.measurement_time(Duration::from_secs(8));
+        group.measurement_time(Duration::from_secs(5));
         group.bench_function("closest hit", |b| {
             b.iter(|| {
                 rays.iter()

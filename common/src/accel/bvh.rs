@@ -21,8 +21,9 @@ use crate::shapes::Primitive;
 /// Which of obvhs's trees a scene is traversed with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum BvhLayout {
-    /// The 8-wide compressed BVH, its nodes tested four at a time with SIMD; the faster on our
-    /// bench (see `benches/bvh.rs`), so the default.
+    /// The 8-wide compressed BVH, its nodes' children tested four at a time with SIMD: the
+    /// default, as it is the faster on `benches/bvh.rs` (100k triangles, one thread: about 2.5×
+    /// the BVH2's closest-hit and 2× its occlusion throughput, for 1.75× its build time).
     #[default]
     Cwbvh,
     /// The binary BVH.
