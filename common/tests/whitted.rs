@@ -489,3 +489,62 @@ fn bad_colours_and_positions_are_refused() {
         .to_string();
     assert!(message.contains("albedo"), "{message}");
 }
+
+/// A small room with every material: a grey floor and back wall, a mirror ball, a red ball, an
+/// emitting panel and two point lights.
+fn room() -> Whitted<WhittedMaterial, PointLight> {
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    builder.push_plane(plane(Vec3::new(0.0, 0.0, -3.0), Vec3::Z), 0);
+    builder.push(
+        Sphere::new(Vec3::new(-0.6, 0.5, -1.0), 0.5).expect("a sphere"),
+        1,
+    );
+    builder.push(
+        Sphere::new(Vec3::new(0.7, 0.4, -0.8), 0.4).expect("a sphere"),
+        2,
+    );
+    let panel = Parallelogram::new(
+        Vec3::new(-0.5, 1.2, -2.99),
+        Vec3::new(0.5, 1.2, -2.99),
+        Vec3::new(-0.5, 1.8, -2.99),
+    );
+    builder.push(panel.expect("a panel"), 3);
+    let materials = vec![
+        lambertian(Vec3::splat(0.6)),
+        mirror(Vec3::splat(0.9)),
+        lambertian(Vec3::new(0.8, 0.1, 0.1)),
+        emissive(Vec3::splat(2.0)),
+    ];
+    let lights = vec![
+        point_light(Vec3::new(0.0, 2.5, 0.5)),
+        point_light(Vec3::new(-1.5, 1.0, 1.0)),
+    ];
+    Whitted {
+        background: Background::constant(Vec3::new(0.1, 0.2, 0.3)).expect("a background"),
+        ..whitted(builder.build(), materials, lights, 4)
+    }
+}
+
+#[test]
+fn a_room_with_every_material_keeps_its_image() {
+    let (width, height) = (16, 10);
+    let scene = room();
+    let origin = Vec3::new(0.0, 1.0, 3.0);
+    let rows: Vec<String> = (0..height)
+        .map(|y| {
+            let row: Vec<String> = (0..width)
+                .map(|x| {
+                    let px = 2.0 * (x as f32 + 0.5) / width as f32 - 1.0;
+                    let py = 1.0 - 2.0 * (y as f32 + 0.5) / height as f32;
+                    let ray = Ray::new(origin, Vec3::new(0.6 * px, 0.4 * py - 0.1, -1.0));
+                    let mut rng = stream_rng(SEED, &[13, x, y]);
+                    let radiance = scene.radiance(&ray, &mut rng);
+                    format!("{:.3}", radiance.element_sum() / 3.0)
+                })
+                .collect();
+            row.join(" ")
+        })
+        .collect();
+    insta::assert_snapshot!(rows.join("\n"));
+}
