@@ -17,6 +17,7 @@ use glam::{UVec2, Vec2};
 ///
 /// `base` must be at least 2. The result lies in `[0, 1)`, clamped below 1.
 #[must_use]
+#[inline]
 pub fn radical_inverse(base: u32, index: u32) -> f32 {
     // SOLUTION: peel the digits off with % base and / base; each one goes one place further
     // right: accumulate reversed = reversed·base + digit and inv_base_n *= 1/base, then return
@@ -37,6 +38,7 @@ pub fn radical_inverse(base: u32, index: u32) -> f32 {
 // ANCHOR: halton
 /// Halton point `index` in bases (2, 3), rotated by `shift ∈ [0, 1)²` modulo 1.
 #[must_use]
+#[inline]
 pub fn sample_halton_rotated(index: u32, shift: Vec2) -> Vec2 {
     // SOLUTION: the point is (radical_inverse(2, index), radical_inverse(3, index)); add shift
     // and wrap each coordinate by subtracting 1 when it reaches 1 (not fract(), whose result can
