@@ -164,6 +164,14 @@ mod tests {
         let ray = Ray::new(Vec3::new(0.0, 0.0, 1e4), -Vec3::Z);
         let t = s.intersect(&ray).expect("a hit").t;
         assert_eq!(t, 1e4 - 0.01);
+        // The textbook (−b − √(b² − 4ac)) / 2a rounds the discriminant to 0 and t to 1e4, ten
+        // float spacings off.
+        let (b, c) = (
+            2.0 * ray.origin.dot(ray.direction),
+            ray.origin.length_squared() - 1e-4,
+        );
+        let textbook = (-b - (b * b - 4.0 * c).max(0.0).sqrt()) / 2.0;
+        assert_eq!(textbook, 1e4);
     }
 
     #[test]
