@@ -98,3 +98,46 @@ fn occlusion_agrees_with_brute_force_on_bounded_rays() {
         );
     }
 }
+
+/// Axis-parallel rays on a grid that includes the faces' edges, through a stack of axis-aligned
+/// unit squares: the case where a ray runs along the faces of the primitives' boxes.
+#[test]
+fn axis_parallel_rays_along_box_faces_agree_with_brute_force() {
+    for layout in [BvhLayout::Cwbvh, BvhLayout::Bvh2] {
+        let mut builder = GeometryBuilder::new();
+        for i in 0..4 {
+            for j in 0..4 {
+                let corner = Vec3::new(i as f32, j as f32, (i + j) as f32 * 0.5);
+                let square = Parallelogram::new(corner, corner + Vec3::X, corner + Vec3::Y);
+                builder.push(square.expect("square"), 0);
+                let wall = Parallelogram::new(corner, corner + Vec3::Z, corner + Vec3::Y);
+                builder.push(wall.expect("wall"), 0);
+            }
+        }
+        let geometry = builder.build_with(layout);
+        let mut hits = 0;
+        for step in 0..=64 {
+            for nudge in [-1e-7, 0.0, 1e-7] {
+                let x = step as f32 / 16.0 + nudge;
+                for (origin, direction) in [
+                    (Vec3::new(x, 1.5, 20.0), -Vec3::Z),
+                    (Vec3::new(x, x, -20.0), Vec3::Z),
+                    (Vec3::new(-20.0, x, 1.25), Vec3::X),
+                    (Vec3::new(20.0, 2.5, x), -Vec3::X),
+                ] {
+                    let ray = Ray::new(origin, direction);
+                    let bvh = geometry.intersect(&ray);
+                    let brute = geometry.intersect_brute_force(&ray);
+                    assert_eq!(bvh.map(|h| h.t), brute.map(|h| h.t), "{ray:?}");
+                    // A ray along a shared edge meets both faces at the same t: either will do.
+                    if let Some(hit) = bvh {
+                        let same = &geometry.primitives()[hit.primitive as usize];
+                        assert_eq!(same.intersect(&ray).map(|c| c.t), Some(hit.t), "{ray:?}");
+                    }
+                    hits += usize::from(bvh.is_some());
+                }
+            }
+        }
+        assert!(hits > 300, "{layout:?}: {hits} hits");
+    }
+}

@@ -56,14 +56,30 @@ fn to_aabb(bounds: Bounds3) -> Aabb {
     Aabb::new(padded.min.into(), padded.max.into())
 }
 
+/// Below this magnitude a direction component gets the reciprocal `±1/TINY` instead of `1/d`.
+const TINY: f32 = 1e-30;
+
 /// obvhs's ray for ours: same origin, direction and range.
 ///
-/// Adding `+0.0` turns a direction component of `−0.0` (as in `-Vec3::Z`) into `+0.0`: obvhs's
-/// CWBVH node test takes the octant from `d < 0` but the slab from `1/d`, which disagree for
-/// `−0.0` and would lose every hit of such a ray.
+/// Two repairs of what obvhs would make of it. Adding `+0.0` turns a direction component of
+/// `−0.0` (as in `-Vec3::Z`) into `+0.0`: the CWBVH node test takes the octant from `d < 0` but
+/// the slab from `1/d`, which disagree for `−0.0` and would lose every hit of such a ray. And
+/// obvhs clamps `1/d` to `±1/f32::EPSILON` (about 8e6) for `|d| ≤ f32::EPSILON`, which makes a
+/// slab end too early for an axis-parallel ray whose origin lies within a micron of a box's face:
+/// the ray would leave the box at `t ≈ 8e6 · 1e-6` and miss what it hits further on. We clamp at
+/// `1/TINY = 1e30` instead, still finite (so no `0 · ∞ = NaN`) yet effectively unbounded.
 fn to_obvhs(ray: &Ray) -> obvhs::ray::Ray {
     let direction = ray.direction + glam::Vec3::ZERO;
-    obvhs::ray::Ray::new(ray.origin.into(), direction.into(), 0.0, ray.t_max)
+    let mut traversed = obvhs::ray::Ray::new(ray.origin.into(), direction.into(), 0.0, ray.t_max);
+    let reciprocal = |d: f32| {
+        if d.abs() < TINY {
+            1.0f32.copysign(d) / TINY
+        } else {
+            1.0 / d
+        }
+    };
+    traversed.inv_direction = direction.to_array().map(reciprocal).into();
+    traversed
 }
 
 impl Bvh {

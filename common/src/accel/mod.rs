@@ -223,7 +223,7 @@ impl Geometry {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes::{Disc, Sphere};
+    use crate::shapes::{Disc, Sphere, Triangle};
     use glam::Vec3;
 
     fn scene(layout: BvhLayout) -> Geometry {
@@ -271,5 +271,23 @@ mod tests {
         }
         let empty = GeometryBuilder::new().build();
         assert!(empty.intersect(&Ray::new(Vec3::ZERO, Vec3::X)).is_none());
+    }
+
+    #[test]
+    fn an_axis_parallel_ray_just_inside_a_box_face_still_hits() {
+        let triangle = Triangle::new(Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0)).expect("tri");
+        for layout in [BvhLayout::Cwbvh, BvhLayout::Bvh2] {
+            let mut builder = GeometryBuilder::new();
+            builder.push(triangle, 0);
+            let geometry = builder.build_with(layout);
+            for height in [1.0, 10.0, 1e3] {
+                let ray = Ray::new(Vec3::new(1.0 - 1e-7, 0.5, height), -Vec3::Z);
+                assert!(geometry.intersect_brute_force(&ray).is_some());
+                assert!(
+                    geometry.intersect(&ray).is_some(),
+                    "{layout:?} from {height}"
+                );
+            }
+        }
     }
 }
