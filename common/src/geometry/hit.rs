@@ -36,7 +36,8 @@ pub struct Hit {
     /// The unit normal for shading, in the geometric normal's hemisphere.
     pub shading_normal: Vec3,
     /// The surface coordinates: barycentrics `(u, v)` of `p1`, `p2` for a triangle, the lecture's
-    /// `(u, v)` for a parallelogram, `(φ/2π, r/R)` for a disc, `(φ/2π, θ/π)` for a sphere.
+    /// `(u, v)` for a parallelogram, `(φ/2π, r/R)` for a disc, `(φ/2π, θ/π)` for a sphere, and
+    /// distances along the plane's own orthonormal pair for a plane.
     pub uv: Vec2,
     /// The index of the primitive in its scene ([`crate::accel::Geometry`] numbers them).
     pub primitive: u32,

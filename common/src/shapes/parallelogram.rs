@@ -135,6 +135,20 @@ mod tests {
     }
 
     #[test]
+    fn rays_through_the_diagonal_never_slip_between_the_halves() {
+        let p = Parallelogram::new(Vec3::new(0.1, 0.2, 0.3), Vec3::new(1.3, 0.1, -0.2), Vec3::Y)
+            .expect("a valid parallelogram");
+        let [_, p1, p2] = p.corners();
+        for i in 0..=1000 {
+            let target = p1 + (i as f32 / 1000.0) * (p2 - p1);
+            for origin in [Vec3::new(0.3, -0.4, 2.0), Vec3::new(-1.0, 2.0, -1.5)] {
+                let ray = Ray::new(origin, target - origin);
+                assert!(p.intersect(&ray).is_some(), "{ray:?}");
+            }
+        }
+    }
+
+    #[test]
     fn collinear_corners_are_refused() {
         assert!(Parallelogram::new(Vec3::ZERO, Vec3::X, -Vec3::X).is_err());
         assert!(Parallelogram::new(Vec3::ZERO, Vec3::INFINITY, Vec3::Y).is_err());
