@@ -1,7 +1,9 @@
 //! What every chapter of the distribution ray tracer stands on and that is not the lecture's
 //! subject: deterministic RNG streams, bits-to-float conversion, statistics, atomic output of
 //! images, plots and tables, the speed-against-error bookkeeping, the command-line conventions,
-//! and the renderer's interfaces and machinery: rays, cameras, pixel patterns and filters.
+//! and the renderer: rays and shapes, the BVH, robust ray offsets, the interfaces chapters
+//! implement (camera, pixel pattern, filter, film, material, light, integrator), the parallel
+//! deterministic render loop, the base Whitted integrator and scene files.
 //!
 //! Chapters extend this crate through its traits; they do not edit it for their own sake.
 
