@@ -22,7 +22,7 @@ use crate::shapes::Primitive;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum BvhLayout {
     /// The 8-wide compressed BVH, its nodes' children tested four at a time with SIMD: the
-    /// default, as it is the faster on `benches/bvh.rs` (100k triangles, one thread: 2.5 to 3
+    /// default, as it is the faster on `benches/bvh.rs` (100k triangles, one thread: 2 to 3
     /// times the BVH2's rays per second, closest hit and occlusion alike, for about 1.5 times
     /// its build time).
     #[default]
