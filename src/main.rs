@@ -4,6 +4,7 @@
 mod assignment;
 mod chapters;
 mod gallery;
+mod render;
 mod report;
 
 use std::path::PathBuf;
@@ -44,6 +45,8 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Render a scene file (the newest chapter's format, chapter 03's for now) into an image.
+    Render(render::Args),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
 }
@@ -56,6 +59,7 @@ fn main() -> std::process::ExitCode {
         Command::Antialiasing(args) => ch03_antialiasing::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
+        Command::Render(args) => render::run(args),
         Command::Assignment(args) => assignment::run(args),
     })
 }

@@ -25,6 +25,7 @@ pub mod gallery;
 pub mod pattern;
 pub mod pinhole;
 pub mod scene;
+pub mod scene_file;
 
 pub use chapter::AntiAliasing;
 pub use cli::{Args, Command, run};

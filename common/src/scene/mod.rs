@@ -4,6 +4,11 @@
 //! `#[serde(deny_unknown_fields)]`, so a misspelt key is an error rather than silently
 //! ignored); this module only reads the text and places the errors.
 
+pub mod describe;
 mod file;
 
+pub use describe::{
+    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
+    ShapeDescription, build_geometry, build_lights,
+};
 pub use file::{SceneFileError, load_toml, parse_toml, relative_to};

@@ -1,0 +1,282 @@
+//! Chapter 03's scene files: a pinhole `[camera]`, a `[film]` (size, samples per pixel, pattern,
+//! filter, seed), and the sections `drt-common` describes: `[materials.NAME]`, `[[shapes]]`,
+//! `[[lights]]`, `[background]`, rendered by the Whitted integrator (Whitted 1980) through the
+//! chapter's pattern, filter and film.
+//!
+//! Every table denies unknown keys. [`load_scene`] builds everything it can before the render
+//! (camera, pattern, shapes, meshes, materials, lights), so a bad file fails at once with its
+//! file, line and column, never half-way through an image.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use clap::ValueEnum;
+use drt_common::cli::Progress;
+use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
+use drt_common::material::WhittedMaterial;
+use drt_common::output::LinearImage;
+use drt_common::render::{Film, RenderSettings, render};
+use drt_common::scene::describe::Triple;
+use drt_common::scene::{
+    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
+    SceneFileError, ShapeDescription, build_geometry, build_lights, parse_toml,
+};
+use glam::{UVec2, Vec3};
+use serde::{Deserialize, Deserializer};
+
+use crate::film::FilteredFilm;
+use crate::filter::FilterName;
+use crate::pattern::PatternName;
+use crate::pinhole::Pinhole;
+
+/// The seed of a scene whose film names none and that is not given one.
+pub const DEFAULT_SEED: u64 = 1;
+
+/// The mirror bounces of a scene without an `[integrator]` table.
+pub const DEFAULT_MAX_DEPTH: u32 = 5;
+
+/// The lecture's pinhole camera as a scene file describes it (see [`Pinhole::new`]).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraDescription {
+    /// The point of view `o`.
+    pub origin: Triple,
+    /// The focal vector `f`: the view direction, its length the focal length.
+    pub focal: Triple,
+    /// The up-vector `u` (not parallel to `f`).
+    pub up: Triple,
+    /// The horizontal field of view in degrees, in (0, 180).
+    pub fov: f32,
+}
+
+/// The film as a scene file describes it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FilmDescription {
+    /// The width in pixels, at least 1.
+    pub width: u32,
+    /// The height in pixels, at least 1.
+    pub height: u32,
+    /// Samples per pixel, at least 1 (a square for the stratified pattern).
+    pub spp: u32,
+    /// Where in each pixel the samples go, by its command-line name (`stratified`, …).
+    #[serde(deserialize_with = "by_name")]
+    pub pattern: PatternName,
+    /// How samples are weighted into pixels, by its command-line name (`box`, `mitchell`, …).
+    #[serde(deserialize_with = "by_name")]
+    pub filter: FilterName,
+    /// The seed of the pixels' streams; [`DEFAULT_SEED`] when absent.
+    pub seed: Option<u64>,
+}
+
+/// The integrator's settings as a scene file describes them.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorDescription {
+    /// How many mirror bounces a path may take after the camera ray's hit.
+    pub max_depth: u32,
+}
+
+/// A chapter 03 scene file, as written.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneDescription {
+    /// The camera.
+    pub camera: CameraDescription,
+    /// The film.
+    pub film: FilmDescription,
+    /// The integrator's settings; [`DEFAULT_MAX_DEPTH`] when absent.
+    pub integrator: Option<IntegratorDescription>,
+    /// The materials, by name.
+    #[serde(default)]
+    pub materials: BTreeMap<String, MaterialDescription>,
+    /// The shapes.
+    #[serde(default)]
+    pub shapes: Vec<ShapeDescription>,
+    /// The lights.
+    #[serde(default)]
+    pub lights: Vec<LightDescription>,
+    /// The background; black when absent.
+    pub background: Option<BackgroundDescription>,
+}
+
+/// A loaded scene: its camera and film as described, and the world built and ready to trace.
+#[derive(Debug, Clone)]
+pub struct Scene03 {
+    /// The camera.
+    pub camera: CameraDescription,
+    /// The film.
+    pub film: FilmDescription,
+    /// The shapes, materials, lights and background under the Whitted integrator.
+    pub world: Whitted<WhittedMaterial, PointLight>,
+}
+
+/// What the command line may change of a scene's film and render.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RenderOverrides {
+    /// Samples per pixel instead of the film's.
+    pub spp: Option<u32>,
+    /// The seed instead of the film's.
+    pub seed: Option<u64>,
+    /// The image size instead of the film's.
+    pub resolution: Option<UVec2>,
+    /// The number of render threads (the image does not depend on it); all cores when `None`.
+    pub threads: Option<usize>,
+}
+
+/// A [`ValueEnum`] read from its command-line name, with the names it could have been.
+fn by_name<'de, D: Deserializer<'de>, T: ValueEnum>(deserializer: D) -> Result<T, D::Error> {
+    let name = String::deserialize(deserializer)?;
+    T::from_str(&name, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value().map(|p| format!("`{}`", p.get_name())))
+            .collect();
+        serde::de::Error::custom(format!(
+            "unknown name `{name}`, expected one of {}",
+            names.join(", ")
+        ))
+    })
+}
+
+/// The error of the `film`'s key `key`.
+fn film_error(key: &'static str, message: String) -> DescriptionError {
+    DescriptionError {
+        item: "film".into(),
+        path: vec!["film".into()],
+        key: Some(key),
+        message,
+    }
+}
+
+/// The camera of `description` for an image of `resolution`.
+fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Result<Pinhole> {
+    Ok(Pinhole::new(
+        Vec3::from_array(description.origin),
+        Vec3::from_array(description.focal),
+        Vec3::from_array(description.up),
+        description.fov,
+        resolution,
+    )?)
+}
+
+impl SceneDescription {
+    /// Builds the scene; meshes are read from paths relative to `file`.
+    ///
+    /// # Errors
+    /// [`DescriptionError`] for an empty film, a pattern that refuses the samples per pixel, a
+    /// camera its constructor refuses, or any item of the common sections that cannot be built.
+    pub fn build(self, file: &Path) -> Result<Scene03, DescriptionError> {
+        let film = &self.film;
+        for (key, value) in [("width", film.width), ("height", film.height)] {
+            if value == 0 {
+                return Err(film_error(
+                    key,
+                    format!("the {key} must be at least 1 pixel"),
+                ));
+            }
+        }
+        film.pattern
+            .build(film.spp, DEFAULT_SEED)
+            .map_err(|e| film_error("spp", e.to_string()))?;
+        let resolution = UVec2::new(film.width, film.height);
+        pinhole(&self.camera, resolution).map_err(|e| DescriptionError {
+            item: "camera".into(),
+            path: vec!["camera".into()],
+            key: None,
+            message: e.to_string(),
+        })?;
+        let materials = MaterialTable::build(&self.materials)?;
+        let geometry = build_geometry(&self.shapes, &materials, file)?;
+        let background = match &self.background {
+            Some(b) => b.build()?,
+            None => drt_common::light::Background::BLACK,
+        };
+        let world = Whitted {
+            geometry,
+            materials: materials.into_materials(),
+            lights: build_lights(&self.lights)?,
+            background,
+            max_depth: self
+                .integrator
+                .as_ref()
+                .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth),
+        };
+        Ok(Scene03 {
+            camera: self.camera,
+            film: self.film,
+            world,
+        })
+    }
+}
+
+/// Parses and builds the scene in `text`, the contents of the scene file `file`.
+///
+/// # Errors
+/// [`SceneFileError::Invalid`] at the file, line and column of a syntax error, an unknown key, a
+/// wrong type, or an item that cannot be built.
+pub fn parse_scene(file: &Path, text: &str) -> Result<Scene03, SceneFileError> {
+    let description: SceneDescription = parse_toml(file, text)?;
+    description.build(file).map_err(|e| e.locate(file, text))
+}
+
+/// Reads, parses and builds the scene file at `path`.
+///
+/// # Errors
+/// When the file cannot be read, or as [`parse_scene`].
+pub fn load_scene(path: &Path) -> anyhow::Result<Scene03> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneFileError::Unreadable {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    Ok(parse_scene(path, &text)?)
+}
+
+impl Scene03 {
+    /// The image size after `overrides`.
+    #[must_use]
+    pub fn resolution(&self, overrides: &RenderOverrides) -> UVec2 {
+        overrides
+            .resolution
+            .unwrap_or(UVec2::new(self.film.width, self.film.height))
+    }
+}
+
+/// Renders `scene` with `overrides`, stepping `progress` once per tile. The image is a function
+/// of the scene, the overrides' size, samples and seed alone, whatever the thread count.
+///
+/// # Errors
+/// When an override is refused: an empty image, 0 samples per pixel (or a non-square count for
+/// the stratified pattern), 0 threads.
+pub fn render_scene(
+    scene: &Scene03,
+    overrides: &RenderOverrides,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
+    let resolution = scene.resolution(overrides);
+    let seed = overrides.seed.or(scene.film.seed).unwrap_or(DEFAULT_SEED);
+    let spp = overrides.spp.unwrap_or(scene.film.spp);
+    let camera = pinhole(&scene.camera, resolution)?;
+    let pattern = scene.film.pattern.build(spp, seed)?;
+    let mut film = FilteredFilm::new(resolution, scene.film.filter.build());
+    let mut settings = RenderSettings::new(seed);
+    if let Some(threads) = overrides.threads {
+        settings = settings.with_threads(threads);
+    }
+    let stats = render(
+        &camera,
+        &pattern,
+        &mut film,
+        &scene.world,
+        &settings,
+        progress,
+    )?;
+    anyhow::ensure!(
+        stats.non_finite == 0,
+        "{} of {} samples had a non-finite radiance",
+        stats.non_finite,
+        stats.samples
+    );
+    Ok(film.image())
+}

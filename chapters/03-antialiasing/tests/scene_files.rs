@@ -1,0 +1,259 @@
+//! The chapter's scene files: every shipped scene loads and renders to finite, non-negative
+//! pixels, identically on one and two threads; bad files are refused at their line and column.
+
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::pinhole::Pinhole;
+use ch03_antialiasing::scene_file::{
+    RenderOverrides, Scene03, load_scene, parse_scene, render_scene,
+};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use drt_common::shapes::Primitive;
+use glam::{UVec2, Vec2, Vec3};
+
+fn scenes_folder() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
+}
+
+/// Every `.toml` file of the scenes folder, sorted.
+fn shipped_scenes() -> Vec<PathBuf> {
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(scenes_folder())
+        .expect("the scenes folder exists")
+        .map(|e| e.expect("a readable entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    scenes.sort();
+    scenes
+}
+
+/// 16 × 12 pixels at 4 samples per pixel (a square, for the stratified pattern).
+fn tiny(threads: Option<usize>) -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(4),
+        seed: Some(5),
+        resolution: Some(UVec2::new(16, 12)),
+        threads,
+    }
+}
+
+fn render(scene: &Scene03, overrides: &RenderOverrides) -> LinearImage {
+    render_scene(scene, overrides, &Progress::hidden()).expect("the scene renders")
+}
+
+#[test]
+fn the_chapter_ships_the_edge_spheres_and_mesh_scenes() {
+    let names: Vec<String> = shipped_scenes()
+        .iter()
+        .filter_map(|p| p.file_stem()?.to_str().map(str::to_owned))
+        .collect();
+    assert_eq!(names, ["edge", "mesh", "spheres"]);
+}
+
+#[test]
+fn no_nan_or_inf_in_any_pixel_of_any_shipped_scene() {
+    for path in shipped_scenes() {
+        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let image = render(&scene, &tiny(None));
+        for (i, p) in image.pixels().iter().enumerate() {
+            assert!(
+                p.is_finite() && p.cmpge(Vec3::ZERO).all(),
+                "{}: pixel {i} is {p}",
+                path.display()
+            );
+        }
+        let lit = image
+            .pixels()
+            .iter()
+            .filter(|p| p.max_element() > 0.0)
+            .count();
+        assert!(lit > 0, "{}: the image is black", path.display());
+    }
+}
+
+#[test]
+fn shipped_scenes_render_bit_identically_on_one_and_two_threads() {
+    for path in shipped_scenes() {
+        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let one = render(&scene, &tiny(Some(1)));
+        let two = render(&scene, &tiny(Some(2)));
+        let bits = |image: &LinearImage| -> Vec<[u32; 3]> {
+            image
+                .pixels()
+                .iter()
+                .map(|p| p.to_array().map(f32::to_bits))
+                .collect()
+        };
+        assert_eq!(bits(&one), bits(&two), "{}", path.display());
+    }
+}
+
+#[test]
+fn the_mesh_scene_reads_its_obj_file_relative_to_the_scene() {
+    let scene = load_scene(&scenes_folder().join("mesh.toml")).expect("the mesh scene loads");
+    assert_eq!(
+        scene.world.geometry.primitives().len(),
+        20,
+        "an icosahedron's faces"
+    );
+    assert_eq!(scene.world.geometry.planes().len(), 1, "the floor");
+}
+
+/// Where `camera` sees the point `q`, in film pixels: the inverse of `d = f + p_x·s_x + p_y·s_y`
+/// (the screen axes are orthogonal to `f` and to each other).
+fn film_point(camera: &Pinhole, q: Vec3) -> Vec2 {
+    let d = q - camera.origin();
+    let on_focal_plane = d * (camera.focal().length_squared() / d.dot(camera.focal()));
+    let p = Vec2::new(
+        on_focal_plane.dot(camera.s_x()) / camera.s_x().length_squared(),
+        on_focal_plane.dot(camera.s_y()) / camera.s_y().length_squared(),
+    );
+    (p + 1.0) / 2.0 * camera.resolution().as_vec2()
+}
+
+#[test]
+fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
+    let scene = load_scene(&scenes_folder().join("edge.toml")).expect("the edge scene loads");
+    let overrides = tiny(None);
+    let image = render(&scene, &overrides);
+    let c = &scene.camera;
+    let camera = Pinhole::new(
+        Vec3::from_array(c.origin),
+        Vec3::from_array(c.focal),
+        Vec3::from_array(c.up),
+        c.fov,
+        scene.resolution(&overrides),
+    )
+    .expect("a valid camera");
+    // The first shape is the white parallelogram; its side p0 → p1 is the edge.
+    let Primitive::Parallelogram(white) = scene.world.geometry.primitives()[0] else {
+        panic!("the edge scene starts with a parallelogram");
+    };
+    let [p0, p1, p2] = white.corners().map(|q| film_point(&camera, q));
+    let side = |x: Vec2| (p1 - p0).perp_dot(x - p0);
+    let white_side = side(p2).signum();
+    let mut grey = 0;
+    for y in 0..image.height() {
+        for x in 0..image.width() {
+            let corners = [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(i, j)| UVec2::new(x + i, y + j));
+            // A small margin in pixels keeps corners on the edge out of the exact cases.
+            let sides = corners.map(|k| side(k.as_vec2()) * white_side);
+            let value = image.get(x, y);
+            if sides.iter().all(|&s| s > 1e-3) {
+                assert_eq!(value, Vec3::ONE, "pixel ({x}, {y}) lies on the white side");
+            } else if sides.iter().all(|&s| s < -1e-3) {
+                assert_eq!(value, Vec3::ZERO, "pixel ({x}, {y}) lies on the black side");
+            } else if value.x > 0.0 && value.x < 1.0 {
+                grey += 1;
+            }
+        }
+    }
+    assert!(
+        grey > 0,
+        "no pixel the edge crosses is grey: no anti-aliasing"
+    );
+}
+
+/// The mean RGB of each 4 × 4 block, to three decimals.
+fn block_means(image: &LinearImage) -> String {
+    let mut text = String::new();
+    for by in 0..image.height() / 4 {
+        let row: Vec<String> = (0..image.width() / 4)
+            .map(|bx| {
+                let sum: Vec3 = (0..16)
+                    .map(|i| image.get(bx * 4 + i % 4, by * 4 + i / 4))
+                    .sum();
+                let m = sum / 16.0;
+                format!("{:.3} {:.3} {:.3}", m.x, m.y, m.z)
+            })
+            .collect();
+        let _ = writeln!(text, "{}", row.join(" | "));
+    }
+    text
+}
+
+#[test]
+fn spheres_at_16_by_12() {
+    let scene = load_scene(&scenes_folder().join("spheres.toml")).expect("the scene loads");
+    insta::assert_snapshot!(block_means(&render(&scene, &tiny(None))));
+}
+
+/// A valid scene with one sphere, for breaking one line at a time (`[film]` is line 1, the
+/// sphere's `material` line 14).
+const SCENE: &str = r#"[film]
+width = 8
+height = 6
+spp = 4
+pattern = "stratified"
+filter = "tent"
+
+[materials.white]
+type = "lambertian"
+albedo = [0.5, 0.5, 0.5]
+
+[[shapes]]
+type = "sphere"
+centre = [0.0, 0.0, -3.0]
+material = "white"
+radius = 1.0
+
+[camera]
+origin = [0.0, 0.0, 0.0]
+focal = [0.0, 0.0, -1.0]
+up = [0.0, 1.0, 0.0]
+fov = 40.0
+"#;
+
+fn refused(from: &str, to: &str) -> String {
+    assert!(SCENE.contains(from), "{from:?} is not in the scene");
+    match parse_scene(Path::new("s.toml"), &SCENE.replacen(from, to, 1)) {
+        Ok(_) => panic!("{from:?} → {to:?} was accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn the_test_scene_is_valid() {
+    let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
+    assert_eq!(scene.world.max_depth, 5);
+    assert!(scene.world.lights.is_empty());
+}
+
+#[test]
+fn unknown_names_of_patterns_filters_and_materials_are_refused_where_written() {
+    let e = refused("\"tent\"", "\"triangle\"");
+    assert!(e.starts_with("s.toml:6:10: "), "{e}");
+    assert!(e.contains("`mitchell`"), "{e}");
+    let e = refused("material = \"white\"", "material = \"snow\"");
+    assert!(
+        e.starts_with("s.toml:15:12: shapes[0] (sphere): unknown material"),
+        "{e}"
+    );
+}
+
+#[test]
+fn unknown_keys_are_refused_in_every_table() {
+    for (from, to) in [
+        ("fov = 40.0", "fov = 40.0\nzoom = 2.0"),
+        ("spp = 4", "spp = 4\nsamples = 4"),
+        ("albedo", "colour = [0.1, 0.1, 0.1]\nalbedo"),
+        ("radius = 1.0", "radius = 1.0\nradus = 1.0"),
+        ("[camera]", "[lens]\nradius = 1.0\n\n[camera]"),
+    ] {
+        let e = refused(from, to);
+        assert!(e.contains("unknown"), "{to:?}: {e}");
+    }
+}
+
+#[test]
+fn a_non_square_stratified_count_is_refused_at_the_spp() {
+    let e = refused("spp = 4", "spp = 5");
+    assert!(e.starts_with("s.toml:4:7: film: stratified"), "{e}");
+}
+
+#[test]
+fn a_camera_looking_along_its_up_vector_is_refused() {
+    let e = refused("up = [0.0, 1.0, 0.0]", "up = [0.0, 0.0, -2.0]");
+    assert!(e.starts_with("s.toml:18:1: camera: "), "{e}");
+}

@@ -1,0 +1,119 @@
+//! Why a scene's description could not be built, and where in its file.
+
+use std::path::Path;
+
+use toml::de::{DeTable, DeValue};
+
+use crate::scene::SceneFileError;
+
+/// A described item could not be built: which item, which of its keys if one is to blame, and
+/// why.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{item}: {message}")]
+pub struct DescriptionError {
+    /// The item as the file names it: `shapes[2] (sphere)`, `materials.red`, `lights[0] (point)`.
+    pub item: String,
+    /// The path of the item in the file's tables: `["shapes", "2"]`, `["materials", "red"]`.
+    pub path: Vec<String>,
+    /// The key of the item that is at fault (`material`, `path`), if one is.
+    pub key: Option<&'static str>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl DescriptionError {
+    /// The error for item `item`, found at `path` in the file's tables.
+    pub(super) fn new(item: String, path: Vec<String>, message: String) -> Self {
+        Self {
+            item,
+            path,
+            key: None,
+            message,
+        }
+    }
+
+    /// The same error, blamed on the item's key `key`.
+    #[must_use]
+    pub(super) fn at_key(self, key: &'static str) -> Self {
+        Self {
+            key: Some(key),
+            ..self
+        }
+    }
+
+    /// The error as a [`SceneFileError`] at the line and column of the item (or its key) in
+    /// `text`, the contents of the scene file `file`; at 1:1 when the text does not hold the
+    /// item (it was built from another text).
+    #[must_use]
+    pub fn locate(&self, file: &Path, text: &str) -> SceneFileError {
+        let offset = span_start(text, &self.path, self.key).unwrap_or(0);
+        let (line, column) = line_and_column(text, offset);
+        SceneFileError::Invalid {
+            path: file.to_path_buf(),
+            line,
+            column,
+            message: self.to_string(),
+        }
+    }
+}
+
+/// The byte offset where the value at `path` (then `key`) starts in the TOML `text`.
+fn span_start(text: &str, path: &[String], key: Option<&str>) -> Option<usize> {
+    let root = DeTable::parse(text).ok()?;
+    let mut span = root.span();
+    let mut value: Option<&DeValue<'_>> = None;
+    for segment in path.iter().map(String::as_str).chain(key) {
+        let next = match value {
+            None => root.get_ref().get(segment)?,
+            Some(v) => match segment.parse::<usize>() {
+                Ok(index) if matches!(v, DeValue::Array(_)) => v.get(index)?,
+                _ => v.get(segment)?,
+            },
+        };
+        span = next.span();
+        value = Some(next.get_ref());
+    }
+    Some(span.start)
+}
+
+/// The line and column (both from 1, the column in characters) of byte `offset` in `text`.
+fn line_and_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = text.get(..offset.min(text.len())).unwrap_or(text);
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    (line, before[line_start..].chars().count() + 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = "[film]\nwidth = 1\n\n[materials.red]\ntype = \"lambertian\"\n\n[[shapes]]\nradius = 1\n\n\
+                        [[shapes]]\ntype = \"sphere\"\nmaterial = \"blue\"\n";
+
+    fn error(path: &[&str], key: Option<&'static str>) -> DescriptionError {
+        let e = DescriptionError::new(
+            "item".into(),
+            path.iter().map(|s| (*s).to_owned()).collect(),
+            "broken".into(),
+        );
+        match key {
+            Some(k) => e.at_key(k),
+            None => e,
+        }
+    }
+
+    #[test]
+    fn a_key_of_the_second_shape_is_found_at_its_line_and_column() {
+        let e = error(&["shapes", "1"], Some("material")).locate(Path::new("s.toml"), TEXT);
+        assert_eq!(e.to_string(), "s.toml:12:12: item: broken");
+    }
+
+    #[test]
+    fn a_named_table_is_found_and_a_missing_item_falls_back_to_the_start() {
+        let e = error(&["materials", "red"], None).locate(Path::new("s.toml"), TEXT);
+        assert!(e.to_string().starts_with("s.toml:4:"), "{e}");
+        let e = error(&["shapes", "7"], None).locate(Path::new("s.toml"), TEXT);
+        assert!(e.to_string().starts_with("s.toml:1:1: "), "{e}");
+    }
+}

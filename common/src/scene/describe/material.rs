@@ -1,0 +1,152 @@
+//! Named materials: `[materials.red] type = "lambertian", albedo = [0.8, 0.1, 0.1]`.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+use super::{DescriptionError, Triple, vec3};
+use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
+
+/// A material as a scene file describes it, tagged by `type`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum MaterialDescription {
+    /// An ideal diffuse surface reflecting the fraction `albedo` (each in `[0, 1]`).
+    Lambertian {
+        /// The reflected fraction per channel.
+        albedo: Triple,
+    },
+    /// A perfect mirror reflecting the fraction `reflectance` (each in `[0, 1]`).
+    Mirror {
+        /// The reflected fraction per channel.
+        reflectance: Triple,
+    },
+    /// A two-sided emitter of constant, non-negative `radiance`.
+    Emissive {
+        /// The emitted radiance per channel.
+        radiance: Triple,
+    },
+}
+
+impl MaterialDescription {
+    /// The `type` as the file writes it.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Lambertian { .. } => "lambertian",
+            Self::Mirror { .. } => "mirror",
+            Self::Emissive { .. } => "emissive",
+        }
+    }
+
+    /// The material.
+    ///
+    /// # Errors
+    /// The constructor's refusal (a reflectance outside `[0, 1]`, a negative radiance) as a
+    /// message without the item's name.
+    fn build(&self) -> Result<WhittedMaterial, String> {
+        let built = match *self {
+            Self::Lambertian { albedo } => Lambertian::new(vec3(albedo)).map(Into::into),
+            Self::Mirror { reflectance } => Mirror::new(vec3(reflectance)).map(Into::into),
+            Self::Emissive { radiance } => Emissive::new(vec3(radiance)).map(Into::into),
+        };
+        built.map_err(|e| e.to_string())
+    }
+}
+
+/// A scene's materials by index, with the names that shapes refer to them by.
+///
+/// The indices follow the names' sorted order, so they do not depend on how the file orders its
+/// tables.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MaterialTable {
+    materials: Vec<WhittedMaterial>,
+    names: Vec<String>,
+}
+
+impl MaterialTable {
+    /// Builds every material of `descriptions`.
+    ///
+    /// # Errors
+    /// [`DescriptionError`] naming the first material (`materials.NAME`) that its constructor
+    /// refuses.
+    pub fn build(
+        descriptions: &BTreeMap<String, MaterialDescription>,
+    ) -> Result<Self, DescriptionError> {
+        let mut table = Self::default();
+        for (name, description) in descriptions {
+            let material = description.build().map_err(|message| {
+                DescriptionError::new(
+                    format!("materials.{name} ({})", description.kind()),
+                    vec!["materials".into(), name.clone()],
+                    message,
+                )
+            })?;
+            table.materials.push(material);
+            table.names.push(name.clone());
+        }
+        Ok(table)
+    }
+
+    /// The index of the material called `name`.
+    #[must_use]
+    pub fn index(&self, name: &str) -> Option<u32> {
+        let i = self.names.binary_search_by(|n| n.as_str().cmp(name)).ok()?;
+        u32::try_from(i).ok()
+    }
+
+    /// The names, sorted (which is the order of the indices).
+    #[must_use]
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The materials by index, for the integrator.
+    #[must_use]
+    pub fn into_materials(self) -> Vec<WhittedMaterial> {
+        self.materials
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(entries: &[(&str, MaterialDescription)]) -> Result<MaterialTable, DescriptionError> {
+        let map = entries
+            .iter()
+            .map(|(n, d)| ((*n).to_owned(), d.clone()))
+            .collect();
+        MaterialTable::build(&map)
+    }
+
+    #[test]
+    fn names_index_in_sorted_order() {
+        let t = table(&[
+            (
+                "white",
+                MaterialDescription::Lambertian { albedo: [0.5; 3] },
+            ),
+            ("lamp", MaterialDescription::Emissive { radiance: [4.0; 3] }),
+        ])
+        .expect("valid materials");
+        assert_eq!((t.index("lamp"), t.index("white")), (Some(0), Some(1)));
+        assert_eq!(t.index("red"), None);
+    }
+
+    #[test]
+    fn an_albedo_above_one_is_an_error_naming_the_material() {
+        let e = table(&[(
+            "hot",
+            MaterialDescription::Lambertian {
+                albedo: [1.5, 0.0, 0.0],
+            },
+        )])
+        .unwrap_err();
+        assert!(
+            e.to_string().starts_with("materials.hot (lambertian): "),
+            "{e}"
+        );
+        assert_eq!(e.path, ["materials", "hot"]);
+    }
+}

@@ -1,0 +1,34 @@
+//! What a scene file may describe that `drt-common` knows how to build: named materials, shapes
+//! that refer to them by name (OBJ meshes by a path relative to the scene file), point lights
+//! and the background.
+//!
+//! The descriptions are plain serde types; a chapter's scene type holds the sections it uses,
+//! each with `#[serde(deny_unknown_fields)]`. Building checks what serde cannot: every
+//! constructor's refusal (a zero radius, collinear corners, an albedo above 1) and every
+//! reference (an unknown material, a missing or malformed OBJ file) becomes a
+//! [`DescriptionError`] that names the item, e.g. `shapes[2] (sphere): …`, and that
+//! [`DescriptionError::locate`] places at a line and column of the file.
+//!
+//! The materials and lights are those of the Whitted integrator (Whitted 1980, "An Improved
+//! Illumination Model for Shaded Display", CACM 23(6)).
+
+mod error;
+mod light;
+mod material;
+mod shape;
+
+pub use error::DescriptionError;
+pub use light::{BackgroundDescription, LightDescription, build_lights};
+pub use material::{MaterialDescription, MaterialTable};
+pub use shape::{ShapeDescription, build_geometry};
+
+use glam::Vec3;
+
+/// A colour or a point as a scene file writes it: three numbers, `[r, g, b]` or `[x, y, z]`.
+pub type Triple = [f32; 3];
+
+/// The vector of a [`Triple`].
+#[must_use]
+fn vec3(triple: Triple) -> Vec3 {
+    Vec3::from_array(triple)
+}

@@ -1,0 +1,275 @@
+//! Shapes (`[[shapes]] type = "sphere"`), each referring to a material by name.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::{DescriptionError, MaterialTable, Triple, vec3};
+use crate::accel::{Geometry, GeometryBuilder};
+use crate::scene::relative_to;
+use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
+
+/// A shape as a scene file describes it, tagged by `type`; `material` names an entry of the
+/// scene's `[materials]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum ShapeDescription {
+    /// A sphere of positive `radius`.
+    Sphere {
+        /// Its centre.
+        centre: Triple,
+        /// Its radius.
+        radius: f32,
+        /// The name of its material.
+        material: String,
+    },
+    /// The triangle `p0, p1, p2` (not collinear).
+    Triangle {
+        /// The first corner.
+        p0: Triple,
+        /// The second corner.
+        p1: Triple,
+        /// The third corner.
+        p2: Triple,
+        /// The name of its material.
+        material: String,
+    },
+    /// The lecture's parallelogram `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`, `u, v ∈ [0, 1]`.
+    Parallelogram {
+        /// The corner the two sides start from.
+        p0: Triple,
+        /// The end of the first side.
+        p1: Triple,
+        /// The end of the second side.
+        p2: Triple,
+        /// The name of its material.
+        material: String,
+    },
+    /// A disc of positive `radius` facing `normal` (non-zero).
+    Disc {
+        /// Its centre.
+        centre: Triple,
+        /// Its normal.
+        normal: Triple,
+        /// Its radius.
+        radius: f32,
+        /// The name of its material.
+        material: String,
+    },
+    /// The infinite plane through `point` facing `normal` (non-zero).
+    Plane {
+        /// A point of the plane.
+        point: Triple,
+        /// Its normal.
+        normal: Triple,
+        /// The name of its material.
+        material: String,
+    },
+    /// The triangles of a Wavefront OBJ file, `path` relative to the scene file.
+    Mesh {
+        /// The OBJ file.
+        path: PathBuf,
+        /// The name of its material.
+        material: String,
+    },
+}
+
+impl ShapeDescription {
+    /// The `type` as the file writes it.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Self::Sphere { .. } => "sphere",
+            Self::Triangle { .. } => "triangle",
+            Self::Parallelogram { .. } => "parallelogram",
+            Self::Disc { .. } => "disc",
+            Self::Plane { .. } => "plane",
+            Self::Mesh { .. } => "mesh",
+        }
+    }
+
+    /// The name of its material.
+    #[must_use]
+    pub fn material(&self) -> &str {
+        match self {
+            Self::Sphere { material, .. }
+            | Self::Triangle { material, .. }
+            | Self::Parallelogram { material, .. }
+            | Self::Disc { material, .. }
+            | Self::Plane { material, .. }
+            | Self::Mesh { material, .. } => material,
+        }
+    }
+
+    /// Adds the shape to `builder` with `material`; a mesh is read from its path relative to
+    /// `scene_file`.
+    ///
+    /// # Errors
+    /// The constructor's refusal or the OBJ reader's error, with the key to blame (`path` for a
+    /// mesh) when there is one.
+    fn add_to(
+        &self,
+        builder: &mut GeometryBuilder,
+        material: u32,
+        scene_file: &Path,
+    ) -> Result<(), (String, Option<&'static str>)> {
+        let shape_error = |e: crate::shapes::ShapeError| (e.to_string(), None);
+        match *self {
+            Self::Sphere { centre, radius, .. } => {
+                builder.push(
+                    Sphere::new(vec3(centre), radius).map_err(shape_error)?,
+                    material,
+                );
+            }
+            Self::Triangle { p0, p1, p2, .. } => {
+                let shape = Triangle::new(vec3(p0), vec3(p1), vec3(p2)).map_err(shape_error)?;
+                builder.push(shape, material);
+            }
+            Self::Parallelogram { p0, p1, p2, .. } => {
+                let shape =
+                    Parallelogram::new(vec3(p0), vec3(p1), vec3(p2)).map_err(shape_error)?;
+                builder.push(shape, material);
+            }
+            Self::Disc {
+                centre,
+                normal,
+                radius,
+                ..
+            } => {
+                let shape = Disc::new(vec3(centre), vec3(normal), radius).map_err(shape_error)?;
+                builder.push(shape, material);
+            }
+            Self::Plane { point, normal, .. } => {
+                let shape = Plane::new(vec3(point), vec3(normal)).map_err(shape_error)?;
+                builder.push_plane(shape, material);
+            }
+            Self::Mesh { ref path, .. } => {
+                let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
+                    .map_err(|e| (e.to_string(), Some("path")))?;
+                if mesh.triangles.is_empty() {
+                    let path = relative_to(scene_file, path);
+                    let message = format!("the mesh {} has no faces", path.display());
+                    return Err((message, Some("path")));
+                }
+                builder.push_mesh(&mesh, material).map_err(shape_error)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The geometry of `shapes`, each with its material's index in `materials`; meshes are read
+/// from paths relative to `scene_file`.
+///
+/// # Errors
+/// [`DescriptionError`] naming the first shape (`shapes[i] (type)`) whose material is not in
+/// `materials`, whose constructor refuses it, or whose mesh cannot be read.
+pub fn build_geometry(
+    shapes: &[ShapeDescription],
+    materials: &MaterialTable,
+    scene_file: &Path,
+) -> Result<Geometry, DescriptionError> {
+    let mut builder = GeometryBuilder::new();
+    for (i, shape) in shapes.iter().enumerate() {
+        let error = |message: String| {
+            DescriptionError::new(
+                format!("shapes[{i}] ({})", shape.kind()),
+                vec!["shapes".into(), i.to_string()],
+                message,
+            )
+        };
+        let Some(material) = materials.index(shape.material()) else {
+            let known = match materials.names() {
+                [] => "the scene defines no [materials]".to_owned(),
+                names => format!("the scene defines {}", names.join(", ")),
+            };
+            let message = format!("unknown material \"{}\"; {known}", shape.material());
+            return Err(error(message).at_key("material"));
+        };
+        shape
+            .add_to(&mut builder, material, scene_file)
+            .map_err(|(message, key)| match key {
+                Some(key) => error(message).at_key(key),
+                None => error(message),
+            })?;
+    }
+    Ok(builder.build())
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BTreeMap;
+
+    use super::*;
+    use crate::scene::describe::MaterialDescription;
+
+    fn materials() -> MaterialTable {
+        let mut map = BTreeMap::new();
+        map.insert(
+            "white".to_owned(),
+            MaterialDescription::Lambertian { albedo: [0.5; 3] },
+        );
+        MaterialTable::build(&map).expect("valid materials")
+    }
+
+    fn sphere(radius: f32, material: &str) -> ShapeDescription {
+        ShapeDescription::Sphere {
+            centre: [0.0; 3],
+            radius,
+            material: material.to_owned(),
+        }
+    }
+
+    #[test]
+    fn valid_shapes_build_in_order() {
+        let shapes = [
+            sphere(1.0, "white"),
+            ShapeDescription::Plane {
+                point: [0.0, -1.0, 0.0],
+                normal: [0.0, 1.0, 0.0],
+                material: "white".into(),
+            },
+        ];
+        let geometry =
+            build_geometry(&shapes, &materials(), Path::new("s.toml")).expect("valid shapes");
+        assert_eq!(
+            (geometry.primitives().len(), geometry.planes().len()),
+            (1, 1)
+        );
+    }
+
+    #[test]
+    fn a_zero_radius_is_an_error_naming_the_shape() {
+        let shapes = [sphere(1.0, "white"), sphere(0.0, "white")];
+        let e = build_geometry(&shapes, &materials(), Path::new("s.toml")).unwrap_err();
+        assert!(e.to_string().starts_with("shapes[1] (sphere): "), "{e}");
+        assert!(e.to_string().contains("radius"), "{e}");
+        assert_eq!(e.key, None);
+    }
+
+    #[test]
+    fn an_unknown_material_is_an_error_at_the_material_key() {
+        let e =
+            build_geometry(&[sphere(1.0, "whte")], &materials(), Path::new("s.toml")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "shapes[0] (sphere): unknown material \"whte\"; the scene defines white"
+        );
+        assert_eq!(e.key, Some("material"));
+    }
+
+    #[test]
+    fn a_missing_mesh_is_an_error_naming_the_resolved_path() {
+        let mesh = ShapeDescription::Mesh {
+            path: "meshes/none.obj".into(),
+            material: "white".into(),
+        };
+        let e = build_geometry(&[mesh], &materials(), Path::new("scenes/s.toml")).unwrap_err();
+        let resolved = Path::new("scenes").join("meshes").join("none.obj");
+        assert!(
+            e.to_string().contains(&resolved.display().to_string()),
+            "{e}"
+        );
+        assert_eq!(e.key, Some("path"));
+    }
+}
