@@ -32,6 +32,9 @@ pub fn run(out: &Path, quiet: bool) -> anyhow::Result<()> {
             experiment.description,
             efficiency_table(&experiment.measurements)
         );
+        if !experiment.notes.is_empty() {
+            let _ = write!(report, "\n{}\n", experiment.notes.trim_end());
+        }
     }
     progress.finish();
     write_text(&out.join("report.md"), &report)?;

@@ -41,4 +41,7 @@ pub struct Experiment {
     pub description: String,
     /// One row per (strategy, sample count).
     pub measurements: Vec<Measurement>,
+    /// Further Markdown printed after the tables (for example a chapter's performance figures);
+    /// empty for none.
+    pub notes: String,
 }

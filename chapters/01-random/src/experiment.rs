@@ -110,6 +110,7 @@ pub fn run(progress: &Progress) -> Experiment {
              between RANDU's planes, which RANDU's triples never leave."
         ),
         measurements,
+        notes: String::new(),
     }
 }
 

@@ -33,6 +33,7 @@ impl Chapter for Sampling {
         Ok(Experiment {
             description: experiment::description(&plan),
             measurements: experiment::measure(&plan, progress),
+            notes: String::new(),
         })
     }
 }

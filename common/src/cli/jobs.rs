@@ -15,7 +15,7 @@ use crate::experiment::{efficiency_table, write_experiment_files};
 /// A job that every chapter offers through [`Chapter`].
 #[derive(Debug, Clone, PartialEq, Eq, Subcommand)]
 pub enum ChapterJob {
-    /// Write the chapter's figures (SVG) into a folder.
+    /// Write the chapter's figures (SVG or PNG) into a folder.
     Figures {
         /// The folder for the figures (created if needed).
         #[arg(long)]

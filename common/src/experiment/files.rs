@@ -8,7 +8,7 @@ use crate::output::{LogLogPlot, OutputError, write_text};
 
 /// Writes `<dir>/<crate>.csv` (every measurement), `<dir>/<crate>.svg` (RMSE against seconds per
 /// estimate, one line per strategy, log–log) and `<dir>/<crate>.md` (the description, the
-/// efficiency table and every measurement), and returns their paths.
+/// efficiency table, every measurement and the experiment's notes), and returns their paths.
 ///
 /// # Errors
 /// When a file cannot be written.
@@ -35,12 +35,15 @@ pub fn write_experiment_files(
     let svg = dir.join(format!("{name}.svg"));
     plot.write_svg(&svg)?;
 
-    let page = format!(
+    let mut page = format!(
         "{}\n\n{}\n<details><summary>Every measurement</summary>\n\n{}\n</details>\n",
         experiment.description,
         efficiency_table(rows),
         markdown_table(rows)
     );
+    if !experiment.notes.is_empty() {
+        page = format!("{page}\n{}\n", experiment.notes.trim_end());
+    }
     let md = dir.join(format!("{name}.md"));
     write_text(&md, &page)?;
     Ok(vec![csv, svg, md])
