@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use drt_common::chapter::{Chapter, Experiment};
 use drt_common::cli::Progress;
 
+use crate::experiment::throughput::{self, ThroughputPlan};
 use crate::experiment::{self, Plan};
 use crate::gallery;
 
@@ -30,9 +31,12 @@ impl Chapter for AntiAliasing {
 
     fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
         let plan = Plan::default();
+        let measurements = experiment::measure(&plan, progress)?;
+        let throughput = throughput::measure(&ThroughputPlan::default(), progress)?;
         Ok(Experiment {
             description: experiment::description(&plan),
-            measurements: experiment::measure(&plan, progress)?,
+            measurements,
+            notes: throughput.markdown(),
         })
     }
 }

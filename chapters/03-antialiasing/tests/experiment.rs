@@ -79,6 +79,8 @@ fn measured_slopes_are_those_of_the_theory() {
         repetitions: 2,
         size: 32,
         spps: vec![4, 16, 64, 256],
+        filters: Vec::new(),
+        ..Plan::default()
     };
     let rows = measure(&plan, &Progress::hidden()).unwrap();
     let slope = |name: &str| {
