@@ -111,6 +111,7 @@ pub fn filtered_coverage(
     if total == 0.0 { 0.0 } else { covered / total }
 }
 
+// ANCHOR: crossed_cell
 /// `∫∫ kx(x)·ky(y)·χ(x, y)` over the cell `[x0, x1] × [y0, y1]` that the edge crosses.
 fn crossed_cell(
     half_plane: &HalfPlane,
@@ -149,6 +150,7 @@ fn crossed_cell(
         .map(|w| integrate(w[0], w[1], |x| kx(x) * inner(x)))
         .sum()
 }
+// ANCHOR_END: crossed_cell
 
 /// The converged image of the edge scene ([`crate::scene::edge_half_plane`]) under `filter`,
 /// row by row: [`filtered_coverage`] of every pixel.

@@ -13,6 +13,7 @@ use glam::{UVec2, Vec3};
 
 use crate::pinhole::{CameraError, Pinhole};
 
+// ANCHOR: terrain
 /// The terrain's height above the point `(x, z)` of `[−1, 1]²`: two crossed waves and a finer
 /// ripple, up to 0.2 high.
 #[must_use]
@@ -46,6 +47,7 @@ pub fn terrain_triangles(cells: u32) -> Result<Vec<Triangle>, ShapeError> {
     }
     Ok(triangles)
 }
+// ANCHOR_END: terrain
 
 /// The camera of the throughput scene: above the terrain's near edge, looking down at its
 /// centre, so the far edge and the sky beyond it show in the upper part of the image.
