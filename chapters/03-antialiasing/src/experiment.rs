@@ -96,7 +96,8 @@ pub fn render_seed(plan_seed: u64, pattern: PatternName, spp: u32, repetition: u
 }
 
 /// The seed of render `repetition` of `pattern` under `filter` at `spp` samples per pixel, for
-/// the filter rows: a stream apart from every [`render_seed`].
+/// the filter rows: `stream_rng(seed, [pattern, spp, repetition, 1 + filter])`, a stream apart
+/// from every [`render_seed`] (which has three keys).
 #[must_use]
 pub fn filter_render_seed(
     plan_seed: u64,
@@ -105,15 +106,12 @@ pub fn filter_render_seed(
     spp: u32,
     repetition: u64,
 ) -> u64 {
-    let index = |all: &[_], x| all.iter().position(|&p| p == x).unwrap_or(0) as u64;
+    // Fieldless enums: `as` gives the declaration order, the order of their `ALL` lists.
     let keys = [
-        index(&PatternName::ALL, pattern),
+        pattern as u64,
         u64::from(spp),
         repetition,
-        1 + FilterName::ALL
-            .iter()
-            .position(|&f| f == filter)
-            .unwrap_or(0) as u64,
+        1 + filter as u64,
     ];
     stream_rng(plan_seed, &keys).next_u64()
 }
