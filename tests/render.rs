@@ -140,7 +140,13 @@ fn an_unknown_key_is_an_error_not_ignored() {
     let dir = scene_with("spp = 1", "spp = 1\nsamples = 4");
     assert_refused(dir.path(), &[], &["scene.toml:11:1:", "samples"]);
     let dir = scene_with("radius = 1.0", "radius = 1.0\nradus = 2.0");
-    assert_refused(dir.path(), &[], &["scene.toml:", "radus"]);
+    assert_refused(
+        dir.path(),
+        &[],
+        &["scene.toml:22:1: shapes[0] (sphere)", "radus"],
+    );
+    let dir = scene_with("radius = 1.0", "normal = [0.0, 1.0, 0.0]");
+    assert_refused(dir.path(), &[], &["shapes[0] (sphere)", "no key `normal`"]);
 }
 
 #[test]
@@ -148,7 +154,17 @@ fn a_wrong_type_names_what_was_expected() {
     let dir = scene_with("width = 8", "width = \"eight\"");
     assert_refused(dir.path(), &[], &["scene.toml:8:9:", "u32"]);
     let dir = scene_with("radius = 1.0", "radius = [1.0]");
-    assert_refused(dir.path(), &[], &["scene.toml:", "f32"]);
+    assert_refused(
+        dir.path(),
+        &[],
+        &["scene.toml:21:10: shapes[0] (sphere)", "f32"],
+    );
+    let dir = scene_with("intensity = [5.0, 5.0, 5.0]", "intensity = \"bright\"");
+    assert_refused(
+        dir.path(),
+        &[],
+        &["scene.toml:27:13: lights[0] (point)", "array"],
+    );
 }
 
 #[test]

@@ -20,7 +20,7 @@ use drt_common::render::{Film, RenderSettings, render};
 use drt_common::scene::describe::Triple;
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    SceneFileError, ShapeDescription, build_geometry, build_lights, parse_toml,
+    SceneFileError, ShapeDescription, build_geometry, build_lights, name_the_item, parse_toml,
 };
 use glam::{UVec2, Vec3};
 use serde::{Deserialize, Deserializer};
@@ -215,9 +215,11 @@ impl SceneDescription {
 ///
 /// # Errors
 /// [`SceneFileError::Invalid`] at the file, line and column of a syntax error, an unknown key, a
-/// wrong type, or an item that cannot be built.
+/// wrong type, or an item that cannot be built; within a shape, light or material, the message
+/// names it first (`shapes[2] (sphere): …`).
 pub fn parse_scene(file: &Path, text: &str) -> Result<Scene03, SceneFileError> {
-    let description: SceneDescription = parse_toml(file, text)?;
+    let description: SceneDescription =
+        parse_toml(file, text).map_err(|e| name_the_item(e, text))?;
     description.build(file).map_err(|e| e.locate(file, text))
 }
 

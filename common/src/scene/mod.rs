@@ -9,6 +9,6 @@ mod file;
 
 pub use describe::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    ShapeDescription, build_geometry, build_lights,
+    ShapeDescription, build_geometry, build_lights, name_the_item,
 };
 pub use file::{SceneFileError, load_toml, parse_toml, relative_to};

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use crate::scene::SceneFileError;
@@ -57,6 +58,91 @@ impl DescriptionError {
     }
 }
 
+/// `error` with the item it lies in named first (`shapes[2] (sphere): …`), for the errors serde
+/// finds while reading the file (a wrong type, an unknown key), which know their line but not
+/// the item. Other errors, and errors outside the items, are returned as they are.
+#[must_use]
+pub fn name_the_item(error: SceneFileError, text: &str) -> SceneFileError {
+    let SceneFileError::Invalid {
+        path,
+        line,
+        column,
+        message,
+    } = error
+    else {
+        return error;
+    };
+    let message = match item_at(text, offset_of(text, line, column)) {
+        Some(item) => format!("{item}: {message}"),
+        None => message,
+    };
+    SceneFileError::Invalid {
+        path,
+        line,
+        column,
+        message,
+    }
+}
+
+/// The name of the shape, light or material whose text holds byte `offset`, with its `type`.
+fn item_at(text: &str, offset: usize) -> Option<String> {
+    let root = DeTable::parse(text).ok()?;
+    let named = |item: &DeValue<'_>, name: String| match item
+        .get("type")
+        .and_then(|t| t.get_ref().as_str())
+    {
+        Some(kind) => format!("{name} ({kind})"),
+        None => name,
+    };
+    // A table's span is its header; its text reaches to the end of its last value.
+    let holds = |item: &Spanned<DeValue<'_>>| {
+        let values = item.get_ref().as_table().into_iter().flatten();
+        let end = values
+            .map(|(_, v)| v.span().end)
+            .fold(item.span().end, usize::max);
+        (item.span().start..end).contains(&offset)
+    };
+    for section in ["shapes", "lights"] {
+        let items = root
+            .get_ref()
+            .get(section)
+            .and_then(|v| v.get_ref().as_array());
+        for (i, item) in items.into_iter().flatten().enumerate() {
+            if holds(item) {
+                return Some(named(item.get_ref(), format!("{section}[{i}]")));
+            }
+        }
+    }
+    let materials = root
+        .get_ref()
+        .get("materials")
+        .and_then(|v| v.get_ref().as_table());
+    for (name, item) in materials.into_iter().flatten() {
+        if holds(item) {
+            return Some(named(
+                item.get_ref(),
+                format!("materials.{}", name.get_ref()),
+            ));
+        }
+    }
+    None
+}
+
+/// The byte offset of `line` and `column` (both from 1, the column in characters) in `text`.
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let line_start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let rest = text.get(line_start..).unwrap_or("");
+    line_start
+        + rest
+            .char_indices()
+            .nth(column.saturating_sub(1))
+            .map_or(rest.len(), |(i, _)| i)
+}
+
 /// The byte offset where the value at `path` (then `key`) starts in the TOML `text`.
 fn span_start(text: &str, path: &[String], key: Option<&str>) -> Option<usize> {
     let root = DeTable::parse(text).ok()?;
@@ -100,6 +186,31 @@ mod tests {
         match key {
             Some(k) => e.at_key(k),
             None => e,
+        }
+    }
+
+    #[test]
+    fn serde_errors_inside_an_item_are_prefixed_with_its_name() {
+        let at = |line, column| {
+            let e = SceneFileError::Invalid {
+                path: "s.toml".into(),
+                line,
+                column,
+                message: "wrong".into(),
+            };
+            name_the_item(e, TEXT).to_string()
+        };
+        assert_eq!(at(12, 12), "s.toml:12:12: shapes[1] (sphere): wrong");
+        assert_eq!(at(8, 1), "s.toml:8:1: shapes[0]: wrong");
+        assert_eq!(at(5, 3), "s.toml:5:3: materials.red (lambertian): wrong");
+        assert_eq!(at(2, 1), "s.toml:2:1: wrong");
+    }
+
+    #[test]
+    fn offsets_and_lines_round_trip() {
+        for offset in 0..TEXT.len() {
+            let (line, column) = line_and_column(TEXT, offset);
+            assert_eq!(offset_of(TEXT, line, column), offset);
         }
     }
 

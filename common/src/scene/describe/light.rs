@@ -6,8 +6,10 @@ use super::{DescriptionError, Triple, vec3};
 use crate::light::{Background, PointLight};
 
 /// A light as a scene file describes it, tagged by `type`.
+///
+/// Read through [`LightFields`], so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(from = "LightFields")]
 pub enum LightDescription {
     /// A point light: hard shadows, irradiance `I·cos θ / r²`.
     Point {
@@ -16,6 +18,34 @@ pub enum LightDescription {
         /// Its radiant intensity `I` per channel (power per steradian), non-negative.
         intensity: Triple,
     },
+}
+
+/// The `type` of a light.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum LightKind {
+    Point,
+}
+
+/// Every key a light of any type may have: one type so far, so every key is required.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LightFields {
+    #[serde(rename = "type")]
+    kind: LightKind,
+    position: Triple,
+    intensity: Triple,
+}
+
+impl From<LightFields> for LightDescription {
+    fn from(f: LightFields) -> Self {
+        match f.kind {
+            LightKind::Point => Self::Point {
+                position: f.position,
+                intensity: f.intensity,
+            },
+        }
+    }
 }
 
 /// Builds every light of `descriptions`, in order.

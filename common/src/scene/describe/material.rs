@@ -4,12 +4,15 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
+use super::keys::{only, required};
 use super::{DescriptionError, Triple, vec3};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
 /// A material as a scene file describes it, tagged by `type`.
+///
+/// Read through [`MaterialFields`], so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(try_from = "MaterialFields")]
 pub enum MaterialDescription {
     /// An ideal diffuse surface reflecting the fraction `albedo` (each in `[0, 1]`).
     Lambertian {
@@ -26,6 +29,55 @@ pub enum MaterialDescription {
         /// The emitted radiance per channel.
         radiance: Triple,
     },
+}
+
+/// The `type` of a material.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum MaterialKind {
+    Lambertian,
+    Mirror,
+    Emissive,
+}
+
+/// Every key a material of any type may have (see the `keys` module).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MaterialFields {
+    #[serde(rename = "type")]
+    kind: MaterialKind,
+    albedo: Option<Triple>,
+    reflectance: Option<Triple>,
+    radiance: Option<Triple>,
+}
+
+impl TryFrom<MaterialFields> for MaterialDescription {
+    type Error = String;
+
+    fn try_from(f: MaterialFields) -> Result<Self, String> {
+        let present = [
+            ("albedo", f.albedo.is_some()),
+            ("reflectance", f.reflectance.is_some()),
+            ("radiance", f.radiance.is_some()),
+        ];
+        let (key, value) = match f.kind {
+            MaterialKind::Lambertian => ("albedo", f.albedo),
+            MaterialKind::Mirror => ("reflectance", f.reflectance),
+            MaterialKind::Emissive => ("radiance", f.radiance),
+        };
+        let name = match f.kind {
+            MaterialKind::Lambertian => "lambertian material",
+            MaterialKind::Mirror => "mirror",
+            MaterialKind::Emissive => "emissive material",
+        };
+        only(name, &[key], &present)?;
+        let value = required(name, key, value)?;
+        Ok(match f.kind {
+            MaterialKind::Lambertian => Self::Lambertian { albedo: value },
+            MaterialKind::Mirror => Self::Mirror { reflectance: value },
+            MaterialKind::Emissive => Self::Emissive { radiance: value },
+        })
+    }
 }
 
 impl MaterialDescription {

@@ -13,11 +13,12 @@
 //! Illumination Model for Shaded Display", CACM 23(6)).
 
 mod error;
+mod keys;
 mod light;
 mod material;
 mod shape;
 
-pub use error::DescriptionError;
+pub use error::{DescriptionError, name_the_item};
 pub use light::{BackgroundDescription, LightDescription, build_lights};
 pub use material::{MaterialDescription, MaterialTable};
 pub use shape::{ShapeDescription, build_geometry};

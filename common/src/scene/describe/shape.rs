@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use super::keys::{only, required};
 use super::{DescriptionError, MaterialTable, Triple, vec3};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::scene::relative_to;
@@ -11,8 +12,10 @@ use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
 
 /// A shape as a scene file describes it, tagged by `type`; `material` names an entry of the
 /// scene's `[materials]`.
+///
+/// Read through [`ShapeFields`], so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+#[serde(try_from = "ShapeFields")]
 pub enum ShapeDescription {
     /// A sphere of positive `radius`.
     Sphere {
@@ -74,17 +77,137 @@ pub enum ShapeDescription {
     },
 }
 
+/// The `type` of a shape.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum ShapeKind {
+    Sphere,
+    Triangle,
+    Parallelogram,
+    Disc,
+    Plane,
+    Mesh,
+}
+
+/// Every key a shape of any type may have (see the `keys` module).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShapeFields {
+    #[serde(rename = "type")]
+    kind: ShapeKind,
+    material: String,
+    centre: Option<Triple>,
+    radius: Option<f32>,
+    p0: Option<Triple>,
+    p1: Option<Triple>,
+    p2: Option<Triple>,
+    normal: Option<Triple>,
+    point: Option<Triple>,
+    path: Option<PathBuf>,
+}
+
+impl TryFrom<ShapeFields> for ShapeDescription {
+    type Error = String;
+
+    fn try_from(f: ShapeFields) -> Result<Self, String> {
+        let present = [
+            ("centre", f.centre.is_some()),
+            ("radius", f.radius.is_some()),
+            ("p0", f.p0.is_some()),
+            ("p1", f.p1.is_some()),
+            ("p2", f.p2.is_some()),
+            ("normal", f.normal.is_some()),
+            ("point", f.point.is_some()),
+            ("path", f.path.is_some()),
+        ];
+        let (kind, material) = (f.kind, f.material);
+        let name = Self::kind_name(kind);
+        let corners = |allowed: &[&str]| -> Result<[Triple; 3], String> {
+            only(name, allowed, &present)?;
+            Ok([
+                required(name, "p0", f.p0)?,
+                required(name, "p1", f.p1)?,
+                required(name, "p2", f.p2)?,
+            ])
+        };
+        Ok(match kind {
+            ShapeKind::Sphere => {
+                only(name, &["centre", "radius", "material"], &present)?;
+                Self::Sphere {
+                    centre: required(name, "centre", f.centre)?,
+                    radius: required(name, "radius", f.radius)?,
+                    material,
+                }
+            }
+            ShapeKind::Triangle => {
+                let [p0, p1, p2] = corners(&["p0", "p1", "p2", "material"])?;
+                Self::Triangle {
+                    p0,
+                    p1,
+                    p2,
+                    material,
+                }
+            }
+            ShapeKind::Parallelogram => {
+                let [p0, p1, p2] = corners(&["p0", "p1", "p2", "material"])?;
+                Self::Parallelogram {
+                    p0,
+                    p1,
+                    p2,
+                    material,
+                }
+            }
+            ShapeKind::Disc => {
+                only(name, &["centre", "normal", "radius", "material"], &present)?;
+                Self::Disc {
+                    centre: required(name, "centre", f.centre)?,
+                    normal: required(name, "normal", f.normal)?,
+                    radius: required(name, "radius", f.radius)?,
+                    material,
+                }
+            }
+            ShapeKind::Plane => {
+                only(name, &["point", "normal", "material"], &present)?;
+                Self::Plane {
+                    point: required(name, "point", f.point)?,
+                    normal: required(name, "normal", f.normal)?,
+                    material,
+                }
+            }
+            ShapeKind::Mesh => {
+                only(name, &["path", "material"], &present)?;
+                Self::Mesh {
+                    path: required(name, "path", f.path)?,
+                    material,
+                }
+            }
+        })
+    }
+}
+
 impl ShapeDescription {
     /// The `type` as the file writes it.
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        match self {
-            Self::Sphere { .. } => "sphere",
-            Self::Triangle { .. } => "triangle",
-            Self::Parallelogram { .. } => "parallelogram",
-            Self::Disc { .. } => "disc",
-            Self::Plane { .. } => "plane",
-            Self::Mesh { .. } => "mesh",
+        Self::kind_name(match self {
+            Self::Sphere { .. } => ShapeKind::Sphere,
+            Self::Triangle { .. } => ShapeKind::Triangle,
+            Self::Parallelogram { .. } => ShapeKind::Parallelogram,
+            Self::Disc { .. } => ShapeKind::Disc,
+            Self::Plane { .. } => ShapeKind::Plane,
+            Self::Mesh { .. } => ShapeKind::Mesh,
+        })
+    }
+
+    /// The name of `kind` as the file writes it.
+    fn kind_name(kind: ShapeKind) -> &'static str {
+        match kind {
+            ShapeKind::Sphere => "sphere",
+            ShapeKind::Triangle => "triangle",
+            ShapeKind::Parallelogram => "parallelogram",
+            ShapeKind::Disc => "disc",
+            ShapeKind::Plane => "plane",
+            ShapeKind::Mesh => "mesh",
         }
     }
 
@@ -218,6 +341,35 @@ mod tests {
             radius,
             material: material.to_owned(),
         }
+    }
+
+    #[derive(Debug, Deserialize)]
+    struct Shapes {
+        shapes: Vec<ShapeDescription>,
+    }
+
+    fn parse(text: &str) -> Result<Vec<ShapeDescription>, String> {
+        toml::from_str::<Shapes>(text)
+            .map(|s| s.shapes)
+            .map_err(|e| e.message().to_owned())
+    }
+
+    #[test]
+    fn each_type_reads_its_keys_and_refuses_the_others() {
+        let disc = "[[shapes]]\ntype = \"disc\"\ncentre = [0, 0, 0]\nnormal = [0, 0, 1]\n\
+                    material = \"m\"\n";
+        assert_eq!(
+            parse(&format!("{disc}radius = 2.0\n")),
+            Ok(vec![ShapeDescription::Disc {
+                centre: [0.0; 3],
+                normal: [0.0, 0.0, 1.0],
+                radius: 2.0,
+                material: "m".into(),
+            }])
+        );
+        assert_eq!(parse(disc), Err("a disc needs the key `radius`".into()));
+        let e = parse(&format!("{disc}radius = 2.0\np0 = [0, 0, 0]\n")).unwrap_err();
+        assert!(e.starts_with("a disc has no key `p0`"), "{e}");
     }
 
     #[test]
