@@ -253,6 +253,23 @@ fn a_non_square_stratified_count_is_refused_at_the_spp() {
 }
 
 #[test]
+fn zero_samples_in_the_file_or_the_overrides_are_refused() {
+    let e = refused("spp = 4", "spp = 0");
+    assert!(e.starts_with("s.toml:4:7: film: "), "{e}");
+    let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
+    for spp in [0, 2] {
+        let overrides = RenderOverrides {
+            spp: Some(spp),
+            ..RenderOverrides::default()
+        };
+        assert!(
+            render_scene(&scene, &overrides, &Progress::hidden()).is_err(),
+            "{spp}"
+        );
+    }
+}
+
+#[test]
 fn a_camera_looking_along_its_up_vector_is_refused() {
     let e = refused("up = [0.0, 1.0, 0.0]", "up = [0.0, 0.0, -2.0]");
     assert!(e.starts_with("s.toml:18:1: camera: "), "{e}");
