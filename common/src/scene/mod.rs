@@ -2,7 +2,8 @@
 //!
 //! Each chapter's scene types say what its scenes may hold (and derive `Deserialize` with
 //! `#[serde(deny_unknown_fields)]`, so a misspelt key is an error rather than silently
-//! ignored); this module only reads the text and places the errors.
+//! ignored); this module reads the text and places the errors, and [`describe`] holds the
+//! sections every chapter shares (materials, shapes, lights, background) and builds them.
 
 pub mod describe;
 mod file;

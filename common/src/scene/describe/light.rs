@@ -7,7 +7,7 @@ use crate::light::{Background, PointLight};
 
 /// A light as a scene file describes it, tagged by `type`.
 ///
-/// Read through [`LightFields`], so that every key keeps its position in the file.
+/// Read through a flat table of its keys, so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(from = "LightFields")]
 pub enum LightDescription {

@@ -10,7 +10,7 @@ use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
 /// A material as a scene file describes it, tagged by `type`.
 ///
-/// Read through [`MaterialFields`], so that every key keeps its position in the file.
+/// Read through a flat table of its keys, so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(try_from = "MaterialFields")]
 pub enum MaterialDescription {

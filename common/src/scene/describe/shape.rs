@@ -13,7 +13,7 @@ use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
 /// A shape as a scene file describes it, tagged by `type`; `material` names an entry of the
 /// scene's `[materials]`.
 ///
-/// Read through [`ShapeFields`], so that every key keeps its position in the file.
+/// Read through a flat table of its keys, so that every key keeps its position in the file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(try_from = "ShapeFields")]
 pub enum ShapeDescription {
