@@ -52,7 +52,16 @@ impl std::fmt::Debug for Bvh {
     }
 }
 
-fn to_aabb(bounds: Bounds3) -> Aabb {
+/// The parameters every tree of the workspace is built with: obvhs's PLOC at its medium setting.
+#[must_use]
+pub fn build_params() -> BvhBuildParams {
+    BvhBuildParams::medium_build()
+}
+
+/// obvhs's box for a primitive's bounds, padded by a few float spacings so that the box test
+/// stays conservative.
+#[must_use]
+pub fn obvhs_aabb(bounds: Bounds3) -> Aabb {
     let padded = bounds.padded();
     Aabb::new(padded.min.into(), padded.max.into())
 }
@@ -69,7 +78,8 @@ const TINY: f32 = 1e-30;
 /// slab end too early for an axis-parallel ray whose origin lies within a micron of a box's face:
 /// the ray would leave the box at `t ≈ 8e6 · 1e-6` and miss what it hits further on. We clamp at
 /// `1/TINY = 1e30` instead, still finite (so no `0 · ∞ = NaN`) yet effectively unbounded.
-fn to_obvhs(ray: &Ray) -> obvhs::ray::Ray {
+#[must_use]
+pub fn obvhs_ray(ray: &Ray) -> obvhs::ray::Ray {
     let direction = ray.direction + glam::Vec3::ZERO;
     let mut traversed = obvhs::ray::Ray::new(ray.origin.into(), direction.into(), 0.0, ray.t_max);
     let reciprocal = |d: f32| {
@@ -89,8 +99,8 @@ impl Bvh {
         if primitives.is_empty() {
             return Self::Empty;
         }
-        let boxes: Vec<Aabb> = primitives.iter().map(|p| to_aabb(p.bounds())).collect();
-        let params = BvhBuildParams::medium_build();
+        let boxes: Vec<Aabb> = primitives.iter().map(|p| obvhs_aabb(p.bounds())).collect();
+        let params = build_params();
         let mut build_time = Duration::ZERO;
         match layout {
             BvhLayout::Cwbvh => Self::Cwbvh(obvhs::cwbvh::builder::build_cwbvh(
@@ -128,12 +138,12 @@ impl Bvh {
         match self {
             Self::Empty => {}
             Self::Cwbvh(bvh) => {
-                bvh.ray_traverse(to_obvhs(ray), &mut record, |r, slot| {
+                bvh.ray_traverse(obvhs_ray(ray), &mut record, |r, slot| {
                     test(&bvh.primitive_indices, r, slot)
                 });
             }
             Self::Bvh2(bvh) => {
-                bvh.ray_traverse(to_obvhs(ray), &mut record, |r, slot| {
+                bvh.ray_traverse(obvhs_ray(ray), &mut record, |r, slot| {
                     test(&bvh.primitive_indices, r, slot)
                 });
             }
@@ -151,10 +161,10 @@ impl Bvh {
         match self {
             Self::Empty => false,
             Self::Cwbvh(bvh) => {
-                !bvh.ray_traverse_miss(to_obvhs(ray), |_, slot| test(&bvh.primitive_indices, slot))
+                !bvh.ray_traverse_miss(obvhs_ray(ray), |_, slot| test(&bvh.primitive_indices, slot))
             }
             Self::Bvh2(bvh) => {
-                !bvh.ray_traverse_miss(to_obvhs(ray), |_, slot| test(&bvh.primitive_indices, slot))
+                !bvh.ray_traverse_miss(obvhs_ray(ray), |_, slot| test(&bvh.primitive_indices, slot))
             }
         }
     }

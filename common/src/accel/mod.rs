@@ -8,7 +8,7 @@ mod bvh;
 
 use std::ops::Range;
 
-pub use bvh::BvhLayout;
+pub use bvh::{BvhLayout, build_params, obvhs_aabb, obvhs_ray};
 
 use bvh::Bvh;
 

@@ -6,6 +6,7 @@ use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use crate::scene::SceneFileError;
+use crate::scene::file::line_and_column;
 
 /// A described item could not be built: which item, which of its keys if one is to blame, and
 /// why.
@@ -160,14 +161,6 @@ fn span_start(text: &str, path: &[String], key: Option<&str>) -> Option<usize> {
         value = Some(next.get_ref());
     }
     Some(span.start)
-}
-
-/// The line and column (both from 1, the column in characters) of byte `offset` in `text`.
-fn line_and_column(text: &str, offset: usize) -> (usize, usize) {
-    let before = text.get(..offset.min(text.len())).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    (line, before[line_start..].chars().count() + 1)
 }
 
 #[cfg(test)]
