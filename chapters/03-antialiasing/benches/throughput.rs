@@ -10,13 +10,11 @@ use ch03_antialiasing::experiment::terrain::{
     ClosestHit, Shading, terrain_camera, terrain_geometry, terrain_triangles,
 };
 use ch03_antialiasing::experiment::throughput::{
-    THREADS, ThroughputPlan, box_film, centre_pattern, geometry_hits, primary_rays, raw_hits,
-    render_settings,
+    THREADS, ThroughputPlan, centre_pattern, geometry_hits, primary_rays, raw_hits,
+    render_box_image, render_settings,
 };
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use drt_common::accel::BvhLayout;
-use drt_common::cli::Progress;
-use drt_common::render::render;
 use glam::UVec2;
 
 const SIZE: u32 = 128;
@@ -55,17 +53,8 @@ fn throughput(c: &mut Criterion) {
         };
         group.bench_function(format!("renderer/{on}"), |b| {
             b.iter(|| {
-                let mut film = box_film(resolution);
-                render(
-                    &camera,
-                    &pattern,
-                    &mut film,
-                    &integrator,
-                    &settings,
-                    &Progress::hidden(),
-                )
-                .expect("valid settings");
-                film
+                render_box_image(&camera, &pattern, &integrator, &settings, resolution)
+                    .expect("valid settings")
             });
         });
         let pool = rayon::ThreadPoolBuilder::new()

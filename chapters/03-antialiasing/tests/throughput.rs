@@ -6,11 +6,10 @@ use ch03_antialiasing::experiment::terrain::{
     ClosestHit, Shading, terrain_camera, terrain_geometry, terrain_triangles,
 };
 use ch03_antialiasing::experiment::throughput::{
-    ThroughputPlan, box_film, centre_pattern, measure, primary_rays, render_settings,
+    ThroughputPlan, centre_pattern, measure, primary_rays, render_box_image, render_settings,
 };
 use drt_common::accel::BvhLayout;
 use drt_common::cli::Progress;
-use drt_common::render::{Film, render};
 use glam::UVec2;
 
 #[test]
@@ -25,17 +24,7 @@ fn renderer_and_raw_traversal_see_the_same_triangle_for_every_ray() {
         shading: Shading::PrimitiveId,
     };
     let settings = render_settings(2);
-    let mut film = box_film(resolution);
-    render(
-        &camera,
-        &pattern,
-        &mut film,
-        &integrator,
-        &settings,
-        &Progress::hidden(),
-    )
-    .unwrap();
-    let image = film.image();
+    let image = render_box_image(&camera, &pattern, &integrator, &settings, resolution).unwrap();
     let raw = RawTraversal::build(&triangles);
     let rays = primary_rays(&camera, &pattern, resolution, settings.seed);
     let (mut hits, mut misses) = (0, 0);

@@ -13,7 +13,8 @@ use drt_common::accel::{BvhLayout, Geometry};
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::cli::Progress;
 use drt_common::geometry::Ray;
-use drt_common::render::{Film, PixelPattern, RenderSettings, render};
+use drt_common::output::LinearImage;
+use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, render};
 use drt_common::rng::stream_rng;
 use glam::UVec2;
 use rayon::prelude::*;
@@ -163,16 +164,7 @@ pub fn measure(plan: &ThroughputPlan, progress: &Progress) -> anyhow::Result<Thr
     for (k, &threads) in THREADS.iter().enumerate() {
         let settings = render_settings(threads);
         let (seconds, image) = fastest(plan.runs, || {
-            let mut film = box_film(resolution);
-            render(
-                &camera,
-                &pattern,
-                &mut film,
-                &integrator,
-                &settings,
-                &Progress::hidden(),
-            )?;
-            Ok(film.image())
+            render_box_image(&camera, &pattern, &integrator, &settings, resolution)
         })?;
         renderer_seconds[k] = seconds;
         // A miss is black, a hit (n + 1)/2 is not; each pixel's rays are one ray repeated.
@@ -285,8 +277,25 @@ pub fn render_settings(threads: usize) -> RenderSettings {
     RenderSettings::new(SEED).with_threads(threads)
 }
 
-/// An empty box film of `resolution`, as the throughput renders use.
-#[must_use]
-pub fn box_film(resolution: UVec2) -> FilteredFilm<AnyFilter> {
-    FilteredFilm::new(resolution, AnyFilter::Box(BoxFilter::default()))
+/// One throughput render: `camera`, `pattern` and `integrator` into a box film of `resolution`.
+///
+/// # Errors
+/// When the settings are refused (an empty image, no threads).
+pub fn render_box_image(
+    camera: &impl Camera,
+    pattern: &impl PixelPattern,
+    integrator: &impl Integrator,
+    settings: &RenderSettings,
+    resolution: UVec2,
+) -> anyhow::Result<LinearImage> {
+    let mut film = FilteredFilm::new(resolution, AnyFilter::Box(BoxFilter::default()));
+    render(
+        camera,
+        pattern,
+        &mut film,
+        integrator,
+        settings,
+        &Progress::hidden(),
+    )?;
+    Ok(film.image())
 }
