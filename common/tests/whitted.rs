@@ -58,13 +58,8 @@ fn whitted<M: Material>(
     lights: Vec<PointLight>,
     max_depth: u32,
 ) -> Whitted<M, PointLight> {
-    Whitted {
-        geometry,
-        materials,
-        lights,
-        background: Background::BLACK,
-        max_depth,
-    }
+    Whitted::new(geometry, materials, lights, Background::BLACK, max_depth)
+        .expect("every material index has a material")
 }
 
 /// A uniformly random unit vector.
@@ -246,13 +241,14 @@ fn a_mirror_facing_nothing_reflects_the_background() {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     let background = Vec3::new(0.25, 0.5, 1.0);
-    let scene: Whitted<_, PointLight> = Whitted {
-        geometry: builder.build(),
-        materials: vec![mirror(Vec3::splat(0.5))],
-        lights: Vec::new(),
-        background: Background::constant(background).expect("a valid background"),
-        max_depth: 3,
-    };
+    let scene: Whitted<_, PointLight> = Whitted::new(
+        builder.build(),
+        vec![mirror(Vec3::splat(0.5))],
+        Vec::new(),
+        Background::constant(background).expect("a valid background"),
+        3,
+    )
+    .expect("the plane's material exists");
     let ray = Ray::new(Vec3::new(0.0, 1.0, -1.0), Vec3::new(0.0, -1.0, 1.0));
     let radiance = scene.radiance(&ray, &mut stream_rng(SEED, &[6]));
     assert_eq!(radiance, 0.5 * background);
@@ -520,10 +516,9 @@ fn room() -> Whitted<WhittedMaterial, PointLight> {
         point_light(Vec3::new(0.0, 2.5, 0.5)),
         point_light(Vec3::new(-1.5, 1.0, 1.0)),
     ];
-    Whitted {
-        background: Background::constant(Vec3::new(0.1, 0.2, 0.3)).expect("a background"),
-        ..whitted(builder.build(), materials, lights, 4)
-    }
+    let background = Background::constant(Vec3::new(0.1, 0.2, 0.3)).expect("a background");
+    Whitted::new(builder.build(), materials, lights, background, 4)
+        .expect("every material index has a material")
 }
 
 #[test]
@@ -547,4 +542,18 @@ fn a_room_with_every_material_keeps_its_image() {
         })
         .collect();
     insta::assert_snapshot!(rows.join("\n"));
+}
+
+#[test]
+fn a_shape_without_its_material_is_refused_at_construction() {
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    builder.push_plane(plane(Vec3::Y, Vec3::Y), 2);
+    let materials = vec![lambertian(Vec3::splat(0.5)), lambertian(Vec3::splat(0.5))];
+    let refused =
+        Whitted::<_, PointLight>::new(builder.build(), materials, Vec::new(), Background::BLACK, 1)
+            .unwrap_err();
+    assert_eq!(refused.needed, 2);
+    assert_eq!(refused.available, 2);
+    assert!(refused.to_string().contains("2 materials"), "{refused}");
 }

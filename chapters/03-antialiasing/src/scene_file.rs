@@ -193,16 +193,24 @@ impl SceneDescription {
             Some(b) => b.build()?,
             None => drt_common::light::Background::BLACK,
         };
-        let world = Whitted {
+        let max_depth = self
+            .integrator
+            .as_ref()
+            .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth);
+        let lights = build_lights(&self.lights)?;
+        let world = Whitted::new(
             geometry,
-            materials: materials.into_materials(),
-            lights: build_lights(&self.lights)?,
+            materials.into_materials(),
+            lights,
             background,
-            max_depth: self
-                .integrator
-                .as_ref()
-                .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth),
-        };
+            max_depth,
+        )
+        .map_err(|e| DescriptionError {
+            item: "materials".into(),
+            path: vec!["materials".into()],
+            key: None,
+            message: e.to_string(),
+        })?;
         Ok(Scene03 {
             camera: self.camera,
             film: self.film,

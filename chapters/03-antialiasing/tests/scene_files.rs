@@ -93,11 +93,11 @@ fn shipped_scenes_render_bit_identically_on_one_and_two_threads() {
 fn the_mesh_scene_reads_its_obj_file_relative_to_the_scene() {
     let scene = load_scene(&scenes_folder().join("mesh.toml")).expect("the mesh scene loads");
     assert_eq!(
-        scene.world.geometry.primitives().len(),
+        scene.world.geometry().primitives().len(),
         20,
         "an icosahedron's faces"
     );
-    assert_eq!(scene.world.geometry.planes().len(), 1, "the floor");
+    assert_eq!(scene.world.geometry().planes().len(), 1, "the floor");
 }
 
 /// Where `camera` sees the point `q`, in film pixels: the inverse of `d = f + p_x·s_x + p_y·s_y`
@@ -127,7 +127,7 @@ fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
     )
     .expect("a valid camera");
     // The first shape is the white parallelogram; its side p0 → p1 is the edge.
-    let Primitive::Parallelogram(white) = scene.world.geometry.primitives()[0] else {
+    let Primitive::Parallelogram(white) = scene.world.geometry().primitives()[0] else {
         panic!("the edge scene starts with a parallelogram");
     };
     let [p0, p1, p2] = white.corners().map(|q| film_point(&camera, q));
@@ -216,8 +216,8 @@ fn refused(from: &str, to: &str) -> String {
 #[test]
 fn the_test_scene_is_valid() {
     let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
-    assert_eq!(scene.world.max_depth, 5);
-    assert!(scene.world.lights.is_empty());
+    assert_eq!(scene.world.max_depth(), 5);
+    assert!(scene.world.lights().is_empty());
 }
 
 #[test]

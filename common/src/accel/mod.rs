@@ -138,6 +138,14 @@ impl Geometry {
         &self.planes
     }
 
+    /// One past the largest material index any shape was given (0 for an empty scene): a
+    /// material list must be at least this long to serve every hit.
+    #[must_use]
+    pub fn material_bound(&self) -> u32 {
+        let ids = self.ids.primitives.iter().chain(&self.ids.planes);
+        ids.map(|&(_, material)| material + 1).max().unwrap_or(0)
+    }
+
     /// The closest hit with `0 < t < ray.t_max`, through the BVH.
     ///
     /// A ray that is not finite, has a zero direction or an empty range hits nothing.

@@ -6,4 +6,4 @@
 
 mod whitted;
 
-pub use whitted::Whitted;
+pub use whitted::{MissingMaterial, Whitted};

@@ -19,25 +19,76 @@ use crate::rng::StreamRng;
 /// The Whitted integrator over a scene of materials `M` and lights `L`.
 ///
 /// Generic rather than `dyn`: materials and lights are matched or called statically per ray,
-/// and a chapter extends the scene by choosing its own enums for `M` and `L`.
-///
-/// # Panics
-/// A hit on a shape whose material index is not below `materials.len()` panics; build the
-/// geometry with indices into `materials`.
+/// and a chapter extends the scene by choosing its own enums for `M` and `L`. Built by
+/// [`Whitted::new`], which checks that every shape's material index has a material.
 #[derive(Debug, Clone)]
 pub struct Whitted<M, L> {
-    /// The scene's shapes; each shape's material index points into `materials`.
-    pub geometry: Geometry,
-    /// The materials, by index.
-    pub materials: Vec<M>,
-    /// The lights sampled at every diffuse hit; empty costs nothing.
-    pub lights: Vec<L>,
-    /// What rays that leave the scene see.
-    pub background: Background,
-    /// How many times a path may continue after the camera ray's hit (mirror bounces). A path
-    /// that has reached it still gets its last surface's emission and direct light, but what
-    /// would come back along the next bounce counts as black; 0 means no reflections.
-    pub max_depth: u32,
+    geometry: Geometry,
+    materials: Vec<M>,
+    lights: Vec<L>,
+    background: Background,
+    max_depth: u32,
+}
+
+/// A shape refers to a material the scene does not have.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("the shapes use material indices up to {needed}, but the scene has {available} materials")]
+pub struct MissingMaterial {
+    /// The largest material index a shape uses.
+    pub needed: u32,
+    /// How many materials there are.
+    pub available: usize,
+}
+
+impl<M, L> Whitted<M, L> {
+    /// The integrator over `geometry`, whose shapes' material indices point into `materials`,
+    /// lit by `lights` (empty costs nothing) in front of `background`. `max_depth` is how many
+    /// times a path may continue after the camera ray's hit (mirror bounces): a path that has
+    /// reached it still gets its last surface's emission and direct light, but what would come
+    /// back along the next bounce counts as black; 0 means no reflections.
+    ///
+    /// # Errors
+    /// [`MissingMaterial`] when a shape's material index is not below `materials.len()`.
+    pub fn new(
+        geometry: Geometry,
+        materials: Vec<M>,
+        lights: Vec<L>,
+        background: Background,
+        max_depth: u32,
+    ) -> Result<Self, MissingMaterial> {
+        let bound = geometry.material_bound();
+        if bound as usize > materials.len() {
+            return Err(MissingMaterial {
+                needed: bound - 1,
+                available: materials.len(),
+            });
+        }
+        Ok(Self {
+            geometry,
+            materials,
+            lights,
+            background,
+            max_depth,
+        })
+    }
+
+    /// The scene's shapes.
+    #[must_use]
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// The lights.
+    #[must_use]
+    pub fn lights(&self) -> &[L] {
+        &self.lights
+    }
+
+    /// How many bounces a path may take after the camera ray's hit.
+    #[must_use]
+    pub fn max_depth(&self) -> u32 {
+        self.max_depth
+    }
 }
 
 impl<M: Material, L: Light> Whitted<M, L> {
