@@ -6,7 +6,7 @@ use ch03_antialiasing::experiment::{
 };
 use ch03_antialiasing::pattern::PatternName;
 use drt_common::cli::Progress;
-use drt_common::stats::log_log_slope;
+use drt_common::experiment::convergence_slope;
 use glam::UVec2;
 
 /// The one-sided normal quantile of α = 0.001: the measured MSE, a sum over hundreds of
@@ -83,14 +83,7 @@ fn measured_slopes_are_those_of_the_theory() {
         ..Plan::default()
     };
     let rows = measure(&plan, &Progress::hidden()).unwrap();
-    let slope = |name: &str| {
-        let points: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|m| m.strategy == name)
-            .map(|m| (m.n as f64, m.rmse))
-            .collect();
-        log_log_slope(&points).unwrap()
-    };
+    let slope = |name: &str| convergence_slope(&rows, name).unwrap();
     // Uniform: −1/2; stratified: −3/4; the centre never moves (bias, not noise).
     assert!(
         (slope("uniform") + 0.5).abs() < 0.15,

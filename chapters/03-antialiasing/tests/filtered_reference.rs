@@ -10,7 +10,7 @@ use ch03_antialiasing::experiment::{Plan, edge_reference, measure};
 use ch03_antialiasing::filter::FilterName;
 use ch03_antialiasing::pattern::PatternName;
 use drt_common::cli::Progress;
-use drt_common::stats::log_log_slope;
+use drt_common::experiment::convergence_slope;
 use glam::{DVec2, UVec2};
 
 /// The kernels are evaluated in f32, so the quadratures of two regions meet at nodes whose
@@ -71,14 +71,7 @@ fn filter_rows_converge_to_their_references_at_the_patterns_rates() {
         ..Plan::default()
     };
     let rows = measure(&plan, &Progress::hidden()).unwrap();
-    let slope = |name: &str| {
-        let points: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|m| m.strategy == name)
-            .map(|m| (m.n as f64, m.rmse))
-            .collect();
-        log_log_slope(&points).unwrap()
-    };
+    let slope = |name: &str| convergence_slope(&rows, name).unwrap();
     for filter in ["tent", "mitchell", "lanczos"] {
         let uniform = slope(&format!("uniform+{filter}"));
         let stratified = slope(&format!("stratified+{filter}"));

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use crate::output::{CsvTable, OutputError};
-use crate::stats::efficiency;
+use crate::stats::{efficiency, log_log_slope};
 
 /// One strategy at one sample count.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,6 +36,19 @@ pub fn strategies(rows: &[Measurement]) -> Vec<&str> {
         }
     }
     names
+}
+
+/// The slope of log RMSE against log n over the rows of `strategy` (see
+/// [`crate::stats::log_log_slope`]): −1/2 for an unbiased Monte Carlo estimator, near 0 where
+/// bias sets an error floor. `None` with fewer than two usable rows.
+#[must_use]
+pub fn convergence_slope(rows: &[Measurement], strategy: &str) -> Option<f64> {
+    let points: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|m| m.strategy == strategy)
+        .map(|m| (m.n as f64, m.rmse))
+        .collect();
+    log_log_slope(&points)
 }
 
 /// Writes measurements as CSV with the header `strategy,n,seconds,rmse,efficiency`.

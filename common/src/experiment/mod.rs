@@ -10,6 +10,6 @@ mod table;
 mod timing;
 
 pub use files::write_experiment_files;
-pub use measurement::{Measurement, strategies, write_measurements_csv};
+pub use measurement::{Measurement, convergence_slope, strategies, write_measurements_csv};
 pub use table::{efficiency_table, markdown_table};
 pub use timing::{TimedEstimates, time_estimates};

@@ -2,8 +2,7 @@
 
 use std::fmt::Write;
 
-use super::{Measurement, strategies};
-use crate::stats::log_log_slope;
+use super::{Measurement, convergence_slope, strategies};
 
 /// Every measurement as a Markdown table: strategy, n, seconds, RMSE, efficiency.
 #[must_use]
@@ -45,12 +44,8 @@ pub fn efficiency_table(rows: &[Measurement]) -> String {
     );
     for name in strategies {
         let m = last(name);
-        let points: Vec<(f64, f64)> = rows
-            .iter()
-            .filter(|r| r.strategy == name)
-            .map(|r| (r.n as f64, r.rmse))
-            .collect();
-        let slope = log_log_slope(&points).map_or_else(|| "–".to_owned(), |s| format!("{s:.2}"));
+        let slope =
+            convergence_slope(rows, name).map_or_else(|| "–".to_owned(), |s| format!("{s:.2}"));
         let relative = if best > 0.0 && best.is_finite() {
             format!("{:.3}", m.efficiency() / best)
         } else {
