@@ -11,6 +11,7 @@ use ch03_antialiasing::scene_file::{RenderOverrides, load_scene, render_scene};
 use clap::Parser;
 use drt_common::cli::{Progress, ensure_folder};
 use drt_common::glam::UVec2;
+use drt_common::output::LinearImage;
 
 /// Render a scene file (in the newest chapter's format, chapter 03's for now) into an image.
 #[derive(Debug, Parser)]
@@ -30,7 +31,7 @@ pub struct Args {
     #[arg(long, requires = "width", value_parser = clap::value_parser!(u32).range(1..))]
     height: Option<u32>,
     /// The output image, `.png` (sRGB) or `.exr` (linear); `out/<scene file stem>.png` when
-    /// absent. Its folder must exist.
+    /// absent. Its folder must exist; it is checked before the render.
     #[arg(long)]
     out: Option<PathBuf>,
     /// Show no progress bar.
@@ -48,38 +49,18 @@ fn default_output(scene: &Path) -> anyhow::Result<PathBuf> {
     Ok(folder.join(stem).with_extension("png"))
 }
 
-/// Refuses, before any render, an output the image could not be written to: an extension other
-/// than `.png` or `.exr`, or a folder that does not exist.
-fn check_output(out: &Path) -> anyhow::Result<()> {
-    let extension = out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_lowercase);
-    anyhow::ensure!(
-        matches!(extension.as_deref(), Some("png" | "exr")),
-        "cannot write {}: unknown extension (expected .png or .exr)",
-        out.display()
-    );
-    let folder = out.parent().filter(|p| !p.as_os_str().is_empty());
-    if let Some(folder) = folder {
-        anyhow::ensure!(
-            folder.is_dir(),
-            "cannot write {}: the folder {} does not exist",
-            out.display(),
-            folder.display()
-        );
-    }
-    Ok(())
-}
-
 /// Renders the scene of `args` and writes its image.
+///
+/// Everything that could refuse is checked before the render starts: the scene, the overrides
+/// against the limits on work, and the output (its name, its folder, that the folder takes new
+/// files).
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let scene = load_scene(&args.scene)?;
     let out = match args.out {
         Some(out) => out,
         None => default_output(&args.scene)?,
     };
-    check_output(&out)?;
+    LinearImage::check_output(&out)?;
+    let scene = load_scene(&args.scene)?;
     let overrides = RenderOverrides {
         spp: args.spp,
         seed: args.seed,

@@ -157,13 +157,13 @@ fn a_wrong_type_names_what_was_expected() {
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:21:10: shapes[0] (sphere)", "f32"],
+        &["scene.toml:21:10: shapes[0] (sphere)", "expected a radius"],
     );
     let dir = scene_with("intensity = [5.0, 5.0, 5.0]", "intensity = \"bright\"");
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:27:13: lights[0] (point)", "array"],
+        &["scene.toml:27:13: lights[0] (point)", "expected three numbers"],
     );
 }
 
@@ -177,7 +177,7 @@ fn zero_or_negative_sizes_are_errors() {
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:18:", "shapes[0] (sphere)", "radius"],
+        &["scene.toml:21:10:", "shapes[0] (sphere)", "radius"],
     );
     let dir = scene_with("radius = 1.0", "radius = -1.0");
     assert_refused(dir.path(), &[], &["shapes[0] (sphere)", "radius"]);

@@ -5,6 +5,8 @@ use std::path::PathBuf;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 use drt_common::cli::ChapterJob;
+use drt_common::limits::{check_resolution, check_samples};
+use drt_common::output::LinearImage;
 use glam::UVec2;
 
 use crate::AntiAliasing;
@@ -63,8 +65,9 @@ pub enum Command {
 /// Runs the chapter's command line.
 ///
 /// # Errors
-/// When the settings are invalid (a non-square spp for the stratified pattern) or a file or
-/// folder cannot be written.
+/// When the settings are invalid (a non-square spp for the stratified pattern, an image or a
+/// sample count beyond the limits on work) or the output cannot be written; all checked before
+/// the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.command {
         Command::Render {
@@ -77,8 +80,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             height,
             out,
         } => {
-            let pattern = pattern.build(spp, seed)?;
             let resolution = UVec2::new(width, height);
+            check_resolution(resolution)?;
+            check_samples(resolution, spp)?;
+            LinearImage::check_output(&out)?;
+            let pattern = pattern.build(spp, seed)?;
             let image = render_scene(scene, resolution, &pattern, filter.build(), seed)?;
             image
                 .write(&out)

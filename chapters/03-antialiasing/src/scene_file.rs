@@ -14,15 +14,16 @@ use clap::ValueEnum;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
 use drt_common::light::PointLight;
+use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, RenderSettings, render};
-use drt_common::scene::describe::Triple;
+use drt_common::scene::describe::{Coordinates, Direction};
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
     SceneFileError, ShapeDescription, build_geometry, build_lights, name_the_item, parse_toml,
 };
-use glam::{UVec2, Vec3};
+use glam::UVec2;
 use serde::{Deserialize, Deserializer};
 
 use crate::film::FilteredFilm;
@@ -41,11 +42,11 @@ pub const DEFAULT_MAX_DEPTH: u32 = 5;
 #[serde(deny_unknown_fields)]
 pub struct CameraDescription {
     /// The point of view `o`.
-    pub origin: Triple,
+    pub origin: Coordinates,
     /// The focal vector `f`: the view direction, its length the focal length.
-    pub focal: Triple,
-    /// The up-vector `u` (not parallel to `f`).
-    pub up: Triple,
+    pub focal: Coordinates,
+    /// The up-vector `u` (not parallel to `f`; normalised as read).
+    pub up: Direction,
     /// The horizontal field of view in degrees, in (0, 180).
     pub fov: f32,
 }
@@ -54,11 +55,11 @@ pub struct CameraDescription {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FilmDescription {
-    /// The width in pixels, at least 1.
+    /// The width in pixels, at least 1 (at most `MAX_PIXELS` in all, see `drt_common::limits`).
     pub width: u32,
     /// The height in pixels, at least 1.
     pub height: u32,
-    /// Samples per pixel, at least 1 (a square for the stratified pattern).
+    /// Samples per pixel, from 1 to `MAX_SPP` (a square for the stratified pattern).
     pub spp: u32,
     /// Where in each pixel the samples go, by its command-line name (`stratified`, …).
     #[serde(deserialize_with = "by_name")]
@@ -74,7 +75,7 @@ pub struct FilmDescription {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegratorDescription {
-    /// How many mirror bounces a path may take after the camera ray's hit.
+    /// How many mirror bounces a path may take after the camera ray's hit, at most `MAX_DEPTH`.
     pub max_depth: u32,
 }
 
@@ -153,9 +154,9 @@ fn film_error(key: &'static str, message: String) -> DescriptionError {
 /// The camera of `description` for an image of `resolution`.
 fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Result<Pinhole> {
     Ok(Pinhole::new(
-        Vec3::from_array(description.origin),
-        Vec3::from_array(description.focal),
-        Vec3::from_array(description.up),
+        description.origin.vec3(),
+        description.focal.vec3(),
+        description.up.vec3(),
         description.fov,
         resolution,
     )?)
@@ -165,8 +166,9 @@ impl SceneDescription {
     /// Builds the scene; meshes are read from paths relative to `file`.
     ///
     /// # Errors
-    /// [`DescriptionError`] for an empty film, a pattern that refuses the samples per pixel, a
-    /// camera its constructor refuses, or any item of the common sections that cannot be built.
+    /// [`DescriptionError`] for an empty film or one beyond the limits on work, a pattern that
+    /// refuses the samples per pixel, a camera its constructor refuses, a depth beyond
+    /// `MAX_DEPTH`, or any item of the common sections that cannot be built.
     pub fn build(self, file: &Path) -> Result<Scene03, DescriptionError> {
         let film = &self.film;
         for (key, value) in [("width", film.width), ("height", film.height)] {
@@ -177,10 +179,12 @@ impl SceneDescription {
                 ));
             }
         }
+        let resolution = UVec2::new(film.width, film.height);
+        check_resolution(resolution).map_err(|e| film_error("width", e.to_string()))?;
+        check_samples(resolution, film.spp).map_err(|e| film_error("spp", e.to_string()))?;
         film.pattern
             .build(film.spp, DEFAULT_SEED)
             .map_err(|e| film_error("spp", e.to_string()))?;
-        let resolution = UVec2::new(film.width, film.height);
         pinhole(&self.camera, resolution).map_err(|e| DescriptionError {
             item: "camera".into(),
             path: vec!["camera".into()],
@@ -197,6 +201,12 @@ impl SceneDescription {
             .integrator
             .as_ref()
             .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth);
+        check_depth(max_depth).map_err(|e| DescriptionError {
+            item: "integrator".into(),
+            path: vec!["integrator".into()],
+            key: Some("max_depth"),
+            message: e.to_string(),
+        })?;
         let lights = build_lights(&self.lights)?;
         let world = Whitted::new(
             geometry,
@@ -236,10 +246,7 @@ pub fn parse_scene(file: &Path, text: &str) -> Result<Scene03, SceneFileError> {
 /// # Errors
 /// When the file cannot be read, or as [`parse_scene`].
 pub fn load_scene(path: &Path) -> anyhow::Result<Scene03> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneFileError::Unreadable {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let text = drt_common::input::read_text(path).map_err(SceneFileError::from)?;
     Ok(parse_scene(path, &text)?)
 }
 
@@ -257,7 +264,8 @@ impl Scene03 {
 /// of the scene, the overrides' size, samples and seed alone, whatever the thread count.
 ///
 /// # Errors
-/// When an override is refused: an empty image, 0 samples per pixel (or a non-square count for
+/// When an override is refused, before anything is allocated: an empty image or one beyond the
+/// limits on work, 0 samples per pixel or more than the limits allow (or a non-square count for
 /// the stratified pattern), 0 threads.
 pub fn render_scene(
     scene: &Scene03,
@@ -267,6 +275,8 @@ pub fn render_scene(
     let resolution = scene.resolution(overrides);
     let seed = overrides.seed.or(scene.film.seed).unwrap_or(DEFAULT_SEED);
     let spp = overrides.spp.unwrap_or(scene.film.spp);
+    check_resolution(resolution)?;
+    check_samples(resolution, spp)?;
     let camera = pinhole(&scene.camera, resolution)?;
     let pattern = scene.film.pattern.build(spp, seed)?;
     let mut film = FilteredFilm::new(resolution, scene.film.filter.build());

@@ -119,9 +119,9 @@ fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
     let image = render(&scene, &overrides);
     let c = &scene.camera;
     let camera = Pinhole::new(
-        Vec3::from_array(c.origin),
-        Vec3::from_array(c.focal),
-        Vec3::from_array(c.up),
+        c.origin.vec3(),
+        c.focal.vec3(),
+        c.up.vec3(),
         c.fov,
         scene.resolution(&overrides),
     )

@@ -12,7 +12,7 @@ pub use bvh::{BvhLayout, build_params, obvhs_aabb, obvhs_ray};
 
 use bvh::Bvh;
 
-use crate::geometry::{Hit, Intersection, Ray};
+use crate::geometry::{Bounds3, Hit, Intersection, Ray};
 use crate::shapes::{Plane, Primitive, ShapeError, TriangleMesh};
 
 /// Collects a scene's shapes and their material indices, then builds its [`Geometry`].
@@ -80,6 +80,14 @@ impl GeometryBuilder {
     #[must_use]
     pub fn primitives_len(&self) -> usize {
         self.primitives.len()
+    }
+
+    /// The box of the primitives added since the first `first` were, or `None` when there are
+    /// none (planes have no box).
+    #[must_use]
+    pub fn bounds_from(&self, first: usize) -> Option<Bounds3> {
+        let added = self.primitives.get(first..)?;
+        added.iter().map(Primitive::bounds).reduce(Bounds3::union)
     }
 
     /// The geometry, traversed with the default layout.

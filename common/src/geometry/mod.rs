@@ -8,8 +8,10 @@ mod bounds;
 mod hit;
 mod offset;
 mod ray;
+mod unit;
 
 pub use bounds::Bounds3;
 pub use hit::{Hit, Intersection};
 pub use offset::{SHADOW_EPSILON, offset_ray_origin, spawn_ray, spawn_ray_to};
 pub use ray::Ray;
+pub use unit::unit_vector;

@@ -6,7 +6,7 @@ use std::path::Path;
 use glam::Vec3;
 use image::{ImageFormat, Rgb32FImage, RgbImage};
 
-use super::{OutputError, write_atomically};
+use super::{OutputError, check_writable, write_atomically};
 
 /// An image of linear RGB radiance, row by row from the top.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,6 +77,16 @@ impl LinearImage {
         y as usize * self.width as usize + x as usize
     }
 
+    /// Checks, before the render that makes an image, that it could be written to `path`: a
+    /// `.png` or `.exr` name, in a folder that exists and takes new files, not a folder itself.
+    ///
+    /// # Errors
+    /// [`OutputError`] saying which.
+    pub fn check_output(path: &Path) -> Result<(), OutputError> {
+        format_of(path)?;
+        check_writable(path)
+    }
+
     /// Writes the image as `.png` (sRGB-encoded, 8 bits) or `.exr` (linear, 32-bit float),
     /// chosen by the extension, atomically.
     ///
@@ -84,16 +94,7 @@ impl LinearImage {
     /// When the extension is neither, a pixel is NaN or infinite (a bug upstream that must not
     /// be hidden by the encoder), or the file cannot be written.
     pub fn write(&self, path: &Path) -> Result<(), OutputError> {
-        let format = match path.extension().and_then(|e| e.to_str()) {
-            Some(e) if e.eq_ignore_ascii_case("png") => ImageFormat::Png,
-            Some(e) if e.eq_ignore_ascii_case("exr") => ImageFormat::OpenExr,
-            _ => {
-                return Err(OutputError::UnknownFormat {
-                    path: path.to_path_buf(),
-                    expected: ".png or .exr",
-                });
-            }
-        };
+        let format = format_of(path)?;
         if let Some(i) = self.pixels.iter().position(|p| !p.is_finite()) {
             return Err(OutputError::Encode {
                 path: path.to_path_buf(),
@@ -136,6 +137,18 @@ impl LinearImage {
             let p = self.get(x, y);
             image::Rgb([p.x, p.y, p.z])
         })
+    }
+}
+
+/// The format an image file's extension names: `.png` or `.exr`, in any case.
+fn format_of(path: &Path) -> Result<ImageFormat, OutputError> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if e.eq_ignore_ascii_case("png") => Ok(ImageFormat::Png),
+        Some(e) if e.eq_ignore_ascii_case("exr") => Ok(ImageFormat::OpenExr),
+        _ => Err(OutputError::UnknownFormat {
+            path: path.to_path_buf(),
+            expected: ".png or .exr",
+        }),
     }
 }
 

@@ -6,7 +6,7 @@ mod csv;
 mod image;
 mod plot;
 
-pub use atomic::{OutputError, write_atomically, write_text};
+pub use atomic::{OutputError, check_writable, write_atomically, write_text};
 pub use csv::CsvTable;
 pub use image::{LinearImage, linear_to_srgb};
 pub use plot::{LogLogPlot, ScatterPlot, Series};

@@ -4,6 +4,8 @@ use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 
+use crate::input::{TextError, read_text};
+
 /// Why a scene file could not be read: the file, and where in it, and what was expected.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum SceneFileError {
@@ -27,6 +29,27 @@ pub enum SceneFileError {
         /// What was wrong and what was expected.
         message: String,
     },
+}
+
+impl From<TextError> for SceneFileError {
+    fn from(error: TextError) -> Self {
+        match error {
+            TextError::Unreadable { path, message } => Self::Unreadable { path, message },
+            TextError::NotUtf8 {
+                path,
+                line,
+                column,
+                byte,
+            } => Self::Invalid {
+                path,
+                line,
+                column,
+                message: format!(
+                    "the byte {byte:#04x} is not valid UTF-8 (the file must be UTF-8 text)"
+                ),
+            },
+        }
+    }
 }
 
 /// The line and column (both from 1, the column in characters) of byte `offset` in `text`.
@@ -57,12 +80,9 @@ pub fn parse_toml<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, Sce
 ///
 /// # Errors
 /// [`SceneFileError::Unreadable`] when the file cannot be read, [`SceneFileError::Invalid`]
-/// when its contents do not parse.
+/// when it is not UTF-8 (at the first bad byte) or its contents do not parse.
 pub fn load_toml<T: DeserializeOwned>(path: &Path) -> Result<T, SceneFileError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneFileError::Unreadable {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let text = read_text(path)?;
     parse_toml(path, &text)
 }
 

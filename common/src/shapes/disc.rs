@@ -9,7 +9,7 @@ use std::f32::consts::TAU;
 use glam::{Vec2, Vec3};
 
 use super::error::{ShapeError, check_finite};
-use crate::geometry::{Bounds3, Hit, Intersection, Ray};
+use crate::geometry::{Bounds3, Hit, Intersection, Ray, unit_vector};
 
 /// A disc of centre `centre`, unit normal `normal` and radius `radius > 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,7 +20,8 @@ pub struct Disc {
 }
 
 impl Disc {
-    /// The disc around `centre` facing `normal` (normalised here) of `radius`.
+    /// The disc around `centre` facing `normal` (normalised here, whatever its length) of
+    /// `radius`.
     ///
     /// # Errors
     /// [`ShapeError`] when the radius is not positive, the normal is zero or an input is not
@@ -33,15 +34,14 @@ impl Disc {
                 what: "the radius",
             });
         }
-        if radius <= 0.0 || normal == Vec3::ZERO {
-            return Err(ShapeError::Degenerate {
-                shape: "disc",
-                why: "its radius is not positive or its normal is zero",
-            });
-        }
+        let normal = unit_vector(normal).filter(|_| radius > 0.0);
+        let normal = normal.ok_or(ShapeError::Degenerate {
+            shape: "disc",
+            why: "its radius is not positive or its normal is zero",
+        })?;
         Ok(Self {
             centre,
-            normal: normal.normalize(),
+            normal,
             radius,
         })
     }

@@ -39,3 +39,22 @@ pub(crate) fn check_finite(
         Err(ShapeError::NonFinite { shape, what })
     }
 }
+
+/// `Ok(())` when the corners `p0, p1, p2` span a plane whose normal f32 can compute: the edges'
+/// cross product is non-zero and its squared length is a normal, finite float (so
+/// `normalize` neither divides by zero nor by infinity). Collinear corners, and corners so close
+/// that the area is below about 1e-19, are degenerate.
+pub(crate) fn check_area(
+    shape: &'static str,
+    [p0, p1, p2]: [glam::Vec3; 3],
+) -> Result<(), ShapeError> {
+    let area_squared = (p1 - p0).cross(p2 - p0).length_squared();
+    if area_squared.is_normal() {
+        Ok(())
+    } else {
+        Err(ShapeError::Degenerate {
+            shape,
+            why: "its corners are collinear or too close to give a normal (zero area)",
+        })
+    }
+}

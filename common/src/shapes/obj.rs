@@ -2,26 +2,26 @@
 //!
 //! A small reader of our own rather than a crate, so that every malformed record is reported with
 //! its file and line. Faces may be written `v`, `v/vt`, `v/vt/vn` or `v//vn`, with 1-based or
-//! negative (relative) indices; texture coordinates, groups, smoothing groups and materials are
-//! read past. A face whose corners all carry a normal gets shading normals.
+//! negative (relative) indices, each checked against the records before it; texture coordinates
+//! are counted but not kept, and groups, smoothing groups and materials are read past. A face
+//! whose corners all carry a normal gets shading normals. Positions must lie in the supported
+//! cube of [`crate::limits`]; normals may have any non-zero length and are normalised.
 
 use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
 use super::TriangleMesh;
+use crate::geometry::unit_vector;
+use crate::input::{TextError, read_text};
+use crate::limits::check_coordinates;
 
 /// Why an OBJ file could not be read.
 #[derive(Debug, thiserror::Error)]
 pub enum ObjError {
-    /// The file could not be read.
-    #[error("cannot read the mesh {}: {source}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// What the system said.
-        source: std::io::Error,
-    },
+    /// The file could not be read, or is not UTF-8.
+    #[error("cannot read the mesh: {0}")]
+    Text(#[from] TextError),
     /// A record is malformed.
     #[error("{}:{line}: {message}", path.display())]
     Malformed {
@@ -38,15 +38,12 @@ impl TriangleMesh {
     /// The mesh in the OBJ file at `path`.
     ///
     /// # Errors
-    /// [`ObjError::Io`] when the file cannot be read; [`ObjError::Malformed`] with the line for a
-    /// bad number, an index out of range, a face with fewer than three corners, or a face of zero
-    /// area.
+    /// [`ObjError::Text`] when the file cannot be read or is not UTF-8 (with the line of the bad
+    /// byte); [`ObjError::Malformed`] with the line for a bad number, a position outside the
+    /// supported cube, a zero normal, an index out of range, a face with fewer than three
+    /// corners, or a face of zero area.
     pub fn load_obj(path: &Path) -> Result<Self, ObjError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ObjError::Io {
-            path: path.to_owned(),
-            source,
-        })?;
-        Self::parse_obj(&text, path)
+        Self::parse_obj(&read_text(path)?, path)
     }
 
     /// The mesh in the OBJ text `text`; `path` names it in errors.
@@ -55,6 +52,7 @@ impl TriangleMesh {
     /// As [`TriangleMesh::load_obj`], less the reading.
     pub fn parse_obj(text: &str, path: &Path) -> Result<Self, ObjError> {
         let mut mesh = Self::default();
+        let mut texture_coordinates = 0;
         for (index, line) in text.lines().enumerate() {
             let malformed = |message: String| ObjError::Malformed {
                 path: path.to_owned(),
@@ -65,9 +63,10 @@ impl TriangleMesh {
             match fields.next() {
                 Some("v") => mesh
                     .positions
-                    .push(parse_vector(fields).map_err(malformed)?),
-                Some("vn") => mesh.normals.push(parse_vector(fields).map_err(malformed)?),
-                Some("f") => add_face(&mut mesh, fields).map_err(malformed)?,
+                    .push(parse_position(fields).map_err(malformed)?),
+                Some("vn") => mesh.normals.push(parse_normal(fields).map_err(malformed)?),
+                Some("vt") => texture_coordinates += 1,
+                Some("f") => add_face(&mut mesh, texture_coordinates, fields).map_err(malformed)?,
                 _ => {}
             }
         }
@@ -76,6 +75,19 @@ impl TriangleMesh {
         }
         Ok(mesh)
     }
+}
+
+/// A vertex position: three numbers inside the supported cube.
+fn parse_position<'a>(fields: impl Iterator<Item = &'a str>) -> Result<Vec3, String> {
+    let position = parse_vector(fields)?;
+    check_coordinates("the vertex coordinate", position).map_err(|e| e.to_string())?;
+    Ok(position)
+}
+
+/// A vertex normal, normalised: three numbers, not all zero.
+fn parse_normal<'a>(fields: impl Iterator<Item = &'a str>) -> Result<Vec3, String> {
+    let normal = parse_vector(fields)?;
+    unit_vector(normal).ok_or_else(|| format!("the normal {normal} is zero: it has no direction"))
 }
 
 /// Three finite numbers (a fourth, `w`, is allowed and ignored).
@@ -109,19 +121,26 @@ fn resolve(field: &str, count: usize, what: &str) -> Result<u32, String> {
     u32::try_from(resolved).map_err(|_| format!("{what} index {index} is too large"))
 }
 
-/// Adds the face's fan of triangles.
+/// Adds the face's fan of triangles; `texture_coordinates` is the number of `vt` records so far.
 fn add_face<'a>(
     mesh: &mut TriangleMesh,
+    texture_coordinates: usize,
     fields: impl Iterator<Item = &'a str>,
 ) -> Result<(), String> {
     let mut corners = Vec::new();
     for field in fields {
         let mut parts = field.split('/');
         let position = resolve(parts.next().unwrap_or(""), mesh.positions.len(), "vertex")?;
-        let normal = match parts.nth(1) {
+        if let Some(t) = parts.next().filter(|t| !t.is_empty()) {
+            resolve(t, texture_coordinates, "texture coordinate")?;
+        }
+        let normal = match parts.next() {
             Some(n) if !n.is_empty() => Some(resolve(n, mesh.normals.len(), "normal")?),
             _ => None,
         };
+        if parts.next().is_some() {
+            return Err(format!("`{field}` has more than three indices (v/vt/vn)"));
+        }
         corners.push((position, normal));
     }
     if corners.len() < 3 {
@@ -133,8 +152,8 @@ fn add_face<'a>(
     for i in 1..corners.len() - 1 {
         let fan = [corners[0], corners[i], corners[i + 1]];
         let [p0, p1, p2] = fan.map(|(p, _)| mesh.positions[p as usize]);
-        if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
-            return Err("the face has zero area".into());
+        if !(p1 - p0).cross(p2 - p0).length_squared().is_normal() {
+            return Err("the face has zero area (or too small an area for its normal)".into());
         }
         mesh.triangles.push(fan.map(|(p, _)| p));
         let normals = match fan.map(|(_, n)| n) {
@@ -183,6 +202,23 @@ mod tests {
                 "test.obj:4: the face has zero area",
             ),
             ("v 0 0\n", "test.obj:1: expected three coordinates"),
+            (
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/99 2/99 3/99\n",
+                "test.obj:4: texture coordinate index 99 is out of range (there are 0)",
+            ),
+            (
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\n",
+                "test.obj:5: normal index 1 is out of range (there are 0)",
+            ),
+            (
+                "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1/1 2 3\n",
+                "test.obj:6: `1/1/1/1` has more than three indices",
+            ),
+            (
+                "v 0 0 0\nvn 0 0 0\n",
+                "test.obj:2: the normal [0, 0, 0] is zero",
+            ),
+            ("v 0 3.4e38 0\n", "test.obj:1: the vertex coordinate"),
             ("v 0 0 inf\n", "test.obj:1: `inf` is not finite"),
         ];
         for (text, expected) in cases {

@@ -7,7 +7,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::error::{ShapeError, check_finite};
+use super::error::{ShapeError, check_area, check_finite};
 use super::triangle::intersect_watertight;
 use crate::geometry::{Bounds3, Hit, Intersection, Ray};
 
@@ -25,15 +25,11 @@ impl Parallelogram {
     /// `(p1 − p0) × (p2 − p0)` normalised.
     ///
     /// # Errors
-    /// [`ShapeError`] when a corner is not finite or the corners are collinear (zero area).
+    /// [`ShapeError`] when a corner is not finite or the corners are collinear or so close that
+    /// the normal cannot be computed in f32 (an area below about 1e-19).
     pub fn new(p0: Vec3, p1: Vec3, p2: Vec3) -> Result<Self, ShapeError> {
         check_finite("parallelogram", "a corner", &[p0, p1, p2])?;
-        if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
-            return Err(ShapeError::Degenerate {
-                shape: "parallelogram",
-                why: "its corners are collinear (zero area)",
-            });
-        }
+        check_area("parallelogram", [p0, p1, p2])?;
         Ok(Self {
             p0,
             p1,

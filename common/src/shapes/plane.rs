@@ -5,7 +5,7 @@ use glam::{Vec2, Vec3};
 
 use super::disc::plane_crossing;
 use super::error::{ShapeError, check_finite};
-use crate::geometry::{Hit, Intersection, Ray};
+use crate::geometry::{Hit, Intersection, Ray, unit_vector};
 
 /// The plane through `point` with unit normal `normal`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -15,22 +15,17 @@ pub struct Plane {
 }
 
 impl Plane {
-    /// The plane through `point` facing `normal` (normalised here).
+    /// The plane through `point` facing `normal` (normalised here, whatever its length).
     ///
     /// # Errors
     /// [`ShapeError`] when the normal is zero or an input is not finite.
     pub fn new(point: Vec3, normal: Vec3) -> Result<Self, ShapeError> {
         check_finite("plane", "the point or normal", &[point, normal])?;
-        if normal == Vec3::ZERO {
-            return Err(ShapeError::Degenerate {
-                shape: "plane",
-                why: "its normal is zero",
-            });
-        }
-        Ok(Self {
-            point,
-            normal: normal.normalize(),
-        })
+        let normal = unit_vector(normal).ok_or(ShapeError::Degenerate {
+            shape: "plane",
+            why: "its normal is zero",
+        })?;
+        Ok(Self { point, normal })
     }
 
     /// The unit normal.

@@ -12,8 +12,8 @@
 
 use glam::{Vec2, Vec3};
 
-use super::error::{ShapeError, check_finite};
-use crate::geometry::{Bounds3, Hit, Intersection, Ray};
+use super::error::{ShapeError, check_area, check_finite};
+use crate::geometry::{Bounds3, Hit, Intersection, Ray, unit_vector};
 
 /// A triangle `p0, p1, p2` with optional vertex normals for shading.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,15 +27,11 @@ impl Triangle {
     /// normalised.
     ///
     /// # Errors
-    /// [`ShapeError`] when a corner is not finite or the corners are collinear (zero area).
+    /// [`ShapeError`] when a corner is not finite or the corners are collinear or so close that
+    /// the normal cannot be computed in f32 (an area below about 1e-19).
     pub fn new(p0: Vec3, p1: Vec3, p2: Vec3) -> Result<Self, ShapeError> {
         check_finite("triangle", "a corner", &[p0, p1, p2])?;
-        if (p1 - p0).cross(p2 - p0) == Vec3::ZERO {
-            return Err(ShapeError::Degenerate {
-                shape: "triangle",
-                why: "its corners are collinear (zero area)",
-            });
-        }
+        check_area("triangle", [p0, p1, p2])?;
         Ok(Self {
             vertices: [p0, p1, p2],
             normals: None,
@@ -45,17 +41,17 @@ impl Triangle {
     /// The same triangle with the vertex normals `normals` (one per corner) for shading.
     ///
     /// # Errors
-    /// [`ShapeError`] when a normal is zero or not finite.
+    /// [`ShapeError`] when a normal is zero or not finite; any other length is normalised.
     pub fn with_normals(self, normals: [Vec3; 3]) -> Result<Self, ShapeError> {
         check_finite("triangle", "a vertex normal", &normals)?;
-        if normals.contains(&Vec3::ZERO) {
-            return Err(ShapeError::Degenerate {
-                shape: "triangle",
-                why: "a vertex normal is zero",
-            });
-        }
+        let [n0, n1, n2] = normals.map(unit_vector);
+        let normals = n0.zip(n1).zip(n2).ok_or(ShapeError::Degenerate {
+            shape: "triangle",
+            why: "a vertex normal is zero",
+        })?;
+        let ((n0, n1), n2) = normals;
         Ok(Self {
-            normals: Some(normals.map(Vec3::normalize)),
+            normals: Some([n0, n1, n2]),
             ..self
         })
     }

@@ -2,7 +2,7 @@
 
 use serde::Deserialize;
 
-use super::{DescriptionError, Triple, vec3};
+use super::{Colour, Coordinates, DescriptionError};
 use crate::light::{Background, PointLight};
 
 /// A light as a scene file describes it, tagged by `type`.
@@ -14,9 +14,9 @@ pub enum LightDescription {
     /// A point light: hard shadows, irradiance `I·cos θ / r²`.
     Point {
         /// Where it is.
-        position: Triple,
+        position: Coordinates,
         /// Its radiant intensity `I` per channel (power per steradian), non-negative.
-        intensity: Triple,
+        intensity: Colour,
     },
 }
 
@@ -33,8 +33,8 @@ enum LightKind {
 struct LightFields {
     #[serde(rename = "type")]
     kind: LightKind,
-    position: Triple,
-    intensity: Triple,
+    position: Coordinates,
+    intensity: Colour,
 }
 
 impl From<LightFields> for LightDescription {
@@ -62,7 +62,7 @@ pub fn build_lights(
             LightDescription::Point {
                 position,
                 intensity,
-            } => PointLight::new(vec3(position), vec3(intensity)).map_err(|e| {
+            } => PointLight::new(position.vec3(), intensity.vec3()).map_err(|e| {
                 DescriptionError::new(
                     format!("lights[{i}] (point)"),
                     vec!["lights".into(), i.to_string()],
@@ -79,7 +79,7 @@ pub fn build_lights(
 #[serde(deny_unknown_fields)]
 pub struct BackgroundDescription {
     /// The radiance of every direction that leaves the scene, non-negative.
-    pub radiance: Triple,
+    pub radiance: Colour,
 }
 
 impl BackgroundDescription {
@@ -88,7 +88,7 @@ impl BackgroundDescription {
     /// # Errors
     /// [`DescriptionError`] for a negative or non-finite radiance.
     pub fn build(&self) -> Result<Background, DescriptionError> {
-        Background::constant(vec3(self.radiance)).map_err(|e| {
+        Background::constant(self.radiance.vec3()).map_err(|e| {
             DescriptionError::new(
                 "background".into(),
                 vec!["background".into()],
@@ -103,29 +103,51 @@ impl BackgroundDescription {
 mod tests {
     use super::*;
 
+    #[derive(Debug, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Scene {
+        #[serde(default)]
+        lights: Vec<LightDescription>,
+        background: Option<BackgroundDescription>,
+    }
+
+    fn parse(text: &str) -> Result<Scene, String> {
+        toml::from_str(text).map_err(|e| e.message().to_owned())
+    }
+
+    const LIGHT: &str = "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\n";
+
     #[test]
-    fn a_negative_intensity_is_an_error_naming_the_light() {
-        let lights = [
-            LightDescription::Point {
-                position: [0.0; 3],
-                intensity: [1.0; 3],
-            },
-            LightDescription::Point {
-                position: [0.0; 3],
-                intensity: [-1.0; 3],
-            },
-        ];
-        let e = build_lights(&lights).unwrap_err();
-        assert!(e.to_string().starts_with("lights[1] (point): "), "{e}");
+    fn lights_build_in_order() {
+        let scene = parse(&format!(
+            "{LIGHT}intensity = [1, 2, 3]\n{LIGHT}intensity = [4, 4, 4]\n"
+        ))
+        .expect("valid lights");
+        let lights = build_lights(&scene.lights).expect("valid lights");
+        let intensities: Vec<_> = lights.iter().map(PointLight::intensity).collect();
+        assert_eq!(
+            intensities,
+            [glam::Vec3::new(1.0, 2.0, 3.0), glam::Vec3::splat(4.0)]
+        );
     }
 
     #[test]
-    fn a_negative_background_is_an_error() {
-        let e = BackgroundDescription {
-            radiance: [0.0, -0.1, 0.0],
-        }
-        .build()
-        .unwrap_err();
-        assert!(e.to_string().starts_with("background: "), "{e}");
+    fn a_negative_or_huge_intensity_and_a_far_position_are_refused_as_read() {
+        let e = parse(&format!("{LIGHT}intensity = [1, -1, 1]\n")).unwrap_err();
+        assert!(e.contains("negative channel"), "{e}");
+        let e = parse(&format!("{LIGHT}intensity = [3e38, 1, 1]\n")).unwrap_err();
+        assert!(e.contains("exceeds the supported maximum"), "{e}");
+        let far = LIGHT.replace("[0, 2, 0]", "[0, 2e6, 0]");
+        let e = parse(&format!("{far}intensity = [1, 1, 1]\n")).unwrap_err();
+        assert!(e.contains("outside the supported range"), "{e}");
+    }
+
+    #[test]
+    fn a_negative_background_is_refused_as_read() {
+        let e = parse("[background]\nradiance = [0, -0.1, 0]\n").unwrap_err();
+        assert!(e.contains("negative channel"), "{e}");
+        let scene = parse("[background]\nradiance = [0, 0.1, 0]\n").expect("a background");
+        let background = scene.background.expect("given").build().expect("valid");
+        assert_eq!(background.radiance(), glam::Vec3::new(0.0, 0.1, 0.0));
     }
 }

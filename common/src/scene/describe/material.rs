@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::keys::{only, required};
-use super::{DescriptionError, Triple, vec3};
+use super::{Colour, DescriptionError};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
 /// A material as a scene file describes it, tagged by `type`.
@@ -17,17 +17,17 @@ pub enum MaterialDescription {
     /// An ideal diffuse surface reflecting the fraction `albedo` (each in `[0, 1]`).
     Lambertian {
         /// The reflected fraction per channel.
-        albedo: Triple,
+        albedo: Colour,
     },
     /// A perfect mirror reflecting the fraction `reflectance` (each in `[0, 1]`).
     Mirror {
         /// The reflected fraction per channel.
-        reflectance: Triple,
+        reflectance: Colour,
     },
     /// A two-sided emitter of constant, non-negative `radiance`.
     Emissive {
         /// The emitted radiance per channel.
-        radiance: Triple,
+        radiance: Colour,
     },
 }
 
@@ -46,9 +46,9 @@ enum MaterialKind {
 struct MaterialFields {
     #[serde(rename = "type")]
     kind: MaterialKind,
-    albedo: Option<Triple>,
-    reflectance: Option<Triple>,
-    radiance: Option<Triple>,
+    albedo: Option<Colour>,
+    reflectance: Option<Colour>,
+    radiance: Option<Colour>,
 }
 
 impl TryFrom<MaterialFields> for MaterialDescription {
@@ -98,9 +98,9 @@ impl MaterialDescription {
     /// message without the item's name.
     fn build(&self) -> Result<WhittedMaterial, String> {
         let built = match *self {
-            Self::Lambertian { albedo } => Lambertian::new(vec3(albedo)).map(Into::into),
-            Self::Mirror { reflectance } => Mirror::new(vec3(reflectance)).map(Into::into),
-            Self::Emissive { radiance } => Emissive::new(vec3(radiance)).map(Into::into),
+            Self::Lambertian { albedo } => Lambertian::new(albedo.vec3()).map(Into::into),
+            Self::Mirror { reflectance } => Mirror::new(reflectance.vec3()).map(Into::into),
+            Self::Emissive { radiance } => Emissive::new(radiance.vec3()).map(Into::into),
         };
         built.map_err(|e| e.to_string())
     }
@@ -164,6 +164,10 @@ impl MaterialTable {
 mod tests {
     use super::*;
 
+    fn grey(value: f32) -> Colour {
+        Colour::grey(value).expect("a colour")
+    }
+
     fn table(entries: &[(&str, MaterialDescription)]) -> Result<MaterialTable, DescriptionError> {
         let map = entries
             .iter()
@@ -177,9 +181,14 @@ mod tests {
         let t = table(&[
             (
                 "white",
-                MaterialDescription::Lambertian { albedo: [0.5; 3] },
+                MaterialDescription::Lambertian { albedo: grey(0.5) },
             ),
-            ("lamp", MaterialDescription::Emissive { radiance: [4.0; 3] }),
+            (
+                "lamp",
+                MaterialDescription::Emissive {
+                    radiance: grey(4.0),
+                },
+            ),
         ])
         .expect("valid materials");
         assert_eq!((t.index("lamp"), t.index("white")), (Some(0), Some(1)));
@@ -191,7 +200,7 @@ mod tests {
         let e = table(&[(
             "hot",
             MaterialDescription::Lambertian {
-                albedo: [1.5, 0.0, 0.0],
+                albedo: Colour::new(glam::Vec3::new(1.5, 0.0, 0.0)).expect("a colour"),
             },
         )])
         .unwrap_err();

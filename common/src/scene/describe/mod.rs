@@ -9,6 +9,10 @@
 //! [`DescriptionError`] that names the item, e.g. `shapes[2] (sphere): …`, and that
 //! [`DescriptionError::locate`] places at a line and column of the file.
 //!
+//! Every number is checked against the supported range of [`crate::limits`] as it is read (see
+//! the `value` module) or, where the check needs the whole item (a shape's bounding box), as it
+//! is built.
+//!
 //! The materials and lights are those of the Whitted integrator (Whitted 1980, "An Improved
 //! Illumination Model for Shaded Display", CACM 23(6)).
 
@@ -17,19 +21,10 @@ mod keys;
 mod light;
 mod material;
 mod shape;
+mod value;
 
 pub use error::{DescriptionError, name_the_item};
 pub use light::{BackgroundDescription, LightDescription, build_lights};
 pub use material::{MaterialDescription, MaterialTable};
 pub use shape::{ShapeDescription, build_geometry};
-
-use glam::Vec3;
-
-/// A colour or a point as a scene file writes it: three numbers, `[r, g, b]` or `[x, y, z]`.
-pub type Triple = [f32; 3];
-
-/// The vector of a [`Triple`].
-#[must_use]
-fn vec3(triple: Triple) -> Vec3 {
-    Vec3::from_array(triple)
-}
+pub use value::{Colour, Coordinates, Direction, Radius, Triple};

@@ -5,8 +5,9 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::keys::{only, required};
-use super::{DescriptionError, MaterialTable, Triple, vec3};
+use super::{Coordinates, DescriptionError, Direction, MaterialTable, Radius};
 use crate::accel::{Geometry, GeometryBuilder};
+use crate::limits::{check_coordinates, check_radius};
 use crate::scene::relative_to;
 use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
 
@@ -17,54 +18,55 @@ use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(try_from = "ShapeFields")]
 pub enum ShapeDescription {
-    /// A sphere of positive `radius`.
+    /// A sphere of positive `radius` (at least [`crate::limits::min_radius`] of its centre).
     Sphere {
         /// Its centre.
-        centre: Triple,
+        centre: Coordinates,
         /// Its radius.
-        radius: f32,
+        radius: Radius,
         /// The name of its material.
         material: String,
     },
     /// The triangle `p0, p1, p2` (not collinear).
     Triangle {
         /// The first corner.
-        p0: Triple,
+        p0: Coordinates,
         /// The second corner.
-        p1: Triple,
+        p1: Coordinates,
         /// The third corner.
-        p2: Triple,
+        p2: Coordinates,
         /// The name of its material.
         material: String,
     },
     /// The lecture's parallelogram `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`, `u, v ∈ [0, 1]`.
     Parallelogram {
         /// The corner the two sides start from.
-        p0: Triple,
+        p0: Coordinates,
         /// The end of the first side.
-        p1: Triple,
+        p1: Coordinates,
         /// The end of the second side.
-        p2: Triple,
+        p2: Coordinates,
         /// The name of its material.
         material: String,
     },
-    /// A disc of positive `radius` facing `normal` (non-zero).
+    /// A disc of positive `radius` (at least [`crate::limits::min_radius`] of its centre) facing
+    /// `normal` (non-zero).
     Disc {
         /// Its centre.
-        centre: Triple,
-        /// Its normal.
-        normal: Triple,
+        centre: Coordinates,
+        /// Its normal (normalised).
+        normal: Direction,
         /// Its radius.
-        radius: f32,
+        radius: Radius,
         /// The name of its material.
         material: String,
     },
     /// The infinite plane through `point` facing `normal` (non-zero).
     Plane {
         /// A point of the plane.
-        point: Triple,
-        /// Its normal.
-        normal: Triple,
+        point: Coordinates,
+        /// Its normal (normalised).
+        normal: Direction,
         /// The name of its material.
         material: String,
     },
@@ -96,13 +98,13 @@ struct ShapeFields {
     #[serde(rename = "type")]
     kind: ShapeKind,
     material: String,
-    centre: Option<Triple>,
-    radius: Option<f32>,
-    p0: Option<Triple>,
-    p1: Option<Triple>,
-    p2: Option<Triple>,
-    normal: Option<Triple>,
-    point: Option<Triple>,
+    centre: Option<Coordinates>,
+    radius: Option<Radius>,
+    p0: Option<Coordinates>,
+    p1: Option<Coordinates>,
+    p2: Option<Coordinates>,
+    normal: Option<Direction>,
+    point: Option<Coordinates>,
     path: Option<PathBuf>,
 }
 
@@ -122,7 +124,7 @@ impl TryFrom<ShapeFields> for ShapeDescription {
         ];
         let (kind, material) = (f.kind, f.material);
         let name = Self::kind_name(kind);
-        let corners = |allowed: &[&str]| -> Result<[Triple; 3], String> {
+        let corners = |allowed: &[&str]| -> Result<[Coordinates; 3], String> {
             only(name, allowed, &present)?;
             Ok([
                 required(name, "p0", f.p0)?,
@@ -228,8 +230,9 @@ impl ShapeDescription {
     /// `scene_file`.
     ///
     /// # Errors
-    /// The constructor's refusal or the OBJ reader's error, with the key to blame (`path` for a
-    /// mesh) when there is one.
+    /// The constructor's refusal, a radius too small for where the shape lies, a shape that
+    /// reaches outside the supported cube, or the OBJ reader's error, with the key to blame
+    /// (`radius`, or `path` for a mesh) when there is one.
     fn add_to(
         &self,
         builder: &mut GeometryBuilder,
@@ -237,20 +240,21 @@ impl ShapeDescription {
         scene_file: &Path,
     ) -> Result<(), (String, Option<&'static str>)> {
         let shape_error = |e: crate::shapes::ShapeError| (e.to_string(), None);
+        let radius_error = |e: crate::limits::LimitError| (e.to_string(), Some("radius"));
+        let before = builder.primitives_len();
         match *self {
             Self::Sphere { centre, radius, .. } => {
-                builder.push(
-                    Sphere::new(vec3(centre), radius).map_err(shape_error)?,
-                    material,
-                );
+                check_radius(centre.vec3(), radius.get()).map_err(radius_error)?;
+                let shape = Sphere::new(centre.vec3(), radius.get()).map_err(shape_error)?;
+                builder.push(shape, material);
             }
             Self::Triangle { p0, p1, p2, .. } => {
-                let shape = Triangle::new(vec3(p0), vec3(p1), vec3(p2)).map_err(shape_error)?;
+                let shape = Triangle::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(shape_error)?;
                 builder.push(shape, material);
             }
             Self::Parallelogram { p0, p1, p2, .. } => {
                 let shape =
-                    Parallelogram::new(vec3(p0), vec3(p1), vec3(p2)).map_err(shape_error)?;
+                    Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(shape_error)?;
                 builder.push(shape, material);
             }
             Self::Disc {
@@ -259,11 +263,13 @@ impl ShapeDescription {
                 radius,
                 ..
             } => {
-                let shape = Disc::new(vec3(centre), vec3(normal), radius).map_err(shape_error)?;
+                check_radius(centre.vec3(), radius.get()).map_err(radius_error)?;
+                let shape =
+                    Disc::new(centre.vec3(), normal.vec3(), radius.get()).map_err(shape_error)?;
                 builder.push(shape, material);
             }
             Self::Plane { point, normal, .. } => {
-                let shape = Plane::new(vec3(point), vec3(normal)).map_err(shape_error)?;
+                let shape = Plane::new(point.vec3(), normal.vec3()).map_err(shape_error)?;
                 builder.push_plane(shape, material);
             }
             Self::Mesh { ref path, .. } => {
@@ -276,6 +282,13 @@ impl ShapeDescription {
                 }
                 builder.push_mesh(&mesh, material).map_err(shape_error)?;
             }
+        }
+        // A shape whose box leaves the supported cube (a sphere reaching past it) is refused as a
+        // whole: its points, not only the numbers written, must lie inside.
+        let bounds = builder.bounds_from(before).into_iter();
+        for corner in bounds.flat_map(|b| [b.min, b.max]) {
+            check_coordinates("the shape reaches the coordinate", corner)
+                .map_err(|e| (e.to_string(), None))?;
         }
         Ok(())
     }
@@ -323,24 +336,35 @@ pub fn build_geometry(
 mod tests {
     use std::collections::BTreeMap;
 
+    use glam::Vec3;
+
     use super::*;
-    use crate::scene::describe::MaterialDescription;
+    use crate::scene::describe::{Colour, MaterialDescription};
 
     fn materials() -> MaterialTable {
         let mut map = BTreeMap::new();
+        let albedo = Colour::grey(0.5).expect("a colour");
         map.insert(
             "white".to_owned(),
-            MaterialDescription::Lambertian { albedo: [0.5; 3] },
+            MaterialDescription::Lambertian { albedo },
         );
         MaterialTable::build(&map).expect("valid materials")
     }
 
-    fn sphere(radius: f32, material: &str) -> ShapeDescription {
+    fn at(x: f32, y: f32, z: f32) -> Coordinates {
+        Coordinates::new(Vec3::new(x, y, z)).expect("inside the cube")
+    }
+
+    fn sphere_at(centre: Coordinates, radius: f32, material: &str) -> ShapeDescription {
         ShapeDescription::Sphere {
-            centre: [0.0; 3],
-            radius,
+            centre,
+            radius: Radius::new(radius).expect("a radius"),
             material: material.to_owned(),
         }
+    }
+
+    fn sphere(radius: f32, material: &str) -> ShapeDescription {
+        sphere_at(at(0.0, 0.0, 0.0), radius, material)
     }
 
     #[derive(Debug, Deserialize)]
@@ -361,9 +385,9 @@ mod tests {
         assert_eq!(
             parse(&format!("{disc}radius = 2.0\n")),
             Ok(vec![ShapeDescription::Disc {
-                centre: [0.0; 3],
-                normal: [0.0, 0.0, 1.0],
-                radius: 2.0,
+                centre: at(0.0, 0.0, 0.0),
+                normal: Direction::new(Vec3::Z).expect("a direction"),
+                radius: Radius::new(2.0).expect("a radius"),
                 material: "m".into(),
             }])
         );
@@ -377,8 +401,8 @@ mod tests {
         let shapes = [
             sphere(1.0, "white"),
             ShapeDescription::Plane {
-                point: [0.0, -1.0, 0.0],
-                normal: [0.0, 1.0, 0.0],
+                point: at(0.0, -1.0, 0.0),
+                normal: Direction::new(Vec3::new(0.0, 1e20, 0.0)).expect("a direction"),
                 material: "white".into(),
             },
         ];
@@ -391,12 +415,54 @@ mod tests {
     }
 
     #[test]
-    fn a_zero_radius_is_an_error_naming_the_shape() {
-        let shapes = [sphere(1.0, "white"), sphere(0.0, "white")];
+    fn a_radius_too_small_for_where_it_lies_is_an_error_at_the_radius() {
+        let far = at(5e5, 0.0, 0.0);
+        let shapes = [sphere(1e-4, "white"), sphere_at(far, 49.0, "white")];
         let e = build_geometry(&shapes, &materials(), Path::new("s.toml")).unwrap_err();
         assert!(e.to_string().starts_with("shapes[1] (sphere): "), "{e}");
-        assert!(e.to_string().contains("radius"), "{e}");
+        assert!(e.to_string().contains("at least 5e1"), "{e}");
+        assert_eq!(e.key, Some("radius"));
+        let shapes = [sphere_at(far, 50.0, "white")];
+        assert!(build_geometry(&shapes, &materials(), Path::new("s.toml")).is_ok());
+    }
+
+    #[test]
+    fn a_shape_reaching_out_of_the_supported_cube_is_an_error_naming_it() {
+        let e = build_geometry(
+            &[sphere_at(at(9e5, 0.0, 0.0), 2e5, "white")],
+            &materials(),
+            Path::new("s.toml"),
+        )
+        .unwrap_err();
+        assert!(e.to_string().starts_with("shapes[0] (sphere): "), "{e}");
+        assert!(e.to_string().contains("outside the supported range"), "{e}");
         assert_eq!(e.key, None);
+    }
+
+    #[test]
+    fn numbers_outside_the_range_are_refused_as_read() {
+        let sphere = "[[shapes]]\ntype = \"sphere\"\nmaterial = \"m\"\n";
+        for (keys, expected) in [
+            (
+                "centre = [3e38, 0, 0]\nradius = 1",
+                "outside the supported range",
+            ),
+            ("centre = [0, 0, 0, 5]\nradius = 1", "invalid length 4"),
+            (
+                "centre = [0, 0, 0]\nradius = 0",
+                "a radius must be positive",
+            ),
+            (
+                "centre = [0, 0, 0]\nradius = 1e39",
+                "not a finite 32-bit float",
+            ),
+        ] {
+            let e = parse(&format!("{sphere}{keys}\n")).unwrap_err();
+            assert!(e.contains(expected), "{keys}: {e}");
+        }
+        let plane = "[[shapes]]\ntype = \"plane\"\nmaterial = \"m\"\npoint = [0, 0, 0]\n";
+        let e = parse(&format!("{plane}normal = [0, 0, 0]\n")).unwrap_err();
+        assert!(e.contains("is zero"), "{e}");
     }
 
     #[test]
