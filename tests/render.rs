@@ -163,7 +163,10 @@ fn a_wrong_type_names_what_was_expected() {
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:27:13: lights[0] (point)", "expected three numbers"],
+        &[
+            "scene.toml:27:13: lights[0] (point)",
+            "expected three numbers",
+        ],
     );
 }
 
@@ -274,4 +277,195 @@ fn an_unknown_output_extension_is_an_error_and_leaves_no_file() {
 fn a_missing_scene_file_is_an_error_naming_it() {
     let dir = tempfile::tempdir().expect("a temporary folder");
     assert_refused(dir.path(), &[], &["cannot read scene.toml"]);
+}
+
+/// Numbers outside the supported range, vectors of the wrong length and slips in the file's
+/// structure: each refused at its line and column, naming the item and what is allowed.
+#[test]
+fn out_of_range_and_malformed_values_are_refused_where_written() {
+    let sphere = "type = \"sphere\"\ncentre = [0.0, 0.0, -3.0]\nradius = 1.0";
+    let cases: [(&str, &str, &[&str]); 14] = [
+        (
+            "origin = [0.0, 0.0, 0.0]",
+            "origin = [0.0, 1.0, 4.0, 5.0]",
+            &["scene.toml:2:10: camera: invalid length 4, expected three numbers"],
+        ),
+        (
+            "origin = [0.0, 0.0, 0.0]",
+            "origin = [0.0, 1.0, 4.0, \"x\"]",
+            &["scene.toml:2:10: camera: invalid length 4"],
+        ),
+        (
+            "focal = [0.0, 0.0, -1.0]",
+            "focal = [0.0, 0.0, -1e20]",
+            &["scene.toml:3:9: camera: the coordinate -1e20 lies outside the supported range"],
+        ),
+        (
+            "radius = 1.0",
+            "radius = 1e19",
+            &[
+                "scene.toml:18:1: shapes[0] (sphere): a point of the shape at",
+                "±1e6",
+            ],
+        ),
+        (
+            "centre = [0.0, 0.0, -3.0]\nradius = 1.0",
+            "centre = [3e38, 0.0, 0.0]\nradius = 3e38",
+            &["scene.toml:20:10: shapes[0] (sphere): the coordinate 3e38 lies outside"],
+        ),
+        (
+            sphere,
+            "type = \"triangle\"\np0 = [-1e20, 0, -3]\np1 = [1e20, 0, -3]\np2 = [0, 1e20, -3]",
+            &["scene.toml:20:6: shapes[0] (triangle): the coordinate -1e20"],
+        ),
+        (
+            "radius = 1.0",
+            "radius = 1e-5",
+            &["scene.toml:21:10: shapes[0] (sphere): the radius 1e-5 is too small"],
+        ),
+        (
+            "intensity = [5.0, 5.0, 5.0]",
+            "intensity = [3e38, 5.0, 5.0]",
+            &["scene.toml:27:13: lights[0] (point): the colour [3e38, 5, 5] exceeds"],
+        ),
+        (
+            "width = 8",
+            "width = 8\nwidth = 9",
+            &["scene.toml:9:1: duplicate key `width`"],
+        ),
+        (
+            "type = \"sphere\"",
+            "type = true",
+            &[
+                "scene.toml:19:8: shapes[0]: invalid type: boolean `true`, expected the shape `type`",
+                "`parallelogram`",
+            ],
+        ),
+        (
+            "[materials.white]",
+            "[materials]\nwhite = 5\n[materials.x]",
+            &["scene.toml:15:9: materials.white: invalid type: integer `5`, expected a material"],
+        ),
+        (
+            "[[shapes]]",
+            "[shapes]",
+            &[
+                "scene.toml:18:1:",
+                "write each item under its own `[[shapes]]`",
+            ],
+        ),
+        (
+            "width = 8\nheight = 6",
+            "width = 100000\nheight = 100000",
+            &[
+                "scene.toml:8:9: film: an image of 100000 × 100000 pixels is too large",
+                "447.0 GiB",
+            ],
+        ),
+        (
+            "[[lights]]",
+            "[integrator]\nmax_depth = 4294967295\n\n[[lights]]",
+            &["scene.toml:25:13: integrator: a depth of 4294967295 bounces is too deep"],
+        ),
+    ];
+    for (from, to, expected) in cases {
+        let dir = scene_with(from, to);
+        assert_refused(dir.path(), &[], expected);
+    }
+}
+
+/// Work beyond the limits is refused with the limit before anything is built or allocated.
+#[test]
+fn work_beyond_the_limits_is_refused_before_the_render() {
+    let dir = scene_with("", "");
+    for (args, expected) in [
+        (
+            &["--width", "100000", "--height", "100000"][..],
+            "an image of 100000 × 100000 pixels is too large",
+        ),
+        (&["--width", "4294967295", "--height", "1"], "is too large"),
+        (
+            &["--spp", "4294967295"],
+            "4294967295 samples per pixel are too many: at most 65536",
+        ),
+        (
+            &["--spp", "65536", "--width", "8192", "--height", "8192"],
+            "too many for one render",
+        ),
+    ] {
+        assert_refused(dir.path(), args, &[expected]);
+    }
+}
+
+/// Outputs that cannot be written are refused before the render, each with one reason.
+#[test]
+fn unwritable_outputs_are_refused_before_the_render_with_one_reason() {
+    let dir = scene_with("", "");
+    std::fs::create_dir(dir.path().join("folder")).expect("a folder");
+    std::fs::write(dir.path().join("afile"), "").expect("a file");
+    for (out, expected) in [
+        (
+            "folder",
+            "cannot write folder: it is a folder; name a file inside it",
+        ),
+        (
+            "afile/x.png",
+            "cannot write afile/x.png: afile is a file, not a folder",
+        ),
+    ] {
+        let run = drt(dir.path(), &["scene.toml", "--out", out]);
+        let err = stderr(&run);
+        assert!(!run.status.success() && err.contains(expected), "{err}");
+        assert_eq!(err.matches("cannot").count(), 1, "one reason: {err}");
+    }
+    std::fs::remove_file(dir.path().join("afile")).expect("removed");
+    std::fs::remove_dir(dir.path().join("folder")).expect("removed");
+    assert_eq!(outputs(dir.path()), Vec::<PathBuf>::new());
+}
+
+/// A byte that is not UTF-8, in the scene or in its mesh, is reported at its line.
+#[test]
+fn bytes_that_are_not_utf8_are_reported_at_their_line() {
+    let dir = scene_with("", "");
+    let path = dir.path().join("scene.toml");
+    let mut bytes = std::fs::read(&path).expect("the scene");
+    bytes.splice(0..0, b"# caf\xe9\n".iter().copied());
+    std::fs::write(&path, bytes).expect("written");
+    assert_refused(
+        dir.path(),
+        &[],
+        &["scene.toml:1:6:", "0xe9 is not valid UTF-8"],
+    );
+
+    let dir = scene_with(
+        "type = \"sphere\"\ncentre = [0.0, 0.0, -3.0]\nradius = 1.0",
+        "type = \"mesh\"\npath = \"m.obj\"",
+    );
+    std::fs::write(dir.path().join("m.obj"), b"v 0 0 0\n# \xff\n").expect("written");
+    assert_refused(dir.path(), &[], &["shapes[0] (mesh)", "m.obj:2:3:", "0xff"]);
+}
+
+/// OBJ records that index what the file does not have, or give a zero normal, are refused at
+/// their OBJ line.
+#[test]
+fn obj_indices_and_normals_are_checked_at_their_line() {
+    let dir = scene_with(
+        "type = \"sphere\"\ncentre = [0.0, 0.0, -3.0]\nradius = 1.0",
+        "type = \"mesh\"\npath = \"m.obj\"",
+    );
+    let corners = "v 0 0 -3\nv 1 0 -3\nv 0 1 -3\n";
+    for (records, expected) in [
+        (
+            "f 1/99 2/99 3/99\n",
+            "m.obj:4: texture coordinate index 99 is out of range",
+        ),
+        ("vn 0 0 0\n", "m.obj:4: the normal [0, 0, 0] is zero"),
+        (
+            "v 0 3.4e38 0\n",
+            "m.obj:4: the vertex coordinate 3.4e38 lies outside",
+        ),
+    ] {
+        std::fs::write(dir.path().join("m.obj"), format!("{corners}{records}")).expect("written");
+        assert_refused(dir.path(), &[], &["shapes[0] (mesh)", expected]);
+    }
 }

@@ -59,8 +59,8 @@ const BYTES_PER_PIXEL: u64 = 48;
 pub enum LimitError {
     /// A coordinate outside the cube.
     #[error(
-        "{what} {value} lies outside the supported range: every coordinate must lie within \
-         ±{MAX_COORDINATE:e}"
+        "{what} {} lies outside the supported range: every coordinate must lie within \
+         ±{MAX_COORDINATE:e}", number(*value)
     )]
     Coordinate {
         /// Which number.
@@ -70,9 +70,10 @@ pub enum LimitError {
     },
     /// A radius too small for where it lies.
     #[error(
-        "the radius {radius:e} is too small for a shape at {position:e}: it must be at least \
-         {minimum:e} ({MIN_RELATIVE_SIZE:e} × max(1, largest coordinate)) so that the ray offsets \
-         cannot jump across it"
+        "the radius {} is too small for a shape whose centre lies {} from the origin (largest \
+         coordinate): it must be at least {} ({MIN_RELATIVE_SIZE:e} × max(1, that coordinate)) so \
+         that the ray offsets cannot jump across it",
+        number(*radius), number(*position), number(*minimum)
     )]
     TooSmall {
         /// The radius given.
@@ -83,7 +84,10 @@ pub enum LimitError {
         minimum: f32,
     },
     /// A radiance or intensity above the maximum.
-    #[error("the {what} {value} exceeds the supported maximum {MAX_RADIANCE:e} in some channel")]
+    #[error(
+        "the {what} {} exceeds the supported maximum {MAX_RADIANCE:e} in some channel",
+        vector(*value)
+    )]
     Radiance {
         /// Which quantity.
         what: &'static str,
@@ -129,6 +133,24 @@ pub enum LimitError {
         /// The depth asked for.
         depth: u32,
     },
+}
+
+/// `x` as a message shows it: plainly in `[1e-4, 1e6)`, else in scientific notation (`3e38`, not
+/// 39 digits).
+#[must_use]
+pub fn number(x: f32) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// `v` as a message shows it: `[x, y, z]`, each as [`number`] shows it.
+#[must_use]
+pub fn vector(v: Vec3) -> String {
+    let [x, y, z] = v.to_array().map(number);
+    format!("[{x}, {y}, {z}]")
 }
 
 /// `Ok` when every component of `value` lies within `±MAX_COORDINATE` (NaN does not).
@@ -251,6 +273,16 @@ mod tests {
         assert!(e.to_string().contains("±1e6"), "{e}");
         assert!(check_coordinates("p", Vec3::new(f32::NAN, 0.0, 0.0)).is_err());
         assert!(check_coordinates("p", Vec3::splat(f32::INFINITY)).is_err());
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(number(3e38), "3e38");
+        assert_eq!(number(-1e20), "-1e20");
+        assert_eq!(number(0.5), "0.5");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(1e-30), "1e-30");
+        assert_eq!(vector(Vec3::new(3e38, 1.0, -2e-9)), "[3e38, 1, -2e-9]");
     }
 
     #[test]

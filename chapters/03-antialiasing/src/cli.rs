@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand};
-use drt_common::cli::ChapterJob;
+use drt_common::cli::{ChapterJob, Progress};
 use drt_common::limits::{check_resolution, check_samples};
 use drt_common::output::LinearImage;
 use glam::UVec2;
@@ -85,7 +85,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             check_samples(resolution, spp)?;
             LinearImage::check_output(&out)?;
             let pattern = pattern.build(spp, seed)?;
-            let image = render_scene(scene, resolution, &pattern, filter.build(), seed)?;
+            let progress = Progress::new(0, "render", false);
+            let image = render_scene(scene, resolution, &pattern, filter.build(), seed, &progress)?;
+            progress.finish();
             image
                 .write(&out)
                 .with_context(|| format!("cannot save the render to {}", out.display()))?;

@@ -146,7 +146,14 @@ pub fn filtered_edge_mse(
     reference: &[f64],
 ) -> anyhow::Result<f64> {
     let pattern = pattern.build(spp, seed)?;
-    let image = render_scene(SceneName::Edge, resolution, &pattern, filter, seed)?;
+    let image = render_scene(
+        SceneName::Edge,
+        resolution,
+        &pattern,
+        filter,
+        seed,
+        &Progress::hidden(),
+    )?;
     let squared: f64 = image
         .pixels()
         .iter()

@@ -49,7 +49,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     Ok(paths)
 }
 
-/// Renders `scene` at `resolution` with `pattern` and `filter`.
+/// Renders `scene` at `resolution` with `pattern` and `filter`, stepping `progress` per tile.
 ///
 /// # Errors
 /// When the image is empty or the render loop refuses the settings.
@@ -59,18 +59,12 @@ pub fn render_scene(
     pattern: &AnyPattern,
     filter: AnyFilter,
     seed: u64,
+    progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
     let (camera, plane) = scene.build(resolution)?;
     let mut film = FilteredFilm::new(resolution, filter);
     let settings = RenderSettings::new(seed);
-    render(
-        &camera,
-        pattern,
-        &mut film,
-        &plane,
-        &settings,
-        &Progress::hidden(),
-    )?;
+    render(&camera, pattern, &mut film, &plane, &settings, progress)?;
     Ok(film.image())
 }
 
@@ -123,7 +117,14 @@ fn edge_patterns() -> anyhow::Result<LinearImage> {
     for pattern in PatternName::ALL {
         let pattern = pattern.build(4, SEED)?;
         let filter = AnyFilter::Box(BoxFilter::default());
-        let image = render_scene(SceneName::Edge, resolution, &pattern, filter, SEED)?;
+        let image = render_scene(
+            SceneName::Edge,
+            resolution,
+            &pattern,
+            filter,
+            SEED,
+            &Progress::hidden(),
+        )?;
         panels.push(magnified_crop(&image, min, CROP, SCALE));
     }
     Ok(side_by_side(&panels, 8))
@@ -140,6 +141,7 @@ fn zone_plate_filters() -> anyhow::Result<LinearImage> {
         &centre,
         AnyFilter::Box(BoxFilter::default()),
         SEED,
+        &Progress::hidden(),
     )?;
     let mut panels = vec![whole(&aliased)];
     let stratified = PatternName::Stratified.build(16, SEED)?;
@@ -150,6 +152,7 @@ fn zone_plate_filters() -> anyhow::Result<LinearImage> {
             &stratified,
             filter.build(),
             SEED,
+            &Progress::hidden(),
         )?;
         panels.push(whole(&image));
     }

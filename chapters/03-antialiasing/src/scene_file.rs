@@ -18,7 +18,7 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, RenderSettings, render};
-use drt_common::scene::describe::{Coordinates, Direction};
+use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
     SceneFileError, ShapeDescription, build_geometry, build_lights, name_the_item, parse_toml,
@@ -39,7 +39,10 @@ pub const DEFAULT_MAX_DEPTH: u32 = 5;
 
 /// The lecture's pinhole camera as a scene file describes it (see [`Pinhole::new`]).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "the [camera] table: origin, focal, up, fov"
+)]
 pub struct CameraDescription {
     /// The point of view `o`.
     pub origin: Coordinates,
@@ -53,7 +56,10 @@ pub struct CameraDescription {
 
 /// The film as a scene file describes it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "the [film] table: width, height, spp, pattern, filter and an optional seed"
+)]
 pub struct FilmDescription {
     /// The width in pixels, at least 1 (at most `MAX_PIXELS` in all, see `drt_common::limits`).
     pub width: u32,
@@ -73,7 +79,7 @@ pub struct FilmDescription {
 
 /// The integrator's settings as a scene file describes them.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "the [integrator] table: max_depth")]
 pub struct IntegratorDescription {
     /// How many mirror bounces a path may take after the camera ray's hit, at most `MAX_DEPTH`.
     pub max_depth: u32,
@@ -81,7 +87,10 @@ pub struct IntegratorDescription {
 
 /// A chapter 03 scene file, as written.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a scene: [camera], [film] and optional [integrator], [materials.NAME], [[shapes]], [[lights]], [background]"
+)]
 pub struct SceneDescription {
     /// The camera.
     pub camera: CameraDescription,
@@ -90,13 +99,13 @@ pub struct SceneDescription {
     /// The integrator's settings; [`DEFAULT_MAX_DEPTH`] when absent.
     pub integrator: Option<IntegratorDescription>,
     /// The materials, by name.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "material_map")]
     pub materials: BTreeMap<String, MaterialDescription>,
     /// The shapes.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "shape_list")]
     pub shapes: Vec<ShapeDescription>,
     /// The lights.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "light_list")]
     pub lights: Vec<LightDescription>,
     /// The background; black when absent.
     pub background: Option<BackgroundDescription>,

@@ -8,6 +8,7 @@ use ch03_antialiasing::filter::{AnyFilter, BoxFilter, FilterName};
 use ch03_antialiasing::gallery::render_scene;
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::scene::SceneName;
+use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
@@ -38,6 +39,7 @@ fn zone_plate_at_4_spp_under_every_filter() {
             &pattern,
             filter.build(),
             3,
+            &Progress::hidden(),
         )
         .unwrap();
         let _ = writeln!(text, "{filter}:");
@@ -52,7 +54,15 @@ fn edge_at_4_spp_with_every_pattern() {
     for pattern in PatternName::ALL {
         let built = pattern.build(4, 3).unwrap();
         let filter = AnyFilter::Box(BoxFilter::default());
-        let image = render_scene(SceneName::Edge, UVec2::splat(16), &built, filter, 3).unwrap();
+        let image = render_scene(
+            SceneName::Edge,
+            UVec2::splat(16),
+            &built,
+            filter,
+            3,
+            &Progress::hidden(),
+        )
+        .unwrap();
         let _ = writeln!(text, "{pattern}:");
         text.push_str(&block_means(&image));
     }

@@ -18,9 +18,11 @@ impl Progress {
         let bar = if quiet || !std::io::stderr().is_terminal() {
             ProgressBar::hidden()
         } else {
-            let style = ProgressStyle::with_template("{msg:>24} [{bar:40}] {pos}/{len} {elapsed}")
-                .expect("the template is valid")
-                .progress_chars("=> ");
+            let style = ProgressStyle::with_template(
+                "{msg:>24} [{bar:40}] {pos}/{len} {elapsed} (eta {eta})",
+            )
+            .expect("the template is valid")
+            .progress_chars("=> ");
             ProgressBar::new(steps).with_style(style)
         };
         bar.set_message(label.to_owned());

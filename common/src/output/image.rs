@@ -83,8 +83,8 @@ impl LinearImage {
     /// # Errors
     /// [`OutputError`] saying which.
     pub fn check_output(path: &Path) -> Result<(), OutputError> {
-        format_of(path)?;
-        check_writable(path)
+        check_writable(path)?;
+        format_of(path).map(drop)
     }
 
     /// Writes the image as `.png` (sRGB-encoded, 8 bits) or `.exr` (linear, 32-bit float),

@@ -67,11 +67,18 @@ pub(crate) fn line_and_column(text: &str, offset: usize) -> (usize, usize) {
 pub fn parse_toml<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, SceneFileError> {
     toml::from_str(text).map_err(|e| {
         let (line, column) = e.span().map_or((1, 1), |s| line_and_column(text, s.start));
+        let mut message = e.message().trim().to_owned();
+        // toml says only "duplicate key": name it, as the text at the error's span.
+        if message == "duplicate key"
+            && let Some(key) = e.span().and_then(|s| text.get(s)).map(str::trim)
+        {
+            message = format!("duplicate key `{key}`: a key or table may be given only once");
+        }
         SceneFileError::Invalid {
             path: path.to_path_buf(),
             line,
             column,
-            message: e.message().trim().to_owned(),
+            message,
         }
     })
 }
@@ -163,6 +170,17 @@ mod tests {
                 .starts_with("scene.toml:1:")
         );
         assert!(error("[film]\nwidth = 4\n").to_string().contains("height"));
+    }
+
+    #[test]
+    fn a_duplicate_key_or_table_is_named() {
+        let e = error("[film]\nwidth = 4\nwidth = 5\nheight = 2\n");
+        assert_eq!(
+            e.to_string(),
+            "scene.toml:3:1: duplicate key `width`: a key or table may be given only once"
+        );
+        let e = error("[film]\nwidth = 4\nheight = 2\n[film]\n");
+        assert!(e.to_string().contains("duplicate key `film`"), "{e}");
     }
 
     #[test]

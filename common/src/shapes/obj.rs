@@ -14,7 +14,7 @@ use glam::Vec3;
 use super::TriangleMesh;
 use crate::geometry::unit_vector;
 use crate::input::{TextError, read_text};
-use crate::limits::check_coordinates;
+use crate::limits::{check_coordinates, vector};
 
 /// Why an OBJ file could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -87,7 +87,8 @@ fn parse_position<'a>(fields: impl Iterator<Item = &'a str>) -> Result<Vec3, Str
 /// A vertex normal, normalised: three numbers, not all zero.
 fn parse_normal<'a>(fields: impl Iterator<Item = &'a str>) -> Result<Vec3, String> {
     let normal = parse_vector(fields)?;
-    unit_vector(normal).ok_or_else(|| format!("the normal {normal} is zero: it has no direction"))
+    unit_vector(normal)
+        .ok_or_else(|| format!("the normal {} is zero: it has no direction", vector(normal)))
 }
 
 /// Three finite numbers (a fourth, `w`, is allowed and ignored).

@@ -85,7 +85,8 @@ pub fn name_the_item(error: SceneFileError, text: &str) -> SceneFileError {
     }
 }
 
-/// The name of the shape, light or material whose text holds byte `offset`, with its `type`.
+/// The name of the shape, light or material whose text holds byte `offset`, with its `type`, or
+/// of the section (`camera`, `film`) that holds it.
 fn item_at(text: &str, offset: usize) -> Option<String> {
     let root = DeTable::parse(text).ok()?;
     let named = |item: &DeValue<'_>, name: String| match item
@@ -126,7 +127,12 @@ fn item_at(text: &str, offset: usize) -> Option<String> {
             ));
         }
     }
-    None
+    // Any other section (`camera`, `film`, …) is one table, named as it is.
+    let sections = root.get_ref().iter();
+    sections
+        .filter(|(name, _)| !["shapes", "lights", "materials"].contains(&name.get_ref().as_ref()))
+        .find(|(_, item)| holds(item))
+        .map(|(name, _)| name.get_ref().to_string())
 }
 
 /// The byte offset of `line` and `column` (both from 1, the column in characters) in `text`.
@@ -196,7 +202,8 @@ mod tests {
         assert_eq!(at(12, 12), "s.toml:12:12: shapes[1] (sphere): wrong");
         assert_eq!(at(8, 1), "s.toml:8:1: shapes[0]: wrong");
         assert_eq!(at(5, 3), "s.toml:5:3: materials.red (lambertian): wrong");
-        assert_eq!(at(2, 1), "s.toml:2:1: wrong");
+        assert_eq!(at(2, 1), "s.toml:2:1: film: wrong");
+        assert_eq!(at(3, 1), "s.toml:3:1: wrong");
     }
 
     #[test]

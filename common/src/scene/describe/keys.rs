@@ -3,7 +3,74 @@
 //! Serde's internally tagged enums buffer the table before they look at it, and the buffer has
 //! lost the positions: a wrong type or a misspelt key would be reported at the start of the
 //! item. Reading every key an item of any type may have into one flat struct of `Option`s keeps
-//! each key's position; the checks here then say which keys the item's type needs and allows.
+//! each key's position; the checks here then say which keys the item's type needs and allows,
+//! and [`deserialize_kind`] reads the `type` itself with a message that names the key and every
+//! type there is.
+
+use std::fmt;
+use std::marker::PhantomData;
+
+use serde::Deserializer;
+use serde::de::{self, Visitor};
+
+/// The `type` of a tagged item: a closed list of names.
+pub(super) trait Kind: Copy + PartialEq + 'static {
+    /// What the item is, for messages: `shape`, `material`, `light`.
+    const ITEM: &'static str;
+    /// Every type, with its name as the file writes it.
+    const NAMES: &'static [(&'static str, Self)];
+
+    /// The name as the file writes it.
+    fn name(self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(_, kind)| *kind == self)
+            .map_or("", |(name, _)| name)
+    }
+}
+
+/// The names of `K`'s types, quoted and separated by commas.
+fn names<K: Kind>() -> String {
+    let quoted: Vec<String> = K::NAMES.iter().map(|(n, _)| format!("`{n}`")).collect();
+    quoted.join(", ")
+}
+
+/// Reads the `type` of an item; anything but one of its names is an error that names the key
+/// and lists the names.
+pub(super) fn deserialize_kind<'de, D: Deserializer<'de>, K: Kind>(
+    deserializer: D,
+) -> Result<K, D::Error> {
+    struct Names<K>(PhantomData<K>);
+
+    impl<K: Kind> Visitor<'_> for Names<K> {
+        type Value = K;
+
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            write!(
+                f,
+                "the {} `type` as a string, one of {}",
+                K::ITEM,
+                names::<K>()
+            )
+        }
+
+        fn visit_str<E: de::Error>(self, name: &str) -> Result<K, E> {
+            K::NAMES
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, kind)| *kind)
+                .ok_or_else(|| {
+                    E::custom(format!(
+                        "unknown {} type `{name}`, expected one of {}",
+                        K::ITEM,
+                        names::<K>()
+                    ))
+                })
+        }
+    }
+
+    deserializer.deserialize_str(Names(PhantomData))
+}
 
 /// The value of the key `key` that an item of type `kind` needs.
 ///
@@ -32,7 +99,46 @@ pub(super) fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Re
 
 #[cfg(test)]
 mod tests {
+    use serde::Deserialize;
+
     use super::*;
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum Fruit {
+        Apple,
+        Pear,
+    }
+
+    impl Kind for Fruit {
+        const ITEM: &'static str = "fruit";
+        const NAMES: &'static [(&'static str, Self)] =
+            &[("apple", Self::Apple), ("pear", Self::Pear)];
+    }
+
+    #[derive(Debug, Deserialize)]
+    struct Basket {
+        #[serde(rename = "type", deserialize_with = "deserialize_kind")]
+        kind: Fruit,
+    }
+
+    #[test]
+    fn a_type_is_read_by_name_and_anything_else_names_the_key_and_the_types() {
+        let kind = |text: &str| {
+            toml::from_str::<Basket>(text)
+                .map(|b| b.kind)
+                .map_err(|e| e.message().to_owned())
+        };
+        assert_eq!(kind("type = \"pear\""), Ok(Fruit::Pear));
+        assert_eq!(Fruit::Pear.name(), "pear");
+        assert_eq!(
+            kind("type = \"plum\""),
+            Err("unknown fruit type `plum`, expected one of `apple`, `pear`".into())
+        );
+        assert_eq!(
+            kind("type = true"),
+            Err("invalid type: boolean `true`, expected the fruit `type` as a string, one of `apple`, `pear`".into())
+        );
+    }
 
     #[test]
     fn a_missing_or_foreign_key_is_named() {

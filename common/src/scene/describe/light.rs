@@ -2,6 +2,7 @@
 
 use serde::Deserialize;
 
+use super::keys::{Kind, deserialize_kind};
 use super::{Colour, Coordinates, DescriptionError};
 use crate::light::{Background, PointLight};
 
@@ -21,17 +22,24 @@ pub enum LightDescription {
 }
 
 /// The `type` of a light.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum LightKind {
     Point,
 }
 
+impl Kind for LightKind {
+    const ITEM: &'static str = "light";
+    const NAMES: &'static [(&'static str, Self)] = &[("point", Self::Point)];
+}
+
 /// Every key a light of any type may have: one type so far, so every key is required.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a light: a table with a `type` and its keys, written [[lights]]"
+)]
 struct LightFields {
-    #[serde(rename = "type")]
+    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
     kind: LightKind,
     position: Coordinates,
     intensity: Colour,
@@ -76,7 +84,7 @@ pub fn build_lights(
 /// The background as a scene file describes it: a constant radiance. A scene without a
 /// `[background]` table has a black one.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, expecting = "the [background] table: radiance")]
 pub struct BackgroundDescription {
     /// The radiance of every direction that leaves the scene, non-negative.
     pub radiance: Colour,

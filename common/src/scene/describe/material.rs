@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use super::keys::{only, required};
+use super::keys::{Kind, deserialize_kind, only, required};
 use super::{Colour, DescriptionError};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
@@ -32,19 +32,30 @@ pub enum MaterialDescription {
 }
 
 /// The `type` of a material.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum MaterialKind {
     Lambertian,
     Mirror,
     Emissive,
 }
 
+impl Kind for MaterialKind {
+    const ITEM: &'static str = "material";
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("lambertian", Self::Lambertian),
+        ("mirror", Self::Mirror),
+        ("emissive", Self::Emissive),
+    ];
+}
+
 /// Every key a material of any type may have (see the `keys` module).
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a material: a table with a `type` and its keys, written [materials.NAME]"
+)]
 struct MaterialFields {
-    #[serde(rename = "type")]
+    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
     kind: MaterialKind,
     albedo: Option<Colour>,
     reflectance: Option<Colour>,
@@ -84,11 +95,12 @@ impl MaterialDescription {
     /// The `type` as the file writes it.
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        match self {
-            Self::Lambertian { .. } => "lambertian",
-            Self::Mirror { .. } => "mirror",
-            Self::Emissive { .. } => "emissive",
-        }
+        let kind = match self {
+            Self::Lambertian { .. } => MaterialKind::Lambertian,
+            Self::Mirror { .. } => MaterialKind::Mirror,
+            Self::Emissive { .. } => MaterialKind::Emissive,
+        };
+        kind.name()
     }
 
     /// The material.

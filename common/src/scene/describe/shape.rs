@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use super::keys::{only, required};
+use super::keys::{Kind, deserialize_kind, only, required};
 use super::{Coordinates, DescriptionError, Direction, MaterialTable, Radius};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
@@ -80,8 +80,7 @@ pub enum ShapeDescription {
 }
 
 /// The `type` of a shape.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum ShapeKind {
     Sphere,
     Triangle,
@@ -91,11 +90,26 @@ enum ShapeKind {
     Mesh,
 }
 
+impl Kind for ShapeKind {
+    const ITEM: &'static str = "shape";
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("sphere", Self::Sphere),
+        ("triangle", Self::Triangle),
+        ("parallelogram", Self::Parallelogram),
+        ("disc", Self::Disc),
+        ("plane", Self::Plane),
+        ("mesh", Self::Mesh),
+    ];
+}
+
 /// Every key a shape of any type may have (see the `keys` module).
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a shape: a table with a `type` and its keys, written [[shapes]]"
+)]
 struct ShapeFields {
-    #[serde(rename = "type")]
+    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
     kind: ShapeKind,
     material: String,
     centre: Option<Coordinates>,
@@ -123,7 +137,7 @@ impl TryFrom<ShapeFields> for ShapeDescription {
             ("path", f.path.is_some()),
         ];
         let (kind, material) = (f.kind, f.material);
-        let name = Self::kind_name(kind);
+        let name = kind.name();
         let corners = |allowed: &[&str]| -> Result<[Coordinates; 3], String> {
             only(name, allowed, &present)?;
             Ok([
@@ -191,26 +205,15 @@ impl ShapeDescription {
     /// The `type` as the file writes it.
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        Self::kind_name(match self {
+        let kind = match self {
             Self::Sphere { .. } => ShapeKind::Sphere,
             Self::Triangle { .. } => ShapeKind::Triangle,
             Self::Parallelogram { .. } => ShapeKind::Parallelogram,
             Self::Disc { .. } => ShapeKind::Disc,
             Self::Plane { .. } => ShapeKind::Plane,
             Self::Mesh { .. } => ShapeKind::Mesh,
-        })
-    }
-
-    /// The name of `kind` as the file writes it.
-    fn kind_name(kind: ShapeKind) -> &'static str {
-        match kind {
-            ShapeKind::Sphere => "sphere",
-            ShapeKind::Triangle => "triangle",
-            ShapeKind::Parallelogram => "parallelogram",
-            ShapeKind::Disc => "disc",
-            ShapeKind::Plane => "plane",
-            ShapeKind::Mesh => "mesh",
-        }
+        };
+        kind.name()
     }
 
     /// The name of its material.
@@ -287,7 +290,7 @@ impl ShapeDescription {
         // whole: its points, not only the numbers written, must lie inside.
         let bounds = builder.bounds_from(before).into_iter();
         for corner in bounds.flat_map(|b| [b.min, b.max]) {
-            check_coordinates("the shape reaches the coordinate", corner)
+            check_coordinates("a point of the shape at", corner)
                 .map_err(|e| (e.to_string(), None))?;
         }
         Ok(())
@@ -420,7 +423,7 @@ mod tests {
         let shapes = [sphere(1e-4, "white"), sphere_at(far, 49.0, "white")];
         let e = build_geometry(&shapes, &materials(), Path::new("s.toml")).unwrap_err();
         assert!(e.to_string().starts_with("shapes[1] (sphere): "), "{e}");
-        assert!(e.to_string().contains("at least 5e1"), "{e}");
+        assert!(e.to_string().contains("at least 50 ("), "{e}");
         assert_eq!(e.key, Some("radius"));
         let shapes = [sphere_at(far, 50.0, "white")];
         assert!(build_geometry(&shapes, &materials(), Path::new("s.toml")).is_ok());

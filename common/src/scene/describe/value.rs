@@ -8,7 +8,7 @@ use serde::Deserialize;
 use serde::de::{self, Deserializer, IgnoredAny, SeqAccess, Visitor};
 
 use crate::geometry::unit_vector;
-use crate::limits::{check_coordinates, check_radiance};
+use crate::limits::{check_coordinates, check_radiance, vector};
 
 /// Exactly three finite numbers, as a scene file writes a point, a vector or a colour:
 /// `[x, y, z]` or `[r, g, b]`. Two or four numbers, or a fourth element of any kind, are an
@@ -108,9 +108,12 @@ impl Direction {
     /// # Errors
     /// A message when it is zero (or not finite).
     pub fn new(value: Vec3) -> Result<Self, String> {
-        unit_vector(value)
-            .map(Self)
-            .ok_or_else(|| format!("the direction {value} is zero: it has no direction"))
+        unit_vector(value).map(Self).ok_or_else(|| {
+            format!(
+                "the direction {} is zero: it has no direction",
+                vector(value)
+            )
+        })
     }
 
     /// The unit vector.
@@ -141,7 +144,10 @@ impl Colour {
     /// A message naming the limit broken.
     pub fn new(value: Vec3) -> Result<Self, String> {
         if value.cmplt(Vec3::ZERO).any() {
-            return Err(format!("the colour {value} has a negative channel"));
+            return Err(format!(
+                "the colour {} has a negative channel",
+                vector(value)
+            ));
         }
         check_radiance("colour", value)
             .map(|()| Self(value))
