@@ -29,6 +29,7 @@
 
 use glam::{UVec2, Vec3};
 
+// ANCHOR: limits
 /// The largest magnitude of any coordinate of a scene.
 pub const MAX_COORDINATE: f32 = 1.0e6;
 
@@ -49,6 +50,7 @@ pub const MAX_CAMERA_SAMPLES: u64 = 1 << 36;
 
 /// The most bounces a path may take after the camera ray's hit.
 pub const MAX_DEPTH: u32 = 1024;
+// ANCHOR_END: limits
 
 /// Bytes of memory per pixel that a render may hold at once: the film's accumulators, the
 /// linear image and the 8-bit image written out.

@@ -20,7 +20,7 @@ use crate::limits::{check_coordinates, vector};
 #[derive(Debug, thiserror::Error)]
 pub enum ObjError {
     /// The file could not be read, or is not UTF-8.
-    #[error("cannot read the mesh: {0}")]
+    #[error(transparent)]
     Text(#[from] TextError),
     /// A record is malformed.
     #[error("{}:{line}: {message}", path.display())]
