@@ -19,6 +19,10 @@ use crate::shapes::{Plane, Primitive, ShapeError, TriangleMesh};
 ///
 /// Every shape gets the next id in the order of the `push` calls, primitives and planes alike;
 /// [`Hit::primitive`] is that id.
+///
+/// The shapes must lie in the supported cube of [`crate::limits`], as the scene descriptions
+/// check: obvhs's builder indexes out of bounds on boxes whose surface areas overflow f32 (a
+/// sphere of radius 1e19).
 #[derive(Debug, Clone, Default)]
 pub struct GeometryBuilder {
     primitives: Vec<Primitive>,
