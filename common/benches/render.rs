@@ -13,6 +13,7 @@ use drt_common::glam::{UVec2, Vec2, Vec3};
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, Integrator, PixelPattern, PixelRect, RenderSettings, render};
 use drt_common::rng::{StreamRng, UnitInterval};
+use drt_common::sampler::{SampleStream, Sampler};
 
 const WIDTH: u32 = 256;
 const HEIGHT: u32 = 256;
@@ -44,7 +45,7 @@ impl PixelPattern for Uniform {
 struct Gradient;
 
 impl Integrator for Gradient {
-    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, _samples: &mut SampleStream<'_>) -> Vec3 {
         Vec3::new(ray.origin.x.fract(), ray.origin.y.fract(), 1.0)
     }
 }
@@ -116,7 +117,7 @@ fn render_loop(c: &mut Criterion) {
                 };
                 let stats = render(
                     &Orthographic,
-                    &Uniform,
+                    &Sampler::independent(Uniform),
                     &mut film,
                     &Gradient,
                     &settings,

@@ -21,6 +21,7 @@ pub mod material;
 pub mod output;
 pub mod render;
 pub mod rng;
+pub mod sampler;
 pub mod scene;
 pub mod shapes;
 pub mod stats;

@@ -18,6 +18,7 @@ use drt_common::material::{
 };
 use drt_common::render::Integrator;
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
+use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Disc, Parallelogram, Plane, Sphere};
 
 const SEED: u64 = 0x3417;
@@ -123,7 +124,7 @@ fn lit_plane_errors(centre: Vec3, height: f32, spread: f32, stream: u64) -> (f32
         let offset = spread * (2.0 * rng.unit_pair() - 1.0);
         let target = centre + offset.x * u + offset.y * v;
         let ray = ray_from_above(target, normal, &mut rng);
-        let radiance = scene.radiance(&ray, &mut rng);
+        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
         if radiance == Vec3::ZERO {
             black += 1;
         }
@@ -174,7 +175,7 @@ fn a_blocker_casts_an_exact_hard_shadow() {
         let target = Vec3::new(offset.x, 0.0, offset.y);
         // Straight down from below the blocker, so only the shadow ray can meet it.
         let ray = Ray::new(target + Vec3::new(0.0, 0.4, 0.0), -Vec3::Y);
-        let radiance = scene.radiance(&ray, &mut rng);
+        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
         let distance = offset.length() / (2.0 * radius);
         if distance < 0.99 {
             shadowed += 1;
@@ -197,8 +198,16 @@ fn a_surface_is_lit_only_on_the_side_its_light_is() {
     let mut rng = stream_rng(SEED, &[3]);
     let from_above = Ray::new(Vec3::new(0.5, 1.0, 0.0), -Vec3::Y);
     let from_below = Ray::new(Vec3::new(0.5, -1.0, 0.0), Vec3::Y);
-    assert!(scene.radiance(&from_above, &mut rng).min_element() > 0.0);
-    assert_eq!(scene.radiance(&from_below, &mut rng), Vec3::ZERO);
+    assert!(
+        scene
+            .radiance(&from_above, &mut SampleStream::independent(&mut rng))
+            .min_element()
+            > 0.0
+    );
+    assert_eq!(
+        scene.radiance(&from_below, &mut SampleStream::independent(&mut rng)),
+        Vec3::ZERO
+    );
 }
 
 /// A mirror `y = 0` below an emitting ceiling `y = 5`, with a point light between them that
@@ -220,7 +229,7 @@ fn a_mirror_returns_the_emitters_radiance_times_its_reflectance() {
     for _ in 0..RAYS {
         let offset = 3.0 * (2.0 * rng.unit_pair() - 1.0);
         let ray = ray_from_above(Vec3::new(offset.x, 0.0, offset.y), Vec3::Y, &mut rng);
-        let radiance = scene.radiance(&ray, &mut rng);
+        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
         let error = relative_error(radiance, reflectance * emitted);
         assert!(error < F32_TOLERANCE, "{ray:?} → {radiance}");
     }
@@ -231,7 +240,10 @@ fn a_mirror_at_depth_zero_reflects_nothing() {
     let scene = mirror_under_emitter(Vec3::ONE, Vec3::ONE, 0);
     let ray = Ray::new(Vec3::new(0.0, 1.0, -1.0), Vec3::new(0.0, -1.0, 1.0));
     assert_eq!(
-        scene.radiance(&ray, &mut stream_rng(SEED, &[5])),
+        scene.radiance(
+            &ray,
+            &mut SampleStream::independent(&mut stream_rng(SEED, &[5]))
+        ),
         Vec3::ZERO
     );
 }
@@ -250,11 +262,17 @@ fn a_mirror_facing_nothing_reflects_the_background() {
     )
     .expect("the plane's material exists");
     let ray = Ray::new(Vec3::new(0.0, 1.0, -1.0), Vec3::new(0.0, -1.0, 1.0));
-    let radiance = scene.radiance(&ray, &mut stream_rng(SEED, &[6]));
+    let radiance = scene.radiance(
+        &ray,
+        &mut SampleStream::independent(&mut stream_rng(SEED, &[6])),
+    );
     assert_eq!(radiance, 0.5 * background);
     let missing = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::Y);
     assert_eq!(
-        scene.radiance(&missing, &mut stream_rng(SEED, &[6])),
+        scene.radiance(
+            &missing,
+            &mut SampleStream::independent(&mut stream_rng(SEED, &[6]))
+        ),
         background
     );
 }
@@ -289,13 +307,13 @@ fn a_closed_box_of_emitters_shows_their_radiance_from_inside_and_out() {
         let direction = uniform_direction(&mut rng);
         let from_inside = Ray::new(inside, direction);
         assert_eq!(
-            scene.radiance(&from_inside, &mut rng),
+            scene.radiance(&from_inside, &mut SampleStream::independent(&mut rng)),
             emitted,
             "{from_inside:?}"
         );
         let from_outside = Ray::new(inside - 4.0 * direction, direction);
         assert_eq!(
-            scene.radiance(&from_outside, &mut rng),
+            scene.radiance(&from_outside, &mut SampleStream::independent(&mut rng)),
             emitted,
             "{from_outside:?}"
         );
@@ -316,7 +334,11 @@ fn perfect_mirrors_facing_each_other_stop_at_the_depth_limit() {
         Vec3::new(1.0, 1e-3, 0.0),
     ] {
         let ray = Ray::new(Vec3::new(0.0, 0.5, 0.0), direction);
-        assert_eq!(scene.radiance(&ray, &mut rng), Vec3::ZERO, "{ray:?}");
+        assert_eq!(
+            scene.radiance(&ray, &mut SampleStream::independent(&mut rng)),
+            Vec3::ZERO,
+            "{ray:?}"
+        );
     }
 }
 
@@ -349,7 +371,10 @@ fn max_depth_counts_the_bounces_after_the_first_hit() {
         builder.push_plane(plane(Vec3::Y, -Vec3::Y), 0);
         let scene = whitted(builder.build(), vec![GlowingHalfMirror], Vec::new(), depth);
         let ray = Ray::new(Vec3::new(0.0, 0.5, 0.0), Vec3::new(0.2, -1.0, 0.0));
-        let radiance = scene.radiance(&ray, &mut stream_rng(SEED, &[9]));
+        let radiance = scene.radiance(
+            &ray,
+            &mut SampleStream::independent(&mut stream_rng(SEED, &[9])),
+        );
         let expected = 2.0 - 0.5f32.powi(depth as i32);
         assert!((radiance - Vec3::splat(expected)).abs().max_element() < F32_TOLERANCE);
     }
@@ -398,7 +423,7 @@ fn grazing_and_degenerate_rays_give_finite_non_negative_radiance() {
     }
     let mut rng = stream_rng(SEED, &[10]);
     for ray in rays {
-        let radiance = scene.radiance(&ray, &mut rng);
+        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
         assert!(
             radiance.is_finite() && radiance.min_element() >= 0.0,
             "{ray:?} → {radiance}"
@@ -534,7 +559,7 @@ fn a_room_with_every_material_keeps_its_image() {
                     let py = 1.0 - 2.0 * (y as f32 + 0.5) / height as f32;
                     let ray = Ray::new(origin, Vec3::new(0.6 * px, 0.4 * py - 0.1, -1.0));
                     let mut rng = stream_rng(SEED, &[13, x, y]);
-                    let radiance = scene.radiance(&ray, &mut rng);
+                    let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
                     format!("{:.3}", radiance.element_sum() / 3.0)
                 })
                 .collect();

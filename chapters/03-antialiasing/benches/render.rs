@@ -11,6 +11,7 @@ use ch03_antialiasing::scene::SceneName;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use drt_common::cli::Progress;
 use drt_common::render::{RenderSettings, render};
+use drt_common::sampler::Sampler;
 use glam::UVec2;
 
 const SIZE: u32 = 32;
@@ -27,7 +28,7 @@ fn renders(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(1))
         .throughput(Throughput::Elements(u64::from(SIZE * SIZE * SPP)));
     for name in PatternName::ALL {
-        let pattern = name.build(SPP, 1).expect("16 is a square");
+        let pattern = Sampler::independent(name.build(SPP, 1).expect("16 is a square"));
         group.bench_function(format!("pattern/{name}"), |b| {
             b.iter(|| {
                 let mut film = FilteredFilm::new(resolution, AnyFilter::Box(BoxFilter::default()));
@@ -37,9 +38,11 @@ fn renders(c: &mut Criterion) {
             });
         });
     }
-    let pattern = PatternName::Stratified
-        .build(SPP, 1)
-        .expect("16 is a square");
+    let pattern = Sampler::independent(
+        PatternName::Stratified
+            .build(SPP, 1)
+            .expect("16 is a square"),
+    );
     for name in FilterName::ALL {
         group.bench_function(format!("filter/{name}"), |b| {
             b.iter(|| {

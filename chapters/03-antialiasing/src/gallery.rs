@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use drt_common::cli::Progress;
 use drt_common::output::{LinearImage, ScatterPlot};
 use drt_common::render::{Film, Filter, RenderSettings, render};
+use drt_common::sampler::Sampler;
 use glam::{UVec2, Vec2, Vec3};
 
 use crate::experiment::edge_reference;
@@ -64,7 +65,8 @@ pub fn render_scene(
     let (camera, plane) = scene.build(resolution)?;
     let mut film = FilteredFilm::new(resolution, filter);
     let settings = RenderSettings::new(seed);
-    render(&camera, pattern, &mut film, &plane, &settings, progress)?;
+    let sampler = Sampler::independent(pattern);
+    render(&camera, &sampler, &mut film, &plane, &settings, progress)?;
     Ok(film.image())
 }
 

@@ -11,7 +11,7 @@ use clap::ValueEnum;
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::geometry::Ray;
 use drt_common::render::Integrator;
-use drt_common::rng::StreamRng;
+use drt_common::sampler::SampleStream;
 use glam::{DMat2, DVec2, UVec2, Vec2, Vec3};
 
 use crate::coverage::HalfPlane;
@@ -160,7 +160,7 @@ fn hit_plane(ray: &Ray) -> Option<Vec2> {
 }
 
 impl Integrator for PlaneScene {
-    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, _samples: &mut SampleStream<'_>) -> Vec3 {
         hit_plane(ray).map_or(Vec3::ZERO, |q| {
             let film = self.to_film * (q - self.origin_on_plane);
             Vec3::splat(self.texture.value(film))

@@ -18,6 +18,7 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, RenderSettings, render};
+use drt_common::sampler::Sampler;
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
@@ -295,7 +296,7 @@ pub fn render_scene(
     }
     let stats = render(
         &camera,
-        &pattern,
+        &Sampler::independent(pattern),
         &mut film,
         &scene.world,
         &settings,

@@ -3,7 +3,8 @@
 //!
 //! The random inputs of one camera ray travel together in [`CameraSample`] (as in pbrt-v4), with
 //! neutral defaults, so each chapter gives one field its meaning without changing the render
-//! loop: chapter 03 the film position, chapter 04 the lens point, chapter 05 the time.
+//! loop: chapter 03 the film position, chapter 04 the lens point, chapter 05 the time. A camera
+//! says which it uses ([`Camera::dimensions`]); the render loop draws only those.
 
 use glam::Vec2;
 
@@ -35,8 +36,23 @@ impl CameraSample {
     }
 }
 
+/// Which dimensions of a camera sample, besides the film point, a camera uses: the render loop
+/// draws only these, so a camera that needs neither draws nothing for them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct CameraDimensions {
+    /// Whether the lens point matters (a lens of non-zero aperture).
+    pub lens: bool,
+    /// Whether the time matters (a shutter that is open for a while on a scene that moves).
+    pub time: bool,
+}
+
 /// A camera: turns a camera sample into a primary ray.
 pub trait Camera: Sync {
     /// The ray for `sample`. Its direction need not be normalised.
     fn generate_ray(&self, sample: &CameraSample) -> Ray;
+
+    /// The dimensions it uses besides the film point: none, unless it says otherwise.
+    fn dimensions(&self) -> CameraDimensions {
+        CameraDimensions::default()
+    }
 }

@@ -14,7 +14,7 @@ use crate::geometry::{Hit, Ray, spawn_ray, spawn_ray_to};
 use crate::light::{Background, Light};
 use crate::material::Material;
 use crate::render::Integrator;
-use crate::rng::StreamRng;
+use crate::sampler::SampleStream;
 
 /// The Whitted integrator over a scene of materials `M` and lights `L`.
 ///
@@ -100,11 +100,11 @@ impl<M: Material, L: Light> Whitted<M, L> {
         hit: &Hit,
         wo: Vec3,
         time: f32,
-        rng: &mut StreamRng,
+        samples: &mut SampleStream<'_>,
     ) -> Vec3 {
         let mut sum = Vec3::ZERO;
         for light in &self.lights {
-            let Some(sample) = light.sample_incident(hit.point, rng) else {
+            let Some(sample) = light.sample_incident(hit.point, samples.rng()) else {
                 continue;
             };
             let cos_theta = sample.direction.dot(hit.shading_normal);
@@ -126,7 +126,7 @@ impl<M: Material, L: Light> Whitted<M, L> {
 }
 
 impl<M: Material, L: Light> Integrator for Whitted<M, L> {
-    fn radiance(&self, ray: &Ray, rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         let mut radiance = Vec3::ZERO;
         let mut throughput = Vec3::ONE;
         let mut ray = *ray;
@@ -141,13 +141,13 @@ impl<M: Material, L: Light> Integrator for Whitted<M, L> {
             };
             let hit = hit.oriented_towards(wo);
             let material = &self.materials[hit.material as usize];
-            let local =
-                material.emitted(&hit, wo) + self.direct_light(material, &hit, wo, ray.time, rng);
+            let local = material.emitted(&hit, wo)
+                + self.direct_light(material, &hit, wo, ray.time, samples);
             radiance += throughput * local;
             if depth == self.max_depth {
                 return radiance;
             }
-            let Some(scatter) = material.scatter(&hit, wo, rng) else {
+            let Some(scatter) = material.scatter(&hit, wo, samples.rng()) else {
                 return radiance;
             };
             throughput *= scatter.weight;

@@ -15,3 +15,13 @@ pub trait PixelPattern: Sync {
     /// pattern is the same whichever thread renders the pixel.
     fn offset(&self, pixel: UVec2, index: u32, rng: &mut StreamRng) -> Vec2;
 }
+
+impl<P: PixelPattern + ?Sized> PixelPattern for &P {
+    fn samples_per_pixel(&self) -> u32 {
+        (**self).samples_per_pixel()
+    }
+
+    fn offset(&self, pixel: UVec2, index: u32, rng: &mut StreamRng) -> Vec2 {
+        (**self).offset(pixel, index, rng)
+    }
+}

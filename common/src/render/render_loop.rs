@@ -11,8 +11,10 @@
 //! it is formed from the same terms in the same order, whatever thread computes it:
 //! 1. **Random numbers belong to pixels, not threads.** Pixel `(x, y)` draws all of its random
 //!    numbers from its own stream `stream_rng(seed, &[x, y])`, in a fixed order: for sample
-//!    0, 1, …, first the pattern's offset, then whatever the integrator draws. Which thread
-//!    renders the pixel, or which pixel it rendered before, cannot change a single number.
+//!    0, 1, …, first the pattern's offset, then the lens point and the time if the camera uses
+//!    them, then whatever the integrator draws. The sampler's shuffles and scrambles are keyed by
+//!    the seed and the pixel too. Which thread renders the pixel, or which pixel it rendered
+//!    before, cannot change a single number.
 //! 2. **A tile is rendered by one thread, in row-major pixel order,** into an accumulator of its
 //!    own ([`Film::tile`]), so the sums inside a tile are formed in a fixed order.
 //! 3. **Tiles are merged in row-major tile order.** Rayon's indexed `collect` puts the finished
@@ -25,11 +27,12 @@
 //! changes its rounding); a film that adds each sample to its own pixel is independent of it too.
 //!
 //! # The camera sample's lens point and time
-//! The loop fills [`CameraSample::lens`] with the lens centre `(0.5, 0.5)` and
-//! [`CameraSample::time`] with 0 and draws nothing for them: the [`Camera`] trait cannot say
-//! whether a camera uses them, and drawing them for a pinhole camera would only cost time. The
-//! chapters on depth of field and motion blur give the settings the sample dimensions to draw;
-//! they are drawn after the pattern's offset, so a pinhole image keeps its stream layout.
+//! Each sample's dimensions come from the [`Sampler`]: the pixel offset from its pattern, then
+//! [`CameraSample::lens`] (2-D) and [`CameraSample::time`] (1-D) only if the camera's
+//! [`Camera::dimensions`] says it uses them, else the lens centre `(0.5, 0.5)` and time 0 without
+//! drawing anything. The integrator then takes the sample's further dimensions. So a pinhole
+//! camera over a static scene draws exactly what the pattern and the integrator draw, and its
+//! image does not change when the camera learns of lenses and shutters.
 
 use std::time::Instant;
 
@@ -39,9 +42,10 @@ use rayon::prelude::*;
 use super::settings::{RenderError, RenderSettings};
 use super::tiles::tiles;
 use super::{Film, Integrator, PixelPattern, PixelRect};
-use crate::camera::{Camera, CameraSample};
+use crate::camera::{Camera, CameraDimensions, CameraSample};
 use crate::cli::Progress;
 use crate::rng::stream_rng;
+use crate::sampler::Sampler;
 
 /// What a render did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,13 +62,14 @@ pub struct RenderStats {
 /// The parts of the scene every tile reads.
 struct Scene<'a, C, P, I> {
     camera: &'a C,
-    pattern: &'a P,
+    dimensions: CameraDimensions,
+    sampler: &'a Sampler<P>,
     integrator: &'a I,
     seed: u64,
 }
 
 /// Renders the image of `film` (or the crop window of `settings`) through `camera`: each pixel
-/// takes `pattern`'s samples, each sample's ray gets its radiance from `integrator`, and
+/// takes `sampler`'s samples, each sample's ray gets its radiance from `integrator`, and
 /// `film` gathers it. Tiles render in parallel (on a pool of their own when `settings.threads`
 /// is given); the image is the same for any thread count (see the module documentation).
 ///
@@ -75,22 +80,23 @@ struct Scene<'a, C, P, I> {
 /// # Errors
 /// When the image or crop window is empty or leaves the image, the pattern takes no samples, the
 /// tile size or thread count is 0, or the thread pool cannot start. Nothing is rendered then.
-pub fn render(
+pub fn render<P: PixelPattern>(
     camera: &impl Camera,
-    pattern: &impl PixelPattern,
+    sampler: &Sampler<P>,
     film: &mut impl Film,
     integrator: &impl Integrator,
     settings: &RenderSettings,
     progress: &Progress,
 ) -> Result<RenderStats, RenderError> {
     let start = Instant::now();
-    let spp = pattern.samples_per_pixel();
+    let spp = sampler.samples_per_pixel();
     let region = settings.region(film.resolution(), spp)?;
     let tiles = tiles(region, settings.tile_size);
     progress.extend(tiles.len() as u64);
     let scene = Scene {
         camera,
-        pattern,
+        dimensions: camera.dimensions(),
+        sampler,
         integrator,
         seed: settings.seed,
     };
@@ -135,16 +141,22 @@ fn render_tile<C: Camera, P: PixelPattern, I: Integrator, F: Film>(
 ) -> (F::Tile, u64) {
     let mut tile = film.tile(rect);
     let mut non_finite = 0;
-    let spp = scene.pattern.samples_per_pixel();
+    let spp = scene.sampler.samples_per_pixel();
     for y in rect.min.y..rect.max.y {
         for x in rect.min.x..rect.max.x {
             let pixel = UVec2::new(x, y);
             let mut rng = stream_rng(scene.seed, &[u64::from(x), u64::from(y)]);
             for index in 0..spp {
-                let offset = scene.pattern.offset(pixel, index, &mut rng);
-                let sample = CameraSample::at_film(pixel.as_vec2() + offset);
+                let (offset, mut samples) = scene.sampler.start(pixel, index, scene.seed, &mut rng);
+                let mut sample = CameraSample::at_film(pixel.as_vec2() + offset);
+                if scene.dimensions.lens {
+                    sample.lens = samples.next_2d();
+                }
+                if scene.dimensions.time {
+                    sample.time = samples.next_1d();
+                }
                 let ray = scene.camera.generate_ray(&sample);
-                let radiance = scene.integrator.radiance(&ray, &mut rng);
+                let radiance = scene.integrator.radiance(&ray, &mut samples);
                 if radiance.is_finite() {
                     film.add_sample(&mut tile, sample.film, radiance);
                 } else {

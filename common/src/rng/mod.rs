@@ -4,7 +4,7 @@
 mod stream;
 mod unit;
 
-pub use stream::{StreamRng, stream_rng};
+pub use stream::{StreamRng, stream_key, stream_rng};
 pub use unit::{
     ONE_MINUS_EPSILON, UnitInterval, unit_f32_from_u32, unit_f64_from_u32, unit_f64_from_u64,
 };

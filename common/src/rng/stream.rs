@@ -18,6 +18,17 @@ const fn mix64(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// A 64-bit hash of `seed` and the key `ids`: the number a stream is seeded from, and what a
+/// sampler keys its permutations and scrambles by. Distinct keys give unrelated hashes.
+#[must_use]
+pub fn stream_key(seed: u64, ids: &[u64]) -> u64 {
+    let mut h = mix64(seed ^ 0x9e37_79b9_7f4a_7c15);
+    for &id in ids {
+        h = mix64(h ^ mix64(id.wrapping_add(0x632b_e59b_d9b4_e019)));
+    }
+    h
+}
+
 /// The stream of random numbers for `seed` and the key `ids` (for example `[pixel_x, pixel_y]`
 /// or `[strategy, repetition]`).
 ///
@@ -26,10 +37,7 @@ const fn mix64(mut z: u64) -> u64 {
 /// by their starting point.
 #[must_use]
 pub fn stream_rng(seed: u64, ids: &[u64]) -> StreamRng {
-    let mut h = mix64(seed ^ 0x9e37_79b9_7f4a_7c15);
-    for &id in ids {
-        h = mix64(h ^ mix64(id.wrapping_add(0x632b_e59b_d9b4_e019)));
-    }
+    let h = stream_key(seed, ids);
     let state = mix64(h);
     let increment = mix64(h ^ 0xd6e8_feb8_6659_fd93);
     let mut seed_bytes = [0u8; 16];

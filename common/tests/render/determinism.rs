@@ -5,6 +5,7 @@ use drt_common::camera::{Camera, CameraSample};
 use drt_common::glam::{UVec2, Vec3};
 use drt_common::render::{Film, Integrator, PixelPattern, PixelRect, RenderSettings, tiles};
 use drt_common::rng::stream_rng;
+use drt_common::sampler::SampleStream;
 
 use crate::films::{BoxFilm, SpreadFilm, bits, whole};
 use crate::scenes::{Orthographic, Roulette, UniformPattern, run};
@@ -85,7 +86,7 @@ fn pixel_values_replay_from_the_pixel_stream() {
                 let offset = pattern.offset(pixel, index, &mut rng);
                 let ray =
                     Orthographic.generate_ray(&CameraSample::at_film(pixel.as_vec2() + offset));
-                sum += Roulette.radiance(&ray, &mut rng);
+                sum += Roulette.radiance(&ray, &mut SampleStream::independent(&mut rng));
             }
             let want = sum / pattern.spp as f32;
             assert_eq!(

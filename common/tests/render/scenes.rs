@@ -9,6 +9,7 @@ use drt_common::render::{
     Film, Integrator, PixelPattern, RenderError, RenderSettings, RenderStats, render,
 };
 use drt_common::rng::{StreamRng, UnitInterval};
+use drt_common::sampler::{SampleStream, Sampler};
 
 /// Rays from the film point `(x, y, 0)` straight down −z, so the integrator sees where on the
 /// film each sample landed.
@@ -19,9 +20,9 @@ impl Camera for Orthographic {
         assert_eq!(
             sample.lens,
             Vec2::splat(0.5),
-            "the loop draws no lens point yet"
+            "a camera without a lens gets the lens centre"
         );
-        assert_eq!(sample.time, 0.0, "the loop draws no time yet");
+        assert_eq!(sample.time, 0.0, "a camera without a shutter gets time 0");
         Ray::new(sample.film.extend(0.0), Vec3::NEG_Z)
     }
 }
@@ -60,7 +61,7 @@ impl PixelPattern for CentrePattern {
 pub struct FilmPosition;
 
 impl Integrator for FilmPosition {
-    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, _samples: &mut SampleStream<'_>) -> Vec3 {
         ray.origin.truncate().extend(1.0)
     }
 }
@@ -70,7 +71,8 @@ impl Integrator for FilmPosition {
 pub struct Roulette;
 
 impl Integrator for Roulette {
-    fn radiance(&self, ray: &Ray, rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
+        let rng = samples.rng();
         let mut sum = Vec3::new(rng.unit_f32(), 0.01 * ray.origin.x, 0.01 * ray.origin.y);
         while rng.unit_f32() < 0.5 {
             sum.y += rng.unit_f32();
@@ -92,7 +94,7 @@ impl Broken {
 }
 
 impl Integrator for Broken {
-    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, _samples: &mut SampleStream<'_>) -> Vec3 {
         let film = ray.origin.truncate();
         match film.as_uvec2().to_array() {
             [2, _] => Vec3::new(1.0, f32::NAN, 1.0),
@@ -112,7 +114,7 @@ pub fn run(
 ) -> Result<RenderStats, RenderError> {
     render(
         &Orthographic,
-        pattern,
+        &Sampler::independent(pattern),
         film,
         integrator,
         settings,

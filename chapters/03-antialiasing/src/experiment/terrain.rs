@@ -7,7 +7,7 @@
 use drt_common::accel::{BvhLayout, Geometry, GeometryBuilder};
 use drt_common::geometry::Ray;
 use drt_common::render::Integrator;
-use drt_common::rng::StreamRng;
+use drt_common::sampler::SampleStream;
 use drt_common::shapes::{ShapeError, Triangle};
 use glam::{UVec2, Vec3};
 
@@ -91,7 +91,7 @@ pub struct ClosestHit {
 }
 
 impl Integrator for ClosestHit {
-    fn radiance(&self, ray: &Ray, _rng: &mut StreamRng) -> Vec3 {
+    fn radiance(&self, ray: &Ray, _samples: &mut SampleStream<'_>) -> Vec3 {
         self.geometry
             .intersect(ray)
             .map_or(Vec3::ZERO, |hit| match self.shading {

@@ -16,6 +16,7 @@ use drt_common::geometry::Ray;
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, render};
 use drt_common::rng::stream_rng;
+use drt_common::sampler::Sampler;
 use glam::UVec2;
 use rayon::prelude::*;
 
@@ -291,7 +292,7 @@ pub fn render_box_image(
     let mut film = FilteredFilm::new(resolution, AnyFilter::Box(BoxFilter::default()));
     render(
         camera,
-        pattern,
+        &Sampler::independent(pattern),
         &mut film,
         integrator,
         settings,
