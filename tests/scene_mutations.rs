@@ -1,14 +1,16 @@
 //! Seeded mutations of every shipped scene and mesh, run through `drt render` as a user would:
-//! lines deleted, duplicated and truncated, values swapped for values of other types, bytes
-//! flipped, and numbers replaced by the extremes of a table. Whatever the file now says, the
-//! command must end within its time with one of two outcomes:
+//! lines deleted, duplicated and truncated, values swapped for values of other types, a fourth
+//! element added to a vector, bytes flipped, and numbers replaced by the extremes of a table.
+//! Whatever the file now says, the command must end within its time with one of two outcomes:
 //!
 //! - exit 0 with a finite image and nothing else left in the folder, or
 //! - exit 1 with one `error:` line that places the fault in the scene file (`scene.toml:L:C:`),
 //!   and no image or temporary file left behind;
 //!
-//! never a panic, an abort, a signal or a hang. The mutations are drawn from fixed seeds, so a
-//! failure names a case that reproduces; as the scene format grows, its new keys are mutated too.
+//! never a panic, an abort, a signal or a hang. Where the mutation makes the file wrong for
+//! certain (a key given twice, a vector of four numbers, a number no key of a scene accepts), the
+//! outcome must be the refusal. The mutations are drawn from fixed seeds, so a failure names a
+//! case that reproduces; as the scene format grows, its new keys are mutated too.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -39,6 +41,19 @@ const OTHER_VALUES: &[&str] = &[
     "1979-05-27",
     "nan",
     "-inf",
+];
+
+/// Numbers that no key of a scene file accepts but a direction's (`normal`, `up`: any non-zero
+/// length): not finite, beyond f32, beyond i64, or far beyond the supported range (as a float,
+/// they are no count, seed or depth either).
+const NOWHERE_VALID: &[&str] = &[
+    "nan",
+    "inf",
+    "1e39",
+    "1e20",
+    "3.4e38",
+    "-3.4e38",
+    "99999999999999999999",
 ];
 
 /// Numbers at and past the edges of what f32, u32 and the supported range hold.
@@ -121,6 +136,38 @@ struct Case {
     bytes: Vec<u8>,
     /// What was done, for the failure message.
     what: String,
+    /// Whether the mutation makes the file wrong for certain.
+    must_refuse: bool,
+}
+
+/// A mutated file, what was done to it, and whether it must be refused.
+type Mutation = (Vec<u8>, String, bool);
+
+/// Whether byte `at` of `bytes` lies in a comment (after a `#` on its line).
+fn in_comment(bytes: &[u8], at: usize) -> bool {
+    let line_start = bytes[..at]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    bytes[line_start..at].contains(&b'#')
+}
+
+/// Whether byte `at` of `bytes` lies on the line of a direction, which may have any length.
+fn is_direction(bytes: &[u8], at: usize) -> bool {
+    let line_start = bytes[..at]
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    let line = String::from_utf8_lossy(&bytes[line_start..at]).into_owned();
+    let key = line.trim_start();
+    key.starts_with("normal") || key.starts_with("up")
+}
+
+/// Whether `line` sets a key (`key = value`) outside a comment.
+fn sets_a_key(line: &[u8]) -> bool {
+    let text = String::from_utf8_lossy(line);
+    let code = text.split('#').next().unwrap_or("");
+    code.contains(" = ") && !code.trim_start().starts_with('[')
 }
 
 /// The lines of `bytes`, without their line feeds.
@@ -164,65 +211,92 @@ fn numbers(bytes: &[u8]) -> Vec<std::ops::Range<usize>> {
     found
 }
 
-/// One random mutation of `bytes`.
-fn mutate(bytes: &[u8], rng: &mut StreamRng) -> (Vec<u8>, String) {
+/// One random mutation of `bytes`; `toml` says whether it is a scene file, where a duplicated
+/// key and a four-number vector are wrong for certain.
+fn mutate(bytes: &[u8], toml: bool, rng: &mut StreamRng) -> Mutation {
     let mut lines = lines(bytes);
     let i = below(rng, lines.len());
     let line = String::from_utf8_lossy(&lines[i]).into_owned();
-    match below(rng, 5) {
+    match below(rng, 6) {
         0 => {
             lines.remove(i);
-            (joined(&lines), format!("deleted line {}: {line}", i + 1))
+            (
+                joined(&lines),
+                format!("deleted line {}: {line}", i + 1),
+                false,
+            )
         }
         1 => {
+            let duplicate_key = toml && sets_a_key(&lines[i]);
             lines.insert(i, lines[i].clone());
-            (joined(&lines), format!("duplicated line {}: {line}", i + 1))
+            let what = format!("duplicated line {}: {line}", i + 1);
+            (joined(&lines), what, duplicate_key)
         }
         2 => {
             let at = below(rng, lines[i].len().max(1));
             lines[i].truncate(at);
-            (
-                joined(&lines),
-                format!("cut line {} after {at} bytes: {line}", i + 1),
-            )
+            let what = format!("cut line {} after {at} bytes: {line}", i + 1);
+            (joined(&lines), what, false)
         }
         3 => {
             let value = OTHER_VALUES[below(rng, OTHER_VALUES.len())];
-            match line.split_once(" = ") {
+            let what = match line.split_once(" = ") {
                 Some((key, _)) => {
                     lines[i] = format!("{key} = {value}").into_bytes();
-                    (joined(&lines), format!("line {}: {key} = {value}", i + 1))
+                    format!("line {}: {key} = {value}", i + 1)
                 }
                 None => {
                     lines[i].extend_from_slice(value.as_bytes());
-                    (
-                        joined(&lines),
-                        format!("appended {value} to line {}: {line}", i + 1),
-                    )
+                    format!("appended {value} to line {}: {line}", i + 1)
                 }
-            }
+            };
+            (joined(&lines), what, false)
+        }
+        4 if toml => {
+            // A fourth element for a vector of three: the first such line from line i on.
+            let is_vector = |k: &usize| {
+                let text = String::from_utf8_lossy(&lines[*k]).into_owned();
+                let code = text.split('#').next().unwrap_or("");
+                code.contains("= [") && code.matches(',').count() == 2
+            };
+            let k = (0..lines.len())
+                .map(|k| (i + k) % lines.len())
+                .find(is_vector)
+                .expect("a scene has vectors");
+            let extended = String::from_utf8_lossy(&lines[k]).replacen(']', ", 0.0]", 1);
+            lines[k] = extended.clone().into_bytes();
+            (joined(&lines), format!("line {}: {extended}", k + 1), true)
         }
         _ => {
             let mut flipped = bytes.to_vec();
             let at = below(rng, flipped.len());
             let bit = below(rng, 8);
             flipped[at] ^= 1 << bit;
-            (flipped, format!("flipped bit {bit} of byte {at}"))
+            (flipped, format!("flipped bit {bit} of byte {at}"), false)
         }
     }
 }
 
-/// `bytes` with a randomly chosen number replaced by a value of [`EXTREMES`].
-fn extreme(bytes: &[u8], rng: &mut StreamRng) -> (Vec<u8>, String) {
+/// `bytes` with a randomly chosen number replaced by a value of [`EXTREMES`] or
+/// [`NOWHERE_VALID`]; in a scene file, a value of the second outside a comment must be refused.
+fn extreme(bytes: &[u8], toml: bool, rng: &mut StreamRng) -> Mutation {
     let found = numbers(bytes);
     let range = found[below(rng, found.len())].clone();
-    let value = EXTREMES[below(rng, EXTREMES.len())];
+    let k = below(rng, EXTREMES.len() + NOWHERE_VALID.len());
+    let value = match EXTREMES.get(k) {
+        Some(value) => value,
+        None => NOWHERE_VALID[k - EXTREMES.len()],
+    };
+    let must_refuse = toml
+        && k >= EXTREMES.len()
+        && !in_comment(bytes, range.start)
+        && !(is_direction(bytes, range.start) && value.parse::<f32>().is_ok_and(f32::is_finite));
     let mut out = bytes[..range.start].to_vec();
     out.extend_from_slice(value.as_bytes());
     out.extend_from_slice(&bytes[range.end..]);
     let line = bytes[..range.start].iter().filter(|&&b| b == b'\n').count() + 1;
     let old = String::from_utf8_lossy(&bytes[range]).into_owned();
-    (out, format!("line {line}: {old} → {value}"))
+    (out, format!("line {line}: {old} → {value}"), must_refuse)
 }
 
 /// Every case: for each shipped scene and each mesh it reads, random mutations and extremes.
@@ -233,16 +307,18 @@ fn cases(scenes: &[Shipped]) -> Vec<Case> {
         for (f, file) in files.enumerate() {
             let bytes = std::fs::read(shipped.folder.join(&file)).expect("a shipped file");
             let mut rng = stream_rng(20_261_215, &[s as u64, f as u64]);
-            let mut mutated: Vec<_> = (0..RANDOM_PER_FILE)
-                .map(|_| mutate(&bytes, &mut rng))
+            let toml = file.ends_with(".toml");
+            let mut mutated: Vec<Mutation> = (0..RANDOM_PER_FILE)
+                .map(|_| mutate(&bytes, toml, &mut rng))
                 .collect();
-            mutated.extend((0..EXTREMES_PER_FILE).map(|_| extreme(&bytes, &mut rng)));
-            for (bytes, what) in mutated {
+            mutated.extend((0..EXTREMES_PER_FILE).map(|_| extreme(&bytes, toml, &mut rng)));
+            for (bytes, what, must_refuse) in mutated {
                 cases.push(Case {
                     scene: s,
                     file: file.clone(),
                     bytes,
                     what,
+                    must_refuse,
                 });
             }
         }
@@ -323,6 +399,7 @@ fn run(case: &Case, shipped: &Shipped) -> Result<(), String> {
     let image = dir.path().join("out.exr");
     let extra = left_behind(dir.path(), &inputs);
     match status.code() {
+        Some(0) if case.must_refuse => Err("exit 0 for a file that is wrong for certain".into()),
         Some(0) => {
             if extra != [image.clone()] {
                 return Err(format!("exit 0, but the folder holds {extra:?}"));
