@@ -45,7 +45,7 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Render a scene file (the newest chapter's format, chapter 03's for now) into an image.
+    /// Render a scene file (the newest chapter's format, chapter 04's for now) into an image.
     Render(render::Args),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),

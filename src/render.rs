@@ -1,22 +1,23 @@
 //! `drt render SCENE.toml`: a scene file rendered into a PNG or EXR image.
 //!
-//! It reads the newest chapter's scene format (chapter 03's, for now: see the book's appendix on
-//! the scene format). The same file, overrides and seed give a bit-identical image on any
+//! It reads the newest chapter's scene format (chapter 04's, for now: chapter 03's with a lens and
+//! a sampler; see the book's appendix on the scene format). The same file, overrides and seed give a bit-identical image on any
 //! number of threads; the image is written atomically, so a failed render leaves no file.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use ch03_antialiasing::scene_file::{RenderOverrides, load_scene, render_scene};
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch04_depth_of_field::scene_file::{load_scene, render_scene};
 use clap::Parser;
 use drt_common::cli::{Progress, ensure_folder};
 use drt_common::glam::UVec2;
 use drt_common::output::LinearImage;
 
-/// Render a scene file (in the newest chapter's format, chapter 03's for now) into an image.
+/// Render a scene file (in the newest chapter's format, chapter 04's for now) into an image.
 #[derive(Debug, Parser)]
 pub struct Args {
-    /// The scene file (TOML): camera, film, materials, shapes, lights, background.
+    /// The scene file (TOML): camera, lens, film, sampler, materials, shapes, lights, background.
     scene: PathBuf,
     /// Samples per pixel instead of the film's (a square for the stratified pattern).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]

@@ -10,7 +10,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use clap::ValueEnum;
+use drt_common::camera::Camera;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
 use drt_common::light::PointLight;
@@ -18,14 +18,15 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, RenderSettings, render};
-use drt_common::sampler::Sampler;
+use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    SceneFileError, ShapeDescription, build_geometry, build_lights, name_the_item, parse_toml,
+    SceneFileError, ShapeDescription, build_geometry, build_lights, by_name, name_the_item,
+    parse_toml,
 };
 use glam::UVec2;
-use serde::{Deserialize, Deserializer};
+use serde::Deserialize;
 
 use crate::film::FilteredFilm;
 use crate::filter::FilterName;
@@ -136,21 +137,6 @@ pub struct RenderOverrides {
     pub threads: Option<usize>,
 }
 
-/// A [`ValueEnum`] read from its command-line name, with the names it could have been.
-fn by_name<'de, D: Deserializer<'de>, T: ValueEnum>(deserializer: D) -> Result<T, D::Error> {
-    let name = String::deserialize(deserializer)?;
-    T::from_str(&name, false).map_err(|_| {
-        let names: Vec<String> = T::value_variants()
-            .iter()
-            .filter_map(|v| v.to_possible_value().map(|p| format!("`{}`", p.get_name())))
-            .collect();
-        serde::de::Error::custom(format!(
-            "unknown name `{name}`, expected one of {}",
-            names.join(", ")
-        ))
-    })
-}
-
 /// The error of the `film`'s key `key`.
 fn film_error(key: &'static str, message: String) -> DescriptionError {
     DescriptionError {
@@ -162,7 +148,10 @@ fn film_error(key: &'static str, message: String) -> DescriptionError {
 }
 
 /// The camera of `description` for an image of `resolution`.
-fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Result<Pinhole> {
+///
+/// # Errors
+/// When the pinhole's constructor refuses it.
+pub fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Result<Pinhole> {
     Ok(Pinhole::new(
         description.origin.vec3(),
         description.focal.vec3(),
@@ -282,13 +271,30 @@ pub fn render_scene(
     overrides: &RenderOverrides,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
+    render_through(scene, overrides, Dimensions::Independent, Ok, progress)
+}
+
+/// Renders `scene`'s world and film with `overrides` through the camera that `camera` builds
+/// from the scene's pinhole (at the overridden size), drawing the dimensions after the pixel's
+/// with `dimensions`: how later chapters put their cameras in front of this chapter's film.
+///
+/// # Errors
+/// As [`render_scene`], and when `camera` or the sampler refuses (stratified dimensions need a
+/// square count).
+pub fn render_through<C: Camera>(
+    scene: &Scene03,
+    overrides: &RenderOverrides,
+    dimensions: Dimensions,
+    camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
     let resolution = scene.resolution(overrides);
     let seed = overrides.seed.or(scene.film.seed).unwrap_or(DEFAULT_SEED);
     let spp = overrides.spp.unwrap_or(scene.film.spp);
     check_resolution(resolution)?;
     check_samples(resolution, spp)?;
-    let camera = pinhole(&scene.camera, resolution)?;
-    let pattern = scene.film.pattern.build(spp, seed)?;
+    let camera = camera(pinhole(&scene.camera, resolution)?)?;
+    let sampler = Sampler::new(scene.film.pattern.build(spp, seed)?, dimensions)?;
     let mut film = FilteredFilm::new(resolution, scene.film.filter.build());
     let mut settings = RenderSettings::new(seed);
     if let Some(threads) = overrides.threads {
@@ -296,7 +302,7 @@ pub fn render_scene(
     }
     let stats = render(
         &camera,
-        &Sampler::independent(pattern),
+        &sampler,
         &mut film,
         &scene.world,
         &settings,

@@ -16,4 +16,5 @@
 //! *Physically Based Rendering*, 4th edition, 2023 (pbrt-v4), §5.2.3.
 
 pub mod lens;
+pub mod scene_file;
 pub mod thin_lens;

@@ -2,7 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
+use clap::ValueEnum;
 use serde::de::DeserializeOwned;
+use serde::{Deserialize, Deserializer};
 
 use crate::input::{TextError, read_text};
 
@@ -91,6 +93,26 @@ pub fn parse_toml<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, Sce
 pub fn load_toml<T: DeserializeOwned>(path: &Path) -> Result<T, SceneFileError> {
     let text = read_text(path)?;
     parse_toml(path, &text)
+}
+
+/// A [`ValueEnum`] read from its command-line name, with the names it could have been (for
+/// `#[serde(deserialize_with = "by_name")]`: a scene file names patterns, filters and samplers as
+/// the command line does).
+///
+/// # Errors
+/// A message naming the unknown name and every known one.
+pub fn by_name<'de, D: Deserializer<'de>, T: ValueEnum>(deserializer: D) -> Result<T, D::Error> {
+    let name = String::deserialize(deserializer)?;
+    T::from_str(&name, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value().map(|p| format!("`{}`", p.get_name())))
+            .collect();
+        serde::de::Error::custom(format!(
+            "unknown name `{name}`, expected one of {}",
+            names.join(", ")
+        ))
+    })
 }
 
 /// `file` as named inside the scene file `scene`: relative paths are relative to the folder

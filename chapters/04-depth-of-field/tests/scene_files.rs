@@ -1,0 +1,153 @@
+//! Chapter 04's scene files: every shipped scene of chapter 03 loads unchanged and renders
+//! bit-identically through this chapter's renderer; this chapter's scenes render to finite
+//! pixels (negative ones are the Mitchell filter's lobes); a bad lens or sampler is refused at its line and column.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::scene_file as chapter03;
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch04_depth_of_field::lens::LensSampler;
+use ch04_depth_of_field::scene_file::{load_scene, parse_scene, render_scene};
+use drt_common::cli::Progress;
+use drt_common::sampler::Dimensions;
+use glam::UVec2;
+
+/// The `.toml` files of chapter `folder`'s scenes, sorted.
+fn scenes_of(folder: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(folder)
+        .join("scenes");
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a scenes folder")
+        .map(|e| e.expect("an entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    scenes.sort();
+    scenes
+}
+
+fn tiny() -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(4),
+        seed: Some(9),
+        resolution: Some(UVec2::new(24, 16)),
+        threads: Some(2),
+    }
+}
+
+#[test]
+fn every_chapter_03_scene_renders_bit_identically_through_chapter_04() {
+    let scenes = scenes_of("03-antialiasing");
+    assert_eq!(scenes.len(), 3, "{scenes:?}");
+    for path in scenes {
+        let old = chapter03::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert_eq!(
+            new.aperture,
+            0.0,
+            "{}: no [lens], a closed lens",
+            path.display()
+        );
+        let old = chapter03::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
+        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        let bits = |p: &[glam::Vec3]| {
+            p.iter()
+                .map(|v| v.to_array().map(f32::to_bits))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(old.pixels()), bits(new.pixels()), "{}", path.display());
+    }
+}
+
+#[test]
+fn the_chapter_scenes_render_to_finite_pixels_with_an_open_lens() {
+    let scenes = scenes_of("04-depth-of-field");
+    assert!(!scenes.is_empty());
+    for path in scenes {
+        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(scene.aperture > 0.0, "{}", path.display());
+        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        assert!(image.pixels().iter().all(|p| p.is_finite()));
+    }
+}
+
+/// A chapter 03 scene with `lens` and `sampler` tables spliced in before `[film]`.
+fn with_tables(tables: &str) -> String {
+    let base = "[camera]\norigin = [0.0, 0.0, 0.0]\nfocal = [0.0, 0.0, -1.0]\nup = [0.0, 1.0, 0.0]\n\
+                fov = 40.0\n\n";
+    let rest =
+        "[film]\nwidth = 8\nheight = 6\nspp = 4\npattern = \"stratified\"\nfilter = \"box\"\n";
+    format!("{base}{tables}{rest}")
+}
+
+#[test]
+fn the_lens_and_sampler_tables_are_read_with_their_defaults() {
+    let scene = parse_scene(
+        Path::new("s.toml"),
+        &with_tables("[lens]\naperture = 0.3\n\n"),
+    )
+    .expect("a valid scene");
+    assert_eq!(scene.aperture, 0.3);
+    assert_eq!(scene.lens_sampler, LensSampler::Concentric);
+    assert_eq!(
+        scene.dimensions,
+        Dimensions::Stratified,
+        "the stratified pattern's"
+    );
+    let text = with_tables(
+        "[lens]\naperture = 0.3\nsampler = \"naive\"\n\n[sampler]\ndimensions = \"sobol\"\n\n",
+    );
+    let scene = parse_scene(Path::new("s.toml"), &text).expect("a valid scene");
+    assert_eq!(
+        (scene.lens_sampler, scene.dimensions),
+        (LensSampler::Naive, Dimensions::Sobol)
+    );
+}
+
+#[test]
+fn a_bad_lens_or_sampler_is_refused_at_its_line() {
+    let cases = [
+        (
+            "[lens]\naperture = -0.1\n\n",
+            "s.toml:8:12: lens: the aperture radius must be finite and at least 0",
+        ),
+        (
+            "[lens]\naperture = nan\n\n",
+            "s.toml:8:12: lens: the aperture radius must be finite",
+        ),
+        (
+            "[lens]\naperture = 2e6\n\n",
+            "s.toml:8:12: lens: the aperture radius 2e6 lies outside",
+        ),
+        (
+            "[lens]\naperture = 0.1\nsampler = \"square\"\n\n",
+            "s.toml:9:11: lens: unknown name `square`",
+        ),
+        (
+            "[lens]\naperture = 0.1\nradius = 2\n\n",
+            "s.toml:9:1: lens: unknown field `radius`",
+        ),
+        (
+            "[sampler]\ndimensions = \"random\"\n\n",
+            "s.toml:8:14: sampler: unknown name `random`",
+        ),
+    ];
+    for (tables, expected) in cases {
+        let e = parse_scene(Path::new("s.toml"), &with_tables(tables))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with(expected), "{tables:?}: {e}");
+    }
+    let halton = with_tables("[sampler]\ndimensions = \"stratified\"\n\n").replace(
+        "spp = 4\npattern = \"stratified\"",
+        "spp = 8\npattern = \"halton\"",
+    );
+    let e = parse_scene(Path::new("s.toml"), &halton)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("s.toml:8:14: sampler: stratified samples need a square number"),
+        "{e}"
+    );
+}
