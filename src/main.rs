@@ -27,6 +27,8 @@ enum Command {
     Sampling(ch02_sampling::Args),
     /// Chapter 03: anti-aliasing with pixel filters.
     Antialiasing(ch03_antialiasing::Args),
+    /// Chapter 04: depth of field with the thin lens.
+    DepthOfField(ch04_depth_of_field::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -46,7 +48,7 @@ enum Command {
         quiet: bool,
     },
     /// Render a scene file (the newest chapter's format, chapter 04's for now) into an image.
-    Render(render::Args),
+    Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
 }
@@ -57,6 +59,7 @@ fn main() -> std::process::ExitCode {
         Command::Random(args) => ch01_random::run(args),
         Command::Sampling(args) => ch02_sampling::run(args),
         Command::Antialiasing(args) => ch03_antialiasing::run(args),
+        Command::DepthOfField(args) => ch04_depth_of_field::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Render(args) => render::run(args),

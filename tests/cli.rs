@@ -37,7 +37,16 @@ fn help_lists_one_subcommand_per_chapter_and_the_workspace_jobs() {
     let out = drt(&["--help"]);
     assert!(out.status.success());
     let help = stdout(&out);
-    for sub in ["random", "sampling", "gallery", "report", "assignment"] {
+    for sub in [
+        "random",
+        "sampling",
+        "antialiasing",
+        "depth-of-field",
+        "render",
+        "gallery",
+        "report",
+        "assignment",
+    ] {
         assert!(
             help.lines().any(|l| l.trim_start().starts_with(sub)),
             "{sub} missing from:\n{help}"
@@ -156,4 +165,27 @@ fn gallery_into_a_path_that_is_a_file_is_a_clear_error() {
     std::fs::write(&file, "").unwrap();
     let out = drt(&["gallery", "--quiet", "--out", file.to_str().unwrap()]);
     assert_clear_error(&out, "cannot create the folder");
+}
+
+#[test]
+fn the_depth_of_field_chapter_renders_its_scene_as_drt_render_does() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let scene = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/chapters/04-depth-of-field/scenes/focus.toml"
+    );
+    let small = [
+        "--spp", "1", "--width", "12", "--height", "8", "--quiet", "--out",
+    ];
+    let (a, b) = (dir.path().join("a.exr"), dir.path().join("b.exr"));
+    let chapter = drt(&[
+        &["depth-of-field", "render", scene],
+        &small[..],
+        &[a.to_str().unwrap()],
+    ]
+    .concat());
+    assert!(chapter.status.success(), "{}", stderr(&chapter));
+    let newest = drt(&[&["render", scene], &small[..], &[b.to_str().unwrap()]].concat());
+    assert!(newest.status.success(), "{}", stderr(&newest));
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }

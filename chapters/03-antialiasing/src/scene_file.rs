@@ -17,6 +17,7 @@ use drt_common::light::PointLight;
 use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
+pub use drt_common::render::RenderOverrides;
 use drt_common::render::{Film, RenderSettings, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
@@ -122,19 +123,6 @@ pub struct Scene03 {
     pub film: FilmDescription,
     /// The shapes, materials, lights and background under the Whitted integrator.
     pub world: Whitted<WhittedMaterial, PointLight>,
-}
-
-/// What the command line may change of a scene's film and render.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct RenderOverrides {
-    /// Samples per pixel instead of the film's.
-    pub spp: Option<u32>,
-    /// The seed instead of the film's.
-    pub seed: Option<u64>,
-    /// The image size instead of the film's.
-    pub resolution: Option<UVec2>,
-    /// The number of render threads (the image does not depend on it); all cores when `None`.
-    pub threads: Option<usize>,
 }
 
 /// The error of the `film`'s key `key`.

@@ -15,6 +15,9 @@
 //! Square", Journal of Graphics Tools 2(3), 1997; M. Pharr, W. Jakob and G. Humphreys,
 //! *Physically Based Rendering*, 4th edition, 2023 (pbrt-v4), §5.2.3.
 
+mod cli;
 pub mod lens;
 pub mod scene_file;
 pub mod thin_lens;
+
+pub use cli::{Args, Command, run};

@@ -15,7 +15,7 @@ use ch03_antialiasing::scene_file::{
     self as chapter03, CameraDescription, FilmDescription, IntegratorDescription, RenderOverrides,
     Scene03, render_through,
 };
-use drt_common::cli::Progress;
+use drt_common::cli::{Progress, SceneFormat};
 use drt_common::limits::MAX_COORDINATE;
 use drt_common::output::LinearImage;
 use drt_common::sampler::{Dimensions, Sampler};
@@ -226,4 +226,24 @@ pub fn render_scene(
         |pinhole| Ok(ThinLens::new(pinhole, scene.aperture, scene.lens_sampler)?),
         progress,
     )
+}
+
+/// Chapter 04's scene-file format, for the shared `render` command.
+#[derive(Debug, Clone, Copy)]
+pub struct Format;
+
+impl SceneFormat for Format {
+    type Scene = Scene04;
+
+    fn load(path: &Path) -> anyhow::Result<Scene04> {
+        load_scene(path)
+    }
+
+    fn render(
+        scene: &Scene04,
+        overrides: &RenderOverrides,
+        progress: &Progress,
+    ) -> anyhow::Result<LinearImage> {
+        render_scene(scene, overrides, progress)
+    }
 }

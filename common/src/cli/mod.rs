@@ -1,13 +1,16 @@
 //! Conventions every command of the workspace shares: progress bars, output folders, errors as
-//! messages and exit codes, and the commands every chapter has besides its own.
+//! messages and exit codes, the commands every chapter has besides its own, and the `render`
+//! command of the chapters that read scene files.
 
 mod jobs;
 mod progress;
+mod scene_render;
 
 use std::path::Path;
 
 pub use jobs::ChapterJob;
 pub use progress::Progress;
+pub use scene_render::{SceneFormat, SceneRenderArgs, render_scene_file};
 
 /// Creates `dir` (and its parents) if needed, with an error that names it.
 ///

@@ -15,5 +15,5 @@ pub use filter::Filter;
 pub use integrator::Integrator;
 pub use pattern::PixelPattern;
 pub use render_loop::{RenderStats, render};
-pub use settings::{DEFAULT_TILE_SIZE, RenderError, RenderSettings};
+pub use settings::{DEFAULT_TILE_SIZE, RenderError, RenderOverrides, RenderSettings};
 pub use tiles::tiles;

@@ -8,6 +8,19 @@ use super::PixelRect;
 /// that two threads stay busy on small images and a tile's accumulator stays in cache.
 pub const DEFAULT_TILE_SIZE: u32 = 16;
 
+/// What the command line may change of a scene file's film and render.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RenderOverrides {
+    /// Samples per pixel instead of the film's.
+    pub spp: Option<u32>,
+    /// The seed instead of the film's.
+    pub seed: Option<u64>,
+    /// The image size instead of the film's.
+    pub resolution: Option<UVec2>,
+    /// The number of render threads (the image does not depend on it); all cores when `None`.
+    pub threads: Option<usize>,
+}
+
 /// How to run a render: which random numbers, on how many threads, in which tiles, over which
 /// pixels. The image depends on `seed`, `crop` and (for films that spread samples across tiles)
 /// `tile_size`, never on `threads`.

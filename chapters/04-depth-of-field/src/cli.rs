@@ -1,0 +1,35 @@
+//! The chapter's command line: `render` a scene file in the chapter's format.
+
+use clap::{Parser, Subcommand};
+use drt_common::cli::{SceneRenderArgs, render_scene_file};
+
+use crate::scene_file::Format;
+
+/// Chapter 04: depth of field with the thin lens.
+#[derive(Debug, Parser)]
+#[command(
+    name = "ch04-depth-of-field",
+    about = "Depth of field: the thin lens in front of the pinhole's film"
+)]
+pub struct Args {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The chapter's commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Render a scene file in chapter 04's format (chapter 03's with [lens] and [sampler]).
+    Render(SceneRenderArgs),
+}
+
+/// Runs the chapter's command line.
+///
+/// # Errors
+/// When the scene, an override or the output is refused, all before the render.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.command {
+        Command::Render(render) => render_scene_file::<Format>(render),
+    }
+}
