@@ -7,4 +7,5 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch01_random::Random,
     &ch02_sampling::Sampling,
     &ch03_antialiasing::AntiAliasing,
+    &ch04_depth_of_field::DepthOfField,
 ];

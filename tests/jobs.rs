@@ -16,7 +16,12 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 3] = ["ch01-random", "ch02-sampling", "ch03-antialiasing"];
+const CHAPTERS: [&str; 4] = [
+    "ch01-random",
+    "ch02-sampling",
+    "ch03-antialiasing",
+    "ch04-depth-of-field",
+];
 
 #[test]
 fn gallery_writes_figures_for_every_chapter() {

@@ -84,7 +84,7 @@ fn magnified_crop(image: &LinearImage, min: UVec2, size: u32, scale: u32) -> Lin
 
 /// The panels side by side, of equal height, separated and framed by grey gaps.
 #[must_use]
-fn side_by_side(panels: &[LinearImage], gap: u32) -> LinearImage {
+pub fn side_by_side(panels: &[LinearImage], gap: u32) -> LinearImage {
     let height = panels.iter().map(LinearImage::height).max().unwrap_or(0) + 2 * gap;
     let width = panels.iter().map(|p| p.width() + gap).sum::<u32>() + gap;
     let mut out = LinearImage::new(width, height);

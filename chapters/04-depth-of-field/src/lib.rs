@@ -15,9 +15,13 @@
 //! Square", Journal of Graphics Tools 2(3), 1997; M. Pharr, W. Jakob and G. Humphreys,
 //! *Physically Based Rendering*, 4th edition, 2023 (pbrt-v4), §5.2.3.
 
+mod chapter;
 mod cli;
+pub mod experiment;
+pub mod gallery;
 pub mod lens;
 pub mod scene_file;
 pub mod thin_lens;
 
+pub use chapter::DepthOfField;
 pub use cli::{Args, Command, run};

@@ -1,0 +1,199 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `aperture-sweep.png`: the shipped `focus.toml` scene, left to right through apertures of
+//!   radius 0 (the pinhole), 0.04, 0.12 and 0.36: the third sphere stays sharp, the others blur
+//!   more as the aperture opens.
+//! - `focus-pull.png`: the same scene at aperture 0.12 with the focal plane pulled from the
+//!   nearest sphere to the middle one to the farthest.
+//! - `bokeh.png`: small bright lamps far behind the focal plane through a wide aperture: with
+//!   the naive disc map (a bright core: its lens points crowd the centre) and with the
+//!   concentric map (even discs).
+//! - `correlated-strata.png`: the scene at 16 samples per pixel with stratified pixel offsets
+//!   and lens points stratified in the same order (stratum `i` of the pixel with stratum `i` of
+//!   the lens: structured blur) and with the lens strata shuffled per pixel.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::gallery::side_by_side;
+use ch03_antialiasing::pattern::PatternName;
+use ch03_antialiasing::pinhole::Pinhole;
+use ch03_antialiasing::scene_file::{RenderOverrides, render_through};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use drt_common::sampler::Dimensions;
+use glam::{UVec2, Vec3};
+
+use crate::lens::LensSampler;
+use crate::scene_file::{Scene04, parse_scene};
+use crate::thin_lens::ThinLens;
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 4] = [
+    "aperture-sweep.png",
+    "focus-pull.png",
+    "bokeh.png",
+    "correlated-strata.png",
+];
+
+/// The seed of every figure's render.
+const SEED: u64 = 3;
+
+/// The size of a panel.
+const PANEL: UVec2 = UVec2::new(240, 160);
+
+/// The shipped scene of the row of spheres.
+pub const FOCUS_SCENE: &str = include_str!("../scenes/focus.toml");
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a render is refused or a file cannot be written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    let scene = parse_scene(Path::new("scenes/focus.toml"), FOCUS_SCENE)?;
+    aperture_sweep(&scene)?.write(&paths[0])?;
+    progress.step();
+    focus_pull(&scene)?.write(&paths[1])?;
+    progress.step();
+    bokeh()?.write(&paths[2])?;
+    progress.step();
+    correlated_strata(&scene)?.write(&paths[3])?;
+    progress.step();
+    Ok(paths)
+}
+
+/// How one panel is rendered.
+#[derive(Debug, Clone, Copy)]
+struct Panel {
+    aperture: f32,
+    /// The distance of the focal plane; the camera's focal length when `None`.
+    focus: Option<f32>,
+    sampler: LensSampler,
+    dimensions: Dimensions,
+    spp: u32,
+}
+
+impl Panel {
+    fn new(aperture: f32, spp: u32) -> Self {
+        Self {
+            aperture,
+            focus: None,
+            sampler: LensSampler::Concentric,
+            dimensions: Dimensions::Stratified,
+            spp,
+        }
+    }
+}
+
+/// `scene` rendered as `panel` says, at [`PANEL`] pixels.
+fn render_panel(scene: &Scene04, panel: Panel) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(panel.spp),
+        seed: Some(SEED),
+        resolution: Some(PANEL),
+        threads: None,
+    };
+    let fov = scene.base.camera.fov;
+    let lens = |pinhole: Pinhole| {
+        let pinhole = match panel.focus {
+            // The same view with the focal plane elsewhere: only the focal vector's length moves.
+            Some(distance) => Pinhole::new(
+                pinhole.origin(),
+                pinhole.focal().normalize() * distance,
+                -pinhole.s_y(),
+                fov,
+                pinhole.resolution(),
+            )?,
+            None => pinhole,
+        };
+        Ok(ThinLens::new(pinhole, panel.aperture, panel.sampler)?)
+    };
+    render_through(
+        &scene.base,
+        &overrides,
+        panel.dimensions,
+        lens,
+        &Progress::hidden(),
+    )
+}
+
+fn aperture_sweep(scene: &Scene04) -> anyhow::Result<LinearImage> {
+    let panels = [0.0, 0.04, 0.12, 0.36]
+        .map(|aperture| render_panel(scene, Panel::new(aperture, 64)))
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(side_by_side(&panels, 6))
+}
+
+fn focus_pull(scene: &Scene04) -> anyhow::Result<LinearImage> {
+    let origin = scene.base.camera.origin.vec3();
+    let axis = scene.base.camera.focal.vec3().normalize();
+    // The depths of the nearest, the middle and the farthest sphere along the view axis.
+    let depths = [
+        Vec3::new(-1.5, 0.5, 3.5),
+        Vec3::new(0.2, 0.5, 0.0),
+        Vec3::new(1.9, 0.5, -6.0),
+    ]
+    .map(|centre| (centre - origin).dot(axis));
+    let panels = depths
+        .map(|depth| {
+            let panel = Panel {
+                focus: Some(depth),
+                ..Panel::new(0.12, 64)
+            };
+            render_panel(scene, panel)
+        })
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(side_by_side(&panels, 6))
+}
+
+/// Small bright lamps 24 units away, the focal plane at 4, through an aperture of radius 0.2.
+fn bokeh() -> anyhow::Result<LinearImage> {
+    let mut shapes = String::new();
+    for (x, y) in [
+        (-5.0, 1.0),
+        (0.0, 0.0),
+        (4.0, -1.5),
+        (-2.0, -3.0),
+        (3.0, 3.0),
+    ] {
+        shapes.push_str(&format!(
+            "[[shapes]]\ntype = \"sphere\"\ncentre = [{x}, {y}, -24.0]\nradius = 0.15\n\
+             material = \"lamp\"\n\n"
+        ));
+    }
+    let text = format!(
+        "[camera]\norigin = [0.0, 0.0, 0.0]\nfocal = [0.0, 0.0, -4.0]\nup = [0.0, 1.0, 0.0]\n\
+         fov = 40.0\n\n[lens]\naperture = 0.2\n\n[film]\nwidth = 240\nheight = 160\nspp = 256\n\
+         pattern = \"stratified\"\nfilter = \"box\"\n\n[materials.lamp]\ntype = \"emissive\"\n\
+         radiance = [12.0, 11.0, 9.0]\n\n{shapes}"
+    );
+    let scene = parse_scene(Path::new("bokeh.toml"), &text)?;
+    let panels = [LensSampler::Naive, LensSampler::Concentric]
+        .map(|sampler| {
+            let panel = Panel {
+                sampler,
+                ..Panel::new(0.2, 256)
+            };
+            render_panel(&scene, panel)
+        })
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(side_by_side(&panels, 6))
+}
+
+fn correlated_strata(scene: &Scene04) -> anyhow::Result<LinearImage> {
+    debug_assert_eq!(scene.base.film.pattern, PatternName::Stratified);
+    let panels = [Dimensions::Correlated, Dimensions::Stratified]
+        .map(|dimensions| {
+            let panel = Panel {
+                dimensions,
+                ..Panel::new(0.36, 16)
+            };
+            render_panel(scene, panel)
+        })
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(side_by_side(&panels, 6))
+}
