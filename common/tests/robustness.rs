@@ -1,5 +1,5 @@
-//! Secondary rays do not hit the surface they leave, at any distance from the origin, and no
-//! intersection returns NaN or infinity.
+//! Secondary rays do not hit the surface they leave, at any distance from the origin, nor when
+//! they graze it, and no intersection returns NaN or infinity.
 //!
 //! The scene (a sphere, a triangle, a parallelogram and a disc, each about 1 across) is moved to
 //! distances 1e-4 … 1e5 from the origin. From hits of random primary rays, reflection-side rays in
@@ -200,5 +200,24 @@ fn offsets_near_zero_and_far_away_leave_the_surface_on_the_normals_side() {
             let o = offset_ray_origin(p, n);
             assert!((o - p).dot(n) > 0.0, "{p} along {n} → {o}");
         }
+    }
+}
+
+#[test]
+fn a_grazing_reflection_off_a_sphere_leaves_it() {
+    // A reflection exactly in the tangent plane (d · n = 0 in f32) is still a reflected ray: it
+    // starts on the near side, outside the sphere, and never meets it again. Started inside, it
+    // would cut a chord through the surface it left.
+    let sphere = Sphere::new(Vec3::ZERO, 2.0).expect("sphere");
+    let primary = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+    let crossing = sphere.intersect(&primary).expect("a hit");
+    let hit = sphere
+        .hit(&primary, crossing)
+        .oriented_towards(-primary.direction);
+    assert_eq!(hit.geometric_normal, Vec3::Z);
+    for direction in [Vec3::X, -Vec3::Y, Vec3::new(0.6, -0.8, 0.0)] {
+        let ray = spawn_ray(&hit, direction);
+        assert!(ray.origin.z > hit.point.z, "{ray:?}");
+        assert!(sphere.intersect(&ray).is_none(), "{ray:?}");
     }
 }

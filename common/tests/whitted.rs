@@ -1,7 +1,8 @@
 //! The Whitted integrator against closed forms: the inverse-square law on a Lambertian plane,
 //! exact hard shadows, mirrors that pass on an emitter's radiance times their reflectance,
 //! closed boxes of emitters, the depth limit, robustness far from the origin and at grazing
-//! angles, and constructors that refuse bad colours.
+//! angles, lights that a shading normal and the geometric normal disagree about, light samples
+//! weighted by their density, and constructors that refuse bad colours.
 //!
 //! Every expected value is exact up to f32 rounding; the tolerances say how much rounding the
 //! computation can accumulate, not how far the tests were loosened.
@@ -12,14 +13,14 @@ use drt_common::accel::{Geometry, GeometryBuilder};
 use drt_common::geometry::{Hit, Ray};
 use drt_common::glam::{Vec3, Vec3Swizzles};
 use drt_common::integrator::Whitted;
-use drt_common::light::{Background, Light, PointLight};
+use drt_common::light::{Background, Light, LightSample, PointLight};
 use drt_common::material::{
     Emissive, Lambertian, Material, Mirror, Scatter, WhittedMaterial, reflect,
 };
 use drt_common::render::Integrator;
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
 use drt_common::sampler::SampleStream;
-use drt_common::shapes::{Disc, Parallelogram, Plane, Sphere};
+use drt_common::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle};
 
 const SEED: u64 = 0x3417;
 const RAYS: u64 = 2000;
@@ -581,4 +582,110 @@ fn a_shape_without_its_material_is_refused_at_construction() {
     assert_eq!(refused.needed, 2);
     assert_eq!(refused.available, 2);
     assert!(refused.to_string().contains("2 materials"), "{refused}");
+}
+
+#[test]
+fn the_accessors_give_what_the_integrator_was_built_with() {
+    let lights = vec![
+        point_light(Vec3::new(0.0, 2.0, 0.0)),
+        point_light(Vec3::new(1.0, 3.0, -1.0)),
+    ];
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    let scene = whitted(builder.build(), vec![lambertian(ALBEDO)], lights.clone(), 7);
+    assert_eq!(scene.lights(), lights.as_slice());
+    assert_eq!(scene.max_depth(), 7);
+    assert_eq!(scene.geometry().planes().len(), 1);
+}
+
+/// A large Lambertian triangle in the plane `y = 0`, geometric normal +y, whose vertex normals
+/// all lean 45° toward +x, seen straight from above at the origin.
+fn leaning_shading_normal(light: Vec3) -> (Vec3, Vec3) {
+    let triangle = Triangle::new(
+        Vec3::new(-10.0, 0.0, 10.0),
+        Vec3::new(10.0, 0.0, 10.0),
+        Vec3::new(0.0, 0.0, -10.0),
+    )
+    .expect("a valid triangle");
+    let shading_normal = Vec3::new(1.0, 1.0, 0.0).normalize();
+    let triangle = triangle
+        .with_normals([shading_normal; 3])
+        .expect("valid normals");
+    let mut builder = GeometryBuilder::new();
+    builder.push(triangle, 0);
+    let scene = whitted(
+        builder.build(),
+        vec![lambertian(ALBEDO)],
+        vec![point_light(light)],
+        4,
+    );
+    let ray = Ray::new(Vec3::Y, -Vec3::Y);
+    (
+        scene.radiance(
+            &ray,
+            &mut SampleStream::independent(&mut stream_rng(SEED, &[14])),
+        ),
+        shading_normal,
+    )
+}
+
+#[test]
+fn a_light_behind_either_normal_sends_nothing() {
+    // In front of the surface but behind the shading normal, and behind the surface but in
+    // front of the shading normal: both are dark.
+    for light in [Vec3::new(-2.0, 1.0, 0.0), Vec3::new(2.0, -0.4, 0.0)] {
+        let (radiance, _) = leaning_shading_normal(light);
+        assert_eq!(radiance, Vec3::ZERO, "light at {light}");
+    }
+    // In front of both, cos θ is the shading normal's.
+    let light = Vec3::new(1.0, 2.0, 0.0);
+    let (radiance, shading_normal) = leaning_shading_normal(light);
+    let r2 = light.length_squared();
+    let expected = ALBEDO * FRAC_1_PI * INTENSITY * light.normalize().dot(shading_normal) / r2;
+    assert!(
+        relative_error(radiance, expected) < F32_TOLERANCE,
+        "{radiance} against {expected}"
+    );
+}
+
+/// Two point lights, sampled one at a time with probability 1/2 each, as a renderer picks one
+/// light of several: each sample's density is 1/2.
+struct OneOfTwo([PointLight; 2]);
+
+impl Light for OneOfTwo {
+    fn sample_incident(&self, point: Vec3, rng: &mut StreamRng) -> Option<LightSample> {
+        let light = &self.0[usize::from(rng.unit_f32() >= 0.5)];
+        let sample = light.sample_incident(point, rng)?;
+        Some(LightSample { pdf: 0.5, ..sample })
+    }
+}
+
+#[test]
+fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
+    // With both lights at the same place every sample brings one light's I/r² at density 1/2:
+    // the estimate is exactly the inverse-square law of the pair, of intensity 2·I.
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    let light = Vec3::new(0.3, LIGHT_HEIGHT, -0.2);
+    let pair = OneOfTwo([point_light(light); 2]);
+    let scene = Whitted::new(
+        builder.build(),
+        vec![lambertian(ALBEDO)],
+        vec![pair],
+        Background::BLACK,
+        4,
+    )
+    .expect("the plane's material exists");
+    let mut rng = stream_rng(SEED, &[15]);
+    for _ in 0..100 {
+        let offset = 3.0 * (2.0 * rng.unit_pair() - 1.0);
+        let target = Vec3::new(offset.x, 0.0, offset.y);
+        let ray = ray_from_above(target, Vec3::Y, &mut rng);
+        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let expected = 2.0 * inverse_square(target, Vec3::Y, light);
+        assert!(
+            relative_error(radiance, expected) < F32_TOLERANCE,
+            "{radiance} at {target}"
+        );
+    }
 }

@@ -310,4 +310,51 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn every_shape_gets_the_next_id_in_push_order() {
+        let mut builder = GeometryBuilder::new();
+        let floor = Plane::new(-Vec3::Y, Vec3::Y).expect("plane");
+        let wall = Plane::new(Vec3::new(0.0, 0.0, -10.0), Vec3::Z).expect("plane");
+        let square = TriangleMesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            ..TriangleMesh::default()
+        };
+        let ids = (
+            builder.push_plane(floor, 0),
+            builder.push(
+                Sphere::new(Vec3::new(5.0, 0.0, 0.0), 0.5).expect("sphere"),
+                0,
+            ),
+            builder.push_mesh(&square, 0).expect("a valid mesh"),
+            builder.push_plane(wall, 0),
+        );
+        assert_eq!(ids, (0, 1, 2..4, 4));
+        assert_eq!(
+            builder.primitives_len(),
+            3,
+            "planes are not bounded primitives"
+        );
+        let geometry = builder.build();
+        assert_eq!(geometry.primitives().len(), 3);
+        assert_eq!(geometry.planes(), [floor, wall]);
+        let on_square = Ray::new(Vec3::new(0.75, 0.25, 1.0), -Vec3::Z);
+        assert_eq!(geometry.intersect(&on_square).map(|h| h.primitive), Some(2));
+    }
+
+    #[test]
+    fn a_geometry_shows_which_tree_it_holds() {
+        assert!(format!("{:?}", GeometryBuilder::new().build()).contains("bvh: Empty"));
+        for (layout, name) in [
+            (BvhLayout::Cwbvh, "bvh: Cwbvh"),
+            (BvhLayout::Bvh2, "bvh: Bvh2"),
+        ] {
+            let shown = format!("{:?}", scene(layout));
+            assert!(
+                shown.contains(name) && shown.contains(" nodes }"),
+                "{shown}"
+            );
+        }
+    }
 }

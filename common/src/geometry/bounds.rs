@@ -84,4 +84,29 @@ mod tests {
         assert_eq!(empty.union(b), b);
         assert!(!empty.contains(Vec3::ZERO));
     }
+
+    #[test]
+    fn a_point_box_at_the_origin_still_grows() {
+        // The largest coordinate is 0, so only the `f32::MIN_POSITIVE` term of the margin is left.
+        let p = Bounds3::from_points([Vec3::ZERO]).padded();
+        assert!(p.min.cmplt(Vec3::ZERO).all() && p.max.cmpgt(Vec3::ZERO).all());
+        assert!(p.contains(Vec3::ZERO));
+    }
+
+    #[test]
+    fn padding_is_a_few_float_spacings_of_the_largest_coordinate() {
+        // Far from the origin a box must grow by at least one spacing there, or rounding could
+        // shrink it, and by no more than a few, or it would stop being tight.
+        let largest: f32 = 1e4;
+        let spacing = largest.next_up() - largest;
+        let b = Bounds3::from_points([Vec3::new(-largest, 2.0, 3.0), Vec3::new(5.0, 6.0, 7.0)]);
+        let p = b.padded();
+        let grown = (b.min.x - p.min.x, p.max.z - b.max.z);
+        for margin in [grown.0, grown.1] {
+            assert!(
+                (spacing..=16.0 * spacing).contains(&margin),
+                "margin {margin} against spacing {spacing}"
+            );
+        }
+    }
 }

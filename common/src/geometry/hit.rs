@@ -101,4 +101,17 @@ mod tests {
         assert_eq!(flipped.shading_normal, -Vec3::Z);
         assert_eq!(hit.oriented_towards(Vec3::Z), hit);
     }
+
+    #[test]
+    fn a_grazing_ray_sees_the_back_face() {
+        let hit = hit_with_normal(Vec3::Z);
+        assert!(!hit.faces(&Ray::new(Vec3::Z, Vec3::X)));
+    }
+
+    #[test]
+    fn a_direction_in_the_tangent_plane_needs_no_flip() {
+        // The dot product is already 0, which is non-negative.
+        let hit = hit_with_normal(Vec3::Z);
+        assert_eq!(hit.oriented_towards(Vec3::X), hit);
+    }
 }

@@ -108,4 +108,64 @@ mod tests {
         assert!((shadow.at(1.0) - Vec3::new(2.0, 3.0, 10.0)).length() < 1e-6);
         assert!(shadow.t_max < 1.0);
     }
+
+    /// `p` moved by `ulps` units in the last place away from zero (toward it when negative).
+    fn ulps_away(p: f32, ulps: i32) -> f32 {
+        f32::from_bits((p.to_bits() as i32 + ulps) as u32)
+    }
+
+    #[test]
+    fn the_float_step_near_zero_is_one_65536th_of_the_normal() {
+        let o = offset_ray_origin(Vec3::ZERO, Vec3::new(1.0, 0.0, -0.5));
+        assert_eq!(o, Vec3::new(2f32.powi(-16), 0.0, -(2f32.powi(-17))));
+    }
+
+    #[test]
+    fn from_one_32nd_on_coordinates_move_by_ulps() {
+        // 1/32 itself is no longer "near zero"; 0.04 and 3 are on either side of the range
+        // [1/2, 1) where 256 ulps happen to equal the float step 1/65536.
+        for p in [1.0 / 32.0, 0.04, 3.0, -3.0] {
+            let o = offset_ray_origin(Vec3::splat(p), Vec3::X);
+            let expected = if p < 0.0 {
+                ulps_away(p, -256)
+            } else {
+                ulps_away(p, 256)
+            };
+            assert_eq!(o, Vec3::new(expected, p, p), "p = {p}");
+        }
+        // Just below 1/32 the float step applies.
+        let below = (1.0f32 / 32.0).next_down();
+        assert_eq!(
+            offset_ray_origin(Vec3::splat(below), Vec3::Y).y,
+            below + 2f32.powi(-16)
+        );
+    }
+
+    #[test]
+    fn a_unit_normal_off_the_axes_moves_each_coordinate_by_its_share_of_256_ulps() {
+        // ⌊256 · 0.6⌋ = 153 and ⌊256 · 0.8⌋ = 204 ulps; a zero component does not move.
+        let p = Vec3::new(1e5, -1e5, 1e5);
+        let o = offset_ray_origin(p, Vec3::new(0.6, 0.0, -0.8));
+        assert_eq!(
+            o,
+            Vec3::new(ulps_away(1e5, 153), -1e5, ulps_away(1e5, -204))
+        );
+    }
+
+    #[test]
+    fn a_shadow_ray_to_a_point_below_the_surface_starts_below_it() {
+        let hit = Hit {
+            t: 1.0,
+            point: Vec3::new(2.0, 3.0, 4.0),
+            geometric_normal: Vec3::Z,
+            shading_normal: Vec3::Z,
+            uv: Vec2::ZERO,
+            primitive: 0,
+            material: 0,
+        };
+        let target = Vec3::new(2.0, 3.0, 1.0);
+        let shadow = spawn_ray_to(&hit, target);
+        assert!(shadow.origin.z < 4.0, "{shadow:?}");
+        assert!((shadow.at(1.0) - target).length() < 1e-6);
+    }
 }

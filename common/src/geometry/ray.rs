@@ -61,4 +61,15 @@ mod tests {
         assert_eq!(r.at(2.0), Vec3::new(2.0, 0.0, 0.0));
         assert_eq!(r.with_t_max(1.0).with_time(0.5).t_max, 1.0);
     }
+
+    #[test]
+    fn with_time_sets_the_instant_and_keeps_the_rest() {
+        let r = Ray::new(Vec3::ONE, Vec3::Y).with_t_max(3.0);
+        let timed = r.with_time(0.25);
+        assert_eq!(timed.time, 0.25);
+        assert_eq!(
+            (timed.origin, timed.direction, timed.t_max),
+            (r.origin, r.direction, 3.0)
+        );
+    }
 }

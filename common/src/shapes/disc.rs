@@ -174,4 +174,122 @@ mod tests {
         assert!(Disc::new(Vec3::ZERO, Vec3::ZERO, 1.0).is_err());
         assert!(Disc::new(Vec3::ZERO, Vec3::Z, f32::NAN).is_err());
     }
+
+    /// A disc off the origin, tilted, of a radius other than 2 (where `R + R = R·R`).
+    fn tilted_disc() -> Disc {
+        Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::new(0.3, -0.5, 0.8), 3.0).expect("a valid disc")
+    }
+
+    #[test]
+    fn accessors_give_the_disc_as_built_with_a_unit_normal() {
+        let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::new(0.0, 3.0, 4.0), 2.5).expect("disc");
+        assert_eq!(d.centre(), Vec3::new(1.0, -2.0, 3.0));
+        assert!((d.normal() - Vec3::new(0.0, 0.6, 0.8)).length() < 1e-6);
+        assert_eq!(d.radius(), 2.5);
+    }
+
+    #[test]
+    fn coordinates_are_the_polar_coordinates_of_the_hit_in_the_discs_frame() {
+        // p(u, v) = c + R·v·(cos 2πu · s + sin 2πu · t), with (s, t) the normal's orthonormal
+        // pair; u ∈ [0, 1). Rays come from either side with directions of length ≠ 1.
+        let d = tilted_disc();
+        let (s, t) = d.normal().any_orthonormal_pair();
+        let at = |uv: Vec2| {
+            let phi = TAU * uv.x;
+            d.centre() + d.radius() * uv.y * (phi.cos() * s + phi.sin() * t)
+        };
+        for (i, u) in [0.05, 0.3, 0.55, 0.8, 0.95].into_iter().enumerate() {
+            for v in [0.2, 0.9] {
+                let target = at(Vec2::new(u, v));
+                let side = if i % 2 == 0 { 2.0 } else { -3.0 };
+                let origin = target + side * d.normal() + Vec3::new(0.4, 0.2, -0.3);
+                let ray = Ray::new(origin, target - origin);
+                let crossing = d.intersect(&ray).expect("a hit");
+                assert!((crossing.t - 1.0).abs() < 1e-5, "t = {}", crossing.t);
+                assert!((0.0..1.0).contains(&crossing.uv.x), "{}", crossing.uv);
+                assert!((crossing.uv - Vec2::new(u, v)).abs().max_element() < 1e-5);
+                let hit = d.hit(&ray, crossing);
+                assert!(
+                    (hit.point - target).length() < 1e-5,
+                    "{} → {}",
+                    target,
+                    hit.point
+                );
+                assert!((at(crossing.uv) - target).length() < 1e-5);
+            }
+        }
+    }
+
+    #[test]
+    fn the_angle_starts_at_zero_on_the_frames_first_axis() {
+        let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::Z, 2.0).expect("a valid disc");
+        let (s, _) = Vec3::Z.any_orthonormal_pair();
+        let target = d.centre() + 1.5 * s;
+        let ray = Ray::new(target + 2.0 * Vec3::Z, -Vec3::Z);
+        assert_eq!(d.intersect(&ray).expect("a hit").uv, Vec2::new(0.0, 0.75));
+    }
+
+    #[test]
+    fn the_rim_belongs_to_the_disc() {
+        // Exactly at r = R (r² = R² in f32), the point lies within the radius.
+        let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::Z, 2.0).expect("a valid disc");
+        let ray = Ray::new(Vec3::new(3.0, -2.0, 5.0), -Vec3::Z);
+        assert_eq!(d.intersect(&ray).map(|c| c.uv.y), Some(1.0));
+    }
+
+    #[test]
+    fn the_range_is_open_at_both_ends() {
+        let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::Z, 2.0).expect("a valid disc");
+        // From the disc itself the crossing is at t = 0, which is not in (0, t_max).
+        for direction in [Vec3::new(1.0, 0.0, 1.0), -Vec3::Z] {
+            assert!(d.intersect(&Ray::new(d.centre(), direction)).is_none());
+        }
+        let ray = Ray::new(Vec3::new(1.5, -2.0, 5.0), -Vec3::Z);
+        assert!(d.intersect(&ray.with_t_max(2.0)).is_none());
+        let just_past = ray.with_t_max(2f32.next_up());
+        assert_eq!(d.intersect(&just_past).map(|c| c.t), Some(2.0));
+    }
+
+    #[test]
+    fn the_box_of_a_tilted_disc_touches_its_rim() {
+        // Along axis i the rim reaches R·√(1 − n_i²) from the centre: for n = (0.6, 0, 0.8)
+        // and R = 5, the extents 4, 5 and 3.
+        let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::new(3.0, 0.0, 4.0), 5.0).expect("disc");
+        let b = d.bounds();
+        let extent = Vec3::new(4.0, 5.0, 3.0);
+        assert!(
+            (b.min - (d.centre() - extent)).abs().max_element() < 1e-5,
+            "{b:?}"
+        );
+        assert!(
+            (b.max - (d.centre() + extent)).abs().max_element() < 1e-5,
+            "{b:?}"
+        );
+    }
+
+    #[test]
+    fn hit_points_are_reprojected_onto_the_plane() {
+        // A ray from 1e3 away computes o + t·d with errors of about 1e-4; the re-projected point
+        // is off the plane by a few ulps of its own coordinates (up to about 3) at most.
+        let d = tilted_disc();
+        let (s, t) = d.normal().any_orthonormal_pair();
+        let on_plane = |p: Vec3| (p - d.centre()).dot(d.normal()).abs();
+        let (mut worst_raw, mut worst) = (0.0f32, 0.0f32);
+        for k in 0..64 {
+            let angle = TAU * k as f32 / 64.0;
+            let target = d.centre() + 0.5 * (angle.cos() * s + angle.sin() * t);
+            let away = (d.normal() + 0.3 * (angle.sin() * s + angle.cos() * t)).normalize();
+            let origin = target + 1e3 * away;
+            let ray = Ray::new(origin, target - origin);
+            let crossing = d.intersect(&ray).expect("a hit");
+            worst_raw = worst_raw.max(on_plane(ray.at(crossing.t)));
+            worst = worst.max(on_plane(d.hit(&ray, crossing).point));
+        }
+        let ulps = 8.0 * f32::EPSILON * d.centre().abs().max_element();
+        assert!(worst <= ulps, "{worst} off the plane");
+        assert!(
+            worst_raw > 10.0 * ulps,
+            "the rays were not far enough: {worst_raw}"
+        );
+    }
 }

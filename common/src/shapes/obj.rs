@@ -233,4 +233,37 @@ mod tests {
         let error = TriangleMesh::load_obj(Path::new("no-such-mesh.obj")).expect_err("missing");
         assert!(error.to_string().contains("no-such-mesh.obj"), "{error}");
     }
+
+    #[test]
+    fn a_negative_index_before_the_first_vertex_is_out_of_range() {
+        let message = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -4 1 2\n")
+            .expect_err("out of range")
+            .to_string();
+        assert_eq!(
+            message,
+            "test.obj:4: vertex index -4 is out of range (there are 3)"
+        );
+    }
+
+    #[test]
+    fn an_empty_normal_field_means_no_normal() {
+        let mesh = parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/ 2/1/ 3/1/\n")
+            .expect("a valid mesh");
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+        assert!(mesh.triangle_normals.is_empty());
+    }
+
+    #[test]
+    fn the_area_test_measures_edges_from_the_first_corner() {
+        // Collinear corners off the origin are refused; a face whose corner sums would be
+        // parallel (p1 + p0 ∥ p2 − p0) is not.
+        let collinear = "v 0 1 0\nv 1 1 0\nv 2 1 0\nf 1 2 3\n";
+        let message = parse(collinear).expect_err("zero area").to_string();
+        assert!(
+            message.starts_with("test.obj:4: the face has zero area"),
+            "{message}"
+        );
+        let valid = parse("v 1 0 0\nv 0 1 0\nv 2 1 0\nf 1 2 3\n").expect("a valid face");
+        assert_eq!(valid.triangles, vec![[0, 1, 2]]);
+    }
 }

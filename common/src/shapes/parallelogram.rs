@@ -149,4 +149,62 @@ mod tests {
         assert!(Parallelogram::new(Vec3::ZERO, Vec3::X, -Vec3::X).is_err());
         assert!(Parallelogram::new(Vec3::ZERO, Vec3::INFINITY, Vec3::Y).is_err());
     }
+
+    /// A parallelogram off the origin, in no axis plane.
+    fn general() -> Parallelogram {
+        Parallelogram::new(
+            Vec3::new(1.0, -0.5, 2.0),
+            Vec3::new(2.5, 0.3, 1.6),
+            Vec3::new(0.8, 1.7, 2.4),
+        )
+        .expect("a valid parallelogram")
+    }
+
+    #[test]
+    fn its_corners_are_where_the_lectures_form_puts_them() {
+        let p = general();
+        let [p0, p1, p2] = p.corners();
+        assert_eq!(
+            [p0, p1, p2],
+            [
+                Vec3::new(1.0, -0.5, 2.0),
+                Vec3::new(2.5, 0.3, 1.6),
+                Vec3::new(0.8, 1.7, 2.4)
+            ]
+        );
+        let corners = [
+            (0.0, 0.0, p0),
+            (1.0, 0.0, p1),
+            (0.0, 1.0, p2),
+            (1.0, 1.0, p1 + p2 - p0),
+        ];
+        for (u, v, corner) in corners {
+            let at = p.point_at(Vec2::new(u, v));
+            assert!((at - corner).length() < 1e-6, "({u}, {v}) → {at}");
+        }
+    }
+
+    #[test]
+    fn hits_off_the_origin_land_on_the_ray_with_the_corners_normal() {
+        let p = general();
+        let [p0, p1, p2] = p.corners();
+        let normal = (p1 - p0).cross(p2 - p0).normalize();
+        for uv in [Vec2::new(0.3, 0.2), Vec2::new(0.8, 0.7)] {
+            let target = p0 + uv.x * (p1 - p0) + uv.y * (p2 - p0);
+            let origin = target + Vec3::new(0.5, -0.4, 3.0);
+            let ray = Ray::new(origin, target - origin);
+            let hit = p.hit(&ray, p.intersect(&ray).expect("a hit"));
+            assert!(
+                (hit.uv - uv).abs().max_element() < 1e-5,
+                "{uv} → {}",
+                hit.uv
+            );
+            assert!(
+                (hit.point - target).length() < 1e-5,
+                "{target} → {}",
+                hit.point
+            );
+            assert!((hit.geometric_normal - normal).length() < 1e-6);
+        }
+    }
 }

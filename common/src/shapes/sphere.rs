@@ -202,4 +202,99 @@ mod tests {
         assert!(Sphere::new(Vec3::NAN, 1.0).is_err());
         assert!(Sphere::new(Vec3::ZERO, f32::INFINITY).is_err());
     }
+
+    /// A sphere off the origin of radius 3: `R + R ≠ R·R ≠ R / R`.
+    fn off_centre() -> Sphere {
+        Sphere::new(Vec3::new(1.0, 2.0, 3.0), 3.0).expect("a valid sphere")
+    }
+
+    #[test]
+    fn accessors_give_the_sphere_as_built() {
+        let s = off_centre();
+        assert_eq!((s.centre(), s.radius()), (Vec3::new(1.0, 2.0, 3.0), 3.0));
+    }
+
+    #[test]
+    fn an_off_centre_sphere_is_hit_at_its_distance_with_an_outward_unit_normal() {
+        // From 10 above the centre along a direction of length 2: the surface is 7 away, t = 3.5.
+        let s = off_centre();
+        let ray = Ray::new(
+            s.centre() + Vec3::new(0.0, 0.0, 10.0),
+            Vec3::new(0.0, 0.0, -2.0),
+        );
+        let crossing = s.intersect(&ray).expect("a hit");
+        assert!((crossing.t - 3.5).abs() < 1e-6, "t = {}", crossing.t);
+        let hit = s.hit(&ray, crossing);
+        assert_eq!(hit.point, s.centre() + Vec3::new(0.0, 0.0, 3.0));
+        assert_eq!(hit.geometric_normal, Vec3::Z);
+    }
+
+    #[test]
+    fn a_ray_from_the_surface_meets_only_the_far_side() {
+        // The root t = 0 is the origin itself: inward the ray meets the far side at the
+        // diameter, outward it meets nothing.
+        let s = off_centre();
+        let top = s.centre() + Vec3::new(0.0, 0.0, 3.0);
+        let inward = s.intersect(&Ray::new(top, -Vec3::Z)).expect("the far side");
+        assert_eq!(inward.t, 6.0);
+        assert!(s.intersect(&Ray::new(top, Vec3::Z)).is_none());
+    }
+
+    #[test]
+    fn a_hit_exactly_at_t_max_is_outside_the_range() {
+        let s = off_centre();
+        let ray = Ray::new(s.centre() + Vec3::new(0.0, 0.0, 10.0), -Vec3::Z);
+        assert!(s.intersect(&ray.with_t_max(7.0)).is_none());
+        let just_past = ray.with_t_max(7f32.next_up());
+        assert_eq!(s.intersect(&just_past).map(|c| c.t), Some(7.0));
+    }
+
+    #[test]
+    fn coordinates_are_the_hits_spherical_angles() {
+        // p = c + R·(sin θ cos φ, sin θ sin φ, cos θ) with φ = 2πu ∈ [0, 2π), θ = πv.
+        let s = off_centre();
+        let at = |uv: Vec2| {
+            let (phi, theta) = (TAU * uv.x, PI * uv.y);
+            s.centre()
+                + s.radius()
+                    * Vec3::new(
+                        theta.sin() * phi.cos(),
+                        theta.sin() * phi.sin(),
+                        theta.cos(),
+                    )
+        };
+        for direction in [
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.3, 0.5, 0.8),
+            Vec3::new(-0.6, 0.2, -0.3),
+            Vec3::new(0.2, -0.9, 0.1),
+            Vec3::new(-0.4, -0.4, 0.7),
+        ] {
+            let target = s.centre() + s.radius() * direction.normalize();
+            let origin = target + 4.0 * direction;
+            let ray = Ray::new(origin, target - origin);
+            let crossing = s.intersect(&ray).expect("a hit");
+            assert!((0.0..1.0).contains(&crossing.uv.x), "{}", crossing.uv);
+            assert!((0.0..=1.0).contains(&crossing.uv.y), "{}", crossing.uv);
+            assert!((at(crossing.uv) - target).length() < 1e-5, "{direction}");
+        }
+        // φ = 0 on the +x side: u = 0, not 1.
+        let ray = Ray::new(s.centre() + Vec3::new(10.0, 0.0, 0.0), -Vec3::X);
+        assert_eq!(s.intersect(&ray).expect("a hit").uv, Vec2::new(0.0, 0.5));
+    }
+
+    #[test]
+    fn a_sphere_smaller_than_the_float_spacing_still_gives_a_finite_hit() {
+        // At 1e5 the spacing is 2⁻⁷, so the hit point rounds onto the centre itself, where
+        // projecting radially has no direction to go.
+        let s = Sphere::new(Vec3::splat(1e5), 1e-3).expect("a valid sphere");
+        let ray = Ray::new(Vec3::new(1e5, 1e5, 1e5 + 10.0), -Vec3::Z);
+        let crossing = s.intersect(&ray).expect("a hit");
+        let hit = s.hit(&ray, crossing);
+        assert!(
+            crossing.uv.is_finite() && hit.point.is_finite() && hit.geometric_normal.is_finite()
+        );
+        let spacing = 2f32.powi(-7);
+        assert!(((hit.point - s.centre()).length() - s.radius()).abs() <= spacing);
+    }
 }

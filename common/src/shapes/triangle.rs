@@ -158,6 +158,7 @@ pub(crate) fn intersect_watertight(vertices: [Vec3; 3], ray: &Ray) -> Option<Int
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rng::{UnitInterval, stream_rng};
 
     fn tri() -> Triangle {
         Triangle::new(Vec3::ZERO, Vec3::X, Vec3::Y).expect("a valid triangle")
@@ -217,5 +218,208 @@ mod tests {
         assert!(Triangle::new(Vec3::ZERO, Vec3::ZERO, Vec3::Y).is_err());
         assert!(Triangle::new(Vec3::NAN, Vec3::X, Vec3::Y).is_err());
         assert!(tri().with_normals([Vec3::ZERO, Vec3::Z, Vec3::Z]).is_err());
+    }
+
+    /// A triangle off the origin, in no axis plane, with a determinant far from ±1.
+    fn general() -> Triangle {
+        Triangle::new(
+            Vec3::new(1.0, -0.5, 2.0),
+            Vec3::new(2.5, 0.3, 1.6),
+            Vec3::new(0.8, 1.7, 2.4),
+        )
+        .expect("a valid triangle")
+    }
+
+    /// The point of barycentrics `(u, v)` of `p1`, `p2`.
+    fn point_of(t: &Triangle, u: f32, v: f32) -> Vec3 {
+        let [p0, p1, p2] = t.vertices();
+        p0 + u * (p1 - p0) + v * (p2 - p0)
+    }
+
+    /// Offsets from a target whose largest component is along each axis, with either sign, so
+    /// that every permutation of the axes is taken; none is within 60° of the triangle's plane,
+    /// where the barycentrics would lose precision to the grazing angle.
+    const FROM: [Vec3; 6] = [
+        Vec3::new(4.0, 0.2, 2.5),
+        Vec3::new(-3.0, 0.5, -2.0),
+        Vec3::new(0.2, 3.0, 2.0),
+        Vec3::new(-0.3, -3.0, -2.2),
+        Vec3::new(0.4, 0.3, 3.0),
+        Vec3::new(-0.3, 0.6, -2.5),
+    ];
+
+    /// About a hundred ulps of coordinates below 8: what the shear, the edge functions and the
+    /// division by their sum may accumulate.
+    const TOLERANCE: f32 = 100.0 * f32::EPSILON * 8.0;
+
+    #[test]
+    fn the_vertices_are_the_corners_as_built() {
+        let [p0, p1, p2] = general().vertices();
+        assert_eq!(p0, Vec3::new(1.0, -0.5, 2.0));
+        assert_eq!(p1, Vec3::new(2.5, 0.3, 1.6));
+        assert_eq!(p2, Vec3::new(0.8, 1.7, 2.4));
+    }
+
+    #[test]
+    fn rays_along_every_axis_find_the_barycentrics_and_the_distance() {
+        let t = general();
+        let [p0, p1, p2] = t.vertices();
+        let normal = (p1 - p0).cross(p2 - p0).normalize();
+        for (u, v) in [(0.3, 0.45), (0.1, 0.1), (0.7, 0.2)] {
+            let target = point_of(&t, u, v);
+            for from in FROM {
+                // The direction reaches the target at t = 1; its length is not 1.
+                let ray = Ray::new(target + from, -from);
+                let crossing = t.intersect(&ray).expect("a hit");
+                assert!(
+                    (crossing.t - 1.0).abs() < TOLERANCE,
+                    "{from}: t = {}",
+                    crossing.t
+                );
+                let error = (crossing.uv - Vec2::new(u, v)).abs().max_element();
+                assert!(error < TOLERANCE, "{from}: uv = {}", crossing.uv);
+                let hit = t.hit(&ray, crossing);
+                assert!(
+                    (hit.point - target).length() < TOLERANCE,
+                    "{from}: {} against {target}, uv {}",
+                    hit.point,
+                    crossing.uv
+                );
+                assert!((hit.geometric_normal - normal).length() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn rays_beside_every_edge_and_beyond_every_corner_miss_from_both_sides() {
+        // Barycentrics with one negative weight lie beside an edge, with two beyond a corner.
+        let t = general();
+        let [p0, p1, p2] = t.vertices();
+        let weights = [
+            (-0.2, 0.5, 0.7),
+            (0.6, -0.3, 0.7),
+            (0.5, 0.8, -0.3),
+            (1.5, -0.25, -0.25),
+            (-0.25, 1.5, -0.25),
+            (-0.25, -0.25, 1.5),
+        ];
+        for (w0, w1, w2) in weights {
+            let target = w0 * p0 + w1 * p1 + w2 * p2;
+            for from in FROM {
+                let ray = Ray::new(target + from, -from);
+                assert!(
+                    t.intersect(&ray).is_none(),
+                    "({w0}, {w1}, {w2}) from {from}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_ray_through_a_shared_vertex_is_never_lost() {
+        // Four triangles around the origin, with the shared vertex first, second or third: in
+        // each position it zeroes two other edge functions exactly. From either side, a ray
+        // through it meets the fan.
+        let rim = [Vec3::X, Vec3::Y, -Vec3::X, -Vec3::Y];
+        for position in 0..3 {
+            let fan: Vec<Triangle> = (0..4)
+                .map(|i| {
+                    let mut corners = [rim[i], rim[(i + 1) % 4]].to_vec();
+                    corners.insert(position, Vec3::ZERO);
+                    Triangle::new(corners[0], corners[1], corners[2]).expect("a valid triangle")
+                })
+                .collect();
+            for side in [1.0, -1.0] {
+                let ray = Ray::new(Vec3::new(0.0, 0.0, side), Vec3::new(0.0, 0.0, -side));
+                let hits = fan.iter().filter(|t| t.intersect(&ray).is_some()).count();
+                assert!(hits > 0, "vertex at position {position}, from side {side}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_ray_past_a_shared_edge_by_less_than_f32_resolves_hits_only_its_side() {
+        // Along +z from the origin the sheared coordinates are the corners' (x, y). The line
+        // through a and b passes the origin at about 2⁻⁴⁷: a.x·b.y − a.y·b.x is exactly 2⁻⁴⁶,
+        // but both products round to 1 + 2⁻²² in f32. In f64 the origin is on c's side of the
+        // edge, so of the two triangles sharing it exactly one is hit.
+        let e = 2f32.powi(-23);
+        let a = Vec3::new(-(1.0 + e), -(1.0 + 2.0 * e), 1.0);
+        let b = Vec3::new(1.0, 1.0 + e, 1.0);
+        let c = Vec3::new(1.0, -1.0, 1.0);
+        let d = Vec3::new(-1.0, 1.0, 1.0);
+        let near = Triangle::new(a, b, c).expect("a valid triangle");
+        let far = Triangle::new(b, a, d).expect("a valid triangle");
+        let ray = Ray::new(Vec3::ZERO, Vec3::Z);
+        assert_eq!(near.intersect(&ray).map(|c| c.t), Some(1.0));
+        assert_eq!(far.intersect(&ray), None);
+    }
+
+    #[test]
+    fn a_bounded_ray_hits_a_large_triangle_before_its_end() {
+        // A large triangle has a large determinant U + V + W (64 here): the range test must
+        // scale t_max by it.
+        let t = Triangle::new(Vec3::ZERO, 8.0 * Vec3::X, 8.0 * Vec3::Y).expect("a triangle");
+        let ray = Ray::new(Vec3::new(1.0, 1.0, 3.0), -Vec3::Z).with_t_max(3.5);
+        assert_eq!(t.intersect(&ray).map(|c| c.t), Some(3.0));
+    }
+
+    #[test]
+    fn a_ray_bounded_at_its_own_hit_distance_reports_nothing() {
+        // 0 < t < t_max holds after rounding too: with t_max set to the t the unbounded ray
+        // found, no hit may come back, whichever way the division by U + V + W rounded.
+        let t = general();
+        let mut rng = stream_rng(0x7e57, &[0]);
+        let mut unit = || rng.unit_f32();
+        let mut rays = 0;
+        for _ in 0..2_000 {
+            let (u, v) = (0.9 * unit(), 0.9 * unit());
+            let (u, v) = if u + v < 1.0 {
+                (u, v)
+            } else {
+                (1.0 - u, 1.0 - v)
+            };
+            let from = 3.0 * (Vec3::new(unit(), unit(), unit()) - 0.5);
+            let ray = Ray::new(point_of(&t, u, v) + from, -from);
+            let Some(crossing) = t.intersect(&ray) else {
+                continue;
+            };
+            rays += 1;
+            let bounded = ray.with_t_max(crossing.t);
+            assert_eq!(t.intersect(&bounded), None, "{bounded:?}");
+            // Four ulps past t: more than the two roundings of t and the one of t_max·(U + V + W).
+            let just_past = ray.with_t_max(crossing.t.next_up().next_up().next_up().next_up());
+            assert_eq!(t.intersect(&just_past).map(|c| c.t), Some(crossing.t));
+        }
+        assert!(rays > 1_500, "{rays} rays hit");
+    }
+
+    #[test]
+    fn shading_normals_interpolate_the_unit_vertex_normals() {
+        let normals = [
+            Vec3::new(0.2, -0.1, 1.0),
+            Vec3::new(-0.5, 0.3, 2.0),
+            Vec3::new(0.1, 0.6, 0.5),
+        ];
+        let t = tri().with_normals(normals).expect("valid normals");
+        let [n0, n1, n2] = normals.map(Vec3::normalize);
+        for (u, v) in [(0.2, 0.3), (0.6, 0.1), (0.05, 0.8)] {
+            let ray = Ray::new(Vec3::new(u, v, 1.0), -Vec3::Z);
+            let hit = t.hit(&ray, t.intersect(&ray).expect("a hit"));
+            let expected = ((1.0 - u - v) * n0 + u * n1 + v * n2).normalize();
+            assert!(
+                (hit.shading_normal - expected).length() < 1e-6,
+                "({u}, {v})"
+            );
+            // Normals that point below the surface are flipped, not dropped.
+            let below = tri()
+                .with_normals(normals.map(|n| -n))
+                .expect("valid normals");
+            let flipped = below.hit(&ray, below.intersect(&ray).expect("a hit"));
+            assert!(
+                (flipped.shading_normal - expected).length() < 1e-6,
+                "({u}, {v})"
+            );
+        }
     }
 }
