@@ -209,6 +209,57 @@ fn the_strategies_order_the_error_of_a_smooth_integral_as_the_theory_does() {
     }
 }
 
+/// The same smooth integral in the eighth dimension, after six others were drawn (a lens, a
+/// time, two light samples, …): the stratified and Sobol′ dimensions stay below the lower end of
+/// independent sampling's 99.9 % interval, and as good as in the first dimension within four
+/// standard deviations of the RMSE ratio.
+#[test]
+fn later_dimensions_stay_as_good_as_the_first() {
+    let n = 16;
+    let pixels = 2000;
+    let rmse = |dimensions, skipped: u32| {
+        let s = sampler(4, dimensions);
+        let squared: f64 = (0..pixels)
+            .map(|i| {
+                let drawn = draw(&s, UVec2::new(i % 50, i / 50), |st| {
+                    for d in 0..skipped {
+                        if d % 2 == 0 {
+                            st.next_2d();
+                        } else {
+                            st.next_1d();
+                        }
+                    }
+                    st.next_2d()
+                });
+                let estimate =
+                    drawn.iter().map(|(_, u)| f64::from(u.x * u.y)).sum::<f64>() / n as f64;
+                (estimate - 0.25).powi(2)
+            })
+            .sum();
+        (squared / f64::from(pixels)).sqrt()
+    };
+    let predicted = (7.0 / 144.0 / n as f64).sqrt();
+    let k = f64::from(pixels);
+    let low = predicted
+        * (1.0 - 2.0 / (9.0 * k) - 3.29 * (2.0 / (9.0 * k)).sqrt())
+            .powi(3)
+            .sqrt();
+    for dimensions in [Dimensions::Stratified, Dimensions::Sobol] {
+        let (first, eighth) = (rmse(dimensions, 0), rmse(dimensions, 6));
+        assert!(
+            eighth < low,
+            "{dimensions}: {eighth} in the eighth dimension, not below {low}"
+        );
+        // Each MSE is a mean over k pixels: ln MSE has a standard deviation of about √(2/k), so
+        // ln(RMSE ratio) one of √(1/k); four of them bound an equal quality.
+        let spread = (eighth / first).ln().abs();
+        assert!(
+            spread < 4.0 / k.sqrt(),
+            "{dimensions}: {first} then {eighth}"
+        );
+    }
+}
+
 #[test]
 fn stratified_dimensions_refuse_a_count_that_is_not_a_square() {
     #[derive(Debug)]
