@@ -168,84 +168,76 @@ fn consecutive_dimensions_are_shuffled_apart() {
     );
 }
 
-/// The mean over a pixel of `f(lens) = x·y` (exactly 1/4), estimated in 2000 pixels: the RMSE of
-/// independent samples is `σ/√n` (σ² = 7/144), within a χ²-based 99.9 % interval; stratified and
-/// Sobol′ samples fall below that interval's lower end, as stratification of a smooth integrand
-/// must.
-#[test]
-fn the_strategies_order_the_error_of_a_smooth_integral_as_the_theory_does() {
-    let n = 16;
-    let pixels = 2000;
-    let rmse = |dimensions| {
-        let s = sampler(4, dimensions);
-        let squared: f64 = (0..pixels)
-            .map(|i| {
-                let drawn = draw(&s, UVec2::new(i % 50, i / 50), |st| st.next_2d());
-                let estimate =
-                    drawn.iter().map(|(_, u)| f64::from(u.x * u.y)).sum::<f64>() / n as f64;
-                (estimate - 0.25).powi(2)
-            })
-            .sum();
-        (squared / f64::from(pixels)).sqrt()
-    };
-    let predicted = (7.0 / 144.0 / n as f64).sqrt();
-    // n·MSE/σ² is χ² with `pixels` degrees of freedom; its 0.05 % and 99.95 % points, by the
-    // Wilson–Hilferty approximation, bound the ratio RMSE/predicted.
-    let k = f64::from(pixels);
+/// Samples per pixel and pixels of the smooth-integral tests.
+const N: u32 = 16;
+const PIXELS: u32 = 2000;
+
+/// The RMSE over [`PIXELS`] pixels of the estimate of `∫∫ x·y = 1/4` from [`N`] samples of the
+/// 2-D dimension that follows `skipped` others (alternately 2-D and 1-D) under `dimensions`.
+fn smooth_integral_rmse(dimensions: Dimensions, skipped: u32) -> f64 {
+    let s = sampler(4, dimensions);
+    let squared: f64 = (0..PIXELS)
+        .map(|i| {
+            let drawn = draw(&s, UVec2::new(i % 50, i / 50), |st| {
+                for d in 0..skipped {
+                    if d % 2 == 0 {
+                        st.next_2d();
+                    } else {
+                        st.next_1d();
+                    }
+                }
+                st.next_2d()
+            });
+            let estimate = drawn.iter().map(|(_, u)| f64::from(u.x * u.y)).sum::<f64>();
+            (estimate / f64::from(N) - 0.25).powi(2)
+        })
+        .sum();
+    (squared / f64::from(PIXELS)).sqrt()
+}
+
+/// The interval that holds the RMSE of independent samples with probability 99.9 %: σ/√n with
+/// σ² = 7/144, scaled by the 0.05 % and 99.95 % points of √(χ²_k/k) (k = [`PIXELS`]) by the
+/// Wilson–Hilferty approximation.
+fn independent_interval() -> (f64, f64) {
+    let predicted = (7.0 / 144.0 / f64::from(N)).sqrt();
+    let k = f64::from(PIXELS);
     let bound = |z: f64| {
         (1.0 - 2.0 / (9.0 * k) + z * (2.0 / (9.0 * k)).sqrt())
             .powi(3)
             .sqrt()
     };
-    let (low, high) = (predicted * bound(-3.29), predicted * bound(3.29));
-    let independent = rmse(Dimensions::Independent);
+    (predicted * bound(-3.29), predicted * bound(3.29))
+}
+
+/// The mean over a pixel of `f(lens) = x·y` (exactly 1/4), estimated in 2000 pixels: the RMSE of
+/// independent samples lies in its 99.9 % interval; stratified and Sobol′ samples fall below that
+/// interval's lower end, as stratification of a smooth integrand must.
+#[test]
+fn the_strategies_order_the_error_of_a_smooth_integral_as_the_theory_does() {
+    let (low, high) = independent_interval();
+    let independent = smooth_integral_rmse(Dimensions::Independent, 0);
     assert!(
         (low..high).contains(&independent),
         "{independent} outside [{low}, {high}]"
     );
     for dimensions in [Dimensions::Stratified, Dimensions::Sobol] {
-        let error = rmse(dimensions);
+        let error = smooth_integral_rmse(dimensions, 0);
         assert!(error < low, "{dimensions}: {error} not below {low}");
     }
 }
 
-/// The same smooth integral in the eighth dimension, after six others were drawn (a lens, a
-/// time, two light samples, …): the stratified and Sobol′ dimensions stay below the lower end of
-/// independent sampling's 99.9 % interval, and as good as in the first dimension within four
-/// standard deviations of the RMSE ratio.
+/// The same integral in the eighth dimension, after six others were drawn (a lens, a time, two
+/// light samples, …): stratified and Sobol′ dimensions stay below independent sampling's 99.9 %
+/// interval, and as good as in the first dimension within four standard deviations of the RMSE
+/// ratio.
 #[test]
 fn later_dimensions_stay_as_good_as_the_first() {
-    let n = 16;
-    let pixels = 2000;
-    let rmse = |dimensions, skipped: u32| {
-        let s = sampler(4, dimensions);
-        let squared: f64 = (0..pixels)
-            .map(|i| {
-                let drawn = draw(&s, UVec2::new(i % 50, i / 50), |st| {
-                    for d in 0..skipped {
-                        if d % 2 == 0 {
-                            st.next_2d();
-                        } else {
-                            st.next_1d();
-                        }
-                    }
-                    st.next_2d()
-                });
-                let estimate =
-                    drawn.iter().map(|(_, u)| f64::from(u.x * u.y)).sum::<f64>() / n as f64;
-                (estimate - 0.25).powi(2)
-            })
-            .sum();
-        (squared / f64::from(pixels)).sqrt()
-    };
-    let predicted = (7.0 / 144.0 / n as f64).sqrt();
-    let k = f64::from(pixels);
-    let low = predicted
-        * (1.0 - 2.0 / (9.0 * k) - 3.29 * (2.0 / (9.0 * k)).sqrt())
-            .powi(3)
-            .sqrt();
+    let (low, _) = independent_interval();
     for dimensions in [Dimensions::Stratified, Dimensions::Sobol] {
-        let (first, eighth) = (rmse(dimensions, 0), rmse(dimensions, 6));
+        let (first, eighth) = (
+            smooth_integral_rmse(dimensions, 0),
+            smooth_integral_rmse(dimensions, 6),
+        );
         assert!(
             eighth < low,
             "{dimensions}: {eighth} in the eighth dimension, not below {low}"
@@ -254,7 +246,7 @@ fn later_dimensions_stay_as_good_as_the_first() {
         // ln(RMSE ratio) one of √(1/k); four of them bound an equal quality.
         let spread = (eighth / first).ln().abs();
         assert!(
-            spread < 4.0 / k.sqrt(),
+            spread < 4.0 / f64::from(PIXELS).sqrt(),
             "{dimensions}: {first} then {eighth}"
         );
     }
