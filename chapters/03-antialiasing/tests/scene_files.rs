@@ -1,7 +1,6 @@
 //! The chapter's scene files: every shipped scene loads and renders to finite, non-negative
 //! pixels, identically on one and two threads; bad files are refused at their line and column.
 
-use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 use ch03_antialiasing::pinhole::Pinhole;
@@ -155,28 +154,10 @@ fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
     );
 }
 
-/// The mean RGB of each 4 × 4 block, to three decimals.
-fn block_means(image: &LinearImage) -> String {
-    let mut text = String::new();
-    for by in 0..image.height() / 4 {
-        let row: Vec<String> = (0..image.width() / 4)
-            .map(|bx| {
-                let sum: Vec3 = (0..16)
-                    .map(|i| image.get(bx * 4 + i % 4, by * 4 + i / 4))
-                    .sum();
-                let m = sum / 16.0;
-                format!("{:.3} {:.3} {:.3}", m.x, m.y, m.z)
-            })
-            .collect();
-        let _ = writeln!(text, "{}", row.join(" | "));
-    }
-    text
-}
-
 #[test]
 fn spheres_at_16_by_12() {
     let scene = load_scene(&scenes_folder().join("spheres.toml")).expect("the scene loads");
-    insta::assert_snapshot!(block_means(&render(&scene, &tiny(None))));
+    insta::assert_snapshot!(render(&scene, &tiny(None)).block_means());
 }
 
 /// A valid scene with one sphere, for breaking one line at a time (`[film]` is line 1, the

@@ -10,26 +10,8 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::gallery::FOCUS_SCENE;
 use ch04_depth_of_field::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
-use drt_common::output::LinearImage;
 use drt_common::sampler::Dimensions;
-use glam::{UVec2, Vec3};
-
-fn block_means(image: &LinearImage) -> String {
-    let mut text = String::new();
-    for by in 0..image.height() / 4 {
-        let row: Vec<String> = (0..image.width() / 4)
-            .map(|bx| {
-                let sum: Vec3 = (0..16)
-                    .map(|i| image.get(bx * 4 + i % 4, by * 4 + i / 4))
-                    .sum();
-                let m = sum / 16.0;
-                format!("{:.3} {:.3} {:.3}", m.x, m.y, m.z)
-            })
-            .collect();
-        let _ = writeln!(text, "  {}", row.join(" | "));
-    }
-    text
-}
+use glam::UVec2;
 
 #[test]
 fn the_focus_scene_closed_and_open_under_every_lens_strategy() {
@@ -45,13 +27,13 @@ fn the_focus_scene_closed_and_open_under_every_lens_strategy() {
     scene.aperture = 0.0;
     let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
     let _ = writeln!(text, "closed:");
-    text.push_str(&block_means(&image));
+    text.push_str(&image.block_means());
     scene.aperture = open;
     for dimensions in Dimensions::ALL {
         scene.dimensions = dimensions;
         let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
         let _ = writeln!(text, "{dimensions}:");
-        text.push_str(&block_means(&image));
+        text.push_str(&image.block_means());
     }
     insta::assert_snapshot!(text);
 }

@@ -63,6 +63,27 @@ impl LinearImage {
         self.pixels[i] = value;
     }
 
+    /// The mean colour of each 4 × 4 block of pixels, to three decimals: one line per row of
+    /// blocks, blocks separated by ` | `. A summary of a small render for snapshot tests, which a
+    /// change of the picture alters and float noise between machines does not.
+    #[must_use]
+    pub fn block_means(&self) -> String {
+        let mut rows = Vec::new();
+        for by in 0..self.height / 4 {
+            let blocks: Vec<String> = (0..self.width / 4)
+                .map(|bx| {
+                    let sum: Vec3 = (0..16)
+                        .map(|i| self.get(bx * 4 + i % 4, by * 4 + i / 4))
+                        .sum();
+                    let m = sum / 16.0;
+                    format!("{:.3} {:.3} {:.3}", m.x, m.y, m.z)
+                })
+                .collect();
+            rows.push(blocks.join(" | ") + "\n");
+        }
+        rows.concat()
+    }
+
     /// All pixels, row by row.
     #[must_use]
     pub fn pixels(&self) -> &[Vec3] {
