@@ -72,7 +72,7 @@ pub fn render_scene(
 
 /// The `size × size` crop of `image` at `min`, each pixel repeated `scale × scale` times.
 #[must_use]
-fn magnified_crop(image: &LinearImage, min: UVec2, size: u32, scale: u32) -> LinearImage {
+pub fn magnified_crop(image: &LinearImage, min: UVec2, size: u32, scale: u32) -> LinearImage {
     let mut out = LinearImage::new(size * scale, size * scale);
     for y in 0..size * scale {
         for x in 0..size * scale {

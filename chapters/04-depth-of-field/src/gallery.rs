@@ -8,13 +8,13 @@
 //! - `bokeh.png`: small bright lamps far behind the focal plane through a wide aperture: with
 //!   the naive disc map (a bright core: its lens points crowd the centre) and with the
 //!   concentric map (even discs).
-//! - `correlated-strata.png`: the scene at 16 samples per pixel with stratified pixel offsets
-//!   and lens points stratified in the same order (stratum `i` of the pixel with stratum `i` of
-//!   the lens: structured blur) and with the lens strata shuffled per pixel.
+//! - `correlated-strata.png`: the blurred near spheres at 4 samples per pixel, magnified 3×, with
+//!   stratified pixel offsets and lens points stratified in the same order (stratum `i` of the
+//!   pixel with stratum `i` of the lens) and with the lens strata shuffled per pixel.
 
 use std::path::{Path, PathBuf};
 
-use ch03_antialiasing::gallery::side_by_side;
+use ch03_antialiasing::gallery::{magnified_crop, side_by_side};
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::pinhole::Pinhole;
 use ch03_antialiasing::scene_file::{RenderOverrides, render_through};
@@ -185,13 +185,16 @@ fn bokeh() -> anyhow::Result<LinearImage> {
 
 fn correlated_strata(scene: &Scene04) -> anyhow::Result<LinearImage> {
     debug_assert_eq!(scene.base.film.pattern, PatternName::Stratified);
+    // The blurred near spheres, magnified 3×: at 4 samples per pixel a 2 × 2 grid of pixel
+    // strata meets a 2 × 2 grid of lens strata.
     let panels = [Dimensions::Correlated, Dimensions::Stratified]
         .map(|dimensions| {
             let panel = Panel {
                 dimensions,
-                ..Panel::new(0.36, 16)
+                ..Panel::new(0.36, 4)
             };
-            render_panel(scene, panel)
+            let image = render_panel(scene, panel)?;
+            Ok(magnified_crop(&image, UVec2::new(40, 80), 80, 3))
         })
         .into_iter()
         .collect::<anyhow::Result<Vec<_>>>()?;
