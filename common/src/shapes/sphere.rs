@@ -231,13 +231,38 @@ mod tests {
 
     #[test]
     fn a_ray_from_the_surface_meets_only_the_far_side() {
-        // The root t = 0 is the origin itself: inward the ray meets the far side at the
-        // diameter, outward it meets nothing.
+        // The root t = 0 is the origin itself: inward the ray meets the far side across the
+        // diameter 6 (t = 3 for a direction of length 2), outward it meets nothing.
         let s = off_centre();
         let top = s.centre() + Vec3::new(0.0, 0.0, 3.0);
-        let inward = s.intersect(&Ray::new(top, -Vec3::Z)).expect("the far side");
-        assert_eq!(inward.t, 6.0);
+        let inward = s.intersect(&Ray::new(top, Vec3::new(0.0, 0.0, -2.0)));
+        assert_eq!(inward.map(|c| c.t), Some(3.0));
         assert!(s.intersect(&Ray::new(top, Vec3::Z)).is_none());
+    }
+
+    #[test]
+    fn hit_points_are_reprojected_onto_the_sphere() {
+        // A ray from 1e3 away computes o + t·d about 1e-4 off the surface; the projected point
+        // is within a few ulps of its coordinates (up to about 6) of the radius.
+        let s = off_centre();
+        let off_surface = |p: Vec3| ((p - s.centre()).length() - s.radius()).abs();
+        let (mut worst_raw, mut worst) = (0.0f32, 0.0f32);
+        for k in 0..64 {
+            let angle = TAU * k as f32 / 64.0;
+            let outward = Vec3::new(angle.cos(), angle.sin(), 0.5).normalize();
+            let target = s.centre() + s.radius() * outward;
+            let origin = target + 1e3 * (outward + Vec3::new(0.1, -0.2, 0.3)).normalize();
+            let ray = Ray::new(origin, target - origin);
+            let crossing = s.intersect(&ray).expect("a hit");
+            worst_raw = worst_raw.max(off_surface(ray.at(crossing.t)));
+            worst = worst.max(off_surface(s.hit(&ray, crossing).point));
+        }
+        let ulps = 8.0 * f32::EPSILON * 6.0;
+        assert!(worst <= ulps, "{worst} off the surface");
+        assert!(
+            worst_raw > 10.0 * ulps,
+            "the rays were not far enough: {worst_raw}"
+        );
     }
 
     #[test]

@@ -422,4 +422,13 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn a_crossing_too_near_to_represent_is_not_reported_at_t_zero() {
+        // 1e-38 above a large triangle along a direction of length 1e8, t = 1e-46 is below half
+        // the smallest f32 and rounds to 0, though t·(U + V + W) does not; t = 0 is no hit.
+        let t = Triangle::new(Vec3::ZERO, 8.0 * Vec3::X, 8.0 * Vec3::Y).expect("a triangle");
+        let ray = Ray::new(Vec3::new(1.0, 1.0, 1e-38), Vec3::new(0.0, 0.0, -1e8));
+        assert_eq!(t.intersect(&ray), None);
+    }
 }
