@@ -37,9 +37,10 @@ fn draw<T>(
     mut draws: impl FnMut(&mut SampleStream<'_>) -> T,
 ) -> Vec<(Vec2, T)> {
     let mut rng = stream_rng(SEED, &[u64::from(pixel.x), u64::from(pixel.y)]);
+    let at_pixel = sampler.for_pixel(pixel, SEED);
     (0..sampler.samples_per_pixel())
         .map(|index| {
-            let (offset, mut stream) = sampler.start(pixel, index, SEED, &mut rng);
+            let (offset, mut stream) = at_pixel.start(index, &mut rng);
             (offset, draws(&mut stream))
         })
         .collect()

@@ -146,8 +146,9 @@ fn render_tile<C: Camera, P: PixelPattern, I: Integrator, F: Film>(
         for x in rect.min.x..rect.max.x {
             let pixel = UVec2::new(x, y);
             let mut rng = stream_rng(scene.seed, &[u64::from(x), u64::from(y)]);
+            let pixel_sampler = scene.sampler.for_pixel(pixel, scene.seed);
             for index in 0..spp {
-                let (offset, mut samples) = scene.sampler.start(pixel, index, scene.seed, &mut rng);
+                let (offset, mut samples) = pixel_sampler.start(index, &mut rng);
                 let mut sample = CameraSample::at_film(pixel.as_vec2() + offset);
                 if scene.dimensions.lens {
                     sample.lens = samples.next_2d();

@@ -140,41 +140,44 @@ impl<P: PixelPattern> Sampler<P> {
         }
     }
 
-    /// The pixel pattern.
-    #[must_use]
-    pub fn pattern(&self) -> &P {
-        &self.pattern
-    }
-
-    /// The strategy of the dimensions after the pixel's.
-    #[must_use]
-    pub fn dimensions(&self) -> Dimensions {
-        self.dimensions
-    }
-
     /// How many samples each pixel takes.
     #[must_use]
     pub fn samples_per_pixel(&self) -> u32 {
         self.pattern.samples_per_pixel()
     }
 
-    /// Sample `index` of `pixel`: its offset in the pixel, from the pattern, and the stream of
-    /// its further dimensions. `rng` is the pixel's stream and `seed` the render's, which keys
-    /// the shuffles and scrambles.
-    pub fn start<'a>(
-        &self,
-        pixel: UVec2,
-        index: u32,
-        seed: u64,
-        rng: &'a mut StreamRng,
-    ) -> (Vec2, SampleStream<'a>) {
-        let offset = self.pattern.offset(pixel, index, rng);
+    /// The samples of `pixel` in a render of `seed`, which keys the shuffles and scrambles:
+    /// the per-pixel set-up, done once for all of the pixel's samples.
+    #[must_use]
+    pub fn for_pixel(&self, pixel: UVec2, seed: u64) -> PixelSampler<'_, P> {
+        PixelSampler {
+            sampler: self,
+            pixel,
+            key: stream_key(seed, &[u64::from(pixel.x), u64::from(pixel.y)]),
+        }
+    }
+}
+
+/// A [`Sampler`] at one pixel.
+#[derive(Debug, Clone, Copy)]
+pub struct PixelSampler<'s, P> {
+    sampler: &'s Sampler<P>,
+    pixel: UVec2,
+    key: u64,
+}
+
+impl<P: PixelPattern> PixelSampler<'_, P> {
+    /// Sample `index` of the pixel: its offset in the pixel, from the pattern, and the stream of
+    /// its further dimensions. `rng` is the pixel's stream.
+    pub fn start<'a>(&self, index: u32, rng: &'a mut StreamRng) -> (Vec2, SampleStream<'a>) {
+        let sampler = self.sampler;
+        let offset = sampler.pattern.offset(self.pixel, index, rng);
         let stream = SampleStream {
             rng,
-            dimensions: self.dimensions,
-            spp: self.samples_per_pixel(),
-            side: self.side,
-            key: stream_key(seed, &[u64::from(pixel.x), u64::from(pixel.y)]),
+            dimensions: sampler.dimensions,
+            spp: sampler.samples_per_pixel(),
+            side: sampler.side,
+            key: self.key,
             index,
             dimension: 1,
         };
@@ -225,15 +228,22 @@ impl<'a> SampleStream<'a> {
         self.dimension
     }
 
-    /// The key of the current dimension: what shuffles its strata and scrambles its points.
-    fn dimension_key(&self) -> u64 {
-        stream_key(self.key, &[u64::from(self.dimension)])
+    /// The number of the dimension handed out next, and its key (what shuffles its strata and
+    /// scrambles its points), computed only for the strategies that use one.
+    fn take_dimension(&mut self) -> u64 {
+        let dimension = self.dimension;
+        self.dimension += 1;
+        match self.dimensions {
+            Dimensions::Independent | Dimensions::Correlated => 0,
+            Dimensions::Stratified | Dimensions::Sobol => {
+                stream_key(self.key, &[u64::from(dimension)])
+            }
+        }
     }
 
     /// The next dimension as one ξ in `[0, 1)`.
     pub fn next_1d(&mut self) -> f32 {
-        let key = self.dimension_key();
-        self.dimension += 1;
+        let key = self.take_dimension();
         let n = self.spp;
         let stratum =
             |index: u32, jitter: f32| ((index as f32 + jitter) / n as f32).min(ONE_MINUS_EPSILON);
@@ -253,8 +263,7 @@ impl<'a> SampleStream<'a> {
 
     /// The next dimension as a pair of ξ in `[0, 1)²`.
     pub fn next_2d(&mut self) -> Vec2 {
-        let key = self.dimension_key();
-        self.dimension += 1;
+        let key = self.take_dimension();
         let m = self.side;
         let cell = |stratum: u32, jitter: Vec2| {
             let cell = UVec2::new(stratum % m, stratum / m).as_vec2();
