@@ -12,7 +12,9 @@ use super::Ray;
 pub struct Intersection {
     /// The ray parameter of the crossing, `0 < t < ray.t_max`.
     pub t: f32,
-    /// The shape's surface coordinates at the crossing (barycentrics `(u, v)` for a triangle).
+    /// What the shape's `hit` needs of the crossing besides `t`: the barycentrics `(u, v)` for a
+    /// triangle or parallelogram; zero for a sphere or disc, whose coordinates (an `atan2`) are
+    /// computed by `hit` for the one crossing kept, not for every candidate.
     pub uv: Vec2,
 }
 

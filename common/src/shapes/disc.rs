@@ -64,36 +64,37 @@ impl Disc {
         self.radius
     }
 
-    /// The crossing with `0 < t < ray.t_max`, seen from either side, with `uv = (φ/2π, r/R)`.
-    /// A ray parallel to the disc gives `None`.
+    /// The crossing with `0 < t < ray.t_max`, seen from either side; a ray parallel to the disc
+    /// gives `None`. Its coordinates wait for [`Disc::hit`]: the traversal may test many
+    /// candidates, of which it keeps one.
     #[must_use]
     pub fn intersect(&self, ray: &Ray) -> Option<Intersection> {
         let t = plane_crossing(self.centre, self.normal, ray)?;
         let offset = ray.at(t) - self.centre;
         let in_plane = offset - self.normal * self.normal.dot(offset);
-        let r2 = in_plane.length_squared();
-        if r2 > self.radius * self.radius {
-            return None;
-        }
+        (in_plane.length_squared() <= self.radius * self.radius)
+            .then_some(Intersection { t, uv: Vec2::ZERO })
+    }
+
+    /// `(φ/2π, r/R)` of the in-plane offset from the centre.
+    fn uv_at(&self, in_plane: Vec3) -> Vec2 {
         let (s, u) = self.normal.any_orthonormal_pair();
         let phi = in_plane.dot(u).atan2(in_plane.dot(s));
         let phi = if phi < 0.0 { phi + TAU } else { phi };
-        Some(Intersection {
-            t,
-            uv: Vec2::new(phi / TAU, r2.sqrt() / self.radius),
-        })
+        Vec2::new(phi / TAU, in_plane.length_squared().sqrt() / self.radius)
     }
 
-    /// The full hit record of a crossing found by [`Disc::intersect`].
+    /// The full hit record of a crossing found by [`Disc::intersect`], with `uv = (φ/2π, r/R)`.
     #[must_use]
     pub fn hit(&self, ray: &Ray, crossing: Intersection) -> Hit {
         let offset = ray.at(crossing.t) - self.centre;
+        let in_plane = offset - self.normal * self.normal.dot(offset);
         Hit {
             t: crossing.t,
-            point: self.centre + (offset - self.normal * self.normal.dot(offset)),
+            point: self.centre + in_plane,
             geometric_normal: self.normal,
             shading_normal: self.normal,
-            uv: crossing.uv,
+            uv: self.uv_at(in_plane),
             primitive: 0,
             material: 0,
         }
@@ -137,8 +138,8 @@ mod tests {
         let ray = Ray::new(Vec3::new(1.0, 0.0, 3.0), -Vec3::Z);
         let crossing = disc().intersect(&ray).expect("a hit");
         assert_eq!(crossing.t, 3.0);
-        assert!((crossing.uv.y - 0.5).abs() < 1e-6);
         let hit = disc().hit(&ray, crossing);
+        assert!((hit.uv.y - 0.5).abs() < 1e-6);
         assert_eq!(hit.point, Vec3::new(1.0, 0.0, 0.0));
         assert_eq!(hit.geometric_normal, Vec3::Z);
     }
@@ -206,16 +207,16 @@ mod tests {
                 let ray = Ray::new(origin, target - origin);
                 let crossing = d.intersect(&ray).expect("a hit");
                 assert!((crossing.t - 1.0).abs() < 1e-5, "t = {}", crossing.t);
-                assert!((0.0..1.0).contains(&crossing.uv.x), "{}", crossing.uv);
-                assert!((crossing.uv - Vec2::new(u, v)).abs().max_element() < 1e-5);
                 let hit = d.hit(&ray, crossing);
+                assert!((0.0..1.0).contains(&hit.uv.x), "{}", hit.uv);
+                assert!((hit.uv - Vec2::new(u, v)).abs().max_element() < 1e-5);
                 assert!(
                     (hit.point - target).length() < 1e-5,
                     "{} → {}",
                     target,
                     hit.point
                 );
-                assert!((at(crossing.uv) - target).length() < 1e-5);
+                assert!((at(hit.uv) - target).length() < 1e-5);
             }
         }
     }
@@ -226,7 +227,8 @@ mod tests {
         let (s, _) = Vec3::Z.any_orthonormal_pair();
         let target = d.centre() + 1.5 * s;
         let ray = Ray::new(target + 2.0 * Vec3::Z, -Vec3::Z);
-        assert_eq!(d.intersect(&ray).expect("a hit").uv, Vec2::new(0.0, 0.75));
+        let crossing = d.intersect(&ray).expect("a hit");
+        assert_eq!(d.hit(&ray, crossing).uv, Vec2::new(0.0, 0.75));
     }
 
     #[test]
@@ -234,7 +236,8 @@ mod tests {
         // Exactly at r = R (r² = R² in f32), the point lies within the radius.
         let d = Disc::new(Vec3::new(1.0, -2.0, 3.0), Vec3::Z, 2.0).expect("a valid disc");
         let ray = Ray::new(Vec3::new(3.0, -2.0, 5.0), -Vec3::Z);
-        assert_eq!(d.intersect(&ray).map(|c| c.uv.y), Some(1.0));
+        let crossing = d.intersect(&ray).expect("a hit on the rim");
+        assert_eq!(d.hit(&ray, crossing).uv.y, 1.0);
     }
 
     #[test]

@@ -80,10 +80,9 @@ impl Sphere {
             if r0 <= r1 { (r0, r1) } else { (r1, r0) }
         };
         let t = if t0 > 0.0 { t0 } else { t1 };
-        (t > 0.0 && t < ray.t_max).then(|| Intersection {
-            t,
-            uv: self.uv_at(self.project(ray.at(t))),
-        })
+        // The coordinates (an atan2 and an acos) wait for `hit`: the traversal may test many
+        // candidates, of which it keeps one.
+        (t > 0.0 && t < ray.t_max).then_some(Intersection { t, uv: Vec2::ZERO })
     }
 
     /// `point` moved radially onto the surface.
@@ -115,7 +114,7 @@ impl Sphere {
             point,
             geometric_normal: normal,
             shading_normal: normal,
-            uv: crossing.uv,
+            uv: self.uv_at(point),
             primitive: 0,
             material: 0,
         }
@@ -134,6 +133,10 @@ impl Sphere {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn hit_of(s: &Sphere, ray: &Ray) -> Hit {
+        s.hit(ray, s.intersect(ray).expect("a hit"))
+    }
 
     fn unit() -> Sphere {
         Sphere::new(Vec3::ZERO, 1.0).expect("a valid sphere")
@@ -298,14 +301,14 @@ mod tests {
             let target = s.centre() + s.radius() * direction.normalize();
             let origin = target + 4.0 * direction;
             let ray = Ray::new(origin, target - origin);
-            let crossing = s.intersect(&ray).expect("a hit");
-            assert!((0.0..1.0).contains(&crossing.uv.x), "{}", crossing.uv);
-            assert!((0.0..=1.0).contains(&crossing.uv.y), "{}", crossing.uv);
-            assert!((at(crossing.uv) - target).length() < 1e-5, "{direction}");
+            let uv = hit_of(&s, &ray).uv;
+            assert!((0.0..1.0).contains(&uv.x), "{uv}");
+            assert!((0.0..=1.0).contains(&uv.y), "{uv}");
+            assert!((at(uv) - target).length() < 1e-5, "{direction}");
         }
         // φ = 0 on the +x side: u = 0, not 1.
         let ray = Ray::new(s.centre() + Vec3::new(10.0, 0.0, 0.0), -Vec3::X);
-        assert_eq!(s.intersect(&ray).expect("a hit").uv, Vec2::new(0.0, 0.5));
+        assert_eq!(hit_of(&s, &ray).uv, Vec2::new(0.0, 0.5));
     }
 
     #[test]
@@ -316,9 +319,7 @@ mod tests {
         let ray = Ray::new(Vec3::new(1e5, 1e5, 1e5 + 10.0), -Vec3::Z);
         let crossing = s.intersect(&ray).expect("a hit");
         let hit = s.hit(&ray, crossing);
-        assert!(
-            crossing.uv.is_finite() && hit.point.is_finite() && hit.geometric_normal.is_finite()
-        );
+        assert!(hit.uv.is_finite() && hit.point.is_finite() && hit.geometric_normal.is_finite());
         let spacing = 2f32.powi(-7);
         assert!(((hit.point - s.centre()).length() - s.radius()).abs() <= spacing);
     }
