@@ -18,7 +18,7 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
-use drt_common::render::{Film, RenderSettings, render};
+use drt_common::render::{Film, Integrator, RenderSettings, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
@@ -276,6 +276,22 @@ pub fn render_through<C: Camera>(
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
+    render_world(scene, overrides, dimensions, camera, &scene.world, progress)
+}
+
+/// As [`render_through`], with `world` in place of the scene's own: how later chapters render
+/// this chapter's film over a world of their own (shapes that move).
+///
+/// # Errors
+/// As [`render_through`].
+pub fn render_world<C: Camera>(
+    scene: &Scene03,
+    overrides: &RenderOverrides,
+    dimensions: Dimensions,
+    camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
+    world: &impl Integrator,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
     let resolution = scene.resolution(overrides);
     let seed = overrides.seed.or(scene.film.seed).unwrap_or(DEFAULT_SEED);
     let spp = overrides.spp.unwrap_or(scene.film.spp);
@@ -288,14 +304,7 @@ pub fn render_through<C: Camera>(
     if let Some(threads) = overrides.threads {
         settings = settings.with_threads(threads);
     }
-    let stats = render(
-        &camera,
-        &sampler,
-        &mut film,
-        &scene.world,
-        &settings,
-        progress,
-    )?;
+    let stats = render(&camera, &sampler, &mut film, world, &settings, progress)?;
     anyhow::ensure!(
         stats.non_finite == 0,
         "{} of {} samples had a non-finite radiance",

@@ -16,7 +16,7 @@ use std::time::Duration;
 use obvhs::{BvhBuildParams, aabb::Aabb, bvh2::Bvh2, cwbvh::CwBvh, ray::RayHit};
 
 use crate::geometry::{Bounds3, Intersection, Ray};
-use crate::shapes::Primitive;
+use crate::shapes::BoundedShape;
 
 /// Which of obvhs's trees a scene is traversed with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -31,9 +31,12 @@ pub enum BvhLayout {
     Bvh2,
 }
 
-/// A built tree, or nothing for a scene without bounded primitives.
+/// A built tree over a slice of shapes, or nothing for an empty one.
+///
+/// The tree holds indices into the slice it was built over; its queries take that slice again
+/// (any [`BoundedShape`]: static primitives, or a chapter's moving ones).
 #[derive(Clone)]
-pub(crate) enum Bvh {
+pub enum Bvh {
     /// No bounded primitives.
     Empty,
     /// An 8-wide compressed BVH.
@@ -95,7 +98,8 @@ pub fn obvhs_ray(ray: &Ray) -> obvhs::ray::Ray {
 
 impl Bvh {
     /// The tree of `layout` over the (padded) boxes of `primitives`.
-    pub(crate) fn build(primitives: &[Primitive], layout: BvhLayout) -> Self {
+    #[must_use]
+    pub fn build<S: BoundedShape>(primitives: &[S], layout: BvhLayout) -> Self {
         if primitives.is_empty() {
             return Self::Empty;
         }
@@ -116,10 +120,12 @@ impl Bvh {
         }
     }
 
-    /// The closest crossing of `ray` with one of `primitives`, with its primitive's index.
-    pub(crate) fn closest(
+    /// The closest crossing of `ray` with one of `primitives` (the slice the tree was built
+    /// over), with its primitive's index.
+    #[must_use]
+    pub fn closest<S: BoundedShape>(
         &self,
-        primitives: &[Primitive],
+        primitives: &[S],
         ray: &Ray,
     ) -> Option<(usize, Intersection)> {
         let mut closest = None;
@@ -151,8 +157,10 @@ impl Bvh {
         closest
     }
 
-    /// Whether `ray` crosses any of `primitives` in `(0, t_max)`; stops at the first found.
-    pub(crate) fn occluded(&self, primitives: &[Primitive], ray: &Ray) -> bool {
+    /// Whether `ray` crosses any of `primitives` (the slice the tree was built over) in
+    /// `(0, t_max)`; stops at the first found.
+    #[must_use]
+    pub fn occluded<S: BoundedShape>(&self, primitives: &[S], ray: &Ray) -> bool {
         let test = |indices: &[u32], slot: usize| {
             primitives[indices[slot] as usize]
                 .intersect(ray)

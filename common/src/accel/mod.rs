@@ -2,18 +2,30 @@
 //!
 //! [`Geometry`] keeps the bounded primitives in a BVH (see the `bvh` module: obvhs's PLOC build,
 //! our own watertight primitive tests inside its traversal) and the unbounded planes beside it,
-//! tested one by one. [`GeometryBuilder`] collects both.
+//! tested one by one. [`GeometryBuilder`] collects both. [`RayQueries`] is what an integrator
+//! asks of a scene's geometry, so that a chapter can bring geometry of its own (shapes that move).
 
 mod bvh;
 
 use std::ops::Range;
 
-pub use bvh::{BvhLayout, build_params, obvhs_aabb, obvhs_ray};
-
-use bvh::Bvh;
+pub use bvh::{Bvh, BvhLayout, build_params, obvhs_aabb, obvhs_ray};
 
 use crate::geometry::{Bounds3, Hit, Intersection, Ray};
 use crate::shapes::{Plane, Primitive, ShapeError, TriangleMesh};
+
+/// The queries an integrator makes of a scene's geometry.
+pub trait RayQueries: Sync {
+    /// The closest hit with `0 < t < ray.t_max`, its `primitive` and `material` set; none for a
+    /// ray that is not [`Ray::is_traceable`].
+    fn intersect(&self, ray: &Ray) -> Option<Hit>;
+
+    /// Whether anything lies on `ray` with `0 < t < ray.t_max` (a shadow ray's test).
+    fn occluded(&self, ray: &Ray) -> bool;
+
+    /// One past the largest material index any shape was given (0 for an empty scene).
+    fn material_bound(&self) -> u32;
+}
 
 /// Collects a scene's shapes and their material indices, then builds its [`Geometry`].
 ///
@@ -86,6 +98,19 @@ impl GeometryBuilder {
         self.primitives.len()
     }
 
+    /// The bounded primitives added so far, each with its material, in the order of the `push`
+    /// calls.
+    pub fn primitives(&self) -> impl ExactSizeIterator<Item = (Primitive, u32)> + '_ {
+        let materials = self.ids.primitives.iter().map(|&(_, material)| material);
+        self.primitives.iter().copied().zip(materials)
+    }
+
+    /// How many planes have been added.
+    #[must_use]
+    pub fn planes_len(&self) -> usize {
+        self.planes.len()
+    }
+
     /// The box of the primitives added since the first `first` were, or `None` when there are
     /// none (planes have no box).
     #[must_use]
@@ -128,15 +153,6 @@ pub struct Geometry {
     bvh: Bvh,
 }
 
-/// Whether the traversal can take `ray`: finite origin and direction, a non-zero direction and a
-/// positive range. Anything else hits nothing.
-fn traceable(ray: &Ray) -> bool {
-    ray.origin.is_finite()
-        && ray.direction.is_finite()
-        && ray.direction != glam::Vec3::ZERO
-        && ray.t_max > 0.0
-}
-
 impl Geometry {
     /// The bounded primitives, in the order they were added.
     #[must_use]
@@ -148,6 +164,13 @@ impl Geometry {
     #[must_use]
     pub fn planes(&self) -> &[Plane] {
         &self.planes
+    }
+
+    /// How many shapes it holds, primitives and planes: the id the next shape of a scene
+    /// would get.
+    #[must_use]
+    pub fn shape_count(&self) -> u32 {
+        self.ids.next
     }
 
     /// One past the largest material index any shape was given (0 for an empty scene): a
@@ -163,7 +186,7 @@ impl Geometry {
     /// A ray that is not finite, has a zero direction or an empty range hits nothing.
     #[must_use]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
-        if !traceable(ray) {
+        if !ray.is_traceable() {
             return None;
         }
         let (mut closest, bounded) = self.closest_plane(ray);
@@ -177,7 +200,7 @@ impl Geometry {
     /// the first primitive found.
     #[must_use]
     pub fn occluded(&self, ray: &Ray) -> bool {
-        traceable(ray)
+        ray.is_traceable()
             && (self.planes.iter().any(|p| p.intersect(ray).is_some())
                 || self.bvh.occluded(&self.primitives, ray))
     }
@@ -188,7 +211,7 @@ impl Geometry {
     /// of shapes, so not for rendering.
     #[must_use]
     pub fn intersect_brute_force(&self, ray: &Ray) -> Option<Hit> {
-        if !traceable(ray) {
+        if !ray.is_traceable() {
             return None;
         }
         let (mut closest, mut bounded) = self.closest_plane(ray);
@@ -205,7 +228,7 @@ impl Geometry {
     /// [`Geometry::occluded`] in tests.
     #[must_use]
     pub fn occluded_brute_force(&self, ray: &Ray) -> bool {
-        traceable(ray)
+        ray.is_traceable()
             && (self.planes.iter().any(|p| p.intersect(ray).is_some())
                 || self.primitives.iter().any(|p| p.intersect(ray).is_some()))
     }
@@ -237,6 +260,20 @@ impl Geometry {
             material,
             ..hit
         }
+    }
+}
+
+impl RayQueries for Geometry {
+    fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        Geometry::intersect(self, ray)
+    }
+
+    fn occluded(&self, ray: &Ray) -> bool {
+        Geometry::occluded(self, ray)
+    }
+
+    fn material_bound(&self) -> u32 {
+        Geometry::material_bound(self)
     }
 }
 

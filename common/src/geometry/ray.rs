@@ -42,6 +42,16 @@ impl Ray {
         Self { time, ..self }
     }
 
+    /// Whether a traversal can take the ray: finite origin and direction, a non-zero direction
+    /// and a positive range. Anything else hits nothing.
+    #[must_use]
+    pub fn is_traceable(&self) -> bool {
+        self.origin.is_finite()
+            && self.direction.is_finite()
+            && self.direction != Vec3::ZERO
+            && self.t_max > 0.0
+    }
+
     /// The point `origin + t·direction`.
     #[must_use]
     pub fn at(&self, t: f32) -> Vec3 {

@@ -9,21 +9,22 @@
 
 use glam::Vec3;
 
-use crate::accel::Geometry;
+use crate::accel::{Geometry, RayQueries};
 use crate::geometry::{Hit, Ray, spawn_ray, spawn_ray_to};
 use crate::light::{Background, Light};
 use crate::material::Material;
 use crate::render::Integrator;
 use crate::sampler::SampleStream;
 
-/// The Whitted integrator over a scene of materials `M` and lights `L`.
+/// The Whitted integrator over a scene of materials `M` and lights `L`, its shapes in `G`.
 ///
-/// Generic rather than `dyn`: materials and lights are matched or called statically per ray,
-/// and a chapter extends the scene by choosing its own enums for `M` and `L`. Built by
+/// Generic rather than `dyn`: materials, lights and geometry are matched or called statically
+/// per ray, and a chapter extends the scene by choosing its own enums for `M` and `L`, or its
+/// own [`RayQueries`] for `G` (static scenes keep the plain [`Geometry`]). Built by
 /// [`Whitted::new`], which checks that every shape's material index has a material.
 #[derive(Debug, Clone)]
-pub struct Whitted<M, L> {
-    geometry: Geometry,
+pub struct Whitted<M, L, G = Geometry> {
+    geometry: G,
     materials: Vec<M>,
     lights: Vec<L>,
     background: Background,
@@ -40,7 +41,7 @@ pub struct MissingMaterial {
     pub available: usize,
 }
 
-impl<M, L> Whitted<M, L> {
+impl<M, L, G: RayQueries> Whitted<M, L, G> {
     /// The integrator over `geometry`, whose shapes' material indices point into `materials`,
     /// lit by `lights` (empty costs nothing) in front of `background`. `max_depth` is how many
     /// times a path may continue after the camera ray's hit (mirror bounces): a path that has
@@ -50,7 +51,7 @@ impl<M, L> Whitted<M, L> {
     /// # Errors
     /// [`MissingMaterial`] when a shape's material index is not below `materials.len()`.
     pub fn new(
-        geometry: Geometry,
+        geometry: G,
         materials: Vec<M>,
         lights: Vec<L>,
         background: Background,
@@ -72,9 +73,31 @@ impl<M, L> Whitted<M, L> {
         })
     }
 
+    /// The same materials, lights, background and depth over other `geometry` (a chapter's
+    /// own, whose shapes move, say).
+    ///
+    /// # Errors
+    /// [`MissingMaterial`] when a shape of `geometry` has a material index the scene lacks.
+    pub fn with_geometry<H: RayQueries>(
+        &self,
+        geometry: H,
+    ) -> Result<Whitted<M, L, H>, MissingMaterial>
+    where
+        M: Clone,
+        L: Clone,
+    {
+        Whitted::new(
+            geometry,
+            self.materials.clone(),
+            self.lights.clone(),
+            self.background,
+            self.max_depth,
+        )
+    }
+
     /// The scene's shapes.
     #[must_use]
-    pub fn geometry(&self) -> &Geometry {
+    pub fn geometry(&self) -> &G {
         &self.geometry
     }
 
@@ -91,7 +114,7 @@ impl<M, L> Whitted<M, L> {
     }
 }
 
-impl<M: Material, L: Light> Whitted<M, L> {
+impl<M: Material, L: Light, G: RayQueries> Whitted<M, L, G> {
     /// The light reaching `hit` directly from every light, reflected toward `wo`: the sum over
     /// lights of `f_r · L_i · cos θ / pdf` for the samples a shadow ray finds unblocked.
     fn direct_light(
@@ -125,7 +148,7 @@ impl<M: Material, L: Light> Whitted<M, L> {
     }
 }
 
-impl<M: Material, L: Light> Integrator for Whitted<M, L> {
+impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         let mut radiance = Vec3::ZERO;
         let mut throughput = Vec3::ONE;

@@ -100,6 +100,16 @@ impl Disc {
         }
     }
 
+    /// The same disc moved by `offset`.
+    #[must_use]
+    #[inline]
+    pub fn translated(&self, offset: Vec3) -> Self {
+        Self {
+            centre: self.centre + offset,
+            ..*self
+        }
+    }
+
     /// The tight box: `radius·√(1 − n_i²)` about the centre along each axis.
     #[must_use]
     pub fn bounds(&self) -> Bounds3 {

@@ -78,6 +78,18 @@ impl Parallelogram {
         }
     }
 
+    /// The same parallelogram moved by `offset`.
+    #[must_use]
+    #[inline]
+    pub fn translated(&self, offset: Vec3) -> Self {
+        Self {
+            p0: self.p0 + offset,
+            p1: self.p1 + offset,
+            p2: self.p2 + offset,
+            p3: self.p3 + offset,
+        }
+    }
+
     /// The box of the four corners.
     #[must_use]
     pub fn bounds(&self) -> Bounds3 {

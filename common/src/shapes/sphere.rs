@@ -120,6 +120,16 @@ impl Sphere {
         }
     }
 
+    /// The same sphere moved by `offset`.
+    #[must_use]
+    #[inline]
+    pub fn translated(&self, offset: Vec3) -> Self {
+        Self {
+            centre: self.centre + offset,
+            ..*self
+        }
+    }
+
     /// The bounding box `centre ± radius`.
     #[must_use]
     pub fn bounds(&self) -> Bounds3 {

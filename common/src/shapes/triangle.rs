@@ -91,6 +91,17 @@ impl Triangle {
         }
     }
 
+    /// The same triangle moved by `offset` (its normals unchanged); the corners are moved one
+    /// by one, so the watertight test of the moved triangle is as exact as of the original.
+    #[must_use]
+    #[inline]
+    pub fn translated(&self, offset: Vec3) -> Self {
+        Self {
+            vertices: self.vertices.map(|p| p + offset),
+            ..*self
+        }
+    }
+
     /// The box of the three corners.
     #[must_use]
     pub fn bounds(&self) -> Bounds3 {

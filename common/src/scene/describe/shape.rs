@@ -310,29 +310,44 @@ pub fn build_geometry(
 ) -> Result<Geometry, DescriptionError> {
     let mut builder = GeometryBuilder::new();
     for (i, shape) in shapes.iter().enumerate() {
-        let error = |message: String| {
-            DescriptionError::new(
-                format!("shapes[{i}] ({})", shape.kind()),
-                vec!["shapes".into(), i.to_string()],
-                message,
-            )
-        };
-        let Some(material) = materials.index(shape.material()) else {
+        let item = format!("shapes[{i}] ({})", shape.kind());
+        let path = vec!["shapes".into(), i.to_string()];
+        shape.build_into(&mut builder, materials, scene_file, item, path)?;
+    }
+    Ok(builder.build())
+}
+
+impl ShapeDescription {
+    /// Adds the shape to `builder` with its material's index in `materials`; a mesh is read from
+    /// its path relative to `scene_file`. A chapter whose scene files hold shapes in a section
+    /// of its own builds them with this, its errors naming `item` at the table of `path`.
+    ///
+    /// # Errors
+    /// [`DescriptionError`] when the material is not in `materials`, the constructor refuses the
+    /// shape, or its mesh cannot be read (the builder may then hold part of the shape).
+    pub fn build_into(
+        &self,
+        builder: &mut GeometryBuilder,
+        materials: &MaterialTable,
+        scene_file: &Path,
+        item: String,
+        path: Vec<String>,
+    ) -> Result<(), DescriptionError> {
+        let error = |message: String| DescriptionError::new(item.clone(), path.clone(), message);
+        let Some(material) = materials.index(self.material()) else {
             let known = match materials.names() {
                 [] => "the scene defines no [materials]".to_owned(),
                 names => format!("the scene defines {}", names.join(", ")),
             };
-            let message = format!("unknown material \"{}\"; {known}", shape.material());
+            let message = format!("unknown material \"{}\"; {known}", self.material());
             return Err(error(message).at_key("material"));
         };
-        shape
-            .add_to(&mut builder, material, scene_file)
+        self.add_to(builder, material, scene_file)
             .map_err(|(message, key)| match key {
                 Some(key) => error(message).at_key(key),
                 None => error(message),
-            })?;
+            })
     }
-    Ok(builder.build())
 }
 
 #[cfg(test)]
