@@ -50,6 +50,10 @@ pub const MAX_CAMERA_SAMPLES: u64 = 1 << 36;
 
 /// The most bounces a path may take after the camera ray's hit.
 pub const MAX_DEPTH: u32 = 1024;
+
+/// The largest magnitude of a shutter time: the spacing of f32 times there (1/16) still splits a
+/// shutter of length 1 into 16 distinct instants.
+pub const MAX_TIME: f32 = 1.0e6;
 // ANCHOR_END: limits
 
 /// Bytes of memory per pixel that a render may hold at once: the film's accumulators, the
@@ -134,6 +138,14 @@ pub enum LimitError {
     Depth {
         /// The depth asked for.
         depth: u32,
+    },
+    /// A time outside the supported range.
+    #[error("{what} {} lies outside the supported range (a finite number within ±{})", number(*value), number(MAX_TIME))]
+    Time {
+        /// What the time is.
+        what: &'static str,
+        /// The time given.
+        value: f32,
     },
 }
 
@@ -241,6 +253,19 @@ pub fn check_samples(resolution: UVec2, spp: u32) -> Result<(), LimitError> {
         });
     }
     Ok(())
+}
+
+/// `Ok` when `value` (a shutter time, named `what` in the error) is finite and within
+/// [`MAX_TIME`].
+///
+/// # Errors
+/// [`LimitError::Time`], for NaN too.
+pub fn check_time(what: &'static str, value: f32) -> Result<(), LimitError> {
+    if value.abs() <= MAX_TIME {
+        Ok(())
+    } else {
+        Err(LimitError::Time { what, value })
+    }
 }
 
 /// `Ok` when a path of `depth` bounces is within [`MAX_DEPTH`].

@@ -11,6 +11,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use ch03_antialiasing::pattern::PatternName;
+use ch03_antialiasing::pinhole::Pinhole;
 use ch03_antialiasing::scene_file::{
     self as chapter03, CameraDescription, FilmDescription, IntegratorDescription, RenderOverrides,
     Scene03, render_through,
@@ -27,7 +28,7 @@ use drt_common::scene::{
 use serde::Deserialize;
 
 use crate::lens::LensSampler;
-use crate::thin_lens::ThinLens;
+use crate::thin_lens::{LensError, ThinLens};
 
 /// The lens as a scene file describes it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -101,6 +102,16 @@ pub struct Scene04 {
     pub lens_sampler: LensSampler,
     /// How the dimensions after the pixel's are drawn.
     pub dimensions: Dimensions,
+}
+
+impl Scene04 {
+    /// The scene's thin lens over `pinhole` (the scene's camera at the size rendered).
+    ///
+    /// # Errors
+    /// [`LensError`] for an aperture the lens refuses (which loading has already checked).
+    pub fn thin_lens(&self, pinhole: Pinhole) -> Result<ThinLens, LensError> {
+        ThinLens::new(pinhole, self.aperture, self.lens_sampler)
+    }
 }
 
 /// The dimensions a film's pattern goes with when the scene names none.
@@ -223,7 +234,7 @@ pub fn render_scene(
         &scene.base,
         overrides,
         scene.dimensions,
-        |pinhole| Ok(ThinLens::new(pinhole, scene.aperture, scene.lens_sampler)?),
+        |pinhole| Ok(scene.thin_lens(pinhole)?),
         progress,
     )
 }

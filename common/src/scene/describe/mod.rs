@@ -27,6 +27,6 @@ mod value;
 pub use error::{DescriptionError, name_the_item};
 pub use light::{BackgroundDescription, LightDescription, build_lights};
 pub use material::{MaterialDescription, MaterialTable};
-pub use sections::{light_list, material_map, shape_list};
+pub use sections::{array_of_tables, light_list, material_map, shape_list};
 pub use shape::{ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

@@ -39,8 +39,12 @@ impl<'de, T: Deserialize<'de>> Visitor<'de> for ArrayOfTables<T> {
     }
 }
 
-/// The items of the section `section`, an array of tables.
-fn array_of_tables<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
+/// The items of the section `section`, an array of tables: how a chapter reads a list section
+/// of its own, with the same error for `[section]`.
+///
+/// # Errors
+/// An item's own error, or a message saying how the section is written.
+pub fn array_of_tables<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
     deserializer: D,
     section: &'static str,
 ) -> Result<Vec<T>, D::Error> {

@@ -1,0 +1,394 @@
+//! Speed against error of the two ways to spend a pixel's samples on the shutter, and the cost
+//! of the two indexing structures as the motion grows.
+//!
+//! **The moving edge.** A white emitter whose left edge crosses the film at a known speed, in
+//! front of black, rendered with box-filtered pixels and stratified pixel offsets: with a time
+//! per ray (stratified too, shuffled per pixel), or strobed as `N` images of `spp/N` samples at
+//! `N` instants. Its exact pixel values are [`moving_edge_pixel`]; the error of a render is the
+//! RMSE over its pixels, pooled over repetitions with different seeds.
+//!
+//! **The index.** Small spheres scattered in a unit cube, each moving by a multiple of its
+//! diameter in a random direction: one tree over their swept boxes traced by rays at random
+//! times, against one tree per image (8 instants), each traced by an eighth of the same rays at
+//! its instant. Build and trace times both, best of three.
+//!
+//! **A static scene** (chapter 04's focus scene) rendered through chapter 04's and this
+//! chapter's renderers, alternately, best of five each.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Instant;
+
+use ch03_antialiasing::pinhole::Pinhole;
+use ch03_antialiasing::scene_file::RenderOverrides;
+use drt_common::accel::{BvhLayout, GeometryBuilder, RayQueries};
+use drt_common::cli::Progress;
+use drt_common::experiment::Measurement;
+use drt_common::geometry::Ray;
+use drt_common::output::LinearImage;
+use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
+use drt_common::shapes::{Primitive, Sphere};
+use glam::{UVec2, Vec2, Vec3};
+use rand_core::Rng;
+
+use crate::edge::moving_edge_pixel;
+use crate::geometry::SweptGeometry;
+use crate::moving::MovingPrimitive;
+use crate::scene_file::{Scene05, parse_scene, render_scene};
+use crate::shutter::Shutter;
+
+/// What the experiment measures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// The seed of every render and scene.
+    pub seed: u64,
+    /// Renders per (strategy, spp), whose squared errors are pooled.
+    pub repetitions: u64,
+    /// The moving edge's image size.
+    pub size: UVec2,
+    /// Where the edge lies on the film, in pixels, when the shutter opens and closes.
+    pub edge: (f64, f64),
+    /// The samples per pixel, powers of 4 (squares, and divisible by every image count).
+    pub spps: Vec<u32>,
+    /// The strobed image counts.
+    pub images: Vec<u32>,
+    /// The motions of the index measurement, in diameters of its spheres.
+    pub motions: Vec<f32>,
+}
+
+impl Default for Plan {
+    /// An edge crossing 16 of 32 pixels, 4 renders at 4 to 1024 samples per pixel, strobed with
+    /// 4 and 16 images; the index at motions of 0 to 16 diameters.
+    fn default() -> Self {
+        Self {
+            seed: 7,
+            repetitions: 4,
+            size: UVec2::new(32, 2),
+            edge: (8.0, 24.0),
+            spps: vec![4, 16, 64, 256, 1024],
+            images: vec![4, 16],
+            motions: vec![0.0, 0.5, 1.0, 2.0, 4.0, 16.0],
+        }
+    }
+}
+
+/// One line on what the experiment measures, for the report.
+#[must_use]
+pub fn description(plan: &Plan) -> String {
+    format!(
+        "A white edge crossing {} of {} pixels during the shutter, box-filtered, stratified pixel \
+         offsets: a time per ray (stratified) against {} strobed images of spp/N samples each; \
+         RMSE over the pixels against the exact time-averaged values, {} renders per row.",
+        plan.edge.1 - plan.edge.0,
+        plan.size.x,
+        plan.images
+            .iter()
+            .map(|n| format!("N = {n}"))
+            .collect::<Vec<_>>()
+            .join(" and "),
+        plan.repetitions
+    )
+}
+
+/// The camera of the edge scene, as its scene file writes it.
+const EDGE_CAMERA: (Vec3, Vec3, Vec3, f32) = (Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 60.0);
+
+/// The edge scene: a white parallelogram on the plane `z = −1` whose left edge lies on film
+/// column `edge.0` at `t0` and `edge.1` at `t1`, strobed with `images` images when given.
+///
+/// # Errors
+/// When the scene is refused (which would be a bug here).
+pub fn edge_scene(plan: &Plan, images: Option<u32>) -> anyhow::Result<Scene05> {
+    let (origin, focal, up, fov) = EDGE_CAMERA;
+    let pinhole = Pinhole::new(origin, focal, up, fov, plan.size)?;
+    // The focal length is 1, so the film maps onto z = −1 by the (affine) direction itself.
+    let world_x = |film: f64| f64::from(pinhole.direction(Vec2::new(film as f32, 0.0)).x);
+    let (start, end) = (world_x(plan.edge.0), world_x(plan.edge.1));
+    let strobe = images.map_or(String::new(), |n| format!("images = {n}\n"));
+    let text = format!(
+        "[camera]\norigin = [0.0, 0.0, 0.0]\nfocal = [0.0, 0.0, -1.0]\nup = [0.0, 1.0, 0.0]\n\
+         fov = {fov}\n\n[shutter]\nopen = 0.0\nclose = 1.0\n{strobe}\n\
+         [film]\nwidth = {}\nheight = {}\nspp = 16\npattern = \"stratified\"\nfilter = \"box\"\n\n\
+         [sampler]\ndimensions = \"stratified\"\n\n\
+         [materials.white]\ntype = \"emissive\"\nradiance = [1.0, 1.0, 1.0]\n\n\
+         [[moving]]\ntranslate = [{}, 0.0, 0.0]\n[moving.shape]\ntype = \"parallelogram\"\n\
+         p0 = [{start}, -10.0, -1.0]\np1 = [{}, -10.0, -1.0]\np2 = [{start}, 10.0, -1.0]\n\
+         material = \"white\"\n",
+        plan.size.x,
+        plan.size.y,
+        end - start,
+        start + 100.0,
+    );
+    Ok(parse_scene(Path::new("edge.toml"), &text)?)
+}
+
+/// The exact image of the edge scene: every row the same.
+#[must_use]
+pub fn edge_reference(plan: &Plan) -> Vec<f64> {
+    (0..plan.size.x)
+        .map(|x| moving_edge_pixel(x, plan.edge.0, plan.edge.1))
+        .collect()
+}
+
+/// The sum over pixels and channels (averaged) of the squared error of `image` against the exact
+/// edge `reference`.
+fn squared_error(image: &LinearImage, reference: &[f64]) -> f64 {
+    let mut sum = 0.0;
+    for y in 0..image.height() {
+        for (x, &exact) in (0..image.width()).zip(reference) {
+            let value = image.get(x, y).to_array().map(f64::from);
+            sum += value.iter().map(|v| (v - exact).powi(2)).sum::<f64>() / 3.0;
+        }
+    }
+    sum
+}
+
+/// The seed of render `repetition` of strategy `strategy` at `spp`.
+fn render_seed(plan: &Plan, strategy: u32, spp: u32, repetition: u64) -> u64 {
+    let key = [u64::from(strategy), u64::from(spp), repetition];
+    stream_rng(plan.seed, &key).next_u64()
+}
+
+/// Measures a time per ray and every strobed image count at every spp of `plan` on the moving
+/// edge, stepping `progress` once per row.
+///
+/// # Errors
+/// When a render is refused.
+pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measurement>> {
+    let reference = edge_reference(plan);
+    let pixels = f64::from(plan.size.x * plan.size.y);
+    let strategies: Vec<Option<u32>> = std::iter::once(None)
+        .chain(plan.images.iter().copied().map(Some))
+        .collect();
+    progress.extend((strategies.len() * plan.spps.len()) as u64);
+    let mut rows = Vec::new();
+    for (index, &images) in (0u32..).zip(&strategies) {
+        let scene = edge_scene(plan, images)?;
+        for &spp in &plan.spps {
+            if images.is_some_and(|n| n > spp) {
+                progress.step();
+                continue;
+            }
+            let (mut squared, mut seconds) = (0.0, 0.0);
+            for repetition in 0..plan.repetitions {
+                let overrides = RenderOverrides {
+                    spp: Some(spp),
+                    seed: Some(render_seed(plan, index, spp, repetition)),
+                    resolution: None,
+                    threads: None,
+                };
+                let start = Instant::now();
+                let image = render_scene(&scene, &overrides, &Progress::hidden())?;
+                seconds += start.elapsed().as_secs_f64();
+                squared += squared_error(&image, &reference);
+            }
+            let count = plan.repetitions as f64;
+            rows.push(Measurement {
+                strategy: images.map_or("per-ray".to_owned(), |n| format!("strobed-{n}")),
+                n: u64::from(spp),
+                seconds: seconds / count,
+                rmse: (squared / (count * pixels)).sqrt(),
+            });
+            progress.step();
+        }
+    }
+    Ok(rows)
+}
+
+/// The spheres of the index measurement.
+pub const INDEX_SPHERES: usize = 4096;
+
+/// Their radius: a diameter is 0.02 of the cube.
+pub const INDEX_RADIUS: f32 = 0.01;
+
+/// The rays traced per measurement.
+pub const INDEX_RAYS: usize = 1 << 16;
+
+/// The images of the per-frame index.
+pub const INDEX_FRAMES: u32 = 8;
+
+fn random_point(rng: &mut StreamRng) -> Vec3 {
+    Vec3::new(rng.unit_f32(), rng.unit_f32(), rng.unit_f32())
+}
+
+/// [`INDEX_SPHERES`] spheres in the unit cube over the shutter `[0, 1]`, each moving by
+/// `motion` diameters in a random direction.
+#[must_use]
+pub fn index_shapes(seed: u64, motion: f32) -> Vec<(MovingPrimitive, u32)> {
+    let mut rng = stream_rng(seed, &[0]);
+    let shutter = Shutter::new(0.0, 1.0).expect("the unit shutter");
+    (0..INDEX_SPHERES)
+        .map(|_| {
+            let sphere = Sphere::new(random_point(&mut rng), INDEX_RADIUS).expect("a sphere");
+            let direction = (random_point(&mut rng) - 0.5).normalize_or(Vec3::X);
+            let translate = motion * 2.0 * INDEX_RADIUS * direction;
+            (
+                MovingPrimitive::new(Primitive::Sphere(sphere), translate, shutter),
+                0,
+            )
+        })
+        .collect()
+}
+
+/// [`INDEX_RAYS`] rays from a sphere around the cube into it, at random times.
+#[must_use]
+pub fn index_rays(seed: u64) -> Vec<Ray> {
+    let mut rng = stream_rng(seed, &[1]);
+    (0..INDEX_RAYS)
+        .map(|_| {
+            let origin =
+                Vec3::splat(0.5) + 2.0 * (random_point(&mut rng) - 0.5).normalize_or(Vec3::X);
+            let ray = Ray::new(origin, random_point(&mut rng) - origin);
+            ray.with_time(rng.unit_f32())
+        })
+        .collect()
+}
+
+/// The instant of frame `k` of [`INDEX_FRAMES`].
+#[must_use]
+pub fn frame_time(k: u32) -> f32 {
+    (k as f32 + 0.5) / INDEX_FRAMES as f32
+}
+
+/// One motion's costs, in seconds (builds) and nanoseconds per ray (traces).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IndexCost {
+    /// The motion, in diameters.
+    pub motion: f32,
+    /// Building the swept tree, once.
+    pub swept_build: f64,
+    /// Tracing a ray at its own time through it.
+    pub swept_trace: f64,
+    /// Building all [`INDEX_FRAMES`] trees of the frames.
+    pub frames_build: f64,
+    /// Tracing a ray at its frame's instant through that frame's tree.
+    pub frame_trace: f64,
+}
+
+/// The best of three runs of `run`, in seconds.
+fn best_of_three(mut run: impl FnMut() -> usize) -> f64 {
+    (0..3)
+        .map(|_| {
+            let start = Instant::now();
+            std::hint::black_box(run());
+            start.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The costs of both indexes at every motion of `plan`, stepping `progress` once per motion.
+#[must_use]
+pub fn measure_index(plan: &Plan, progress: &Progress) -> Vec<IndexCost> {
+    let rays = index_rays(plan.seed);
+    let fixed = Arc::new(GeometryBuilder::new().build());
+    progress.extend(plan.motions.len() as u64);
+    let per_frame = INDEX_RAYS / INDEX_FRAMES as usize;
+    plan.motions
+        .iter()
+        .map(|&motion| {
+            let shapes = index_shapes(plan.seed, motion);
+            let build =
+                || SweptGeometry::new(Arc::clone(&fixed), shapes.clone(), BvhLayout::default());
+            let swept_build = best_of_three(|| build().shapes().len());
+            let swept = build();
+            let swept_trace =
+                best_of_three(|| rays.iter().filter(|r| swept.intersect(r).is_some()).count());
+            let frames = || -> Vec<_> {
+                (0..INDEX_FRAMES)
+                    .map(|k| swept.frame_at(frame_time(k), BvhLayout::default()))
+                    .collect()
+            };
+            let frames_build = best_of_three(|| frames().len());
+            let built = frames();
+            let frame_trace = best_of_three(|| {
+                let chunks = rays.chunks(per_frame).zip(&built).enumerate();
+                chunks
+                    .map(|(k, (chunk, frame))| {
+                        let time = frame_time(k as u32);
+                        chunk
+                            .iter()
+                            .filter(|r| frame.intersect(&r.with_time(time)).is_some())
+                            .count()
+                    })
+                    .sum()
+            });
+            progress.step();
+            IndexCost {
+                motion,
+                swept_build,
+                swept_trace: swept_trace * 1e9 / INDEX_RAYS as f64,
+                frames_build,
+                frame_trace: frame_trace * 1e9 / INDEX_RAYS as f64,
+            }
+        })
+        .collect()
+}
+
+/// The index costs as a Markdown table.
+#[must_use]
+pub fn index_table(costs: &[IndexCost]) -> String {
+    let mut table = format!(
+        "| motion (diameters) | swept: build (ms) | swept: ns per ray | {INDEX_FRAMES} frames: \
+         build (ms) | per frame: ns per ray |\n|---:|---:|---:|---:|---:|\n"
+    );
+    for c in costs {
+        let _ = writeln!(
+            table,
+            "| {} | {:.2} | {:.0} | {:.2} | {:.0} |",
+            c.motion,
+            c.swept_build * 1e3,
+            c.swept_trace,
+            c.frames_build * 1e3,
+            c.frame_trace
+        );
+    }
+    table
+}
+
+/// The seconds of the best of five renders of chapter 04's focus scene at 96 × 64 pixels and 16
+/// samples per pixel, through chapter 04's renderer and through this chapter's, alternately.
+///
+/// # Errors
+/// When a render is refused.
+pub fn measure_static_overhead() -> anyhow::Result<(f64, f64)> {
+    use ch04_depth_of_field::gallery::FOCUS_SCENE;
+    let file = Path::new("scenes/focus.toml");
+    let through04 = ch04_depth_of_field::scene_file::parse_scene(file, FOCUS_SCENE)?;
+    let through05 = parse_scene(file, FOCUS_SCENE)?;
+    let overrides = RenderOverrides {
+        spp: Some(16),
+        seed: None,
+        resolution: Some(UVec2::new(96, 64)),
+        threads: None,
+    };
+    let (mut best04, mut best05) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..5 {
+        let start = Instant::now();
+        ch04_depth_of_field::scene_file::render_scene(&through04, &overrides, &Progress::hidden())?;
+        best04 = best04.min(start.elapsed().as_secs_f64());
+        let start = Instant::now();
+        render_scene(&through05, &overrides, &Progress::hidden())?;
+        best05 = best05.min(start.elapsed().as_secs_f64());
+    }
+    Ok((best04, best05))
+}
+
+/// The notes of the report: the index table and the static scene's overhead.
+///
+/// # Errors
+/// When a render is refused.
+pub fn notes(plan: &Plan, progress: &Progress) -> anyhow::Result<String> {
+    let costs = measure_index(plan, progress);
+    let (seconds04, seconds05) = measure_static_overhead()?;
+    Ok(format!(
+        "The index, {INDEX_SPHERES} spheres of radius {INDEX_RADIUS} in a unit cube, \
+         {INDEX_RAYS} rays:\n\n{}\n\
+         A static scene (chapter 04's focus scene, 96 × 64, 16 spp): {:.1} ms through chapter \
+         04's renderer, {:.1} ms through chapter 05's, a ratio of {:.3}.\n",
+        index_table(&costs),
+        seconds04 * 1e3,
+        seconds05 * 1e3,
+        seconds05 / seconds04
+    ))
+}

@@ -1,0 +1,85 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `per-ray-and-strobed.png`: the shipped `moving-spheres.toml` scene at 16 samples per pixel,
+//!   left to right with a time per ray (smooth trails), 4 strobed images of 4 samples and 16
+//!   strobed images of 1 sample (the trails break into copies, fewer the fewer images).
+//! - `shutter-sweep.png`: the same scene with a time per ray as the shutter stays open for 0
+//!   (an instant: everything sharp), ¼, ½ and 1 of the motion's time.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::gallery::side_by_side;
+use ch03_antialiasing::scene_file::RenderOverrides;
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+use crate::scene_file::{Scene05, parse_scene, render_scene};
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 2] = ["per-ray-and-strobed.png", "shutter-sweep.png"];
+
+/// The shipped scene of the moving spheres.
+pub const MOVING_SCENE: &str = include_str!("../scenes/moving-spheres.toml");
+
+/// Where the shipped scene lies, for its mesh's relative path.
+const MOVING_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/moving-spheres.toml");
+
+/// The size of a panel.
+const PANEL: UVec2 = UVec2::new(240, 160);
+
+/// The shipped scene with its `[shutter]` lines replaced by `shutter`.
+///
+/// # Errors
+/// When the edited scene is refused.
+pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene05> {
+    let original = "open = 0.0                     # t0\nclose = 1.0";
+    anyhow::ensure!(
+        MOVING_SCENE.contains(original),
+        "the shipped scene's shutter has changed"
+    );
+    let text = MOVING_SCENE.replacen(original, shutter, 1);
+    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+}
+
+/// A panel of `scene` at `spp`.
+fn panel(scene: &Scene05, spp: u32) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(spp),
+        seed: None,
+        resolution: Some(PANEL),
+        threads: None,
+    };
+    render_scene(scene, &overrides, &Progress::hidden())
+}
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a render is refused or a file cannot be written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    let strategies = [
+        "open = 0.0\nclose = 1.0",
+        "open = 0.0\nclose = 1.0\nimages = 4",
+        "open = 0.0\nclose = 1.0\nimages = 16",
+    ];
+    let panels = strategies
+        .iter()
+        .map(|shutter| panel(&moving_scene_with(shutter)?, 16))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    side_by_side(&panels, 4).write(&paths[0])?;
+    progress.step();
+    let panels = ["0.0", "0.25", "0.5", "1.0"]
+        .iter()
+        .map(|close| {
+            panel(
+                &moving_scene_with(&format!("open = 0.0\nclose = {close}"))?,
+                16,
+            )
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    side_by_side(&panels, 4).write(&paths[1])?;
+    progress.step();
+    Ok(paths)
+}

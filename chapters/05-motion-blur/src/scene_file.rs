@@ -1,0 +1,344 @@
+//! Chapter 05's scene files: chapter 04's, plus an optional `[shutter]` (when it opens and
+//! closes, and whether the image is strobed) and `[[moving]]` shapes, each a shape of chapter
+//! 03's kinds (`[moving.shape]`) with the `translate` that takes it from its keyframe at `t0`
+//! (the shape as written) to its keyframe at `t1`.
+//!
+//! Only what moves pays for motion. A scene with no `[[moving]]` shape, a shutter that opens and
+//! closes at once, or shapes that do not move (`translate = [0, 0, 0]`) is a static scene: its
+//! shapes all go into chapter 03's geometry and it renders through chapter 04's renderer
+//! unchanged, bit for bit, with no time drawn. A chapter 04 file has neither table.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+
+use ch03_antialiasing::scene_file::{
+    CameraDescription, FilmDescription, IntegratorDescription, RenderOverrides, render_world,
+};
+use ch04_depth_of_field::scene_file::{
+    self as chapter04, LensDescription, SamplerDescription, Scene04,
+};
+use drt_common::accel::{BvhLayout, GeometryBuilder};
+use drt_common::cli::{Progress, SceneFormat};
+use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
+use drt_common::limits::check_coordinates;
+use drt_common::material::WhittedMaterial;
+use drt_common::output::LinearImage;
+use drt_common::scene::describe::{Triple, array_of_tables, light_list, material_map, shape_list};
+use drt_common::scene::{
+    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
+    SceneFileError, ShapeDescription, name_the_item, parse_toml,
+};
+use drt_common::shapes::BoundedShape;
+use glam::Vec3;
+use serde::Deserialize;
+
+use crate::camera::ShutterCamera;
+use crate::geometry::SweptGeometry;
+use crate::moving::MovingPrimitive;
+use crate::shutter::{Shutter, ShutterError};
+use crate::strobe::render_strobed;
+
+/// The shutter as a scene file describes it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "the [shutter] table: open, close and an optional images"
+)]
+pub struct ShutterDescription {
+    /// When the shutter opens, `t0`.
+    pub open: f32,
+    /// When it closes, `t1 ≥ t0`.
+    pub close: f32,
+    /// Strobed: this many images, each at one instant, superimposed; a time per ray when absent.
+    pub images: Option<u32>,
+}
+
+/// A moving shape as a scene file describes it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a moving shape: translate and its shape, written [[moving]] and [moving.shape]"
+)]
+pub struct MovingDescription {
+    /// How far the shape moves from the shutter's opening to its closing.
+    pub translate: Triple,
+    /// The shape at its keyframe when the shutter opens.
+    pub shape: ShapeDescription,
+}
+
+/// Reads the `[[moving]]` shapes of a scene file.
+fn moving_list<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<Vec<MovingDescription>, D::Error> {
+    array_of_tables(deserializer, "moving")
+}
+
+/// A chapter 05 scene file, as written: chapter 04's tables, `[shutter]` and `[[moving]]`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    expecting = "a scene: [camera], [film] and optional [lens], [shutter], [sampler], \
+                 [integrator], [materials.NAME], [[shapes]], [[moving]], [[lights]], [background]"
+)]
+pub struct SceneDescription {
+    /// The pinhole camera the lens sits on.
+    pub camera: CameraDescription,
+    /// The lens; closed (the pinhole) when absent.
+    pub lens: Option<LensDescription>,
+    /// The shutter; an instant at time 0 when absent.
+    pub shutter: Option<ShutterDescription>,
+    /// The film.
+    pub film: FilmDescription,
+    /// The sampler; following the film's pattern when absent.
+    pub sampler: Option<SamplerDescription>,
+    /// The integrator's settings.
+    pub integrator: Option<IntegratorDescription>,
+    /// The materials, by name.
+    #[serde(default, deserialize_with = "material_map")]
+    pub materials: BTreeMap<String, MaterialDescription>,
+    /// The static shapes.
+    #[serde(default, deserialize_with = "shape_list")]
+    pub shapes: Vec<ShapeDescription>,
+    /// The shapes that move during the shutter.
+    #[serde(default, deserialize_with = "moving_list")]
+    pub moving: Vec<MovingDescription>,
+    /// The lights.
+    #[serde(default, deserialize_with = "light_list")]
+    pub lights: Vec<LightDescription>,
+    /// The background; black when absent.
+    pub background: Option<BackgroundDescription>,
+}
+
+/// The world of a scene whose shapes move: chapter 03's materials and lights over the static
+/// geometry and the moving shapes' swept tree.
+pub type MovingWorld = Whitted<WhittedMaterial, PointLight, SweptGeometry>;
+
+/// A loaded scene: chapter 04's, its shutter, and the moving world when something moves.
+#[derive(Debug, Clone)]
+pub struct Scene05 {
+    /// The camera, lens, film and static world, as chapter 04 builds them.
+    pub base: Scene04,
+    /// The shutter interval.
+    pub shutter: Shutter,
+    /// The number of strobed images, or `None` for a time per ray.
+    pub images: Option<u32>,
+    /// The world with its moving shapes, or `None` for a static scene.
+    pub motion: Option<MovingWorld>,
+}
+
+/// The error of `table`'s key `key`.
+fn table_error(table: &str, key: &'static str, message: String) -> DescriptionError {
+    DescriptionError {
+        item: table.into(),
+        path: vec![table.into()],
+        key: Some(key),
+        message,
+    }
+}
+
+/// The shutter of `description`, or an instant at 0.
+fn build_shutter(description: Option<&ShutterDescription>) -> Result<Shutter, DescriptionError> {
+    let Some(s) = description else {
+        return Shutter::instant(0.0).map_err(|e| table_error("shutter", "open", e.to_string()));
+    };
+    Shutter::new(s.open, s.close).map_err(|e| {
+        let key = match e {
+            ShutterError::Time(_) if Shutter::instant(s.open).is_err() => "open",
+            _ => "close",
+        };
+        table_error("shutter", key, e.to_string())
+    })
+}
+
+/// Checks that `images` strobed images can share `spp` samples per pixel.
+fn check_images(images: u32, spp: u32) -> Result<(), String> {
+    if images == 0 || !spp.is_multiple_of(images) {
+        return Err(format!(
+            "{images} strobed images cannot share {spp} samples per pixel: the images must be at \
+             least 1 and divide the samples per pixel"
+        ));
+    }
+    Ok(())
+}
+
+/// The primitives of moving shape `index`, each with its material, moving over `shutter`.
+fn build_moving(
+    index: usize,
+    moving: &MovingDescription,
+    materials: &MaterialTable,
+    shutter: Shutter,
+    file: &Path,
+) -> Result<Vec<(MovingPrimitive, u32)>, DescriptionError> {
+    let item = format!("moving[{index}] ({})", moving.shape.kind());
+    let path: Vec<String> = vec!["moving".into(), index.to_string()];
+    let shape_path = [path.clone(), vec!["shape".into()]].concat();
+    let mut builder = GeometryBuilder::new();
+    let shape = &moving.shape;
+    shape.build_into(
+        &mut builder,
+        materials,
+        file,
+        item.clone(),
+        shape_path.clone(),
+    )?;
+    if builder.planes_len() > 0 {
+        return Err(DescriptionError {
+            item,
+            path: shape_path,
+            key: Some("type"),
+            message: "a plane is unbounded and cannot move: a keyframe needs a sphere, triangle, \
+                      parallelogram, disc or mesh"
+                .into(),
+        });
+    }
+    let motion = moving.translate.vec3();
+    let primitives: Vec<_> = builder
+        .primitives()
+        .map(|(primitive, material)| (MovingPrimitive::new(primitive, motion, shutter), material))
+        .collect();
+    for (primitive, _) in &primitives {
+        let swept = primitive.bounds();
+        for corner in [swept.min, swept.max] {
+            check_coordinates("a point the shape moves through, at", corner).map_err(|e| {
+                DescriptionError {
+                    item: item.clone(),
+                    path: path.clone(),
+                    key: Some("translate"),
+                    message: e.to_string(),
+                }
+            })?;
+        }
+    }
+    Ok(primitives)
+}
+
+impl SceneDescription {
+    /// Builds the scene; meshes are read from paths relative to `file`.
+    ///
+    /// # Errors
+    /// [`DescriptionError`] for anything chapter 04 refuses, a shutter time that is not finite
+    /// or beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that
+    /// does not divide the samples per pixel, a moving plane, or a shape that moves out of the
+    /// supported cube.
+    pub fn build(self, file: &Path) -> Result<Scene05, DescriptionError> {
+        let shutter = build_shutter(self.shutter.as_ref())?;
+        let images = self.shutter.as_ref().and_then(|s| s.images);
+        if let Some(images) = images {
+            check_images(images, self.film.spp)
+                .map_err(|message| table_error("shutter", "images", message))?;
+        }
+        let materials = MaterialTable::build(&self.materials)?;
+        let mut shapes = self.shapes;
+        let mut moving = Vec::new();
+        for (index, description) in self.moving.into_iter().enumerate() {
+            let primitives = build_moving(index, &description, &materials, shutter, file)?;
+            // What does not move during the exposure is a static shape at its first keyframe.
+            if shutter.is_open() && description.translate.vec3() != Vec3::ZERO {
+                moving.extend(primitives);
+            } else {
+                shapes.push(description.shape);
+            }
+        }
+        let base = chapter04::SceneDescription {
+            camera: self.camera,
+            lens: self.lens,
+            film: self.film,
+            sampler: self.sampler,
+            integrator: self.integrator,
+            materials: self.materials,
+            shapes,
+            lights: self.lights,
+            background: self.background,
+        }
+        .build(file)?;
+        let motion = if moving.is_empty() {
+            None
+        } else {
+            let fixed = Arc::new(base.base.world.geometry().clone());
+            let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
+            let world = base.base.world.with_geometry(geometry);
+            Some(world.map_err(|e| table_error("materials", "moving", e.to_string()))?)
+        };
+        Ok(Scene05 {
+            base,
+            shutter,
+            images,
+            motion,
+        })
+    }
+}
+
+/// Parses and builds the scene in `text`, the contents of the scene file `file`.
+///
+/// # Errors
+/// [`SceneFileError::Invalid`] at the file, line and column of what is wrong, as chapter 04's.
+pub fn parse_scene(file: &Path, text: &str) -> Result<Scene05, SceneFileError> {
+    let description: SceneDescription =
+        parse_toml(file, text).map_err(|e| name_the_item(e, text))?;
+    description.build(file).map_err(|e| e.locate(file, text))
+}
+
+/// Reads, parses and builds the scene file at `path`.
+///
+/// # Errors
+/// When the file cannot be read, or as [`parse_scene`].
+pub fn load_scene(path: &Path) -> anyhow::Result<Scene05> {
+    let text = drt_common::input::read_text(path).map_err(SceneFileError::from)?;
+    Ok(parse_scene(path, &text)?)
+}
+
+/// Renders `scene` with `overrides`: a static scene as chapter 04 does, a moving one with a time
+/// per ray over the swept tree, or strobed, stepping `progress` once per tile.
+///
+/// # Errors
+/// As chapter 04's `render_scene`, and when the strobed images do not divide the overridden
+/// samples per pixel.
+pub fn render_scene(
+    scene: &Scene05,
+    overrides: &RenderOverrides,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
+    let Some(world) = &scene.motion else {
+        return chapter04::render_scene(&scene.base, overrides, progress);
+    };
+    if let Some(images) = scene.images {
+        let spp = overrides.spp.unwrap_or(scene.base.base.film.spp);
+        check_images(images, spp).map_err(anyhow::Error::msg)?;
+        return render_strobed(scene, world, images, overrides, progress);
+    }
+    render_world(
+        &scene.base.base,
+        overrides,
+        scene.base.dimensions,
+        |pinhole| {
+            Ok(ShutterCamera::new(
+                scene.base.thin_lens(pinhole)?,
+                scene.shutter,
+            ))
+        },
+        world,
+        progress,
+    )
+}
+
+/// Chapter 05's scene-file format, for the shared `render` command.
+#[derive(Debug, Clone, Copy)]
+pub struct Format;
+
+impl SceneFormat for Format {
+    type Scene = Scene05;
+
+    fn load(path: &Path) -> anyhow::Result<Scene05> {
+        load_scene(path)
+    }
+
+    fn render(
+        scene: &Scene05,
+        overrides: &RenderOverrides,
+        progress: &Progress,
+    ) -> anyhow::Result<LinearImage> {
+        render_scene(scene, overrides, progress)
+    }
+}

@@ -1,0 +1,89 @@
+//! The lecture's segmented (strobed) motion blur: one constant time per image, several images
+//! superimposed.
+//!
+//! Image `k` of `N` is rendered at the single instant `t0 + (t1 − t0)·(k + ½)/N`, the middle of
+//! its `N`th of the shutter, over an index built for that instant alone (the lecture's "one
+//! index per frame"), with `spp/N` samples per pixel and a seed of its own; the result is their
+//! average. The cost equals a render with a time per ray at `spp`, but the motion is sampled at
+//! `N` instants only: a moving edge becomes `N` copies of itself, whatever `spp` is.
+
+use ch03_antialiasing::scene_file::{DEFAULT_SEED, RenderOverrides, render_world};
+use drt_common::accel::BvhLayout;
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use drt_common::rng::stream_rng;
+use rand_core::Rng;
+
+use crate::camera::ShutterCamera;
+use crate::scene_file::{MovingWorld, Scene05};
+use crate::shutter::Shutter;
+
+/// The seed of image `image` of a strobed render of seed `seed`.
+fn image_seed(seed: u64, image: u32) -> u64 {
+    stream_rng(seed, &[u64::from(image)]).next_u64()
+}
+
+/// Adds `image` to `sum`, pixel by pixel.
+fn accumulate(sum: &mut LinearImage, image: &LinearImage) {
+    for y in 0..sum.height() {
+        for x in 0..sum.width() {
+            sum.set(x, y, sum.get(x, y) + image.get(x, y));
+        }
+    }
+}
+
+/// Renders `scene`'s moving `world` as `images` strobed images superimposed, each with
+/// `spp/images` samples per pixel (which the caller has checked is whole).
+///
+/// # Errors
+/// As a render of chapter 04's.
+pub fn render_strobed(
+    scene: &Scene05,
+    world: &MovingWorld,
+    images: u32,
+    overrides: &RenderOverrides,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
+    let film = &scene.base.base.film;
+    let spp = overrides.spp.unwrap_or(film.spp);
+    let seed = overrides.seed.or(film.seed).unwrap_or(DEFAULT_SEED);
+    let resolution = scene.base.base.resolution(overrides);
+    let mut sum = LinearImage::new(resolution.x, resolution.y);
+    for image in 0..images {
+        let frame_overrides = RenderOverrides {
+            spp: Some(spp / images),
+            seed: Some(image_seed(seed, image)),
+            ..*overrides
+        };
+        // ANCHOR: strobed
+        // SOLUTION: image k's constant ξ is (k + ½)/N; the instant is the shutter's time of it.
+        // Freeze the moving shapes there in a frame's own index, render the frame through a
+        // shutter that is that instant alone, and add the image to the sum.
+        let time = scene.shutter.time((image as f32 + 0.5) / images as f32);
+        let frame = world.with_geometry(world.geometry().frame_at(time, BvhLayout::default()))?;
+        let camera = |pinhole| {
+            Ok(ShutterCamera::new(
+                scene.base.thin_lens(pinhole)?,
+                Shutter::instant(time)?,
+            ))
+        };
+        let rendered = render_world(
+            &scene.base.base,
+            &frame_overrides,
+            scene.base.dimensions,
+            camera,
+            &frame,
+            progress,
+        )?;
+        accumulate(&mut sum, &rendered);
+        // END SOLUTION
+        // ANCHOR_END: strobed
+    }
+    let scale = 1.0 / images as f32;
+    for y in 0..sum.height() {
+        for x in 0..sum.width() {
+            sum.set(x, y, sum.get(x, y) * scale);
+        }
+    }
+    Ok(sum)
+}
