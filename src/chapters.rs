@@ -8,4 +8,5 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch02_sampling::Sampling,
     &ch03_antialiasing::AntiAliasing,
     &ch04_depth_of_field::DepthOfField,
+    &ch05_motion_blur::MotionBlur,
 ];

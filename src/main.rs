@@ -29,6 +29,8 @@ enum Command {
     Antialiasing(ch03_antialiasing::Args),
     /// Chapter 04: depth of field with the thin lens.
     DepthOfField(ch04_depth_of_field::Args),
+    /// Chapter 05: motion blur over the shutter interval.
+    MotionBlur(ch05_motion_blur::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -47,7 +49,7 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Render a scene file (the newest chapter's format, chapter 04's for now) into an image.
+    /// Render a scene file (the newest chapter's format, chapter 05's for now) into an image.
     Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
@@ -60,6 +62,7 @@ fn main() -> std::process::ExitCode {
         Command::Sampling(args) => ch02_sampling::run(args),
         Command::Antialiasing(args) => ch03_antialiasing::run(args),
         Command::DepthOfField(args) => ch04_depth_of_field::run(args),
+        Command::MotionBlur(args) => ch05_motion_blur::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Render(args) => render::run(args),

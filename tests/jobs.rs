@@ -16,11 +16,12 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 4] = [
+const CHAPTERS: [&str; 5] = [
     "ch01-random",
     "ch02-sampling",
     "ch03-antialiasing",
     "ch04-depth-of-field",
+    "ch05-motion-blur",
 ];
 
 #[test]

@@ -66,7 +66,8 @@ impl Shutter {
     }
 
     // ANCHOR: ray_time
-    /// The time of a ray for the canonical uniform `xi ∈ [0, 1)`.
+    /// The time of a ray for the canonical uniform `xi ∈ [0, 1)`: in `[t0, t1]` (rounding may
+    /// reach `t1` itself).
     #[must_use]
     pub fn time(&self, xi: f32) -> f32 {
         // SOLUTION: the lecture's t = t0 + (t1 − t0)·ξ.
@@ -80,12 +81,10 @@ impl Shutter {
     /// its keyframe), and an instant's shutter is always at 0.
     #[must_use]
     pub fn fraction(&self, time: f32) -> f32 {
-        let fraction = (time - self.open) / (self.close - self.open);
-        // Written so that NaN (an instant's 0/0) gives 0 too.
-        if fraction > 0.0 {
-            fraction.min(1.0)
-        } else {
-            0.0
+        if !self.is_open() {
+            return 0.0;
         }
+        let fraction = (time - self.open) / (self.close - self.open);
+        fraction.clamp(0.0, 1.0)
     }
 }

@@ -23,14 +23,30 @@ fn image_seed(seed: u64, image: u32) -> u64 {
     stream_rng(seed, &[u64::from(image)]).next_u64()
 }
 
-/// Adds `image` to `sum`, pixel by pixel.
-fn accumulate(sum: &mut LinearImage, image: &LinearImage) {
+// ANCHOR: image_time
+/// The instant of image `image` of `images`: the middle of its share of the shutter.
+#[must_use]
+pub fn image_time(shutter: &Shutter, image: u32, images: u32) -> f32 {
+    // SOLUTION: image k's constant ξ is (k + ½)/N, and its instant the shutter's time of that ξ.
+    shutter.time((image as f32 + 0.5) / images as f32)
+    // END SOLUTION
+}
+// ANCHOR_END: image_time
+
+// ANCHOR: superimpose
+/// Adds `image`, one of `images` superimposed, to `sum`: `1/N` of each of its pixels.
+pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
+    // SOLUTION: the superimposed image is the average of the N images: add image/N, pixel by
+    // pixel (sum.get, image.get, sum.set).
+    let weight = 1.0 / images as f32;
     for y in 0..sum.height() {
         for x in 0..sum.width() {
-            sum.set(x, y, sum.get(x, y) + image.get(x, y));
+            sum.set(x, y, sum.get(x, y) + weight * image.get(x, y));
         }
     }
+    // END SOLUTION
 }
+// ANCHOR_END: superimpose
 
 /// Renders `scene`'s moving `world` as `images` strobed images superimposed, each with
 /// `spp/images` samples per pixel (which the caller has checked is whole).
@@ -55,17 +71,12 @@ pub fn render_strobed(
             seed: Some(image_seed(seed, image)),
             ..*overrides
         };
-        // ANCHOR: strobed
-        // SOLUTION: image k's constant ξ is (k + ½)/N; the instant is the shutter's time of it.
-        // Freeze the moving shapes there in a frame's own index, render the frame through a
-        // shutter that is that instant alone, and add the image to the sum.
-        let time = scene.shutter.time((image as f32 + 0.5) / images as f32);
+        // One index per frame: the moving shapes frozen at the image's instant.
+        let time = image_time(&scene.shutter, image, images);
         let frame = world.with_geometry(world.geometry().frame_at(time, BvhLayout::default()))?;
         let camera = |pinhole| {
-            Ok(ShutterCamera::new(
-                scene.base.thin_lens(pinhole)?,
-                Shutter::instant(time)?,
-            ))
+            let lens = scene.base.thin_lens(pinhole)?;
+            Ok(ShutterCamera::new(lens, Shutter::instant(time)?))
         };
         let rendered = render_world(
             &scene.base.base,
@@ -75,15 +86,7 @@ pub fn render_strobed(
             &frame,
             progress,
         )?;
-        accumulate(&mut sum, &rendered);
-        // END SOLUTION
-        // ANCHOR_END: strobed
-    }
-    let scale = 1.0 / images as f32;
-    for y in 0..sum.height() {
-        for x in 0..sum.width() {
-            sum.set(x, y, sum.get(x, y) * scale);
-        }
+        superimpose(&mut sum, &rendered, images);
     }
     Ok(sum)
 }

@@ -1,0 +1,253 @@
+//! Chapter 05's scene files: every shipped scene of chapters 03 and 04 loads unchanged and
+//! renders bit-identically through this chapter's renderer; a shutter that opens and closes at
+//! once, or shapes that do not move, give the static image bit for bit; this chapter's scenes
+//! move and render to finite pixels; bad shutters and moving shapes are refused at their line
+//! and column.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::scene_file::{self as chapter03, RenderOverrides};
+use ch04_depth_of_field::scene_file as chapter04;
+use ch05_motion_blur::gallery::MOVING_SCENE;
+use ch05_motion_blur::scene_file::{load_scene, parse_scene, render_scene};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+/// The `.toml` files of chapter `folder`'s scenes, sorted.
+fn scenes_of(folder: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(folder)
+        .join("scenes");
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a scenes folder")
+        .map(|e| e.expect("an entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    scenes.sort();
+    scenes
+}
+
+fn tiny() -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(4),
+        seed: Some(9),
+        resolution: Some(UVec2::new(24, 16)),
+        threads: Some(2),
+    }
+}
+
+fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
+    image
+        .pixels()
+        .iter()
+        .map(|v| v.to_array().map(f32::to_bits))
+        .collect()
+}
+
+#[test]
+fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
+    let mut walked = 0;
+    for path in scenes_of("03-antialiasing") {
+        let old = chapter03::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let old = chapter03::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
+        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(new.motion.is_none(), "{}: nothing moves", path.display());
+        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        walked += 1;
+    }
+    for path in scenes_of("04-depth-of-field") {
+        let old = chapter04::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let old = chapter04::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
+        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        walked += 1;
+    }
+    assert_eq!(walked, 4, "chapter 03's three scenes and chapter 04's one");
+}
+
+fn shipped_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/moving-spheres.toml")
+}
+
+/// The shipped scene with `from` replaced by `to` (which must occur).
+fn shipped_with(from: &str, to: &str) -> String {
+    assert!(MOVING_SCENE.contains(from), "{from:?}");
+    MOVING_SCENE.replace(from, to)
+}
+
+/// The shipped scene as a chapter 04 file: no shutter, its moving shapes written where they are
+/// at the shutter's opening.
+fn frozen_at_opening() -> String {
+    let mut text = String::new();
+    let mut lines = MOVING_SCENE.lines().peekable();
+    while let Some(line) = lines.next() {
+        if line == "[shutter]" {
+            while lines.next_if(|l| !l.is_empty()).is_some() {}
+        } else if line == "[[moving]]" {
+            lines.next_if(|l| l.starts_with("translate"));
+            lines.next_if(|l| *l == "[moving.shape]");
+            text.push_str("[[shapes]]\n");
+        } else {
+            text.push_str(line);
+            text.push('\n');
+        }
+    }
+    let tables = [
+        "[shutter]",
+        "[[moving]]",
+        "[moving.shape]",
+        "translate",
+        "open",
+        "close",
+    ];
+    assert!(
+        !text
+            .lines()
+            .any(|l| tables.iter().any(|t| l.starts_with(t))),
+        "{text}"
+    );
+    text
+}
+
+fn render_text(text: &str) -> LinearImage {
+    let scene = parse_scene(&shipped_path(), text).unwrap_or_else(|e| panic!("{e}"));
+    render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders")
+}
+
+#[test]
+fn a_closed_shutter_or_shapes_that_do_not_move_give_the_static_image_bit_for_bit() {
+    let frozen = chapter04::parse_scene(&shipped_path(), &frozen_at_opening()).expect("scene");
+    let frozen = chapter04::render_scene(&frozen, &tiny(), &Progress::hidden()).expect("renders");
+    let instant = shipped_with("close = 1.0", "close = 0.0");
+    assert_eq!(bits(&render_text(&instant)), bits(&frozen), "t0 = t1");
+    let mut still = MOVING_SCENE.to_owned();
+    for line in MOVING_SCENE.lines().filter(|l| l.starts_with("translate")) {
+        still = still.replace(line, "translate = [0.0, 0.0, 0.0]");
+    }
+    assert_eq!(bits(&render_text(&still)), bits(&frozen), "zero velocity");
+    assert_ne!(
+        bits(&render_text(MOVING_SCENE)),
+        bits(&frozen),
+        "and the motion shows"
+    );
+}
+
+#[test]
+fn the_chapter_scenes_move_and_render_to_finite_pixels() {
+    let scenes = scenes_of("05-motion-blur");
+    assert!(!scenes.is_empty());
+    for path in scenes {
+        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let world = scene.motion.as_ref().expect("something moves");
+        assert!(!world.geometry().shapes().is_empty());
+        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        assert!(image.pixels().iter().all(|p| p.is_finite()));
+        let strobed = render_text(&shipped_with("close = 1.0", "close = 1.0\nimages = 4"));
+        assert!(strobed.pixels().iter().all(|p| p.is_finite()));
+    }
+}
+
+#[test]
+fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
+    let path = shipped_path();
+    let shutter_line = 1 + MOVING_SCENE
+        .lines()
+        .position(|l| l == "[shutter]")
+        .expect("shutter");
+    let moving_line = 1 + MOVING_SCENE
+        .lines()
+        .position(|l| l == "[[moving]]")
+        .expect("moving");
+    let cases = [
+        (
+            "close = 1.0",
+            "close = -1.0",
+            shutter_line + 2,
+            "the shutter closes at -1 before it opens at 0",
+        ),
+        (
+            "open = 0.0   ",
+            "open = nan   ",
+            shutter_line + 1,
+            "the shutter's opening time NaN lies outside",
+        ),
+        (
+            "close = 1.0",
+            "close = 1e7",
+            shutter_line + 2,
+            "the shutter's closing time 1e7 lies outside",
+        ),
+        (
+            "close = 1.0",
+            "close = 1.0\nimages = 3",
+            shutter_line + 3,
+            "3 strobed images cannot share 64",
+        ),
+        (
+            "close = 1.0",
+            "close = 1.0\nimages = 0",
+            shutter_line + 3,
+            "0 strobed images cannot share",
+        ),
+        (
+            "close = 1.0",
+            "close = 1.0\nlength = 2",
+            shutter_line + 3,
+            "unknown field `length`",
+        ),
+        (
+            "translate = [0.5, 0.0, 0.0]",
+            "translate = [nan, 0.0, 0.0]",
+            moving_line + 1,
+            "finite",
+        ),
+        (
+            "translate = [0.5, 0.0, 0.0]",
+            "translate = [0.5, 0.0]",
+            moving_line + 1,
+            "three",
+        ),
+        (
+            "translate = [0.5, 0.0, 0.0]",
+            "translate = [3e6, 0.0, 0.0]",
+            moving_line + 1,
+            "lies outside the supported range",
+        ),
+        (
+            "type = \"sphere\"\ncentre = [-0.8, 0.4, 0.4]\nradius = 0.4",
+            "type = \"plane\"\npoint = [-0.8, 0.4, 0.4]\nnormal = [0.0, 1.0, 0.0]",
+            moving_line + 3,
+            "a plane is unbounded and cannot move",
+        ),
+    ];
+    for (from, to, line, expected) in cases {
+        let text = shipped_with(from, to);
+        let error = parse_scene(&path, &text).expect_err(to).to_string();
+        let at = format!("{}:{line}:", path.display());
+        assert!(
+            error.starts_with(&at) && error.contains(expected),
+            "{to:?}: {error}"
+        );
+    }
+    // Images that divide the file's samples but not the overridden ones are refused at render.
+    let scene = parse_scene(
+        &path,
+        &shipped_with("close = 1.0", "close = 1.0\nimages = 4"),
+    )
+    .expect("scene");
+    let overrides = RenderOverrides {
+        spp: Some(6),
+        ..tiny()
+    };
+    let error = render_scene(&scene, &overrides, &Progress::hidden())
+        .expect_err("6 spp")
+        .to_string();
+    assert!(
+        error.contains("4 strobed images cannot share 6 samples per pixel"),
+        "{error}"
+    );
+}
