@@ -1,0 +1,65 @@
+//! Small renders of the shipped moving scene at fixed seeds as quantised text: the mean colour of
+//! each 4 × 4 block of a 16 × 12 image to three decimals, with a time per ray under every time
+//! strategy and strobed with 4 images; and the moving edge's pixels, one row of 32. A change of the
+//! shutter, the moving intersection, the index or the scene format shows here; float noise
+//! between machines does not.
+
+use std::fmt::Write;
+
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch05_motion_blur::experiment::{Plan, edge_scene};
+use ch05_motion_blur::gallery::moving_scene_with;
+use ch05_motion_blur::scene_file::render_scene;
+use drt_common::cli::Progress;
+use drt_common::sampler::Dimensions;
+use glam::UVec2;
+
+fn overrides(spp: u32) -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(spp),
+        seed: Some(4),
+        resolution: Some(UVec2::new(16, 12)),
+        threads: Some(2),
+    }
+}
+
+#[test]
+fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
+    let mut text = String::new();
+    let mut scene = moving_scene_with("open = 0.0\nclose = 1.0").expect("the scene");
+    for dimensions in Dimensions::ALL {
+        scene.base.dimensions = dimensions;
+        let image = render_scene(&scene, &overrides(16), &Progress::hidden()).expect("renders");
+        let _ = writeln!(text, "per ray, {dimensions}:");
+        text.push_str(&image.block_means());
+    }
+    let strobed = moving_scene_with("open = 0.0\nclose = 1.0\nimages = 4").expect("the scene");
+    let image = render_scene(&strobed, &overrides(16), &Progress::hidden()).expect("renders");
+    let _ = writeln!(text, "strobed, 4 images:");
+    text.push_str(&image.block_means());
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn the_moving_edge_per_ray_and_strobed() {
+    let plan = Plan {
+        size: UVec2::new(32, 1),
+        ..Plan::default()
+    };
+    let mut text = String::new();
+    for images in [None, Some(4)] {
+        let scene = edge_scene(&plan, images).expect("the edge scene");
+        let overrides = RenderOverrides {
+            spp: Some(64),
+            seed: Some(4),
+            resolution: None,
+            threads: Some(2),
+        };
+        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        let row: Vec<String> = (0..32)
+            .map(|x| format!("{:.3}", image.get(x, 0).x))
+            .collect();
+        let _ = writeln!(text, "{images:?}: {}", row.join(" "));
+    }
+    insta::assert_snapshot!(text);
+}
