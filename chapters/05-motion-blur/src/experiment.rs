@@ -28,6 +28,7 @@ use drt_common::experiment::Measurement;
 use drt_common::geometry::Ray;
 use drt_common::output::LinearImage;
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
+use drt_common::sampler::Dimensions;
 use drt_common::shapes::{Primitive, Sphere};
 use glam::{UVec2, Vec2, Vec3};
 use rand_core::Rng;
@@ -58,16 +59,17 @@ pub struct Plan {
 }
 
 impl Default for Plan {
-    /// An edge crossing 16 of 32 pixels, 4 renders at 4 to 1024 samples per pixel, strobed with
-    /// 4 and 16 images; the index at motions of 0 to 16 diameters.
+    /// An edge crossing 13.3 of 32 pixels (so that no image's instant puts it on a pixel's
+    /// centre, where the strobed sum happens to be exact), 4 renders at 4 to 1024 samples per
+    /// pixel, strobed with 4, 16 and 64 images; the index at motions of 0 to 16 diameters.
     fn default() -> Self {
         Self {
             seed: 7,
             repetitions: 4,
             size: UVec2::new(32, 2),
-            edge: (8.0, 24.0),
+            edge: (8.0, 21.3),
             spps: vec![4, 16, 64, 256, 1024],
-            images: vec![4, 16],
+            images: vec![4, 16, 64],
             motions: vec![0.0, 0.5, 1.0, 2.0, 4.0, 16.0],
         }
     }
@@ -78,15 +80,16 @@ impl Default for Plan {
 pub fn description(plan: &Plan) -> String {
     format!(
         "A white edge crossing {} of {} pixels during the shutter, box-filtered, stratified pixel \
-         offsets: a time per ray (stratified) against {} strobed images of spp/N samples each; \
-         RMSE over the pixels against the exact time-averaged values, {} renders per row.",
+         offsets: a time per ray (stratified, or Sobol′) against {} strobed images of spp/N \
+         samples each; RMSE over the pixels against the exact time-averaged values, {} renders \
+         per row.",
         plan.edge.1 - plan.edge.0,
         plan.size.x,
         plan.images
             .iter()
             .map(|n| format!("N = {n}"))
             .collect::<Vec<_>>()
-            .join(" and "),
+            .join(", "),
         plan.repetitions
     )
 }
@@ -106,10 +109,12 @@ pub fn edge_scene(plan: &Plan, images: Option<u32>) -> anyhow::Result<Scene05> {
     let world_x = |film: f64| f64::from(pinhole.direction(Vec2::new(film as f32, 0.0)).x);
     let (start, end) = (world_x(plan.edge.0), world_x(plan.edge.1));
     let strobe = images.map_or(String::new(), |n| format!("images = {n}\n"));
+    // The file's own count must suit its images; every render overrides it.
+    let spp = images.map_or(16, |n| n.max(16));
     let text = format!(
         "[camera]\norigin = [0.0, 0.0, 0.0]\nfocal = [0.0, 0.0, -1.0]\nup = [0.0, 1.0, 0.0]\n\
          fov = {fov}\n\n[shutter]\nopen = 0.0\nclose = 1.0\n{strobe}\n\
-         [film]\nwidth = {}\nheight = {}\nspp = 16\npattern = \"stratified\"\nfilter = \"box\"\n\n\
+         [film]\nwidth = {}\nheight = {}\nspp = {spp}\npattern = \"stratified\"\nfilter = \"box\"\n\n\
          [sampler]\ndimensions = \"stratified\"\n\n\
          [materials.white]\ntype = \"emissive\"\nradiance = [1.0, 1.0, 1.0]\n\n\
          [[moving]]\ntranslate = [{}, 0.0, 0.0]\n[moving.shape]\ntype = \"parallelogram\"\n\
@@ -150,21 +155,48 @@ fn render_seed(plan: &Plan, strategy: u32, spp: u32, repetition: u64) -> u64 {
     stream_rng(plan.seed, &key).next_u64()
 }
 
-/// Measures a time per ray and every strobed image count at every spp of `plan` on the moving
-/// edge, stepping `progress` once per row.
+/// One way to spend a pixel's samples on the shutter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Strategy {
+    /// A time per ray, drawn by `Dimensions`.
+    PerRay(Dimensions),
+    /// This many strobed images.
+    Strobed(u32),
+}
+
+impl Strategy {
+    fn name(self) -> String {
+        match self {
+            Self::PerRay(Dimensions::Stratified) => "per-ray".to_owned(),
+            Self::PerRay(dimensions) => format!("per-ray-{dimensions}"),
+            Self::Strobed(images) => format!("strobed-{images}"),
+        }
+    }
+}
+
+/// Measures a time per ray (stratified and Sobol′) and every strobed image count at every spp of
+/// `plan` on the moving edge, stepping `progress` once per row.
 ///
 /// # Errors
 /// When a render is refused.
 pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measurement>> {
     let reference = edge_reference(plan);
     let pixels = f64::from(plan.size.x * plan.size.y);
-    let strategies: Vec<Option<u32>> = std::iter::once(None)
-        .chain(plan.images.iter().copied().map(Some))
-        .collect();
+    let per_ray = [Dimensions::Stratified, Dimensions::Sobol].map(Strategy::PerRay);
+    let strobed = plan.images.iter().copied().map(Strategy::Strobed);
+    let strategies: Vec<Strategy> = per_ray.into_iter().chain(strobed).collect();
     progress.extend((strategies.len() * plan.spps.len()) as u64);
     let mut rows = Vec::new();
-    for (index, &images) in (0u32..).zip(&strategies) {
-        let scene = edge_scene(plan, images)?;
+    for (index, &strategy) in (0u32..).zip(&strategies) {
+        let (mut scene, images) = match strategy {
+            Strategy::PerRay(dimensions) => {
+                let mut scene = edge_scene(plan, None)?;
+                scene.base.dimensions = dimensions;
+                (scene, None)
+            }
+            Strategy::Strobed(images) => (edge_scene(plan, Some(images))?, Some(images)),
+        };
+        scene.images = images;
         for &spp in &plan.spps {
             if images.is_some_and(|n| n > spp) {
                 progress.step();
@@ -185,7 +217,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
             }
             let count = plan.repetitions as f64;
             rows.push(Measurement {
-                strategy: images.map_or("per-ray".to_owned(), |n| format!("strobed-{n}")),
+                strategy: strategy.name(),
                 n: u64::from(spp),
                 seconds: seconds / count,
                 rmse: (squared / (count * pixels)).sqrt(),
@@ -194,6 +226,25 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
         }
     }
     Ok(rows)
+}
+
+/// The error that `images` strobed images keep however many samples they take: the RMSE over the
+/// pixels of their expected value (the mean of the edge's coverage at their instants) against the
+/// exact time average.
+#[must_use]
+pub fn strobed_floor(plan: &Plan, images: u32) -> f64 {
+    let (start, end) = plan.edge;
+    let squared: f64 = (0..plan.size.x)
+        .map(|x| {
+            let instants = (0..images).map(|k| {
+                let edge = start + (end - start) * (f64::from(k) + 0.5) / f64::from(images);
+                moving_edge_pixel(x, edge, edge)
+            });
+            let expected = instants.sum::<f64>() / f64::from(images);
+            (expected - moving_edge_pixel(x, start, end)).powi(2)
+        })
+        .sum();
+    (squared / f64::from(plan.size.x)).sqrt()
 }
 
 /// The spheres of the index measurement.
@@ -379,13 +430,20 @@ pub fn measure_static_overhead() -> anyhow::Result<(f64, f64)> {
 /// # Errors
 /// When a render is refused.
 pub fn notes(plan: &Plan, progress: &Progress) -> anyhow::Result<String> {
+    let floors: Vec<String> = plan
+        .images
+        .iter()
+        .map(|&n| format!("{:.2e} for {n} images", strobed_floor(plan, n)))
+        .collect();
     let costs = measure_index(plan, progress);
     let (seconds04, seconds05) = measure_static_overhead()?;
     Ok(format!(
-        "The index, {INDEX_SPHERES} spheres of radius {INDEX_RADIUS} in a unit cube, \
+        "The floor of strobing, the RMSE of its expected image: {}.\n\n\
+         The index, {INDEX_SPHERES} spheres of radius {INDEX_RADIUS} in a unit cube, \
          {INDEX_RAYS} rays:\n\n{}\n\
          A static scene (chapter 04's focus scene, 96 × 64, 16 spp): {:.1} ms through chapter \
          04's renderer, {:.1} ms through chapter 05's, a ratio of {:.3}.\n",
+        floors.join(", "),
         index_table(&costs),
         seconds04 * 1e3,
         seconds05 * 1e3,

@@ -4,7 +4,8 @@
 //!   left to right with a time per ray (smooth trails), 4 strobed images of 4 samples and 16
 //!   strobed images of 1 sample (the trails break into copies, fewer the fewer images).
 //! - `shutter-sweep.png`: the same scene with a time per ray as the shutter stays open for 0
-//!   (an instant: everything sharp), ¼, ½ and 1 of the motion's time.
+//!   (an instant: everything sharp), ¼, ½ and all of the motion's time: the same speeds, so
+//!   each shape moves a quarter, half or all of its way while the shutter is open.
 
 use std::path::{Path, PathBuf};
 
@@ -42,6 +43,32 @@ pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene05> {
     Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
 }
 
+/// The shipped scene as a shutter open for `fraction` of the motion's time sees it: every
+/// `translate` scaled by `fraction` (0 is an instant: nothing moves).
+///
+/// # Errors
+/// When the edited scene is refused.
+pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene05> {
+    let mut text = String::new();
+    for line in MOVING_SCENE.lines() {
+        match line.strip_prefix("translate = [") {
+            Some(rest) => {
+                let vector = rest.split(']').next().unwrap_or_default();
+                let scaled: Vec<String> = vector
+                    .split(',')
+                    .map(|x| Ok(format!("{:?}", fraction * x.trim().parse::<f32>()?)))
+                    .collect::<anyhow::Result<_>>()?;
+                text.push_str(&format!("translate = [{}]\n", scaled.join(", ")));
+            }
+            None => {
+                text.push_str(line);
+                text.push('\n');
+            }
+        }
+    }
+    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+}
+
 /// A panel of `scene` at `spp`.
 fn panel(scene: &Scene05, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
@@ -70,14 +97,9 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
         .collect::<anyhow::Result<Vec<_>>>()?;
     side_by_side(&panels, 4).write(&paths[0])?;
     progress.step();
-    let panels = ["0.0", "0.25", "0.5", "1.0"]
+    let panels = [0.0, 0.25, 0.5, 1.0]
         .iter()
-        .map(|close| {
-            panel(
-                &moving_scene_with(&format!("open = 0.0\nclose = {close}"))?,
-                16,
-            )
-        })
+        .map(|&fraction| panel(&moving_scene_exposed(fraction)?, 64))
         .collect::<anyhow::Result<Vec<_>>>()?;
     side_by_side(&panels, 4).write(&paths[1])?;
     progress.step();
