@@ -44,6 +44,7 @@ fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
 fn the_moving_edge_per_ray_and_strobed() {
     let plan = Plan {
         size: UVec2::new(32, 1),
+        edge: (8.0, 24.0),
         ..Plan::default()
     };
     let mut text = String::new();
