@@ -8,6 +8,7 @@
 //! edge does not move). A still image of the edge at one instant is a step of one pixel; the
 //! moving one is a ramp `v·T` pixels wide.
 
+// ANCHOR: closed_form
 /// `G(a) = ∫_{−∞}^{a} clamp(v, 0, 1) dv`.
 fn clamp_integral(a: f64) -> f64 {
     if a <= 0.0 {
@@ -30,6 +31,7 @@ pub fn moving_edge_pixel(x: u32, start: f64, end: f64) -> f64 {
     }
     (clamp_integral(right - start) - clamp_integral(right - end)) / (end - start)
 }
+// ANCHOR_END: closed_form
 
 #[cfg(test)]
 mod tests {

@@ -248,5 +248,5 @@ fn rays_leaving_a_moving_surface_at_their_own_time_never_hit_it_again() {
             }
         }
     }
-    assert!(checked > 2000, "{checked} rays spawned");
+    assert!(checked > 8000, "{checked} rays spawned");
 }
