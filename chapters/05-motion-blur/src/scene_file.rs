@@ -13,7 +13,8 @@ use std::path::Path;
 use std::sync::Arc;
 
 use ch03_antialiasing::scene_file::{
-    CameraDescription, FilmDescription, IntegratorDescription, RenderOverrides, render_world,
+    CameraDescription, DEFAULT_SEED, FilmDescription, IntegratorDescription, RenderOverrides,
+    render_world,
 };
 use ch04_depth_of_field::scene_file::{
     self as chapter04, LensDescription, SamplerDescription, Scene04,
@@ -25,6 +26,7 @@ use drt_common::light::PointLight;
 use drt_common::limits::check_coordinates;
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
+use drt_common::sampler::Sampler;
 use drt_common::scene::describe::{Triple, array_of_tables, light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
@@ -253,6 +255,20 @@ impl SceneDescription {
             background: self.background,
         }
         .build(file)?;
+        if let Some(images) = images {
+            // Each image takes spp/N samples: the pattern and the sampler must accept that count.
+            let film = &base.base.film;
+            let per_image = film.spp / images;
+            let seed = film.seed.unwrap_or(DEFAULT_SEED);
+            film.pattern
+                .build(per_image, seed)
+                .map_err(anyhow::Error::from)
+                .and_then(|pattern| Ok(Sampler::new(pattern, base.dimensions)?))
+                .map_err(|e| {
+                    let message = format!("each of the {images} strobed images takes {per_image} samples per pixel: {e}");
+                    table_error("shutter", "images", message)
+                })?;
+        }
         let motion = if moving.is_empty() {
             None
         } else {

@@ -250,3 +250,31 @@ fn rays_leaving_a_moving_surface_at_their_own_time_never_hit_it_again() {
     }
     assert!(checked > 8000, "{checked} rays spawned");
 }
+
+#[test]
+fn a_shape_moving_through_another_is_seen_only_while_it_sticks_out_in_front() {
+    // A sphere of radius 1 centred at z = 2.5 moves along x from −6 at t0 to 6 at t1, through a
+    // static sphere of radius 2 at the origin. A ray down the z axis meets the static sphere's
+    // near side at z = 2 (t = 8), unless the moving one covers the axis: then its surface at
+    // z = 2.5 + √(1 − x²), in front.
+    let mut builder = GeometryBuilder::new();
+    builder.push(Sphere::new(Vec3::ZERO, 2.0).expect("sphere"), 0);
+    let fixed = Arc::new(builder.build());
+    let start = unit_sphere_at(Vec3::new(-6.0, 0.0, 2.5));
+    let moving = vec![(
+        MovingPrimitive::new(start, Vec3::new(12.0, 0.0, 0.0), shutter()),
+        1,
+    )];
+    let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 10.0), -Vec3::Z);
+    for (fraction, material, t) in [(0.0, 0, 8.0), (0.45, 1, 6.7), (0.5, 1, 6.5), (0.6, 0, 8.0)] {
+        let hit = geometry.intersect(&ray.with_time(shutter().time(fraction)));
+        let hit = hit.expect("a hit");
+        assert_eq!(hit.material, material, "at {fraction}");
+        assert!((hit.t - t).abs() < 1e-4, "at {fraction}: t = {}", hit.t);
+        assert_eq!(
+            Some(hit),
+            geometry.intersect_brute_force(&ray.with_time(shutter().time(fraction)))
+        );
+    }
+}

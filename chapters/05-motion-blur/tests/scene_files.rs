@@ -195,6 +195,12 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
         ),
         (
             "close = 1.0",
+            "close = 1.0\nimages = 2",
+            shutter_line + 3,
+            "each of the 2 strobed images takes 32 samples per pixel",
+        ),
+        (
+            "close = 1.0",
             "close = 1.0\nlength = 2",
             shutter_line + 3,
             "unknown field `length`",
