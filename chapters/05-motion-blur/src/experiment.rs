@@ -188,7 +188,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
     progress.extend((strategies.len() * plan.spps.len()) as u64);
     let mut rows = Vec::new();
     for (index, &strategy) in (0u32..).zip(&strategies) {
-        let (mut scene, images) = match strategy {
+        let (scene, images) = match strategy {
             Strategy::PerRay(dimensions) => {
                 let mut scene = edge_scene(plan, None)?;
                 scene.base.dimensions = dimensions;
@@ -196,7 +196,6 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
             }
             Strategy::Strobed(images) => (edge_scene(plan, Some(images))?, Some(images)),
         };
-        scene.images = images;
         for &spp in &plan.spps {
             if images.is_some_and(|n| n > spp) {
                 progress.step();

@@ -16,7 +16,7 @@
 use std::sync::Arc;
 
 use drt_common::accel::{Bvh, BvhLayout, Geometry, RayQueries};
-use drt_common::geometry::{Hit, Ray};
+use drt_common::geometry::{Hit, Intersection, Ray};
 use drt_common::shapes::{BoundedShape, Primitive};
 
 use crate::moving::MovingPrimitive;
@@ -67,7 +67,7 @@ impl<S: BoundedShape> MovingGeometry<S> {
     }
 
     /// The hit of shape `index` at `crossing`, with its id and material.
-    fn hit(&self, index: usize, ray: &Ray, crossing: drt_common::geometry::Intersection) -> Hit {
+    fn hit(&self, index: usize, ray: &Ray, crossing: Intersection) -> Hit {
         let (primitive, material) = self.ids[index];
         Hit {
             primitive,

@@ -165,6 +165,24 @@ fn check_images(images: u32, spp: u32) -> Result<(), String> {
     Ok(())
 }
 
+/// Checks that the pattern and the sampler of `base` accept the `spp/images` samples per pixel
+/// of each strobed image.
+fn check_image_samples(base: &Scene04, images: u32) -> Result<(), DescriptionError> {
+    let film = &base.base.film;
+    let per_image = film.spp / images;
+    let seed = film.seed.unwrap_or(DEFAULT_SEED);
+    let sampler = film
+        .pattern
+        .build(per_image, seed)
+        .map_err(anyhow::Error::from)
+        .and_then(|pattern| Ok(Sampler::new(pattern, base.dimensions)?));
+    sampler.map(|_| ()).map_err(|e| {
+        let message =
+            format!("each of the {images} strobed images takes {per_image} samples per pixel: {e}");
+        table_error("shutter", "images", message)
+    })
+}
+
 /// The primitives of moving shape `index`, each with its material, moving over `shutter`.
 fn build_moving(
     index: usize,
@@ -256,18 +274,7 @@ impl SceneDescription {
         }
         .build(file)?;
         if let Some(images) = images {
-            // Each image takes spp/N samples: the pattern and the sampler must accept that count.
-            let film = &base.base.film;
-            let per_image = film.spp / images;
-            let seed = film.seed.unwrap_or(DEFAULT_SEED);
-            film.pattern
-                .build(per_image, seed)
-                .map_err(anyhow::Error::from)
-                .and_then(|pattern| Ok(Sampler::new(pattern, base.dimensions)?))
-                .map_err(|e| {
-                    let message = format!("each of the {images} strobed images takes {per_image} samples per pixel: {e}");
-                    table_error("shutter", "images", message)
-                })?;
+            check_image_samples(&base, images)?;
         }
         let motion = if moving.is_empty() {
             None
@@ -275,7 +282,12 @@ impl SceneDescription {
             let fixed = Arc::new(base.base.world.geometry().clone());
             let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
             let world = base.base.world.with_geometry(geometry);
-            Some(world.map_err(|e| table_error("materials", "moving", e.to_string()))?)
+            Some(world.map_err(|e| DescriptionError {
+                item: "moving".into(),
+                path: vec!["moving".into()],
+                key: None,
+                message: e.to_string(),
+            })?)
         };
         Ok(Scene05 {
             base,
