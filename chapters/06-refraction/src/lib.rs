@@ -1,0 +1,20 @@
+//! Chapter 06 — reflection and refraction: glass, and a random choice of the ray to trace.
+//!
+//! A dielectric interface splits a ray in two: a reflected ray, which carries the Fresnel
+//! reflectance `R` of the light ([`fresnel`]), and a refracted one, bent by Snell's law
+//! ([`refraction`]), which carries the rest. Tracing both at every surface makes a tree of rays
+//! that grows as `2^depth`; the lecture picks one at random instead and compensates for the
+//! choice ([`choice`]). Which side of the surface a ray arrives on decides the ratio of indices
+//! it sees ([`interface`]); Russian roulette ends paths without bias ([`roulette`]).
+//!
+//! References: A. Glassner, *An Introduction to Ray Tracing*, 1989, ch. 4 (Snell and Fresnel);
+//! C. Schlick, "An Inexpensive BRDF Model for Physically-based Rendering", Computer Graphics
+//! Forum 13(3), 1994; M. Pharr, W. Jakob and G. Humphreys, *Physically Based Rendering*, 4th
+//! edition, 2023 (pbrt-v4), §9.3 (specular reflection and transmission) and §9.5 (the Fresnel
+//! equations).
+
+pub mod choice;
+pub mod fresnel;
+pub mod interface;
+pub mod refraction;
+pub mod roulette;
