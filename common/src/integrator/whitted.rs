@@ -9,8 +9,9 @@
 
 use glam::Vec3;
 
+use super::direct::direct_light;
 use crate::accel::{Geometry, RayQueries};
-use crate::geometry::{Hit, Ray, spawn_ray, spawn_ray_to};
+use crate::geometry::{Ray, spawn_ray};
 use crate::light::{Background, Light};
 use crate::material::Material;
 use crate::render::Integrator;
@@ -114,40 +115,6 @@ impl<M, L, G: RayQueries> Whitted<M, L, G> {
     }
 }
 
-impl<M: Material, L: Light, G: RayQueries> Whitted<M, L, G> {
-    /// The light reaching `hit` directly from every light, reflected toward `wo`: the sum over
-    /// lights of `f_r · L_i · cos θ / pdf` for the samples a shadow ray finds unblocked.
-    fn direct_light(
-        &self,
-        material: &M,
-        hit: &Hit,
-        wo: Vec3,
-        time: f32,
-        samples: &mut SampleStream<'_>,
-    ) -> Vec3 {
-        let mut sum = Vec3::ZERO;
-        for light in &self.lights {
-            let Some(sample) = light.sample_incident(hit.point, samples.rng()) else {
-                continue;
-            };
-            let cos_theta = sample.direction.dot(hit.shading_normal);
-            // A light behind the surface (by either normal) sends nothing to this side.
-            if cos_theta <= 0.0 || sample.direction.dot(hit.geometric_normal) <= 0.0 {
-                continue;
-            }
-            let brdf = material.brdf(hit, wo, sample.direction);
-            if brdf == Vec3::ZERO {
-                continue;
-            }
-            let shadow = spawn_ray_to(hit, sample.point).with_time(time);
-            if !self.geometry.occluded(&shadow) {
-                sum += brdf * sample.radiance * (cos_theta / sample.pdf);
-            }
-        }
-        sum
-    }
-}
-
 impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         let mut radiance = Vec3::ZERO;
@@ -165,7 +132,15 @@ impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
             let hit = hit.oriented_towards(wo);
             let material = &self.materials[hit.material as usize];
             let local = material.emitted(&hit, wo)
-                + self.direct_light(material, &hit, wo, ray.time, samples);
+                + direct_light(
+                    &self.geometry,
+                    &self.lights,
+                    material,
+                    &hit,
+                    wo,
+                    ray.time,
+                    samples,
+                );
             radiance += throughput * local;
             if depth == self.max_depth {
                 return radiance;

@@ -1,0 +1,45 @@
+//! Direct light from the light sources, with hard shadows: the part of Whitted's model that every
+//! integrator of the workspace shares.
+
+use glam::Vec3;
+
+use crate::accel::RayQueries;
+use crate::geometry::{Hit, spawn_ray_to};
+use crate::light::Light;
+use crate::material::Material;
+use crate::sampler::SampleStream;
+
+/// The light reaching `hit` (oriented toward the viewer) directly from every one of `lights`,
+/// reflected by `material` toward `wo`: the sum over lights of `f_r · L_i · cos θ / pdf` for the
+/// samples a shadow ray at `time` finds unblocked in `geometry`. A material that light samples
+/// cannot reach (`f_r = 0`) traces no shadow ray.
+pub fn direct_light<M: Material, L: Light, G: RayQueries>(
+    geometry: &G,
+    lights: &[L],
+    material: &M,
+    hit: &Hit,
+    wo: Vec3,
+    time: f32,
+    samples: &mut SampleStream<'_>,
+) -> Vec3 {
+    let mut sum = Vec3::ZERO;
+    for light in lights {
+        let Some(sample) = light.sample_incident(hit.point, samples.rng()) else {
+            continue;
+        };
+        let cos_theta = sample.direction.dot(hit.shading_normal);
+        // A light behind the surface (by either normal) sends nothing to this side.
+        if cos_theta <= 0.0 || sample.direction.dot(hit.geometric_normal) <= 0.0 {
+            continue;
+        }
+        let brdf = material.brdf(hit, wo, sample.direction);
+        if brdf == Vec3::ZERO {
+            continue;
+        }
+        let shadow = spawn_ray_to(hit, sample.point).with_time(time);
+        if !geometry.occluded(&shadow) {
+            sum += brdf * sample.radiance * (cos_theta / sample.pdf);
+        }
+    }
+    sum
+}
