@@ -5,8 +5,9 @@
 //! ([`refraction`]), which carries the rest. Tracing both at every surface makes a tree of rays
 //! that grows as `2^depth`; the lecture picks one at random instead and compensates for the
 //! choice ([`choice`]). Which side of the surface a ray arrives on decides the ratio of indices
-//! it sees ([`interface`]); a [`dielectric`] puts them together. Russian roulette ends paths
-//! without bias ([`roulette`]).
+//! it sees ([`interface`]); a [`dielectric`] puts them together, and the [`integrator`] traces
+//! its rays among chapter 03's materials ([`material`]). Russian roulette ends paths without bias
+//! ([`roulette`]).
 //!
 //! References: A. Glassner, *An Introduction to Ray Tracing*, 1989, ch. 4 (Snell and Fresnel);
 //! C. Schlick, "An Inexpensive BRDF Model for Physically-based Rendering", Computer Graphics
@@ -17,6 +18,8 @@
 pub mod choice;
 pub mod dielectric;
 pub mod fresnel;
+pub mod integrator;
 pub mod interface;
+pub mod material;
 pub mod refraction;
 pub mod roulette;

@@ -1,0 +1,218 @@
+//! The integrator of scenes with glass: Whitted's at every other surface, and at a dielectric
+//! one of the lecture's answers to "which ray to trace?".
+//!
+//! - **both** ([`Tracing::Both`]): the ray tree. Each dielectric hit traces the reflected ray
+//!   weighted by `R` and the refracted one by `1 − R`; the rays of one camera ray grow as
+//!   `2^depth`.
+//! - **one, chosen** ([`Tracing::Choose`]): a single path, which picks its branch with a uniform
+//!   of the sample's next dimension and carries the branch's weight ([`crate::choice`]).
+//!
+//! Paths end at a depth cap ([`Termination::Depth`]) or by Russian roulette on their throughput
+//! ([`Termination::Roulette`], [`crate::roulette`]), with the same cap as a guard. A capped path
+//! brings back nothing from beyond its last surface: the cap biases the image darker, roulette
+//! does not.
+//!
+//! Radiance crossing a boundary is not scaled by `(η_t/η_i)²`: the camera and the lights are in
+//! vacuum, so every path that reaches one has crossed each boundary in and out again, and the
+//! factors cancel (pbrt-v4 §9.5.2 scales radiance only for the transport of importance). Each
+//! object's `η` is relative to vacuum around it; objects do not nest, so a bubble inside glass is
+//! an object whose `η` is the bubble's relative to the glass (`1/1.5` for air in glass).
+
+use drt_common::accel::{Geometry, RayQueries};
+use drt_common::geometry::{Ray, spawn_ray};
+use drt_common::integrator::direct_light;
+use drt_common::light::{Background, Light};
+use drt_common::material::Material;
+use drt_common::render::Integrator;
+use drt_common::sampler::SampleStream;
+use glam::Vec3;
+
+use crate::choice::RayChoice;
+use crate::material::GlassMaterial;
+use crate::roulette::survive;
+
+/// Which rays a dielectric hit traces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tracing {
+    /// Both, weighted by `R` and `1 − R`.
+    Both,
+    /// One, chosen as the [`RayChoice`] says.
+    Choose(RayChoice),
+}
+
+/// How paths end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Termination {
+    /// At the depth cap.
+    Depth,
+    /// By Russian roulette at every bounce, the depth cap a guard.
+    Roulette,
+}
+
+/// The integrator over glass, Whitted's materials and lights `L`, its shapes in `G`.
+#[derive(Debug, Clone)]
+pub struct GlassIntegrator<L, G = Geometry> {
+    geometry: G,
+    materials: Vec<GlassMaterial>,
+    lights: Vec<L>,
+    background: Background,
+    tracing: Tracing,
+    termination: Termination,
+    max_depth: u32,
+}
+
+impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
+    /// The integrator over `geometry`, whose material indices point into `materials` (which the
+    /// caller has checked covers them), lit by `lights` in front of `background`, tracing as
+    /// `tracing` says and ending paths by `termination` and after `max_depth` bounces.
+    #[must_use]
+    pub fn new(
+        geometry: G,
+        materials: Vec<GlassMaterial>,
+        lights: Vec<L>,
+        background: Background,
+        tracing: Tracing,
+        termination: Termination,
+        max_depth: u32,
+    ) -> Self {
+        Self {
+            geometry,
+            materials,
+            lights,
+            background,
+            tracing,
+            termination,
+            max_depth,
+        }
+    }
+
+    // ANCHOR: path
+    /// The radiance along `ray` of a single path that chooses its branch by `choice`.
+    fn path(&self, ray: &Ray, choice: RayChoice, samples: &mut SampleStream<'_>) -> Vec3 {
+        let (mut radiance, mut throughput, mut ray) = (Vec3::ZERO, Vec3::ONE, *ray);
+        let mut depth = 0;
+        loop {
+            let Some(hit) = self.geometry.intersect(&ray) else {
+                return radiance + throughput * self.background.radiance();
+            };
+            let Some(wo) = (-ray.direction).try_normalize() else {
+                return radiance;
+            };
+            let (direction, weight) = match &self.materials[hit.material as usize] {
+                GlassMaterial::Dielectric(glass) => {
+                    let xi = samples.next_1d();
+                    match glass.sample(&hit, -wo, choice, xi) {
+                        Some((direction, weight)) => (direction, Vec3::splat(weight)),
+                        None => return radiance,
+                    }
+                }
+                material => {
+                    let hit = hit.oriented_towards(wo);
+                    radiance += throughput * material.emitted(&hit, wo);
+                    let direct = direct_light(
+                        &self.geometry,
+                        &self.lights,
+                        material,
+                        &hit,
+                        wo,
+                        ray.time,
+                        samples,
+                    );
+                    radiance += throughput * direct;
+                    match material.scatter(&hit, wo, samples.rng()) {
+                        Some(scatter) => (scatter.direction, scatter.weight),
+                        None => return radiance,
+                    }
+                }
+            };
+            throughput *= weight;
+            if depth == self.max_depth || throughput == Vec3::ZERO {
+                return radiance;
+            }
+            if self.termination == Termination::Roulette {
+                match survive(throughput, samples.next_1d()) {
+                    Some(factor) => throughput *= factor,
+                    None => return radiance,
+                }
+            }
+            ray = spawn_ray(&hit, direction).with_time(ray.time);
+            depth += 1;
+        }
+    }
+    // ANCHOR_END: path
+
+    // ANCHOR: tree
+    /// The radiance along `ray` by the ray tree, `ray` carrying `throughput` of the camera
+    /// ray's at `depth` bounces; roulette, when on, prunes branches by their own throughput.
+    fn tree(
+        &self,
+        ray: &Ray,
+        throughput: Vec3,
+        depth: u32,
+        samples: &mut SampleStream<'_>,
+    ) -> Vec3 {
+        let Some(hit) = self.geometry.intersect(ray) else {
+            return self.background.radiance();
+        };
+        let Some(wo) = (-ray.direction).try_normalize() else {
+            return Vec3::ZERO;
+        };
+        let mut radiance = Vec3::ZERO;
+        let mut branches = [None, None];
+        match &self.materials[hit.material as usize] {
+            GlassMaterial::Dielectric(glass) => {
+                let split = glass.split(&hit, -wo);
+                branches[0] = Some((split.reflected, Vec3::splat(split.reflectance)));
+                branches[1] = split
+                    .refracted
+                    .map(|t| (t, Vec3::splat(1.0 - split.reflectance)));
+            }
+            material => {
+                let oriented = hit.oriented_towards(wo);
+                radiance += material.emitted(&oriented, wo);
+                radiance += direct_light(
+                    &self.geometry,
+                    &self.lights,
+                    material,
+                    &oriented,
+                    wo,
+                    ray.time,
+                    samples,
+                );
+                branches[0] = material
+                    .scatter(&oriented, wo, samples.rng())
+                    .map(|scatter| (scatter.direction, scatter.weight));
+            }
+        }
+        if depth == self.max_depth {
+            return radiance;
+        }
+        for (direction, weight) in branches.into_iter().flatten() {
+            let mut carried = throughput * weight;
+            if carried == Vec3::ZERO {
+                continue;
+            }
+            let mut factor = 1.0;
+            if self.termination == Termination::Roulette {
+                match survive(carried, samples.next_1d()) {
+                    Some(f) => factor = f,
+                    None => continue,
+                }
+                carried *= factor;
+            }
+            let next = spawn_ray(&hit, direction).with_time(ray.time);
+            radiance += weight * factor * self.tree(&next, carried, depth + 1, samples);
+        }
+        radiance
+    }
+    // ANCHOR_END: tree
+}
+
+impl<L: Light, G: RayQueries> Integrator for GlassIntegrator<L, G> {
+    fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
+        match self.tracing {
+            Tracing::Both => self.tree(ray, Vec3::ONE, 0, samples),
+            Tracing::Choose(choice) => self.path(ray, choice, samples),
+        }
+    }
+}

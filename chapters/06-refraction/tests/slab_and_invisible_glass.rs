@@ -1,0 +1,179 @@
+//! Closed forms through whole paths: a lossless slab at normal incidence transmits
+//! `2η/(η² + 1)` of the light behind it, summed over its internal reflections, however thin; and
+//! glass of index 1 is invisible.
+
+use ch03_antialiasing::pinhole::Pinhole;
+use ch06_refraction::choice::RayChoice;
+use ch06_refraction::dielectric::{Dielectric, FresnelModel};
+use ch06_refraction::integrator::{GlassIntegrator, Termination, Tracing};
+use ch06_refraction::material::GlassMaterial;
+use drt_common::accel::GeometryBuilder;
+use drt_common::camera::{Camera, CameraSample};
+use drt_common::geometry::Ray;
+use drt_common::light::{Background, PointLight};
+use drt_common::material::{Emissive, WhittedMaterial};
+use drt_common::render::Integrator;
+use drt_common::rng::stream_rng;
+use drt_common::sampler::SampleStream;
+use drt_common::shapes::{Parallelogram, Sphere};
+use glam::{UVec2, Vec2, Vec3};
+use statrs::distribution::{Binomial, DiscreteCDF};
+
+const ETA: f32 = 1.5;
+
+/// A slab of glass `thickness` thick below `z = 0`, 40 wide, in front of an emitter of radiance 1
+/// facing it at `z = −3`; black behind the camera.
+fn slab(thickness: f32, tracing: Tracing, termination: Termination) -> GlassIntegrator<PointLight> {
+    let glass = Dielectric::new(ETA, FresnelModel::Exact).expect("glass");
+    let light = WhittedMaterial::from(Emissive::new(Vec3::ONE).expect("an emitter"));
+    let mut builder = GeometryBuilder::new();
+    let corner = |z: f32| Vec3::new(-20.0, -20.0, z);
+    // Front face: normal +z; back face: normal −z; both outward.
+    let front = Parallelogram::new(
+        corner(0.0),
+        Vec3::new(20.0, -20.0, 0.0),
+        Vec3::new(-20.0, 20.0, 0.0),
+    );
+    let z = -thickness;
+    let back = Parallelogram::new(
+        corner(z),
+        Vec3::new(-20.0, 20.0, z),
+        Vec3::new(20.0, -20.0, z),
+    );
+    builder.push(front.expect("front"), 0);
+    builder.push(back.expect("back"), 0);
+    let emitter = Parallelogram::new(
+        corner(-3.0),
+        Vec3::new(20.0, -20.0, -3.0),
+        Vec3::new(-20.0, 20.0, -3.0),
+    );
+    builder.push(emitter.expect("emitter"), 1);
+    let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
+    GlassIntegrator::new(
+        builder.build(),
+        materials,
+        Vec::new(),
+        Background::BLACK,
+        tracing,
+        termination,
+        256,
+    )
+}
+
+/// `2η/(η² + 1)`: `T²/(1 − R²)` with `R = ((η − 1)/(η + 1))²`, `T = 1 − R`.
+fn transmitted() -> f64 {
+    let eta = f64::from(ETA);
+    2.0 * eta / (eta * eta + 1.0)
+}
+
+#[test]
+fn the_ray_tree_through_a_slab_sums_its_internal_reflections_exactly() {
+    for thickness in [0.5, 1e-4] {
+        let integrator = slab(thickness, Tracing::Both, Termination::Depth);
+        let ray = Ray::new(Vec3::new(0.3, -0.2, 5.0), -Vec3::Z);
+        let mut rng = stream_rng(1, &[0]);
+        let value = integrator
+            .radiance(&ray, &mut SampleStream::independent(&mut rng))
+            .x;
+        assert!(
+            (f64::from(value) - transmitted()).abs() < 1e-5,
+            "{thickness}: {value} against {}",
+            transmitted()
+        );
+    }
+}
+
+#[test]
+fn the_fresnel_choice_through_a_slab_reaches_the_light_as_often_as_it_transmits() {
+    // Each path ends on the emitter (1) or in the black (0): a binomial count, tested two-sided
+    // at 0.001.
+    for (seed, thickness) in [(2u64, 0.5f32), (3, 1e-4)] {
+        let integrator = slab(
+            thickness,
+            Tracing::Choose(RayChoice::Fresnel),
+            Termination::Roulette,
+        );
+        let ray = Ray::new(Vec3::new(0.3, -0.2, 5.0), -Vec3::Z);
+        let mut rng = stream_rng(seed, &[0]);
+        let n = 20_000u64;
+        let mut lit = 0;
+        for _ in 0..n {
+            let value = integrator
+                .radiance(&ray, &mut SampleStream::independent(&mut rng))
+                .x;
+            assert!(value == 0.0 || value == 1.0, "{value}");
+            lit += u64::from(value == 1.0);
+        }
+        let binomial = Binomial::new(transmitted(), n).expect("a binomial");
+        let (below, above) = (binomial.cdf(lit), binomial.sf(lit.saturating_sub(1)));
+        assert!(below > 5e-4 && above > 5e-4, "{thickness}: {lit} of {n}");
+    }
+}
+
+#[test]
+fn glass_of_index_one_is_invisible() {
+    // An emissive quad, lit by its own colour in stripes, seen through a sphere of η = 1 and
+    // without it: the same image to within rounding of the straight-through directions.
+    let render = |with_sphere: bool| {
+        let mut builder = GeometryBuilder::new();
+        let colours = [
+            Vec3::new(1.0, 0.2, 0.1),
+            Vec3::new(0.1, 0.8, 0.3),
+            Vec3::new(0.2, 0.3, 1.0),
+        ];
+        let mut materials = Vec::new();
+        for (i, colour) in colours.iter().enumerate() {
+            let x = -1.5 + i as f32;
+            let stripe = Parallelogram::new(
+                Vec3::new(x, -1.5, -2.0),
+                Vec3::new(x + 1.0, -1.5, -2.0),
+                Vec3::new(x, 1.5, -2.0),
+            );
+            builder.push(stripe.expect("a stripe"), i as u32);
+            materials.push(GlassMaterial::from(WhittedMaterial::from(
+                Emissive::new(*colour).expect("emitter"),
+            )));
+        }
+        materials.push(GlassMaterial::from(
+            Dielectric::new(1.0, FresnelModel::Exact).expect("η = 1"),
+        ));
+        if with_sphere {
+            builder.push(
+                Sphere::new(Vec3::new(0.1, 0.0, 0.0), 0.9).expect("sphere"),
+                3,
+            );
+        }
+        let integrator: GlassIntegrator<PointLight> = GlassIntegrator::new(
+            builder.build(),
+            materials,
+            Vec::new(),
+            Background::BLACK,
+            Tracing::Choose(RayChoice::Fresnel),
+            Termination::Roulette,
+            64,
+        );
+        let camera = Pinhole::new(
+            Vec3::new(0.0, 0.0, 4.0),
+            -4.0 * Vec3::Z,
+            Vec3::Y,
+            30.0,
+            UVec2::splat(16),
+        )
+        .expect("camera");
+        let mut rng = stream_rng(5, &[0]);
+        (0..16 * 16)
+            .map(|i| {
+                let film = Vec2::new((i % 16) as f32 + 0.5, (i / 16) as f32 + 0.5);
+                let ray = camera.generate_ray(&CameraSample::at_film(film));
+                integrator.radiance(&ray, &mut SampleStream::independent(&mut rng))
+            })
+            .collect::<Vec<_>>()
+    };
+    let (with, without) = (render(true), render(false));
+    let differing = with
+        .iter()
+        .zip(&without)
+        .filter(|(a, b)| (**a - **b).abs().max_element() > 1e-6)
+        .count();
+    assert_eq!(differing, 0, "of 256 pixels");
+}
