@@ -7,6 +7,11 @@
 //! - **one, chosen** ([`Tracing::Choose`]): a single path, which picks its branch with a uniform
 //!   of the sample's next dimension and carries the branch's weight ([`crate::choice`]).
 //!
+//! The scene is a Whitted world over [`GlassMaterial`] (its shapes, materials, lights, background
+//! and depth cap), borrowed: whatever builds a Whitted world — every chapter's scene files, moving
+//! shapes included — builds this integrator's scene, and the integrator adds only how glass is
+//! traced.
+//!
 //! Paths end at a depth cap ([`Termination::Depth`]) or by Russian roulette on their throughput
 //! ([`Termination::Roulette`], [`crate::roulette`]), with the same cap as a guard. A capped path
 //! brings back nothing from beyond its last surface: the cap biases the image darker, roulette
@@ -19,9 +24,9 @@
 //! an object whose `η` is the bubble's relative to the glass (`1/1.5` for air in glass).
 
 use drt_common::accel::{Geometry, RayQueries};
-use drt_common::geometry::{Ray, spawn_ray};
-use drt_common::integrator::direct_light;
-use drt_common::light::{Background, Light};
+use drt_common::geometry::{Hit, Ray, spawn_ray};
+use drt_common::integrator::{Whitted, direct_light};
+use drt_common::light::Light;
 use drt_common::material::Material;
 use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
@@ -49,41 +54,51 @@ pub enum Termination {
     Roulette,
 }
 
-/// The integrator over glass, Whitted's materials and lights `L`, its shapes in `G`.
-#[derive(Debug, Clone)]
-pub struct GlassIntegrator<L, G = Geometry> {
-    geometry: G,
-    materials: Vec<GlassMaterial>,
-    lights: Vec<L>,
-    background: Background,
+/// The integrator over a Whitted world of glass and chapter 03's materials, lights `L` and
+/// shapes `G`: the world's scene, traced with glass's choice of rays.
+#[derive(Debug, Clone, Copy)]
+pub struct GlassIntegrator<'w, L, G = Geometry> {
+    world: &'w Whitted<GlassMaterial, L, G>,
     tracing: Tracing,
     termination: Termination,
-    max_depth: u32,
 }
 
-impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
-    /// The integrator over `geometry`, whose material indices point into `materials` (which the
-    /// caller has checked covers them), lit by `lights` in front of `background`, tracing as
-    /// `tracing` says and ending paths by `termination` and after `max_depth` bounces.
+impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
+    /// The scene of `world` (its shapes, materials, lights, background and depth cap), traced as
+    /// `tracing` says, its paths ended by `termination` and after the world's `max_depth`
+    /// bounces.
     #[must_use]
     pub fn new(
-        geometry: G,
-        materials: Vec<GlassMaterial>,
-        lights: Vec<L>,
-        background: Background,
+        world: &'w Whitted<GlassMaterial, L, G>,
         tracing: Tracing,
         termination: Termination,
-        max_depth: u32,
     ) -> Self {
         Self {
-            geometry,
-            materials,
-            lights,
-            background,
+            world,
             tracing,
             termination,
-            max_depth,
         }
+    }
+
+    /// The light reaching `hit` (oriented toward `wo`) directly from the world's lights.
+    fn direct(
+        &self,
+        material: &GlassMaterial,
+        hit: &Hit,
+        wo: Vec3,
+        time: f32,
+        samples: &mut SampleStream<'_>,
+    ) -> Vec3 {
+        let world = self.world;
+        direct_light(
+            world.geometry(),
+            world.lights(),
+            material,
+            hit,
+            wo,
+            time,
+            samples,
+        )
     }
 
     // ANCHOR: path
@@ -92,13 +107,13 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
         let (mut radiance, mut throughput, mut ray) = (Vec3::ZERO, Vec3::ONE, *ray);
         let mut depth = 0;
         loop {
-            let Some(hit) = self.geometry.intersect(&ray) else {
-                return radiance + throughput * self.background.radiance();
+            let Some(hit) = self.world.geometry().intersect(&ray) else {
+                return radiance + throughput * self.world.background().radiance();
             };
             let Some(wo) = (-ray.direction).try_normalize() else {
                 return radiance;
             };
-            let (direction, weight) = match &self.materials[hit.material as usize] {
+            let (direction, weight) = match &self.world.materials()[hit.material as usize] {
                 GlassMaterial::Dielectric(glass) => {
                     let xi = samples.next_1d();
                     match glass.sample(&hit, -wo, choice, xi) {
@@ -109,16 +124,7 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
                 material => {
                     let hit = hit.oriented_towards(wo);
                     radiance += throughput * material.emitted(&hit, wo);
-                    let direct = direct_light(
-                        &self.geometry,
-                        &self.lights,
-                        material,
-                        &hit,
-                        wo,
-                        ray.time,
-                        samples,
-                    );
-                    radiance += throughput * direct;
+                    radiance += throughput * self.direct(material, &hit, wo, ray.time, samples);
                     match material.scatter(&hit, wo, samples.rng()) {
                         Some(scatter) => (scatter.direction, scatter.weight),
                         None => return radiance,
@@ -126,7 +132,7 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
                 }
             };
             throughput *= weight;
-            if depth == self.max_depth || throughput == Vec3::ZERO {
+            if depth == self.world.max_depth() || throughput == Vec3::ZERO {
                 return radiance;
             }
             if self.termination == Termination::Roulette {
@@ -151,15 +157,15 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
         depth: u32,
         samples: &mut SampleStream<'_>,
     ) -> Vec3 {
-        let Some(hit) = self.geometry.intersect(ray) else {
-            return self.background.radiance();
+        let Some(hit) = self.world.geometry().intersect(ray) else {
+            return self.world.background().radiance();
         };
         let Some(wo) = (-ray.direction).try_normalize() else {
             return Vec3::ZERO;
         };
         let mut radiance = Vec3::ZERO;
         let mut branches = [None, None];
-        match &self.materials[hit.material as usize] {
+        match &self.world.materials()[hit.material as usize] {
             GlassMaterial::Dielectric(glass) => {
                 let split = glass.split(&hit, -wo);
                 branches[0] = Some((split.reflected, Vec3::splat(split.reflectance)));
@@ -170,21 +176,13 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
             material => {
                 let oriented = hit.oriented_towards(wo);
                 radiance += material.emitted(&oriented, wo);
-                radiance += direct_light(
-                    &self.geometry,
-                    &self.lights,
-                    material,
-                    &oriented,
-                    wo,
-                    ray.time,
-                    samples,
-                );
+                radiance += self.direct(material, &oriented, wo, ray.time, samples);
                 branches[0] = material
                     .scatter(&oriented, wo, samples.rng())
                     .map(|scatter| (scatter.direction, scatter.weight));
             }
         }
-        if depth == self.max_depth {
+        if depth == self.world.max_depth() {
             return radiance;
         }
         for (direction, weight) in branches.into_iter().flatten() {
@@ -208,7 +206,7 @@ impl<L: Light, G: RayQueries> GlassIntegrator<L, G> {
     // ANCHOR_END: tree
 }
 
-impl<L: Light, G: RayQueries> Integrator for GlassIntegrator<L, G> {
+impl<L: Light, G: RayQueries> Integrator for GlassIntegrator<'_, L, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         match self.tracing {
             Tracing::Both => self.tree(ray, Vec3::ONE, 0, samples),

@@ -17,6 +17,7 @@ use ch06_refraction::integrator::{GlassIntegrator, Termination, Tracing};
 use ch06_refraction::material::GlassMaterial;
 use drt_common::accel::GeometryBuilder;
 use drt_common::camera::{Camera, CameraSample};
+use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::render::Integrator;
 use drt_common::rng::{UnitInterval, stream_rng};
@@ -53,12 +54,8 @@ fn cube(centre: Vec3, half: f32) -> Vec<Parallelogram> {
     faces
 }
 
-fn furnace(
-    object: &Object,
-    tracing: Tracing,
-    termination: Termination,
-    max_depth: u32,
-) -> GlassIntegrator<PointLight> {
+/// The white furnace around `object`: a Whitted world of glass in a background of radiance 1.
+fn furnace(object: &Object, max_depth: u32) -> Whitted<GlassMaterial, PointLight> {
     let glass = Dielectric::new(1.5, FresnelModel::Exact).expect("glass");
     let air_in_glass = Dielectric::new(1.0 / 1.5, FresnelModel::Exact).expect("air in glass");
     let mut builder = GeometryBuilder::new();
@@ -84,15 +81,14 @@ fn furnace(
         GlassMaterial::from(air_in_glass),
     ];
     let background = Background::constant(Vec3::ONE).expect("a background");
-    GlassIntegrator::new(
+    Whitted::new(
         builder.build(),
         materials,
         Vec::new(),
         background,
-        tracing,
-        termination,
         max_depth,
     )
+    .expect("a world")
 }
 
 /// Per pixel, the radiance of `spp` camera rays at random film points, each with its own stream.
@@ -140,11 +136,11 @@ const OBJECTS: [Object; 3] = [Object::Sphere, Object::Cube, Object::BubbleInGlas
 #[test]
 fn the_fresnel_weighted_choice_renders_the_furnace_exactly_white() {
     for object in &OBJECTS {
-        let integrator = furnace(
-            object,
+        let world = furnace(object, 1024);
+        let integrator = GlassIntegrator::new(
+            &world,
             Tracing::Choose(RayChoice::Fresnel),
             Termination::Roulette,
-            1024,
         );
         for pixel in render(&integrator, 16, 1) {
             assert!(pixel.iter().all(|v| (v - 1.0).abs() < 1e-6), "{pixel:?}");
@@ -155,11 +151,11 @@ fn the_fresnel_weighted_choice_renders_the_furnace_exactly_white() {
 #[test]
 fn the_lectures_choice_renders_the_furnace_white_in_expectation() {
     for (seed, object) in (2..).zip(&OBJECTS) {
-        let integrator = furnace(
-            object,
+        let world = furnace(object, 1024);
+        let integrator = GlassIntegrator::new(
+            &world,
             Tracing::Choose(RayChoice::Half),
             Termination::Roulette,
-            1024,
         );
         let pixels = render(&integrator, 2048, seed);
         let all: Vec<f64> = pixels.iter().flatten().copied().collect();
@@ -176,11 +172,13 @@ fn the_lectures_choice_renders_the_furnace_white_in_expectation() {
 #[test]
 fn the_ray_tree_is_white_to_its_depth_cap_and_a_small_cap_darkens_it() {
     for object in &OBJECTS {
-        let deep = furnace(object, Tracing::Both, Termination::Depth, 16);
+        let world = furnace(object, 16);
+        let deep = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let deep = render(&deep, 4, 7);
         let deep_mean = mean(&deep.iter().flatten().copied().collect::<Vec<_>>());
         assert!((deep_mean - 1.0).abs() < 2e-3, "16 bounces: {deep_mean}");
-        let shallow = furnace(object, Tracing::Both, Termination::Depth, 2);
+        let world = furnace(object, 2);
+        let shallow = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let shallow = render(&shallow, 4, 7);
         let shallow_mean = mean(&shallow.iter().flatten().copied().collect::<Vec<_>>());
         assert!(
@@ -195,11 +193,11 @@ fn a_small_depth_cap_biases_a_path_and_roulette_does_not() {
     // The Fresnel choice capped at 2 bounces loses every path that needs more; roulette keeps
     // them all (their throughput stays 1, so it never ends them).
     for object in &OBJECTS {
-        let capped = furnace(
-            object,
+        let world = furnace(object, 2);
+        let capped = GlassIntegrator::new(
+            &world,
             Tracing::Choose(RayChoice::Fresnel),
             Termination::Depth,
-            2,
         );
         let capped = render(&capped, 64, 8);
         let all: Vec<f64> = capped.iter().flatten().copied().collect();

@@ -10,6 +10,7 @@ use ch06_refraction::material::GlassMaterial;
 use drt_common::accel::GeometryBuilder;
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::geometry::Ray;
+use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::material::{Emissive, WhittedMaterial};
 use drt_common::render::Integrator;
@@ -23,7 +24,7 @@ const ETA: f32 = 1.5;
 
 /// A slab of glass `thickness` thick below `z = 0`, 40 wide, in front of an emitter of radiance 1
 /// facing it at `z = −3`; black behind the camera.
-fn slab(thickness: f32, tracing: Tracing, termination: Termination) -> GlassIntegrator<PointLight> {
+fn slab(thickness: f32) -> Whitted<GlassMaterial, PointLight> {
     let glass = Dielectric::new(ETA, FresnelModel::Exact).expect("glass");
     let light = WhittedMaterial::from(Emissive::new(Vec3::ONE).expect("an emitter"));
     let mut builder = GeometryBuilder::new();
@@ -49,15 +50,14 @@ fn slab(thickness: f32, tracing: Tracing, termination: Termination) -> GlassInte
     );
     builder.push(emitter.expect("emitter"), 1);
     let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
-    GlassIntegrator::new(
+    Whitted::new(
         builder.build(),
         materials,
         Vec::new(),
         Background::BLACK,
-        tracing,
-        termination,
         256,
     )
+    .expect("a world")
 }
 
 /// `2η/(η² + 1)`: `T²/(1 − R²)` with `R = ((η − 1)/(η + 1))²`, `T = 1 − R`.
@@ -69,7 +69,8 @@ fn transmitted() -> f64 {
 #[test]
 fn the_ray_tree_through_a_slab_sums_its_internal_reflections_exactly() {
     for thickness in [0.5, 1e-4] {
-        let integrator = slab(thickness, Tracing::Both, Termination::Depth);
+        let world = slab(thickness);
+        let integrator = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let ray = Ray::new(Vec3::new(0.3, -0.2, 5.0), -Vec3::Z);
         let mut rng = stream_rng(1, &[0]);
         let value = integrator
@@ -88,11 +89,9 @@ fn the_fresnel_choice_through_a_slab_reaches_the_light_as_often_as_it_transmits(
     // Each path ends on the emitter (1) or in the black (0): a binomial count, tested two-sided
     // at 0.001.
     for (seed, thickness) in [(2u64, 0.5f32), (3, 1e-4)] {
-        let integrator = slab(
-            thickness,
-            Tracing::Choose(RayChoice::Fresnel),
-            Termination::Roulette,
-        );
+        let world = slab(thickness);
+        let fresnel = Tracing::Choose(RayChoice::Fresnel);
+        let integrator = GlassIntegrator::new(&world, fresnel, Termination::Roulette);
         let ray = Ray::new(Vec3::new(0.3, -0.2, 5.0), -Vec3::Z);
         let mut rng = stream_rng(seed, &[0]);
         let n = 20_000u64;
@@ -143,15 +142,16 @@ fn glass_of_index_one_is_invisible() {
                 3,
             );
         }
-        let integrator: GlassIntegrator<PointLight> = GlassIntegrator::new(
+        let world: Whitted<GlassMaterial, PointLight> = Whitted::new(
             builder.build(),
             materials,
             Vec::new(),
             Background::BLACK,
-            Tracing::Choose(RayChoice::Fresnel),
-            Termination::Roulette,
             64,
-        );
+        )
+        .expect("a world");
+        let fresnel = Tracing::Choose(RayChoice::Fresnel);
+        let integrator = GlassIntegrator::new(&world, fresnel, Termination::Roulette);
         let camera = Pinhole::new(
             Vec3::new(0.0, 0.0, 4.0),
             -4.0 * Vec3::Z,

@@ -102,10 +102,22 @@ impl<M, L, G: RayQueries> Whitted<M, L, G> {
         &self.geometry
     }
 
+    /// The materials, by the index the shapes refer to them by.
+    #[must_use]
+    pub fn materials(&self) -> &[M] {
+        &self.materials
+    }
+
     /// The lights.
     #[must_use]
     pub fn lights(&self) -> &[L] {
         &self.lights
+    }
+
+    /// The background.
+    #[must_use]
+    pub fn background(&self) -> &Background {
+        &self.background
     }
 
     /// How many bounces a path may take after the camera ray's hit.
