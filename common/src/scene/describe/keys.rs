@@ -5,7 +5,7 @@
 //! item. Reading every key an item of any type may have into one flat struct of `Option`s keeps
 //! each key's position; the checks here then say which keys the item's type needs and allows,
 //! and [`deserialize_kind`] reads the `type` itself with a message that names the key and every
-//! type there is.
+//! type there is. A chapter whose items have types of its own reads them the same way.
 
 use std::fmt;
 use std::marker::PhantomData;
@@ -14,7 +14,7 @@ use serde::Deserializer;
 use serde::de::{self, Visitor};
 
 /// The `type` of a tagged item: a closed list of names.
-pub(super) trait Kind: Copy + PartialEq + 'static {
+pub trait Kind: Copy + PartialEq + 'static {
     /// What the item is, for messages: `shape`, `material`, `light`.
     const ITEM: &'static str;
     /// Every type, with its name as the file writes it.
@@ -37,7 +37,10 @@ fn names<K: Kind>() -> String {
 
 /// Reads the `type` of an item; anything but one of its names is an error that names the key
 /// and lists the names.
-pub(super) fn deserialize_kind<'de, D: Deserializer<'de>, K: Kind>(
+///
+/// # Errors
+/// A value that is not one of `K`'s names.
+pub fn deserialize_kind<'de, D: Deserializer<'de>, K: Kind>(
     deserializer: D,
 ) -> Result<K, D::Error> {
     struct Names<K>(PhantomData<K>);
@@ -76,7 +79,7 @@ pub(super) fn deserialize_kind<'de, D: Deserializer<'de>, K: Kind>(
 ///
 /// # Errors
 /// A message naming the missing key.
-pub(super) fn required<T>(kind: &str, key: &str, value: Option<T>) -> Result<T, String> {
+pub fn required<T>(kind: &str, key: &str, value: Option<T>) -> Result<T, String> {
     value.ok_or_else(|| format!("a {kind} needs the key `{key}`"))
 }
 
@@ -84,7 +87,7 @@ pub(super) fn required<T>(kind: &str, key: &str, value: Option<T>) -> Result<T, 
 ///
 /// # Errors
 /// A message naming the first key that an item of type `kind` does not have, with its keys.
-pub(super) fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Result<(), String> {
+pub fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Result<(), String> {
     match present
         .iter()
         .find(|(key, given)| *given && !allowed.contains(key))

@@ -33,9 +33,12 @@ pub enum MaterialDescription {
 
 /// The `type` of a material.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum MaterialKind {
+pub enum MaterialKind {
+    /// `lambertian`.
     Lambertian,
+    /// `mirror`.
     Mirror,
+    /// `emissive`.
     Emissive,
 }
 
@@ -48,18 +51,23 @@ impl Kind for MaterialKind {
     ];
 }
 
-/// Every key a material of any type may have (see the `keys` module).
+/// Every key a material of any type may have (see the `keys` module); a chapter with materials of
+/// its own reads its keys beside these and hands these on.
 #[derive(Debug, Deserialize)]
 #[serde(
     deny_unknown_fields,
     expecting = "a material: a table with a `type` and its keys, written [materials.NAME]"
 )]
-struct MaterialFields {
+pub struct MaterialFields {
+    /// The `type`.
     #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-    kind: MaterialKind,
-    albedo: Option<Colour>,
-    reflectance: Option<Colour>,
-    radiance: Option<Colour>,
+    pub kind: MaterialKind,
+    /// A Lambertian surface's albedo.
+    pub albedo: Option<Colour>,
+    /// A mirror's reflectance.
+    pub reflectance: Option<Colour>,
+    /// An emitter's radiance.
+    pub radiance: Option<Colour>,
 }
 
 impl TryFrom<MaterialFields> for MaterialDescription {
@@ -91,10 +99,25 @@ impl TryFrom<MaterialFields> for MaterialDescription {
     }
 }
 
-impl MaterialDescription {
+/// A material as a scene file describes it: its `type` for messages, and what it builds.
+pub trait BuildMaterial {
+    /// The material it builds.
+    type Material;
+
     /// The `type` as the file writes it.
-    #[must_use]
-    pub fn kind(&self) -> &'static str {
+    fn kind(&self) -> &'static str;
+
+    /// The material.
+    ///
+    /// # Errors
+    /// The constructor's refusal as a message without the item's name.
+    fn build(&self) -> Result<Self::Material, String>;
+}
+
+impl BuildMaterial for MaterialDescription {
+    type Material = WhittedMaterial;
+
+    fn kind(&self) -> &'static str {
         let kind = match self {
             Self::Lambertian { .. } => MaterialKind::Lambertian,
             Self::Mirror { .. } => MaterialKind::Mirror,
@@ -103,11 +126,7 @@ impl MaterialDescription {
         kind.name()
     }
 
-    /// The material.
-    ///
-    /// # Errors
-    /// The constructor's refusal (a reflectance outside `[0, 1]`, a negative radiance) as a
-    /// message without the item's name.
+    /// The material; refused for a reflectance outside `[0, 1]` or a negative radiance.
     fn build(&self) -> Result<WhittedMaterial, String> {
         let built = match *self {
             Self::Lambertian { albedo } => Lambertian::new(albedo.vec3()).map(Into::into),
@@ -122,22 +141,25 @@ impl MaterialDescription {
 ///
 /// The indices follow the names' sorted order, so they do not depend on how the file orders its
 /// tables.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct MaterialTable {
-    materials: Vec<WhittedMaterial>,
+#[derive(Debug, Clone, PartialEq)]
+pub struct MaterialTable<M = WhittedMaterial> {
+    materials: Vec<M>,
     names: Vec<String>,
 }
 
-impl MaterialTable {
+impl<M> MaterialTable<M> {
     /// Builds every material of `descriptions`.
     ///
     /// # Errors
     /// [`DescriptionError`] naming the first material (`materials.NAME`) that its constructor
     /// refuses.
-    pub fn build(
-        descriptions: &BTreeMap<String, MaterialDescription>,
+    pub fn build<D: BuildMaterial<Material = M>>(
+        descriptions: &BTreeMap<String, D>,
     ) -> Result<Self, DescriptionError> {
-        let mut table = Self::default();
+        let mut table = Self {
+            materials: Vec::new(),
+            names: Vec::new(),
+        };
         for (name, description) in descriptions {
             let material = description.build().map_err(|message| {
                 DescriptionError::new(
@@ -167,7 +189,7 @@ impl MaterialTable {
 
     /// The materials by index, for the integrator.
     #[must_use]
-    pub fn into_materials(self) -> Vec<WhittedMaterial> {
+    pub fn into_materials(self) -> Vec<M> {
         self.materials
     }
 }

@@ -17,7 +17,7 @@
 //! Illumination Model for Shaded Display", CACM 23(6)).
 
 mod error;
-mod keys;
+pub mod keys;
 mod light;
 mod material;
 mod sections;
@@ -26,7 +26,9 @@ mod value;
 
 pub use error::{DescriptionError, name_the_item};
 pub use light::{BackgroundDescription, LightDescription, build_lights};
-pub use material::{MaterialDescription, MaterialTable};
+pub use material::{
+    BuildMaterial, MaterialDescription, MaterialFields, MaterialKind, MaterialTable,
+};
 pub use sections::{array_of_tables, light_list, material_map, shape_list};
 pub use shape::{ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

@@ -8,7 +8,7 @@ use std::marker::PhantomData;
 
 use serde::de::{self, Deserialize, Deserializer, MapAccess, SeqAccess, Visitor};
 
-use super::{LightDescription, MaterialDescription, ShapeDescription};
+use super::{LightDescription, ShapeDescription};
 
 /// Reads an array of tables, each written `[[section]]`.
 struct ArrayOfTables<T> {
@@ -75,11 +75,11 @@ pub fn light_list<'de, D: Deserializer<'de>>(
     array_of_tables(deserializer, "lights")
 }
 
-/// Reads the `[materials.NAME]` tables of a scene file.
-struct MaterialTables;
+/// Reads the `[materials.NAME]` tables of a scene file, each a material description `M`.
+struct MaterialTables<M>(PhantomData<M>);
 
-impl<'de> Visitor<'de> for MaterialTables {
-    type Value = BTreeMap<String, MaterialDescription>;
+impl<'de, M: Deserialize<'de>> Visitor<'de> for MaterialTables<M> {
+    type Value = BTreeMap<String, M>;
 
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str("tables each written [materials.NAME]")
@@ -101,14 +101,15 @@ impl<'de> Visitor<'de> for MaterialTables {
     }
 }
 
-/// Reads the `[materials.NAME]` tables of a scene file (for `#[serde(deserialize_with = …)]`).
+/// Reads the `[materials.NAME]` tables of a scene file (for `#[serde(deserialize_with = …)]`),
+/// each a material description `M`: common's [`super::MaterialDescription`], or a chapter's own.
 ///
 /// # Errors
 /// A material's own error, or a message saying how the section is written when it is a list.
-pub fn material_map<'de, D: Deserializer<'de>>(
+pub fn material_map<'de, D: Deserializer<'de>, M: Deserialize<'de>>(
     deserializer: D,
-) -> Result<BTreeMap<String, MaterialDescription>, D::Error> {
-    deserializer.deserialize_map(MaterialTables)
+) -> Result<BTreeMap<String, M>, D::Error> {
+    deserializer.deserialize_map(MaterialTables(PhantomData))
 }
 
 #[cfg(test)]
@@ -116,6 +117,7 @@ mod tests {
     use serde::Deserialize;
 
     use super::*;
+    use crate::scene::MaterialDescription;
 
     #[derive(Debug, Deserialize)]
     #[serde(deny_unknown_fields)]

@@ -303,9 +303,9 @@ impl ShapeDescription {
 /// # Errors
 /// [`DescriptionError`] naming the first shape (`shapes[i] (type)`) whose material is not in
 /// `materials`, whose constructor refuses it, or whose mesh cannot be read.
-pub fn build_geometry(
+pub fn build_geometry<M>(
     shapes: &[ShapeDescription],
-    materials: &MaterialTable,
+    materials: &MaterialTable<M>,
     scene_file: &Path,
 ) -> Result<Geometry, DescriptionError> {
     let mut builder = GeometryBuilder::new();
@@ -325,10 +325,10 @@ impl ShapeDescription {
     /// # Errors
     /// [`DescriptionError`] when the material is not in `materials`, the constructor refuses the
     /// shape, or its mesh cannot be read (the builder may then hold part of the shape).
-    pub fn build_into(
+    pub fn build_into<M>(
         &self,
         builder: &mut GeometryBuilder,
-        materials: &MaterialTable,
+        materials: &MaterialTable<M>,
         scene_file: &Path,
         item: String,
         path: Vec<String>,
