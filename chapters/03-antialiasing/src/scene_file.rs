@@ -15,16 +15,16 @@ use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
 use drt_common::light::PointLight;
 use drt_common::limits::{check_depth, check_resolution, check_samples};
-use drt_common::material::WhittedMaterial;
+use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
 use drt_common::render::{Film, Integrator, RenderSettings, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
-    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    SceneFileError, ShapeDescription, build_geometry, build_lights, by_name, name_the_item,
-    parse_toml,
+    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
+    MaterialTable, SceneFileError, ShapeDescription, build_geometry, build_lights, by_name,
+    name_the_item, parse_toml,
 };
 use glam::UVec2;
 use serde::Deserialize;
@@ -88,13 +88,15 @@ pub struct IntegratorDescription {
     pub max_depth: u32,
 }
 
-/// A chapter 03 scene file, as written.
+/// A chapter 03 scene file, as written, its materials described by `D` (common's, or a later
+/// chapter's that adds kinds of its own).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
+    bound(deserialize = "D: Deserialize<'de>"),
     deny_unknown_fields,
     expecting = "a scene: [camera], [film] and optional [integrator], [materials.NAME], [[shapes]], [[lights]], [background]"
 )]
-pub struct SceneDescription {
+pub struct SceneDescription<D = MaterialDescription> {
     /// The camera.
     pub camera: CameraDescription,
     /// The film.
@@ -103,7 +105,7 @@ pub struct SceneDescription {
     pub integrator: Option<IntegratorDescription>,
     /// The materials, by name.
     #[serde(default, deserialize_with = "material_map")]
-    pub materials: BTreeMap<String, MaterialDescription>,
+    pub materials: BTreeMap<String, D>,
     /// The shapes.
     #[serde(default, deserialize_with = "shape_list")]
     pub shapes: Vec<ShapeDescription>,
@@ -114,15 +116,16 @@ pub struct SceneDescription {
     pub background: Option<BackgroundDescription>,
 }
 
-/// A loaded scene: its camera and film as described, and the world built and ready to trace.
+/// A loaded scene: its camera and film as described, and the world of materials `M` built and
+/// ready to trace.
 #[derive(Debug, Clone)]
-pub struct Scene03 {
+pub struct Scene03<M = WhittedMaterial> {
     /// The camera.
     pub camera: CameraDescription,
     /// The film.
     pub film: FilmDescription,
     /// The shapes, materials, lights and background under the Whitted integrator.
-    pub world: Whitted<WhittedMaterial, PointLight>,
+    pub world: Whitted<M, PointLight>,
 }
 
 /// The error of the `film`'s key `key`.
@@ -149,14 +152,14 @@ pub fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Re
     )?)
 }
 
-impl SceneDescription {
+impl<D: BuildMaterial> SceneDescription<D> {
     /// Builds the scene; meshes are read from paths relative to `file`.
     ///
     /// # Errors
     /// [`DescriptionError`] for an empty film or one beyond the limits on work, a pattern that
     /// refuses the samples per pixel, a camera its constructor refuses, a depth beyond
     /// `MAX_DEPTH`, or any item of the common sections that cannot be built.
-    pub fn build(self, file: &Path) -> Result<Scene03, DescriptionError> {
+    pub fn build(self, file: &Path) -> Result<Scene03<D::Material>, DescriptionError> {
         let film = &self.film;
         for (key, value) in [("width", film.width), ("height", film.height)] {
             if value == 0 {
@@ -237,7 +240,7 @@ pub fn load_scene(path: &Path) -> anyhow::Result<Scene03> {
     Ok(parse_scene(path, &text)?)
 }
 
-impl Scene03 {
+impl<M> Scene03<M> {
     /// The image size after `overrides`.
     #[must_use]
     pub fn resolution(&self, overrides: &RenderOverrides) -> UVec2 {
@@ -269,8 +272,8 @@ pub fn render_scene(
 /// # Errors
 /// As [`render_scene`], and when `camera` or the sampler refuses (stratified dimensions need a
 /// square count).
-pub fn render_through<C: Camera>(
-    scene: &Scene03,
+pub fn render_through<C: Camera, M: Material>(
+    scene: &Scene03<M>,
     overrides: &RenderOverrides,
     dimensions: Dimensions,
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
@@ -284,8 +287,8 @@ pub fn render_through<C: Camera>(
 ///
 /// # Errors
 /// As [`render_through`].
-pub fn render_world<C: Camera>(
-    scene: &Scene03,
+pub fn render_world<C: Camera, M>(
+    scene: &Scene03<M>,
     overrides: &RenderOverrides,
     dimensions: Dimensions,
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,

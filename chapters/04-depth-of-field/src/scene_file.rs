@@ -18,12 +18,13 @@ use ch03_antialiasing::scene_file::{
 };
 use drt_common::cli::{Progress, SceneFormat};
 use drt_common::limits::MAX_COORDINATE;
+use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{light_list, material_map, shape_list};
 use drt_common::scene::{
-    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, SceneFileError,
-    ShapeDescription, by_name, name_the_item, parse_toml,
+    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
+    SceneFileError, ShapeDescription, by_name, name_the_item, parse_toml,
 };
 use serde::Deserialize;
 
@@ -53,14 +54,16 @@ pub struct SamplerDescription {
     pub dimensions: Dimensions,
 }
 
-/// A chapter 04 scene file, as written: chapter 03's tables, `[lens]` and `[sampler]`.
+/// A chapter 04 scene file, as written: chapter 03's tables, `[lens]` and `[sampler]`, its
+/// materials described by `D`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
+    bound(deserialize = "D: Deserialize<'de>"),
     deny_unknown_fields,
     expecting = "a scene: [camera], [film] and optional [lens], [sampler], [integrator], \
                  [materials.NAME], [[shapes]], [[lights]], [background]"
 )]
-pub struct SceneDescription {
+pub struct SceneDescription<D = MaterialDescription> {
     /// The pinhole camera the lens sits on.
     pub camera: CameraDescription,
     /// The lens; closed (the pinhole) when absent.
@@ -73,7 +76,7 @@ pub struct SceneDescription {
     pub integrator: Option<IntegratorDescription>,
     /// The materials, by name.
     #[serde(default, deserialize_with = "material_map")]
-    pub materials: BTreeMap<String, MaterialDescription>,
+    pub materials: BTreeMap<String, D>,
     /// The shapes.
     #[serde(default, deserialize_with = "shape_list")]
     pub shapes: Vec<ShapeDescription>,
@@ -91,11 +94,11 @@ fn optional_by_name<'de, D: serde::Deserializer<'de>, T: clap::ValueEnum>(
     by_name(deserializer).map(Some)
 }
 
-/// A loaded scene: chapter 03's, and the lens and sampler in front of its film.
+/// A loaded scene: chapter 03's, of materials `M`, and the lens and sampler in front of its film.
 #[derive(Debug, Clone)]
-pub struct Scene04 {
+pub struct Scene04<M = WhittedMaterial> {
     /// The camera, film and world, as chapter 03 builds them.
-    pub base: Scene03,
+    pub base: Scene03<M>,
     /// The aperture radius.
     pub aperture: f32,
     /// The disc map of the lens point.
@@ -104,7 +107,7 @@ pub struct Scene04 {
     pub dimensions: Dimensions,
 }
 
-impl Scene04 {
+impl<M> Scene04<M> {
     /// The scene's thin lens over `pinhole` (the scene's camera at the size rendered).
     ///
     /// # Errors
@@ -134,13 +137,13 @@ fn table_error(table: &str, key: &'static str, message: String) -> DescriptionEr
     }
 }
 
-impl SceneDescription {
+impl<D: BuildMaterial> SceneDescription<D> {
     /// Builds the scene; meshes are read from paths relative to `file`.
     ///
     /// # Errors
     /// [`DescriptionError`] for anything chapter 03 refuses, a negative, non-finite or too
     /// large aperture, or stratified dimensions with a count that is not a square.
-    pub fn build(self, file: &Path) -> Result<Scene04, DescriptionError> {
+    pub fn build(self, file: &Path) -> Result<Scene04<D::Material>, DescriptionError> {
         let (aperture, lens_sampler) = match &self.lens {
             Some(lens) => (lens.aperture, lens.sampler.unwrap_or_default()),
             None => (0.0, LensSampler::default()),
@@ -225,8 +228,8 @@ pub fn load_scene(path: &Path) -> anyhow::Result<Scene04> {
 /// # Errors
 /// As chapter 03's `render_scene`, and when stratified dimensions meet a count that is not a
 /// square.
-pub fn render_scene(
-    scene: &Scene04,
+pub fn render_scene<M: Material>(
+    scene: &Scene04<M>,
     overrides: &RenderOverrides,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {

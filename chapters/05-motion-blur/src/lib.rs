@@ -25,6 +25,7 @@ pub mod moving;
 pub mod scene_file;
 pub mod shutter;
 pub mod strobe;
+pub mod tracer;
 
 pub use chapter::MotionBlur;
 pub use cli::{Args, Command, run};

@@ -5,8 +5,12 @@
 //!
 //! Only what moves pays for motion. A scene with no `[[moving]]` shape, a shutter that opens and
 //! closes at once, or shapes that do not move (`translate = [0, 0, 0]`) is a static scene: its
-//! shapes all go into chapter 03's geometry and it renders through chapter 04's renderer
-//! unchanged, bit for bit, with no time drawn. A chapter 04 file has neither table.
+//! shapes all go into chapter 03's geometry and it renders as chapter 04 renders it — the same
+//! lens over the same world, no time drawn — bit for bit. A chapter 04 file has neither table.
+//!
+//! The description is generic over its materials' description `D`, and the render over how a
+//! world is traced ([`crate::tracer`]), so a later chapter reuses both with materials and
+//! tracing of its own.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -24,13 +28,13 @@ use drt_common::cli::{Progress, SceneFormat};
 use drt_common::integrator::Whitted;
 use drt_common::light::PointLight;
 use drt_common::limits::check_coordinates;
-use drt_common::material::WhittedMaterial;
+use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 use drt_common::sampler::Sampler;
 use drt_common::scene::describe::{Triple, array_of_tables, light_list, material_map, shape_list};
 use drt_common::scene::{
-    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    SceneFileError, ShapeDescription, name_the_item, parse_toml,
+    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
+    MaterialTable, SceneFileError, ShapeDescription, name_the_item, parse_toml,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
@@ -41,6 +45,7 @@ use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
 use crate::shutter::{Shutter, ShutterError};
 use crate::strobe::render_strobed;
+use crate::tracer::{Tracer, WhittedTracer};
 
 /// The shutter as a scene file describes it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -77,14 +82,16 @@ fn moving_list<'de, D: serde::Deserializer<'de>>(
     array_of_tables(deserializer, "moving")
 }
 
-/// A chapter 05 scene file, as written: chapter 04's tables, `[shutter]` and `[[moving]]`.
+/// A chapter 05 scene file, as written: chapter 04's tables, `[shutter]` and `[[moving]]`, its
+/// materials described by `D`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
+    bound(deserialize = "D: Deserialize<'de>"),
     deny_unknown_fields,
     expecting = "a scene: [camera], [film] and optional [lens], [shutter], [sampler], \
                  [integrator], [materials.NAME], [[shapes]], [[moving]], [[lights]], [background]"
 )]
-pub struct SceneDescription {
+pub struct SceneDescription<D = MaterialDescription> {
     /// The pinhole camera the lens sits on.
     pub camera: CameraDescription,
     /// The lens; closed (the pinhole) when absent.
@@ -99,7 +106,7 @@ pub struct SceneDescription {
     pub integrator: Option<IntegratorDescription>,
     /// The materials, by name.
     #[serde(default, deserialize_with = "material_map")]
-    pub materials: BTreeMap<String, MaterialDescription>,
+    pub materials: BTreeMap<String, D>,
     /// The static shapes.
     #[serde(default, deserialize_with = "shape_list")]
     pub shapes: Vec<ShapeDescription>,
@@ -115,19 +122,19 @@ pub struct SceneDescription {
 
 /// The world of a scene whose shapes move: chapter 03's materials and lights over the static
 /// geometry and the moving shapes' swept tree.
-pub type MovingWorld = Whitted<WhittedMaterial, PointLight, SweptGeometry>;
+pub type MovingWorld<M = WhittedMaterial> = Whitted<M, PointLight, SweptGeometry>;
 
 /// A loaded scene: chapter 04's, its shutter, and the moving world when something moves.
 #[derive(Debug, Clone)]
-pub struct Scene05 {
+pub struct Scene05<M = WhittedMaterial> {
     /// The camera, lens, film and static world, as chapter 04 builds them.
-    pub base: Scene04,
+    pub base: Scene04<M>,
     /// The shutter interval.
     pub shutter: Shutter,
     /// The number of strobed images, or `None` for a time per ray.
     pub images: Option<u32>,
     /// The world with its moving shapes, or `None` for a static scene.
-    pub motion: Option<MovingWorld>,
+    pub motion: Option<MovingWorld<M>>,
 }
 
 /// The error of `table`'s key `key`.
@@ -167,7 +174,7 @@ fn check_images(images: u32, spp: u32) -> Result<(), String> {
 
 /// Checks that the pattern and the sampler of `base` accept the `spp/images` samples per pixel
 /// of each strobed image.
-fn check_image_samples(base: &Scene04, images: u32) -> Result<(), DescriptionError> {
+fn check_image_samples<M>(base: &Scene04<M>, images: u32) -> Result<(), DescriptionError> {
     let film = &base.base.film;
     let per_image = film.spp / images;
     let seed = film.seed.unwrap_or(DEFAULT_SEED);
@@ -184,10 +191,10 @@ fn check_image_samples(base: &Scene04, images: u32) -> Result<(), DescriptionErr
 }
 
 /// The primitives of moving shape `index`, each with its material, moving over `shutter`.
-fn build_moving(
+fn build_moving<M>(
     index: usize,
     moving: &MovingDescription,
-    materials: &MaterialTable,
+    materials: &MaterialTable<M>,
     shutter: Shutter,
     file: &Path,
 ) -> Result<Vec<(MovingPrimitive, u32)>, DescriptionError> {
@@ -234,7 +241,10 @@ fn build_moving(
     Ok(primitives)
 }
 
-impl SceneDescription {
+impl<D: BuildMaterial> SceneDescription<D>
+where
+    D::Material: Clone,
+{
     /// Builds the scene; meshes are read from paths relative to `file`.
     ///
     /// # Errors
@@ -242,7 +252,7 @@ impl SceneDescription {
     /// or beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that
     /// does not divide the samples per pixel, a moving plane, or a shape that moves out of the
     /// supported cube.
-    pub fn build(self, file: &Path) -> Result<Scene05, DescriptionError> {
+    pub fn build(self, file: &Path) -> Result<Scene05<D::Material>, DescriptionError> {
         let shutter = build_shutter(self.shutter.as_ref())?;
         let images = self.shutter.as_ref().and_then(|s| s.images);
         if let Some(images) = images {
@@ -328,27 +338,39 @@ pub fn render_scene(
     overrides: &RenderOverrides,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
+    render_scene_with(scene, &WhittedTracer, overrides, progress)
+}
+
+/// As [`render_scene`], every world of the scene traced by `tracer`: how a later chapter renders
+/// this chapter's scenes its own way.
+///
+/// # Errors
+/// As [`render_scene`].
+pub fn render_scene_with<M: Material + Clone, T: Tracer<M>>(
+    scene: &Scene05<M>,
+    tracer: &T,
+    overrides: &RenderOverrides,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage> {
+    let (view, dimensions) = (&scene.base.base, scene.base.dimensions);
     let Some(world) = &scene.motion else {
-        return chapter04::render_scene(&scene.base, overrides, progress);
+        let lens = |pinhole| Ok(scene.base.thin_lens(pinhole)?);
+        let integrator = tracer.integrator(&view.world);
+        return render_world(view, overrides, dimensions, lens, &integrator, progress);
     };
     if let Some(images) = scene.images {
-        let spp = overrides.spp.unwrap_or(scene.base.base.film.spp);
+        let spp = overrides.spp.unwrap_or(view.film.spp);
         check_images(images, spp).map_err(anyhow::Error::msg)?;
-        return render_strobed(scene, world, images, overrides, progress);
+        return render_strobed(scene, world, tracer, images, overrides, progress);
     }
-    render_world(
-        &scene.base.base,
-        overrides,
-        scene.base.dimensions,
-        |pinhole| {
-            Ok(ShutterCamera::new(
-                scene.base.thin_lens(pinhole)?,
-                scene.shutter,
-            ))
-        },
-        world,
-        progress,
-    )
+    let camera = |pinhole| {
+        Ok(ShutterCamera::new(
+            scene.base.thin_lens(pinhole)?,
+            scene.shutter,
+        ))
+    };
+    let integrator = tracer.integrator(world);
+    render_world(view, overrides, dimensions, camera, &integrator, progress)
 }
 
 /// Chapter 05's scene-file format, for the shared `render` command.

@@ -10,6 +10,7 @@
 use ch03_antialiasing::scene_file::{DEFAULT_SEED, RenderOverrides, render_world};
 use drt_common::accel::BvhLayout;
 use drt_common::cli::Progress;
+use drt_common::material::Material;
 use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
 use rand_core::Rng;
@@ -17,6 +18,7 @@ use rand_core::Rng;
 use crate::camera::ShutterCamera;
 use crate::scene_file::{MovingWorld, Scene05};
 use crate::shutter::Shutter;
+use crate::tracer::Tracer;
 
 /// The seed of image `image` of a strobed render of seed `seed`.
 fn image_seed(seed: u64, image: u32) -> u64 {
@@ -48,14 +50,15 @@ pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
 }
 // ANCHOR_END: superimpose
 
-/// Renders `scene`'s moving `world` as `images` strobed images superimposed, each with
-/// `spp/images` samples per pixel (which the caller has checked is whole).
+/// Renders `scene`'s moving `world` as `images` strobed images superimposed, each traced by
+/// `tracer` with `spp/images` samples per pixel (which the caller has checked is whole).
 ///
 /// # Errors
 /// As a render of chapter 04's.
-pub fn render_strobed(
-    scene: &Scene05,
-    world: &MovingWorld,
+pub fn render_strobed<M: Material + Clone, T: Tracer<M>>(
+    scene: &Scene05<M>,
+    world: &MovingWorld<M>,
+    tracer: &T,
     images: u32,
     overrides: &RenderOverrides,
     progress: &Progress,
@@ -83,7 +86,7 @@ pub fn render_strobed(
             &frame_overrides,
             scene.base.dimensions,
             camera,
-            &frame,
+            &tracer.integrator(&frame),
             progress,
         )?;
         superimpose(&mut sum, &rendered, images);

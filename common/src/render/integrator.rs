@@ -15,3 +15,9 @@ pub trait Integrator: Sync {
     /// The radiance along `ray`; finite and non-negative.
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3;
 }
+
+impl<I: Integrator + ?Sized> Integrator for &I {
+    fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
+        (**self).radiance(ray, samples)
+    }
+}

@@ -9,7 +9,7 @@ pub mod describe;
 mod file;
 
 pub use describe::{
-    BackgroundDescription, DescriptionError, LightDescription, MaterialDescription, MaterialTable,
-    ShapeDescription, build_geometry, build_lights, name_the_item,
+    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
+    MaterialTable, ShapeDescription, build_geometry, build_lights, name_the_item,
 };
 pub use file::{SceneFileError, by_name, load_toml, parse_toml, relative_to};

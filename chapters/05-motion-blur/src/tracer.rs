@@ -1,0 +1,46 @@
+//! How a scene's Whitted world is traced: as Whitted traces it, or, in a later chapter, its own
+//! way over the same world.
+//!
+//! Chapter 05 renders three kinds of world from one scene — the static one, the one whose shapes
+//! move, and one per strobed image — and a later chapter that traces differently (glass, say)
+//! needs all three traced its way. A [`Tracer`] turns a borrowed world of any geometry into the
+//! integrator the render loop runs, so the render functions of this chapter serve it unchanged.
+
+use drt_common::accel::RayQueries;
+use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
+use drt_common::material::Material;
+use drt_common::render::Integrator;
+
+/// Turns a Whitted world of materials `M` into the integrator that renders it.
+pub trait Tracer<M>: Sync {
+    /// The integrator over a world whose shapes are `G`.
+    type Integrator<'w, G: RayQueries + 'w>: Integrator
+    where
+        Self: 'w,
+        M: 'w;
+
+    /// The integrator that renders `world`.
+    fn integrator<'w, G: RayQueries + 'w>(
+        &'w self,
+        world: &'w Whitted<M, PointLight, G>,
+    ) -> Self::Integrator<'w, G>;
+}
+
+/// Whitted's own tracing: the world is its integrator.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WhittedTracer;
+
+impl<M: Material> Tracer<M> for WhittedTracer {
+    type Integrator<'w, G: RayQueries + 'w>
+        = &'w Whitted<M, PointLight, G>
+    where
+        M: 'w;
+
+    fn integrator<'w, G: RayQueries + 'w>(
+        &'w self,
+        world: &'w Whitted<M, PointLight, G>,
+    ) -> Self::Integrator<'w, G> {
+        world
+    }
+}
