@@ -49,7 +49,7 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Render a scene file (the newest chapter's format, chapter 05's for now) into an image.
+    /// Render a scene file (the newest chapter's format, chapter 06's for now) into an image.
     Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),

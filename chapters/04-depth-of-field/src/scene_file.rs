@@ -24,7 +24,7 @@ use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    SceneFileError, ShapeDescription, by_name, name_the_item, parse_toml,
+    SceneFileError, ShapeDescription, by_name, name_the_item, optional_by_name, parse_toml,
 };
 use serde::Deserialize;
 
@@ -85,13 +85,6 @@ pub struct SceneDescription<D = MaterialDescription> {
     pub lights: Vec<LightDescription>,
     /// The background; black when absent.
     pub background: Option<BackgroundDescription>,
-}
-
-/// An optional [`clap::ValueEnum`] read by name.
-fn optional_by_name<'de, D: serde::Deserializer<'de>, T: clap::ValueEnum>(
-    deserializer: D,
-) -> Result<Option<T>, D::Error> {
-    by_name(deserializer).map(Some)
 }
 
 /// A loaded scene: chapter 03's, of materials `M`, and the lens and sampler in front of its film.

@@ -11,7 +11,7 @@ use crate::interface::Interface;
 use crate::refraction::refract;
 
 /// Which Fresnel reflectance a dielectric uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum FresnelModel {
     /// The exact unpolarised equations.
     #[default]

@@ -46,11 +46,12 @@ pub enum Tracing {
 }
 
 /// How paths end.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum Termination {
     /// At the depth cap.
     Depth,
     /// By Russian roulette at every bounce, the depth cap a guard.
+    #[default]
     Roulette,
 }
 
@@ -123,8 +124,9 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
                 }
                 material => {
                     let hit = hit.oriented_towards(wo);
-                    radiance += throughput * material.emitted(&hit, wo);
-                    radiance += throughput * self.direct(material, &hit, wo, ray.time, samples);
+                    let local = material.emitted(&hit, wo)
+                        + self.direct(material, &hit, wo, ray.time, samples);
+                    radiance += throughput * local;
                     match material.scatter(&hit, wo, samples.rng()) {
                         Some(scatter) => (scatter.direction, scatter.weight),
                         None => return radiance,
@@ -175,8 +177,8 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
             }
             material => {
                 let oriented = hit.oriented_towards(wo);
-                radiance += material.emitted(&oriented, wo);
-                radiance += self.direct(material, &oriented, wo, ray.time, samples);
+                radiance += material.emitted(&oriented, wo)
+                    + self.direct(material, &oriented, wo, ray.time, samples);
                 branches[0] = material
                     .scatter(&oriented, wo, samples.rng())
                     .map(|scatter| (scatter.direction, scatter.weight));

@@ -7,7 +7,8 @@
 //! choice ([`choice`]). Which side of the surface a ray arrives on decides the ratio of indices
 //! it sees ([`interface`]); a [`dielectric`] puts them together, and the [`integrator`] traces
 //! its rays among chapter 03's materials ([`material`]). Russian roulette ends paths without bias
-//! ([`roulette`]).
+//! ([`roulette`]). Scene files ([`scene_file`]) are chapter 05's with glass among the
+//! materials; chapter 05's renders serve them through a [`tracer`] of glass.
 //!
 //! References: A. Glassner, *An Introduction to Ray Tracing*, 1989, ch. 4 (Snell and Fresnel);
 //! C. Schlick, "An Inexpensive BRDF Model for Physically-based Rendering", Computer Graphics
@@ -16,10 +17,16 @@
 //! equations).
 
 pub mod choice;
+mod cli;
 pub mod dielectric;
 pub mod fresnel;
 pub mod integrator;
 pub mod interface;
 pub mod material;
+pub mod material_description;
 pub mod refraction;
 pub mod roulette;
+pub mod scene_file;
+pub mod tracer;
+
+pub use cli::{Args, Command, run};

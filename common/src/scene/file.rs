@@ -115,6 +115,16 @@ pub fn by_name<'de, D: Deserializer<'de>, T: ValueEnum>(deserializer: D) -> Resu
     })
 }
 
+/// An optional [`ValueEnum`] read by name (for `#[serde(default, deserialize_with = …)]`).
+///
+/// # Errors
+/// As [`by_name`].
+pub fn optional_by_name<'de, D: Deserializer<'de>, T: ValueEnum>(
+    deserializer: D,
+) -> Result<Option<T>, D::Error> {
+    by_name(deserializer).map(Some)
+}
+
 /// `file` as named inside the scene file `scene`: relative paths are relative to the folder
 /// that holds the scene file, not to the current folder.
 #[must_use]

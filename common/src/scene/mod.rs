@@ -12,4 +12,4 @@ pub use describe::{
     BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
     MaterialTable, ShapeDescription, build_geometry, build_lights, name_the_item,
 };
-pub use file::{SceneFileError, by_name, load_toml, parse_toml, relative_to};
+pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};

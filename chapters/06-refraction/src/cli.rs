@@ -1,0 +1,35 @@
+//! The chapter's command line: `render` a scene file in the chapter's format.
+
+use clap::{Parser, Subcommand};
+use drt_common::cli::{SceneRenderArgs, render_scene_file};
+
+use crate::scene_file::Format;
+
+/// Chapter 06: reflection and refraction, with a random choice of ray.
+#[derive(Debug, Parser)]
+#[command(
+    name = "ch06-refraction",
+    about = "Reflection and refraction: glass, and which ray to trace"
+)]
+pub struct Args {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The chapter's commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Render a scene file in chapter 06's format (chapter 05's with glass and [tracing]).
+    Render(SceneRenderArgs),
+}
+
+/// Runs the chapter's command line.
+///
+/// # Errors
+/// When the scene, an override or the output is refused, all before the render.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.command {
+        Command::Render(render) => render_scene_file::<Format>(render),
+    }
+}

@@ -1,0 +1,30 @@
+//! Chapter 05's worlds traced with glass: the [`Tracer`] that turns each into a
+//! [`GlassIntegrator`].
+
+use ch05_motion_blur::tracer::Tracer;
+use drt_common::accel::RayQueries;
+use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
+
+use crate::integrator::{GlassIntegrator, Termination, Tracing};
+use crate::material::GlassMaterial;
+
+/// Traces glass as `tracing` says and ends paths by `termination`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct GlassTracer {
+    /// Which rays a dielectric hit traces.
+    pub tracing: Tracing,
+    /// How paths end.
+    pub termination: Termination,
+}
+
+impl Tracer<GlassMaterial> for GlassTracer {
+    type Integrator<'w, G: RayQueries + 'w> = GlassIntegrator<'w, PointLight, G>;
+
+    fn integrator<'w, G: RayQueries + 'w>(
+        &'w self,
+        world: &'w Whitted<GlassMaterial, PointLight, G>,
+    ) -> Self::Integrator<'w, G> {
+        GlassIntegrator::new(world, self.tracing, self.termination)
+    }
+}

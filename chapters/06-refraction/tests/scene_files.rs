@@ -1,0 +1,194 @@
+//! Chapter 06's scene files: every shipped scene of chapters 03, 04 and 05 loads unchanged and
+//! renders bit-identically through this chapter's renderer; the chapter's glass scene renders
+//! to finite pixels; bad glass and tracing are refused at their line and column.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch06_refraction::integrator::{Termination, Tracing};
+use ch06_refraction::scene_file::{load_scene, parse_scene, render_scene};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+/// The `.toml` files of chapter `folder`'s scenes, sorted.
+fn scenes_of(folder: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(folder)
+        .join("scenes");
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a scenes folder")
+        .map(|e| e.expect("an entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    scenes.sort();
+    scenes
+}
+
+fn tiny() -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(4),
+        seed: Some(9),
+        resolution: Some(UVec2::new(24, 16)),
+        threads: Some(2),
+    }
+}
+
+fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
+    image
+        .pixels()
+        .iter()
+        .map(|v| v.to_array().map(f32::to_bits))
+        .collect()
+}
+
+#[test]
+fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
+    let hidden = Progress::hidden();
+    let mut walked = 0;
+    for path in scenes_of("03-antialiasing") {
+        let old = ch03_antialiasing::scene_file::load_scene(&path).expect("a chapter 03 scene");
+        let old =
+            ch03_antialiasing::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
+        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(!new.has_glass());
+        let new = render_scene(&new, &tiny(), &hidden).expect("renders");
+        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        walked += 1;
+    }
+    for path in scenes_of("04-depth-of-field") {
+        let old = ch04_depth_of_field::scene_file::load_scene(&path).expect("a chapter 04 scene");
+        let old =
+            ch04_depth_of_field::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
+        let new =
+            render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
+        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        walked += 1;
+    }
+    for path in scenes_of("05-motion-blur") {
+        let old = ch05_motion_blur::scene_file::load_scene(&path).expect("a chapter 05 scene");
+        let old =
+            ch05_motion_blur::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
+        let new =
+            render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
+        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        walked += 1;
+    }
+    assert_eq!(
+        walked, 5,
+        "three scenes of chapter 03, one of 04, one of 05"
+    );
+}
+
+fn shipped_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/glass.toml")
+}
+
+fn shipped() -> String {
+    std::fs::read_to_string(shipped_path()).expect("the shipped scene")
+}
+
+#[test]
+fn the_glass_scene_is_traced_as_its_tracing_table_says_and_renders_finite_pixels() {
+    let scene = load_scene(&shipped_path()).unwrap_or_else(|e| panic!("{e:#}"));
+    assert!(scene.has_glass());
+    assert_eq!(scene.tracer.termination, Termination::Roulette);
+    assert_eq!(
+        scene.tracer.tracing,
+        Tracing::Choose(ch06_refraction::choice::RayChoice::Fresnel)
+    );
+    for rays in ["both", "half", "fresnel"] {
+        let text = shipped().replace("rays = \"fresnel\"", &format!("rays = \"{rays}\""));
+        let scene = parse_scene(&shipped_path(), &text).expect("a scene");
+        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        assert!(image.pixels().iter().all(|p| p.is_finite()), "{rays}");
+    }
+    // Without [tracing], the Fresnel choice with roulette.
+    let start = shipped().find("[tracing]").expect("a tracing table");
+    let end = start + shipped()[start..].find("\n\n").expect("its end");
+    let text = format!("{}{}", &shipped()[..start], &shipped()[end + 2..]);
+    assert_eq!(
+        parse_scene(&shipped_path(), &text).expect("a scene").tracer,
+        scene.tracer
+    );
+}
+
+#[test]
+fn bad_glass_and_tracing_are_refused_at_their_line() {
+    let text = shipped();
+    let line_of = |needle: &str| {
+        1 + text
+            .lines()
+            .position(|l| l.starts_with(needle))
+            .expect(needle)
+    };
+    let eta = line_of("eta = 1.5");
+    let cases = [
+        (
+            "eta = 1.5 ",
+            "eta = 0.0 ",
+            eta - 2,
+            "the index of refraction must be finite and positive, not 0",
+        ),
+        (
+            "eta = 1.5 ",
+            "eta = -1.5",
+            eta - 2,
+            "the index of refraction must be finite and positive, not -1.5",
+        ),
+        (
+            "eta = 1.5 ",
+            "eta = nan ",
+            eta - 2,
+            "the index of refraction must be finite and positive, not NaN",
+        ),
+        (
+            "eta = 1.5 ",
+            "albedo = [0.5, 0.5, 0.5]",
+            eta - 2,
+            "a dielectric has no key `albedo`",
+        ),
+        (
+            "albedo = [0.6, 0.6, 0.6]",
+            "albedo = [0.6, 0.6, 0.6]\neta = 1.2",
+            line_of("[materials.floor]"),
+            "only a dielectric has the key `eta`",
+        ),
+        (
+            "albedo = [0.6, 0.6, 0.6]",
+            "albedo = [1.6, 0.6, 0.6]",
+            line_of("[materials.floor]"),
+            "must not exceed 1",
+        ),
+        (
+            "fresnel = \"exact\"",
+            "fresnel = \"approximate\"",
+            line_of("fresnel ="),
+            "unknown name `approximate`",
+        ),
+        (
+            "rays = \"fresnel\"",
+            "rays = \"all\"",
+            line_of("rays ="),
+            "unknown name `all`",
+        ),
+        (
+            "termination = \"roulette\"",
+            "termination = \"never\"",
+            line_of("termination ="),
+            "unknown name `never`",
+        ),
+    ];
+    for (from, to, line, expected) in cases {
+        assert!(text.contains(from), "{from:?}");
+        let error = parse_scene(&shipped_path(), &text.replacen(from, to, 1))
+            .expect_err(to)
+            .to_string();
+        let at = format!("{}:{line}:", shipped_path().display());
+        assert!(
+            error.starts_with(&at) && error.contains(expected),
+            "{to:?}: {error}"
+        );
+    }
+}
