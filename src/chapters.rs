@@ -9,4 +9,5 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch03_antialiasing::AntiAliasing,
     &ch04_depth_of_field::DepthOfField,
     &ch05_motion_blur::MotionBlur,
+    &ch06_refraction::Refraction,
 ];

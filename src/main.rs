@@ -31,6 +31,8 @@ enum Command {
     DepthOfField(ch04_depth_of_field::Args),
     /// Chapter 05: motion blur over the shutter interval.
     MotionBlur(ch05_motion_blur::Args),
+    /// Chapter 06: reflection and refraction, with a random choice of ray.
+    Refraction(ch06_refraction::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -63,6 +65,7 @@ fn main() -> std::process::ExitCode {
         Command::Antialiasing(args) => ch03_antialiasing::run(args),
         Command::DepthOfField(args) => ch04_depth_of_field::run(args),
         Command::MotionBlur(args) => ch05_motion_blur::run(args),
+        Command::Refraction(args) => ch06_refraction::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Render(args) => render::run(args),

@@ -16,12 +16,13 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 5] = [
+const CHAPTERS: [&str; 6] = [
     "ch01-random",
     "ch02-sampling",
     "ch03-antialiasing",
     "ch04-depth-of-field",
     "ch05-motion-blur",
+    "ch06-refraction",
 ];
 
 #[test]

@@ -16,10 +16,14 @@
 //! edition, 2023 (pbrt-v4), §9.3 (specular reflection and transmission) and §9.5 (the Fresnel
 //! equations).
 
+mod chapter;
 pub mod choice;
 mod cli;
+pub mod counting;
 pub mod dielectric;
+pub mod experiment;
 pub mod fresnel;
+pub mod gallery;
 pub mod integrator;
 pub mod interface;
 pub mod material;
@@ -29,4 +33,5 @@ pub mod roulette;
 pub mod scene_file;
 pub mod tracer;
 
+pub use chapter::Refraction;
 pub use cli::{Args, Command, run};

@@ -1,0 +1,79 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `glass.png`: the shipped glass scene — a glass ball, and one with an air bubble inside.
+//! - `strategies.png`: its left ball magnified, traced with both rays (the tree), one ray by
+//!   `ξ < ½` and one by the Fresnel reflectance, each at the samples per pixel that make their
+//!   ray counts about equal (the tree's camera rays are few but each costs many rays).
+//! - `depth-cap.png`: the Fresnel choice with a depth cap of 2 (paths that need more bounces come
+//!   back black: the balls darken) beside Russian roulette.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::gallery::{magnified_crop, side_by_side};
+use ch03_antialiasing::scene_file::RenderOverrides;
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+use crate::experiment::{GLASS_SCENE, GLASS_SCENE_PATH, Plan, rays_per_camera_ray, scene_with};
+use crate::scene_file::{Rays, Scene06, parse_scene, render_scene};
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 3] = ["glass.png", "strategies.png", "depth-cap.png"];
+
+/// The size of a panel.
+const PANEL: UVec2 = UVec2::new(240, 160);
+
+fn render(scene: &Scene06, spp: u32) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(spp),
+        seed: None,
+        resolution: Some(PANEL),
+        threads: None,
+    };
+    render_scene(scene, &overrides, &Progress::hidden())
+}
+
+/// The largest square not above `n`, at least 1.
+fn square_at_most(n: f64) -> u32 {
+    let side = n.max(1.0).sqrt().floor() as u32;
+    side.max(1).pow(2)
+}
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a render is refused or a file cannot be written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    let scene = parse_scene(Path::new(GLASS_SCENE_PATH), GLASS_SCENE)?;
+    render(&scene, 64)?.write(&paths[0])?;
+    progress.step();
+    // Equal rays: each strategy gets the samples per pixel its rays per camera ray allow out of
+    // a budget of 64 rays per pixel of the cheapest.
+    let plan = Plan {
+        size: PANEL,
+        ..Plan::default()
+    };
+    let mut panels = Vec::new();
+    let mut costs = Vec::new();
+    for rays in [Rays::Both, Rays::Half, Rays::Fresnel] {
+        let scene = scene_with(rays)?;
+        costs.push((scene.clone(), rays_per_camera_ray(&scene, &plan, 1)?));
+    }
+    let cheapest = costs.iter().map(|(_, c)| *c).fold(f64::INFINITY, f64::min);
+    for (scene, cost) in &costs {
+        let spp = square_at_most(16.0 * cheapest / cost);
+        let image = render(scene, spp)?;
+        panels.push(magnified_crop(&image, UVec2::new(36, 68), 64, 2));
+    }
+    side_by_side(&panels, 4).write(&paths[1])?;
+    progress.step();
+    let capped = GLASS_SCENE
+        .replace("termination = \"roulette\"", "termination = \"depth\"")
+        .replace("max_depth = 64", "max_depth = 2");
+    let capped = parse_scene(Path::new(GLASS_SCENE_PATH), &capped)?;
+    side_by_side(&[render(&capped, 16)?, render(&scene, 16)?], 4).write(&paths[2])?;
+    progress.step();
+    Ok(paths)
+}
