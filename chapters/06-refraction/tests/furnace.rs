@@ -17,6 +17,7 @@ use ch06_refraction::integrator::{GlassIntegrator, Termination, Tracing};
 use ch06_refraction::material::GlassMaterial;
 use drt_common::accel::GeometryBuilder;
 use drt_common::camera::{Camera, CameraSample};
+use drt_common::geometry::Ray;
 use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::render::Integrator;
@@ -32,6 +33,11 @@ enum Object {
     Sphere,
     Cube,
     BubbleInGlass,
+    /// Two glass spheres touching at one point.
+    Touching,
+    /// A glass sphere inside another (each boundary is glass against vacuum: objects do not
+    /// nest, but the furnace holds for any lossless boundaries).
+    Nested,
 }
 
 /// The six faces of the cube `centre ± half`, each with its normal outward.
@@ -73,6 +79,23 @@ fn furnace(object: &Object, max_depth: u32) -> Whitted<GlassMaterial, PointLight
             builder.push(
                 Sphere::new(Vec3::new(0.2, 0.1, 0.0), 0.5).expect("bubble"),
                 1,
+            );
+        }
+        Object::Touching => {
+            builder.push(
+                Sphere::new(Vec3::new(-0.5, 0.0, 0.0), 0.5).expect("left"),
+                0,
+            );
+            builder.push(
+                Sphere::new(Vec3::new(0.5, 0.0, 0.0), 0.5).expect("right"),
+                0,
+            );
+        }
+        Object::Nested => {
+            builder.push(Sphere::new(Vec3::ZERO, 1.0).expect("outer"), 0);
+            builder.push(
+                Sphere::new(Vec3::new(0.1, -0.2, 0.0), 0.6).expect("inner"),
+                0,
             );
         }
     }
@@ -131,11 +154,23 @@ fn standard_error(values: &[f64]) -> f64 {
     (values.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt()
 }
 
+/// The objects of the statistical and depth tests.
 const OBJECTS: [Object; 3] = [Object::Sphere, Object::Cube, Object::BubbleInGlass];
+
+/// Those and the hard cases, for the exact furnace: more boundaries along a path make the
+/// lecture's weights heavier-tailed (2048 samples no longer make its pixel means normal) and the
+/// tree's paths longer than a small cap.
+const ALL_OBJECTS: [Object; 5] = [
+    Object::Sphere,
+    Object::Cube,
+    Object::BubbleInGlass,
+    Object::Touching,
+    Object::Nested,
+];
 
 #[test]
 fn the_fresnel_weighted_choice_renders_the_furnace_exactly_white() {
-    for object in &OBJECTS {
+    for object in &ALL_OBJECTS {
         let world = furnace(object, 1024);
         let integrator = GlassIntegrator::new(
             &world,
@@ -207,9 +242,38 @@ fn a_small_depth_cap_biases_a_path_and_roulette_does_not() {
 }
 
 #[test]
+fn rays_from_the_surface_and_grazing_rays_stay_white() {
+    // A ray that starts on the sphere and heads in meets only the far side, and leaves there; a
+    // ray tangent to it, or leaving from its surface outward, sees the environment. Each is 1.
+    let world = furnace(&Object::Sphere, 1024);
+    let integrator = GlassIntegrator::new(
+        &world,
+        Tracing::Choose(RayChoice::Fresnel),
+        Termination::Roulette,
+    );
+    let rays = [
+        Ray::new(Vec3::Z, -Vec3::Z),
+        Ray::new(Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.3, 0.1, -1.0)),
+        Ray::new(Vec3::Z, Vec3::Z),
+        Ray::new(Vec3::new(1.0, 0.0, 5.0), -Vec3::Z),
+        Ray::new(Vec3::new(1.0 - 1e-6, 0.0, 5.0), -Vec3::Z),
+    ];
+    let mut rng = stream_rng(9, &[0]);
+    for ray in rays {
+        for _ in 0..64 {
+            let value = integrator.radiance(&ray, &mut SampleStream::independent(&mut rng));
+            assert!(
+                (value - Vec3::ONE).abs().max_element() < 1e-6,
+                "{ray:?}: {value}"
+            );
+        }
+    }
+}
+
+#[test]
 fn the_cubes_faces_point_outward() {
     for face in cube(Vec3::ZERO, 0.8) {
-        let ray = drt_common::geometry::Ray::new(Vec3::ZERO, face.bounds().min + face.bounds().max);
+        let ray = Ray::new(Vec3::ZERO, face.bounds().min + face.bounds().max);
         let hit = Primitive::Parallelogram(face)
             .intersect_hit(&ray)
             .expect("a face");
