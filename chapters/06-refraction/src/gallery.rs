@@ -1,6 +1,7 @@
 //! The chapter's figures, with fixed names:
 //!
-//! - `glass.png`: the shipped glass scene — a glass ball, and one with an air bubble inside.
+//! - `glass.png`: the shipped glass scene — a glass ball, and one with an air bubble inside, over
+//!   a checkered floor.
 //! - `strategies.png`: its left ball magnified, traced with both rays (the tree), one ray by
 //!   `ξ < ½` and one by the Fresnel reflectance, each at the samples per pixel that make their
 //!   ray counts about equal (the tree's camera rays are few but each costs many rays).

@@ -150,14 +150,14 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
             "a dielectric has no key `albedo`",
         ),
         (
-            "albedo = [0.6, 0.6, 0.6]",
-            "albedo = [0.6, 0.6, 0.6]\neta = 1.2",
+            "albedo = [0.7, 0.7, 0.7]",
+            "albedo = [0.7, 0.7, 0.7]\neta = 1.2",
             line_of("[materials.floor]"),
             "only a dielectric has the key `eta`",
         ),
         (
-            "albedo = [0.6, 0.6, 0.6]",
-            "albedo = [1.6, 0.6, 0.6]",
+            "albedo = [0.7, 0.7, 0.7]",
+            "albedo = [1.7, 0.7, 0.7]",
             line_of("[materials.floor]"),
             "must not exceed 1",
         ),
