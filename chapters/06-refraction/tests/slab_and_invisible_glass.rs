@@ -1,6 +1,6 @@
 //! Closed forms through whole paths: a lossless slab at normal incidence transmits
-//! `2η/(η² + 1)` of the light behind it, summed over its internal reflections, however thin; and
-//! glass of index 1 is invisible.
+//! `2η/(η² + 1)` of the light behind it, summed over its internal reflections, however thin;
+//! glass of index 1 is invisible; and radiance is not rescaled where it crosses a boundary.
 
 use ch03_antialiasing::pinhole::Pinhole;
 use ch06_refraction::choice::RayChoice;
@@ -176,4 +176,33 @@ fn glass_of_index_one_is_invisible() {
         .filter(|(a, b)| (**a - **b).abs().max_element() > 1e-6)
         .count();
     assert_eq!(differing, 0, "of 256 pixels");
+}
+
+#[test]
+fn radiance_crossing_a_boundary_is_not_scaled_by_the_squared_ratio_of_indices() {
+    // An emitter of radiance 1 inside a glass ball, seen straight through its centre: the ray
+    // enters the glass (carrying T = 1 − R of what lies beyond) and meets the emitter. Without a
+    // (η_t/η_i)² factor the pixel is T = 0.96 for η = 1.5; with one it would be 0.96·(1.5)² or
+    // 0.96/(1.5)².
+    let glass = Dielectric::new(ETA, FresnelModel::Exact).expect("glass");
+    let light = WhittedMaterial::from(Emissive::new(Vec3::ONE).expect("an emitter"));
+    let mut builder = GeometryBuilder::new();
+    builder.push(Sphere::new(Vec3::ZERO, 1.0).expect("the ball"), 0);
+    builder.push(Sphere::new(Vec3::ZERO, 0.3).expect("the emitter"), 1);
+    let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
+    let world: Whitted<GlassMaterial, PointLight> = Whitted::new(
+        builder.build(),
+        materials,
+        Vec::new(),
+        Background::BLACK,
+        16,
+    )
+    .expect("a world");
+    let integrator = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), -Vec3::Z);
+    let mut rng = stream_rng(4, &[0]);
+    let value = integrator
+        .radiance(&ray, &mut SampleStream::independent(&mut rng))
+        .x;
+    assert!((value - 0.96).abs() < 1e-6, "{value}");
 }
