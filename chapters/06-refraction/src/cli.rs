@@ -1,9 +1,10 @@
-//! The chapter's command line: `render` a scene file in the chapter's format.
+//! The chapter's command line: `render` a scene file in the chapter's format, and the
+//! `figures` and `experiment` every chapter has.
 
 use clap::{Parser, Subcommand};
-use drt_common::cli::{SceneRenderArgs, render_scene_file};
+use drt_common::cli::{ChapterJob, SceneRenderArgs, render_scene_file};
 
-use crate::gallery;
+use crate::Refraction;
 use crate::scene_file::Format;
 
 /// Chapter 06: reflection and refraction, with a random choice of ray.
@@ -23,12 +24,9 @@ pub struct Args {
 pub enum Command {
     /// Render a scene file in chapter 06's format (chapter 05's with glass and [tracing]).
     Render(SceneRenderArgs),
-    /// Write the chapter's figures into a folder.
-    Figures {
-        /// The folder (created if needed).
-        #[arg(long)]
-        out: std::path::PathBuf,
-    },
+    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
+    #[command(flatten)]
+    Job(ChapterJob),
 }
 
 /// Runs the chapter's command line.
@@ -38,15 +36,6 @@ pub enum Command {
 pub fn run(args: Args) -> anyhow::Result<()> {
     match args.command {
         Command::Render(render) => render_scene_file::<Format>(render),
-        Command::Figures { out } => {
-            drt_common::cli::ensure_folder(&out)?;
-            let progress =
-                drt_common::cli::Progress::new(gallery::FIGURES.len() as u64, "figures", false);
-            for path in gallery::write_figures(&out, &progress)? {
-                println!("wrote {}", path.display());
-            }
-            progress.finish();
-            Ok(())
-        }
+        Command::Job(job) => job.run(&Refraction),
     }
 }
