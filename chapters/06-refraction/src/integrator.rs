@@ -7,8 +7,9 @@
 //! - **one, chosen** ([`Tracing::Choose`]): a single path, which picks its branch with a uniform
 //!   of the sample's next dimension and carries the branch's weight ([`crate::choice`]).
 //!
-//! The scene is a Whitted world over [`GlassMaterial`] (its shapes, materials, lights, background
-//! and depth cap), borrowed: whatever builds a Whitted world — every chapter's scene files, moving
+//! The scene is a Whitted world (its shapes, materials, lights, background and depth cap),
+//! borrowed, over any [`PathMaterial`]: chapter 06's [`GlassMaterial`](crate::material::GlassMaterial),
+//! or a later chapter's set that adds surfaces of its own. Borrowed: whatever builds a Whitted world — every chapter's scene files, moving
 //! shapes included — builds this integrator's scene, and the integrator adds only how glass is
 //! traced.
 //!
@@ -27,14 +28,13 @@ use drt_common::accel::{Geometry, RayQueries};
 use drt_common::geometry::{Hit, Ray, spawn_ray};
 use drt_common::integrator::{Whitted, direct_light};
 use drt_common::light::Light;
-use drt_common::material::Material;
 use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
 use glam::Vec3;
 
 use crate::choice::RayChoice;
-use crate::material::GlassMaterial;
 use crate::roulette::survive;
+use crate::surface::{PathMaterial, Surface};
 
 /// Which rays a dielectric hit traces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,25 +55,30 @@ pub enum Termination {
     Roulette,
 }
 
-/// The integrator over a Whitted world of glass and chapter 03's materials, lights `L` and
-/// shapes `G`: the world's scene, traced with glass's choice of rays.
-#[derive(Debug, Clone, Copy)]
-pub struct GlassIntegrator<'w, L, G = Geometry> {
-    world: &'w Whitted<GlassMaterial, L, G>,
+/// The integrator over a Whitted world of materials `M` — glass and chapter 03's, or a later
+/// chapter's set — lights `L` and shapes `G`: the world's scene, traced with glass's choice of
+/// rays.
+#[derive(Debug)]
+pub struct GlassIntegrator<'w, M, L, G = Geometry> {
+    world: &'w Whitted<M, L, G>,
     tracing: Tracing,
     termination: Termination,
 }
 
-impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
+impl<M, L, G> Clone for GlassIntegrator<'_, M, L, G> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<M, L, G> Copy for GlassIntegrator<'_, M, L, G> {}
+
+impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> {
     /// The scene of `world` (its shapes, materials, lights, background and depth cap), traced as
     /// `tracing` says, its paths ended by `termination` and after the world's `max_depth`
     /// bounces.
     #[must_use]
-    pub fn new(
-        world: &'w Whitted<GlassMaterial, L, G>,
-        tracing: Tracing,
-        termination: Termination,
-    ) -> Self {
+    pub fn new(world: &'w Whitted<M, L, G>, tracing: Tracing, termination: Termination) -> Self {
         Self {
             world,
             tracing,
@@ -81,10 +86,16 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
         }
     }
 
+    /// The world it traces.
+    #[must_use]
+    pub fn world(&self) -> &'w Whitted<M, L, G> {
+        self.world
+    }
+
     /// The light reaching `hit` (oriented toward `wo`) directly from the world's lights.
     fn direct(
         &self,
-        material: &GlassMaterial,
+        material: &M,
         hit: &Hit,
         wo: Vec3,
         time: f32,
@@ -103,10 +114,18 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
     }
 
     // ANCHOR: path
-    /// The radiance along `ray` of a single path that chooses its branch by `choice`.
-    fn path(&self, ray: &Ray, choice: RayChoice, samples: &mut SampleStream<'_>) -> Vec3 {
-        let (mut radiance, mut throughput, mut ray) = (Vec3::ZERO, Vec3::ONE, *ray);
-        let mut depth = 0;
+    /// The radiance along `ray` of a single path that chooses its branch by `choice`, `ray`
+    /// carrying `throughput` of the camera ray's after `depth` bounces.
+    pub fn path_from(
+        &self,
+        ray: &Ray,
+        throughput: Vec3,
+        depth: u32,
+        choice: RayChoice,
+        samples: &mut SampleStream<'_>,
+    ) -> Vec3 {
+        let (mut radiance, mut throughput, mut ray, mut depth) =
+            (Vec3::ZERO, throughput, *ray, depth);
         loop {
             let Some(hit) = self.world.geometry().intersect(&ray) else {
                 return radiance + throughput * self.world.background().radiance();
@@ -114,15 +133,11 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
             let Some(wo) = (-ray.direction).try_normalize() else {
                 return radiance;
             };
-            let (direction, weight) = match &self.world.materials()[hit.material as usize] {
-                GlassMaterial::Dielectric(glass) => {
-                    let xi = samples.next_1d();
-                    match glass.sample(&hit, -wo, choice, xi) {
-                        Some((direction, weight)) => (direction, Vec3::splat(weight)),
-                        None => return radiance,
-                    }
-                }
-                material => {
+            let material = &self.world.materials()[hit.material as usize];
+            let (direction, weight) = match material.follow(&hit, -wo, choice, samples) {
+                Surface::Onward(Some(onward)) => onward,
+                Surface::Onward(None) => return radiance,
+                Surface::Shaded => {
                     let hit = hit.oriented_towards(wo);
                     let local = material.emitted(&hit, wo)
                         + self.direct(material, &hit, wo, ray.time, samples);
@@ -166,24 +181,19 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
             return Vec3::ZERO;
         };
         let mut radiance = Vec3::ZERO;
-        let mut branches = [None, None];
-        match &self.world.materials()[hit.material as usize] {
-            GlassMaterial::Dielectric(glass) => {
-                let split = glass.split(&hit, -wo);
-                branches[0] = Some((split.reflected, Vec3::splat(split.reflectance)));
-                branches[1] = split
-                    .refracted
-                    .map(|t| (t, Vec3::splat(1.0 - split.reflectance)));
-            }
-            material => {
+        let material = &self.world.materials()[hit.material as usize];
+        let branches = match material.branches(&hit, -wo, samples) {
+            Surface::Onward(branches) => branches,
+            Surface::Shaded => {
                 let oriented = hit.oriented_towards(wo);
                 radiance += material.emitted(&oriented, wo)
                     + self.direct(material, &oriented, wo, ray.time, samples);
-                branches[0] = material
+                let scattered = material
                     .scatter(&oriented, wo, samples.rng())
                     .map(|scatter| (scatter.direction, scatter.weight));
+                [scattered, None]
             }
-        }
+        };
         if depth == self.world.max_depth() {
             return radiance;
         }
@@ -208,11 +218,11 @@ impl<'w, L: Light, G: RayQueries> GlassIntegrator<'w, L, G> {
     // ANCHOR_END: tree
 }
 
-impl<L: Light, G: RayQueries> Integrator for GlassIntegrator<'_, L, G> {
+impl<M: PathMaterial, L: Light, G: RayQueries> Integrator for GlassIntegrator<'_, M, L, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         match self.tracing {
             Tracing::Both => self.tree(ray, Vec3::ONE, 0, samples),
-            Tracing::Choose(choice) => self.path(ray, choice, samples),
+            Tracing::Choose(choice) => self.path_from(ray, Vec3::ONE, 0, choice, samples),
         }
     }
 }

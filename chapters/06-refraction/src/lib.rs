@@ -6,7 +6,8 @@
 //! that grows as `2^depth`; the lecture picks one at random instead and compensates for the
 //! choice ([`choice`]). Which side of the surface a ray arrives on decides the ratio of indices
 //! it sees ([`interface`]); a [`dielectric`] puts them together, and the [`integrator`] traces
-//! its rays among chapter 03's materials ([`material`]). Russian roulette ends paths without bias
+//! its rays among chapter 03's materials ([`material`]), asking each surface whether it is shaded or
+//! only sends the path on ([`surface`]). Russian roulette ends paths without bias
 //! ([`roulette`]). Scene files ([`scene_file`]) are chapter 05's with glass among the
 //! materials; chapter 05's renders serve them through a [`tracer`] of glass.
 //!
@@ -31,6 +32,7 @@ pub mod material_description;
 pub mod refraction;
 pub mod roulette;
 pub mod scene_file;
+pub mod surface;
 pub mod tracer;
 
 pub use chapter::Refraction;

@@ -7,7 +7,7 @@ use drt_common::integrator::Whitted;
 use drt_common::light::PointLight;
 
 use crate::integrator::{GlassIntegrator, Termination, Tracing};
-use crate::material::GlassMaterial;
+use crate::surface::PathMaterial;
 
 /// Traces glass as `tracing` says and ends paths by `termination`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -18,12 +18,15 @@ pub struct GlassTracer {
     pub termination: Termination,
 }
 
-impl Tracer<GlassMaterial> for GlassTracer {
-    type Integrator<'w, G: RayQueries + 'w> = GlassIntegrator<'w, PointLight, G>;
+impl<M: PathMaterial> Tracer<M> for GlassTracer {
+    type Integrator<'w, G: RayQueries + 'w>
+        = GlassIntegrator<'w, M, PointLight, G>
+    where
+        M: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<GlassMaterial, PointLight, G>,
+        world: &'w Whitted<M, PointLight, G>,
     ) -> Self::Integrator<'w, G> {
         GlassIntegrator::new(world, self.tracing, self.termination)
     }
