@@ -10,4 +10,5 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch04_depth_of_field::DepthOfField,
     &ch05_motion_blur::MotionBlur,
     &ch06_refraction::Refraction,
+    &ch07_fuzzy::Fuzzy,
 ];

@@ -33,6 +33,8 @@ enum Command {
     MotionBlur(ch05_motion_blur::Args),
     /// Chapter 06: reflection and refraction, with a random choice of ray.
     Refraction(ch06_refraction::Args),
+    /// Chapter 07: fuzzy reflection and refraction.
+    Fuzzy(ch07_fuzzy::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -66,6 +68,7 @@ fn main() -> std::process::ExitCode {
         Command::DepthOfField(args) => ch04_depth_of_field::run(args),
         Command::MotionBlur(args) => ch05_motion_blur::run(args),
         Command::Refraction(args) => ch06_refraction::run(args),
+        Command::Fuzzy(args) => ch07_fuzzy::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Render(args) => render::run(args),

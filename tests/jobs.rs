@@ -16,13 +16,14 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 6] = [
+const CHAPTERS: [&str; 7] = [
     "ch01-random",
     "ch02-sampling",
     "ch03-antialiasing",
     "ch04-depth-of-field",
     "ch05-motion-blur",
     "ch06-refraction",
+    "ch07-fuzzy",
 ];
 
 #[test]

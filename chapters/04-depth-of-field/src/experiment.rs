@@ -81,16 +81,6 @@ fn render_seed(plan: &Plan, dimensions: Dimensions, spp: u32, repetition: u64) -
     stream_rng(plan.seed, &[dimensions as u64, u64::from(spp), repetition]).next_u64()
 }
 
-/// The sum of squared differences of `image` from `reference`, over pixels and channels.
-fn squared_error(image: &LinearImage, reference: &LinearImage) -> f64 {
-    image
-        .pixels()
-        .iter()
-        .zip(reference.pixels())
-        .map(|(a, b)| f64::from((*a - *b).length_squared()) / 3.0)
-        .sum()
-}
-
 /// Measures every strategy at every spp of `plan`, stepping `progress` once per row.
 ///
 /// # Errors
@@ -118,7 +108,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
                     render_seed(plan, dimensions, spp, repetition),
                 )?;
                 seconds += start.elapsed().as_secs_f64();
-                squared += squared_error(&image, &reference);
+                squared += image.squared_error(&reference);
             }
             let count = plan.repetitions as f64;
             rows.push(Measurement {

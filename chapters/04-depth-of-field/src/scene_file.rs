@@ -120,16 +120,6 @@ pub fn default_dimensions(pattern: PatternName) -> Dimensions {
     }
 }
 
-/// The error of `table`'s key `key`.
-fn table_error(table: &str, key: &'static str, message: String) -> DescriptionError {
-    DescriptionError {
-        item: table.into(),
-        path: vec![table.into()],
-        key: Some(key),
-        message,
-    }
-}
-
 impl<D: BuildMaterial> SceneDescription<D> {
     /// Builds the scene; meshes are read from paths relative to `file`.
     ///
@@ -160,13 +150,13 @@ impl<D: BuildMaterial> SceneDescription<D> {
                 "the aperture radius {aperture:e} lies outside the supported range (at most \
                  {MAX_COORDINATE:e})"
             );
-            return Err(table_error("lens", "aperture", message));
+            return Err(DescriptionError::of_table_key("lens", "aperture", message));
         }
         let pinhole =
             chapter03::pinhole(&base.camera, base.resolution(&RenderOverrides::default()))
-                .map_err(|e| table_error("camera", "origin", e.to_string()))?;
+                .map_err(|e| DescriptionError::of_table_key("camera", "origin", e.to_string()))?;
         ThinLens::new(pinhole, aperture, lens_sampler)
-            .map_err(|e| table_error("lens", "aperture", e.to_string()))?;
+            .map_err(|e| DescriptionError::of_table_key("lens", "aperture", e.to_string()))?;
         let pattern = base
             .film
             .pattern
@@ -174,7 +164,7 @@ impl<D: BuildMaterial> SceneDescription<D> {
                 base.film.spp,
                 base.film.seed.unwrap_or(chapter03::DEFAULT_SEED),
             )
-            .map_err(|e| table_error("film", "spp", e.to_string()))?;
+            .map_err(|e| DescriptionError::of_table_key("film", "spp", e.to_string()))?;
         Sampler::new(pattern, dimensions).map_err(|e| {
             let table = if self.sampler.is_some() {
                 "sampler"
@@ -186,7 +176,7 @@ impl<D: BuildMaterial> SceneDescription<D> {
             } else {
                 "spp"
             };
-            table_error(table, key, e.to_string())
+            DescriptionError::of_table_key(table, key, e.to_string())
         })?;
         Ok(Scene04 {
             base,

@@ -137,27 +137,18 @@ pub struct Scene05<M = WhittedMaterial> {
     pub motion: Option<MovingWorld<M>>,
 }
 
-/// The error of `table`'s key `key`.
-fn table_error(table: &str, key: &'static str, message: String) -> DescriptionError {
-    DescriptionError {
-        item: table.into(),
-        path: vec![table.into()],
-        key: Some(key),
-        message,
-    }
-}
-
 /// The shutter of `description`, or an instant at 0.
 fn build_shutter(description: Option<&ShutterDescription>) -> Result<Shutter, DescriptionError> {
     let Some(s) = description else {
-        return Shutter::instant(0.0).map_err(|e| table_error("shutter", "open", e.to_string()));
+        return Shutter::instant(0.0)
+            .map_err(|e| DescriptionError::of_table_key("shutter", "open", e.to_string()));
     };
     Shutter::new(s.open, s.close).map_err(|e| {
         let key = match e {
             ShutterError::Time(_) if Shutter::instant(s.open).is_err() => "open",
             _ => "close",
         };
-        table_error("shutter", key, e.to_string())
+        DescriptionError::of_table_key("shutter", key, e.to_string())
     })
 }
 
@@ -186,7 +177,7 @@ fn check_image_samples<M>(base: &Scene04<M>, images: u32) -> Result<(), Descript
     sampler.map(|_| ()).map_err(|e| {
         let message =
             format!("each of the {images} strobed images takes {per_image} samples per pixel: {e}");
-        table_error("shutter", "images", message)
+        DescriptionError::of_table_key("shutter", "images", message)
     })
 }
 
@@ -257,7 +248,7 @@ where
         let images = self.shutter.as_ref().and_then(|s| s.images);
         if let Some(images) = images {
             check_images(images, self.film.spp)
-                .map_err(|message| table_error("shutter", "images", message))?;
+                .map_err(|message| DescriptionError::of_table_key("shutter", "images", message))?;
         }
         let materials = MaterialTable::build(&self.materials)?;
         let mut shapes = self.shapes;

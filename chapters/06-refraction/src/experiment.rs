@@ -12,7 +12,6 @@ use std::time::Instant;
 use ch03_antialiasing::scene_file::{RenderOverrides, render_world};
 use drt_common::cli::Progress;
 use drt_common::experiment::Measurement;
-use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
 use glam::UVec2;
 use rand_core::Rng;
@@ -132,13 +131,6 @@ pub fn rays_per_camera_ray(scene: &Scene06, plan: &Plan, spp: u32) -> anyhow::Re
     Ok(rays.load(Ordering::Relaxed) as f64 / camera_rays)
 }
 
-fn squared_error(image: &LinearImage, reference: &LinearImage) -> f64 {
-    let pairs = image.pixels().iter().zip(reference.pixels());
-    pairs
-        .map(|(a, b)| f64::from((*a - *b).length_squared()) / 3.0)
-        .sum()
-}
-
 /// Each strategy's rays per camera ray.
 pub type RayCounts = Vec<(Rays, f64)>;
 
@@ -169,7 +161,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurem
                 let start = Instant::now();
                 let image = render_scene(&scene, &overrides(plan, spp, seed), &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
-                squared += squared_error(&image, &reference);
+                squared += image.squared_error(&reference);
             }
             let count = plan.repetitions as f64;
             rows.push(Measurement {

@@ -90,6 +90,16 @@ impl LinearImage {
         &self.pixels
     }
 
+    /// The sum over pixels of the squared difference from `reference`, averaged over the three
+    /// channels: divided by the pixel count, the mean squared error of the image.
+    #[must_use]
+    pub fn squared_error(&self, reference: &Self) -> f64 {
+        let pairs = self.pixels.iter().zip(&reference.pixels);
+        pairs
+            .map(|(a, b)| f64::from((*a - *b).length_squared()) / 3.0)
+            .sum()
+    }
+
     fn index(&self, x: u32, y: u32) -> usize {
         assert!(
             x < self.width && y < self.height,

@@ -9,4 +9,4 @@ mod plot;
 pub use atomic::{OutputError, check_writable, write_atomically, write_text};
 pub use csv::CsvTable;
 pub use image::{LinearImage, linear_to_srgb};
-pub use plot::{LogLogPlot, ScatterPlot, Series};
+pub use plot::{LinePlot, LogLogPlot, ScatterPlot, Series};

@@ -1,4 +1,5 @@
-//! SVG plots with plotters: scatter plots of sample sets and log–log plots of error against time.
+//! SVG plots with plotters: scatter plots of sample sets, log–log plots of error against time, and
+//! line plots of a quantity against a parameter.
 
 use std::ops::Range;
 use std::path::Path;
@@ -25,6 +26,17 @@ pub struct ScatterPlot {
     panels: Vec<Series>,
     panel_size: u32,
     dot_radius: u32,
+}
+
+/// A line plot on linear axes over given ranges, for a quantity against a parameter.
+#[derive(Debug, Clone)]
+pub struct LinePlot {
+    title: String,
+    x_label: String,
+    y_label: String,
+    x_range: Range<f64>,
+    y_range: Range<f64>,
+    series: Vec<Series>,
 }
 
 /// A log–log line plot, for error against time or sample count.
@@ -196,27 +208,103 @@ impl LogLogPlot {
             .x_label_formatter(&|v| format!("{v:.0e}"))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()?;
-        for (i, s) in self.series.iter().enumerate() {
-            let color = Palette99::pick(i).to_rgba();
-            chart
-                .draw_series(LineSeries::new(
-                    s.points.iter().copied(),
-                    color.stroke_width(2),
-                ))?
-                .label(&s.name)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
-                });
-            chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        draw_lines(&mut chart, &self.series, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
+}
+
+impl LinePlot {
+    /// An empty plot with a title, axis labels and ranges.
+    #[must_use]
+    pub fn new(
+        title: &str,
+        (x_label, x_range): (&str, Range<f64>),
+        (y_label, y_range): (&str, Range<f64>),
+    ) -> Self {
+        Self {
+            title: title.to_owned(),
+            x_label: x_label.to_owned(),
+            y_label: y_label.to_owned(),
+            x_range,
+            y_range,
+            series: Vec::new(),
+        }
+    }
+
+    /// Adds a line.
+    #[must_use]
+    pub fn series(mut self, name: &str, points: Vec<(f64, f64)>) -> Self {
+        self.series.push(Series {
+            name: name.to_owned(),
+            points,
+        });
+        self
+    }
+
+    /// Writes the plot as SVG, atomically.
+    ///
+    /// # Errors
+    /// When plotting or writing fails.
+    pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (720, 480)).into_drawing_area();
+            self.draw(&root).map_err(|e| encode_error(path, e))?;
+            root.present().map_err(|e| encode_error(path, e))?;
+        }
+        write_text(path, &svg)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        root.fill(&WHITE)?;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(self.x_range.clone(), self.y_range.clone())?;
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .draw()?;
+        draw_lines(&mut chart, &self.series, SeriesLabelPosition::LowerLeft)
+    }
+}
+
+/// Draws each of `series` as a line with dots, in its own colour, and their legend at `legend`.
+fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    series: &[Series],
+    legend: SeriesLabelPosition,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (i, s) in series.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        chart
+            .draw_series(LineSeries::new(
+                s.points.iter().copied(),
+                color.stroke_width(2),
+            ))?
+            .label(&s.name)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 16, y)], color.stroke_width(2))
+            });
+        chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(legend)
+        .draw()?;
+    Ok(())
 }
 
 #[cfg(test)]
@@ -234,6 +322,16 @@ mod tests {
             .unwrap();
         let text = std::fs::read_to_string(&scatter).unwrap();
         assert!(text.starts_with("<svg") && text.contains("<circle"));
+        let line = dir.path().join("line.svg");
+        LinePlot::new("t", ("angle", 0.0..90.0), ("energy", 0.0..1.0))
+            .series("x", vec![(0.0, 1.0), (45.0, 0.9), (90.0, 0.5)])
+            .write_svg(&line)
+            .unwrap();
+        assert!(
+            std::fs::read_to_string(&line)
+                .unwrap()
+                .contains("<polyline")
+        );
         let loglog = dir.path().join("l.svg");
         LogLogPlot::new("t", "seconds", "RMSE")
             .series("x", vec![(1e-3, 0.1), (1e-2, 0.03), (0.0, 1.0)])

@@ -24,6 +24,17 @@ pub struct DescriptionError {
 }
 
 impl DescriptionError {
+    /// The error of the key `key` of the top-level table `table` (`[shutter] close`).
+    #[must_use]
+    pub fn of_table_key(table: &str, key: &'static str, message: String) -> Self {
+        Self {
+            item: table.into(),
+            path: vec![table.into()],
+            key: Some(key),
+            message,
+        }
+    }
+
     /// The error for item `item`, found at `path` in the file's tables.
     pub(super) fn new(item: String, path: Vec<String>, message: String) -> Self {
         Self {

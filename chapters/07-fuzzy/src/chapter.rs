@@ -1,0 +1,44 @@
+//! The chapter as the whole-workspace jobs (`drt gallery`, `drt report`) see it.
+
+use std::path::{Path, PathBuf};
+
+use drt_common::chapter::{Chapter, Experiment};
+use drt_common::cli::Progress;
+
+use crate::experiment::{self, Plan};
+use crate::gallery;
+
+/// Chapter 07, fuzzy reflection and refraction.
+pub struct Fuzzy;
+
+impl Chapter for Fuzzy {
+    fn crate_name(&self) -> &'static str {
+        "ch07-fuzzy"
+    }
+
+    fn title(&self) -> &'static str {
+        "Fuzzy reflection and refraction"
+    }
+
+    fn gallery_steps(&self) -> u64 {
+        gallery::FIGURES.len() as u64
+    }
+
+    fn gallery(&self, dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+        gallery::write_figures(dir, progress)
+    }
+
+    fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
+        let plan = Plan::default();
+        Ok(Experiment {
+            description: experiment::description(&plan),
+            measurements: experiment::measure(&plan, progress)?,
+            notes: format!(
+                "The white furnace of one fuzzy reflection (reflectance 1, radiance 1 from every \
+                 direction), {} draws per cell:\n\n{}",
+                experiment::FURNACE_DRAWS,
+                experiment::furnace_table()
+            ),
+        })
+    }
+}

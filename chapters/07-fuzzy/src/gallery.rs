@@ -1,0 +1,169 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `metals.png`: the shipped metal balls, fuzz 0, 0.1, 0.3 and 0.6 from left to right.
+//! - `frosted.png`: the shipped glass balls, fuzz 0, 0.05, 0.15 and 0.3.
+//! - `lecture-and-ggx.png`: the metal balls by the lecture's disc (left) and by GGX of the
+//!   matched roughness (right).
+//! - `grazing.png`: a fuzzy ball of reflectance 1 (g = 0.5) in a furnace of radiance 1, by the
+//!   lecture's rule (it darkens toward the rim, where half of the perturbed rays fall below the
+//!   surface), by resampling (white throughout) and by GGX (a little darker only at the rim).
+//! - `energy.svg`: the energy a fuzzy reflection keeps against the angle of incidence, the
+//!   lecture's rule in closed form and GGX measured, for three blur radii.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::gallery::side_by_side;
+use ch03_antialiasing::scene_file::RenderOverrides;
+use drt_common::cli::Progress;
+use drt_common::output::{LinePlot, LinearImage};
+use glam::UVec2;
+
+use crate::experiment::{FURNACE_DRAWS, FURNACE_FUZZ, METALS_SCENE, METALS_SCENE_PATH};
+use crate::furnace::{Model, kept_by_ignoring, measured_energy};
+use crate::scene_file::{Scene07, parse_scene, render_scene};
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 5] = [
+    "metals.png",
+    "frosted.png",
+    "lecture-and-ggx.png",
+    "grazing.png",
+    "energy.svg",
+];
+
+/// The shipped glass balls.
+pub const FROSTED_SCENE: &str = include_str!("../scenes/frosted.toml");
+
+/// Where they lie.
+pub const FROSTED_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/frosted.toml");
+
+/// A ball of reflectance 1 and fuzz 0.5 in a furnace of radiance 1; `MATERIAL` and `WRONG_SIDE`
+/// are replaced.
+const FURNACE_SCENE: &str = r#"
+[camera]
+origin = [0.0, 0.0, 4.0]
+focal = [0.0, 0.0, -4.0]
+up = [0.0, 1.0, 0.0]
+fov = 32.0
+
+[film]
+width = 160
+height = 160
+spp = 64
+pattern = "stratified"
+filter = "box"
+seed = 5
+
+[tracing]
+wrong_side = "WRONG_SIDE"
+
+[materials.ball]
+type = "MATERIAL"
+reflectance = [1.0, 1.0, 1.0]
+fuzz = 0.5
+
+[[shapes]]
+type = "sphere"
+centre = [0.0, 0.0, 0.0]
+radius = 1.0
+material = "ball"
+
+[background]
+radiance = [1.0, 1.0, 1.0]
+"#;
+
+fn render(scene: &Scene07, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(spp),
+        seed: None,
+        resolution: Some(size),
+        threads: None,
+    };
+    render_scene(scene, &overrides, &Progress::hidden())
+}
+
+/// The metal balls of the lecture's model turned into GGX metals of the matched roughness.
+#[must_use]
+pub fn metals_as_ggx() -> String {
+    METALS_SCENE.replace(
+        "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz",
+        "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz",
+    )
+}
+
+/// The furnace ball of `model`.
+///
+/// # Errors
+/// When the scene is refused (a bug here).
+pub fn furnace_scene(model: Model) -> anyhow::Result<Scene07> {
+    let (material, wrong_side) = match model {
+        Model::Ignore => ("mirror", "ignore"),
+        Model::Resample => ("mirror", "resample"),
+        Model::Ggx => ("microfacet", "ignore"),
+    };
+    let text = FURNACE_SCENE
+        .replace("MATERIAL", material)
+        .replace("WRONG_SIDE", wrong_side);
+    Ok(parse_scene(Path::new("furnace.toml"), &text)?)
+}
+
+/// Writes the energy plot to `path`.
+fn write_energy_plot(path: &Path) -> anyhow::Result<()> {
+    let angles: Vec<f32> = (0..=45).map(|k| k as f32 * 2.0).collect();
+    let mut plot = LinePlot::new(
+        "Energy kept by one fuzzy reflection of reflectance 1",
+        ("angle of incidence (degrees)", 0.0..90.0),
+        ("energy reflected", 0.4..1.02),
+    );
+    for g in FURNACE_FUZZ {
+        let closed: Vec<(f64, f64)> = angles
+            .iter()
+            .map(|&a| {
+                let kept = kept_by_ignoring(f64::from(g), f64::from(a.to_radians()));
+                (f64::from(a), kept)
+            })
+            .collect();
+        plot = plot.series(&format!("lecture, ignore, g = {g}"), closed);
+    }
+    for g in FURNACE_FUZZ {
+        let ggx: Vec<(f64, f64)> = angles
+            .iter()
+            .step_by(3)
+            .map(|&a| {
+                let (mean, _) = measured_energy(Model::Ggx, g, a.to_radians(), FURNACE_DRAWS, 7);
+                (f64::from(a), mean)
+            })
+            .collect();
+        plot = plot.series(&format!("GGX, matched to g = {g}"), ggx);
+    }
+    plot.write_svg(path)?;
+    Ok(())
+}
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a render is refused or a file cannot be written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    let wide = UVec2::new(480, 240);
+    let metals = parse_scene(Path::new(METALS_SCENE_PATH), METALS_SCENE)?;
+    let lecture = render(&metals, wide, 64)?;
+    lecture.write(&paths[0])?;
+    progress.step();
+    let frosted = parse_scene(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE)?;
+    render(&frosted, wide, 64)?.write(&paths[1])?;
+    progress.step();
+    let ggx = parse_scene(Path::new(METALS_SCENE_PATH), &metals_as_ggx())?;
+    side_by_side(&[lecture, render(&ggx, wide, 64)?], 4).write(&paths[2])?;
+    progress.step();
+    let mut balls = Vec::new();
+    for model in Model::ALL {
+        balls.push(render(&furnace_scene(model)?, UVec2::splat(160), 64)?);
+    }
+    side_by_side(&balls, 4).write(&paths[3])?;
+    progress.step();
+    write_energy_plot(&paths[4])?;
+    progress.step();
+    Ok(paths)
+}
