@@ -21,6 +21,7 @@ use crate::fuzzy_mirror::FuzzyMirror;
 use crate::microfacet::Ggx;
 use crate::rough_metal::RoughMetal;
 
+// ANCHOR: kept
 /// The fraction of the lecture's perturbed reflections kept at incidence `theta` (radians) with
 /// blur radius `g`: one minus the disc's segment beyond `cot θ / g`.
 #[must_use]
@@ -34,6 +35,7 @@ pub fn kept_by_ignoring(g: f64, theta: f64) -> f64 {
     }
     1.0 - (d.acos() - d * (1.0 - d * d).sqrt()) / std::f64::consts::PI
 }
+// ANCHOR_END: kept
 
 /// A surface model whose furnace is measured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

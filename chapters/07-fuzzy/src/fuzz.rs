@@ -54,6 +54,7 @@ pub enum WrongSide {
 /// with probability at most `2^-32`.
 pub const RESAMPLE_ATTEMPTS: u32 = 32;
 
+// ANCHOR: perturb_on_side
 /// The unit `ideal` direction perturbed within `fuzz`'s disc, if it leaves on its side of the
 /// surface of unit `normal` (toward the normal when `toward_normal`), handled as `wrong_side`
 /// says when it does not.
@@ -87,3 +88,4 @@ pub fn perturb_on_side(
         })
         .find(|&d| on_its_side(d, normal, toward_normal))
 }
+// ANCHOR_END: perturb_on_side

@@ -19,6 +19,7 @@ pub struct FuzzyMirror {
 }
 
 impl FuzzyMirror {
+    // ANCHOR: follow
     /// The ray a path follows from `hit` for a ray arriving along the unit `direction`, with
     /// its weight `R`: the mirror direction about the shading normal, perturbed. `None` when the
     /// perturbed ray is ignored, or when, as at chapter 03's mirror, the direction lies below the
@@ -36,4 +37,5 @@ impl FuzzyMirror {
             .filter(|d| d.dot(normal) > 0.0)
             .map(|d| (d, self.mirror.reflectance()))
     }
+    // ANCHOR_END: follow
 }
