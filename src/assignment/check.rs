@@ -5,6 +5,9 @@
 //! the tests compile and fail; (c) with each region alone stubbed, the tests compile and fail,
 //! so every region is covered by at least one test. Cargo builds into one target folder that
 //! every step and every run reuses, so a step recompiles the chapter's crates and nothing else.
+//! The copy's sources are newer than the workspace's, so a stubbed build left in that folder would
+//! look up to date to the workspace itself: each chapter's artifacts are cleaned from it when the
+//! chapter is done, and the workspace's next build compiles them again from its own sources.
 
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -123,7 +126,8 @@ fn check_chapter(
             stubbed_tests_fail(cargo, package, &step, why, log)?;
         }
     }
-    write_chapter(copy, chapter, Stubs::None)
+    write_chapter(copy, chapter, Stubs::None)?;
+    cargo.clean(package)
 }
 
 /// The step in which some regions are stubbed: the tests must compile, then fail; `passing`
@@ -195,6 +199,24 @@ impl Run {
 }
 
 impl Cargo {
+    /// `cargo clean -p <package>`: the package's artifacts, stubbed or not, leave the target
+    /// folder.
+    fn clean(&self, package: &str) -> anyhow::Result<()> {
+        let output = Command::new(&self.program)
+            .args(["clean", "--quiet", "-p", package])
+            .current_dir(&self.copy)
+            .env("CARGO_TARGET_DIR", &self.target_dir)
+            .output()
+            .with_context(|| format!("cannot run {}", self.program.to_string_lossy()))?;
+        if !output.status.success() {
+            bail!(
+                "cargo clean -p {package} failed: {}",
+                String::from_utf8_lossy(&output.stderr)
+            );
+        }
+        Ok(())
+    }
+
     /// `cargo test -p <package> --quiet`, building only with `no_run`; output captured.
     fn test(&self, package: &str, no_run: bool) -> anyhow::Result<Run> {
         let started = Instant::now();

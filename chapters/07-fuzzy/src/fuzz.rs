@@ -7,9 +7,13 @@ use glam::Vec3;
 
 use crate::perturbation::{on_its_side, perturb};
 
+/// The largest blur radius: its disc reaches 89.94° from the ideal direction, so a larger one
+/// blurs no more, and `r + g·ζ` stays far from overflowing.
+pub const MAX_FUZZ: f32 = 1000.0;
+
 /// Why a fuzzy surface cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("the fuzz g must be finite and non-negative, not {g}")]
+#[error("the fuzz g must be finite, non-negative and at most {MAX_FUZZ}, not {g}")]
 pub struct FuzzError {
     /// The radius given.
     pub g: f32,
@@ -23,9 +27,9 @@ impl Fuzz {
     /// The blur disc of radius `g`.
     ///
     /// # Errors
-    /// [`FuzzError`] for a radius that is negative, NaN or infinite.
+    /// [`FuzzError`] for a radius that is negative, NaN or above [`MAX_FUZZ`].
     pub fn new(g: f32) -> Result<Self, FuzzError> {
-        if g >= 0.0 && g.is_finite() {
+        if (0.0..=MAX_FUZZ).contains(&g) {
             Ok(Self(g))
         } else {
             Err(FuzzError { g })

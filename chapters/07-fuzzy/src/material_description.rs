@@ -5,7 +5,7 @@
 
 use ch06_refraction::dielectric::{Dielectric, FresnelModel};
 use ch06_refraction::material_description::GlassMaterialDescription;
-use drt_common::material::Mirror;
+use drt_common::material::{MaterialError, Mirror};
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
 use drt_common::scene::describe::{Colour, MaterialFields, MaterialKind};
 use drt_common::scene::{BuildMaterial, MaterialDescription, optional_by_name};
@@ -208,7 +208,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
                 fuzz,
                 wrong_side,
             } => FuzzyMaterial::FuzzyMirror(FuzzyMirror {
-                mirror: Mirror::new(reflectance.vec3()).map_err(|e| e.to_string())?,
+                mirror: mirror_of("mirror", reflectance)?,
                 fuzz: Fuzz::new(fuzz).map_err(|e| e.to_string())?,
                 wrong_side,
             }),
@@ -223,7 +223,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
                 wrong_side,
             }),
             Self::Microfacet { reflectance, fuzz } => {
-                let mirror = Mirror::new(reflectance.vec3()).map_err(|e| e.to_string())?;
+                let mirror = mirror_of("microfacet", reflectance)?;
                 let g = Fuzz::new(fuzz).map_err(|e| e.to_string())?.g();
                 match Ggx::matched_to_disc(g) {
                     Some(ggx) => FuzzyMaterial::RoughMetal(RoughMetal { mirror, ggx }),
@@ -233,6 +233,25 @@ impl BuildMaterial for FuzzyMaterialDescription {
         };
         Ok(built)
     }
+}
+
+/// The mirror of `reflectance`, refused in the words of a material of type `kind`.
+fn mirror_of(kind: &'static str, reflectance: Colour) -> Result<Mirror, String> {
+    Mirror::new(reflectance.vec3()).map_err(|e| {
+        let renamed = match e {
+            MaterialError::NotNonNegative { what, value, .. } => MaterialError::NotNonNegative {
+                material: kind,
+                what,
+                value,
+            },
+            MaterialError::AboveOne { what, value, .. } => MaterialError::AboveOne {
+                material: kind,
+                what,
+                value,
+            },
+        };
+        renamed.to_string()
+    })
 }
 
 /// A microfacet metal of no roughness: chapter 03's mirror.

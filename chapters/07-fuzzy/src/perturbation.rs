@@ -11,7 +11,7 @@ use glam::{Vec2, Vec3};
 
 // ANCHOR: perturb
 /// The direction `ideal` (any non-zero length; only its direction matters) perturbed within the
-/// blur disc of radius `g ≥ 0` by the disc sample `xi ∈ [0, 1)²`, of unit length; with `g = 0`,
+/// blur disc of radius `0 ≤ g ≤` [`MAX_FUZZ`](crate::fuzz::MAX_FUZZ) by the disc sample `xi ∈ [0, 1)²`, of unit length; with `g = 0`,
 /// `ideal` itself, bit for bit (the perfect mirror and glass of chapter 06).
 #[must_use]
 pub fn perturb(ideal: Vec3, g: f32, xi: Vec2) -> Vec3 {
