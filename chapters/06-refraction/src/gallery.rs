@@ -3,12 +3,14 @@
 //! - `glass.png`: the shipped glass scene — a glass ball, and one with an air bubble inside, over
 //!   a checkered floor.
 //! - `strategies.png`: its left ball magnified, traced with both rays (the tree), one ray by
-//!   `ξ < ½` and one by the Fresnel reflectance, each at the samples per pixel that make their
-//!   ray counts about equal (the tree's camera rays are few but each costs many rays).
+//!   `ξ < ½` and one by the Fresnel reflectance, at equal time: each at the samples per pixel
+//!   that its time per sample, measured in the same run, allows out of one budget (the tree's
+//!   camera rays are few but each costs many rays).
 //! - `depth-cap.png`: the Fresnel choice with a depth cap of 2 (paths that need more bounces come
 //!   back black: the balls darken) beside Russian roulette.
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use ch03_antialiasing::gallery::{magnified_crop, side_by_side};
 use ch03_antialiasing::scene_file::RenderOverrides;
@@ -16,7 +18,7 @@ use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
-use crate::experiment::{GLASS_SCENE, GLASS_SCENE_PATH, Plan, rays_per_camera_ray, scene_with};
+use crate::experiment::{GLASS_SCENE, GLASS_SCENE_PATH, scene_with};
 use crate::scene_file::{Rays, Scene06, parse_scene, render_scene};
 
 /// The file names of the figures, in the order they are written.
@@ -41,6 +43,18 @@ fn square_at_most(n: f64) -> u32 {
     side.max(1).pow(2)
 }
 
+/// The seconds per camera sample of `scene` at the panel's size: the best of two renders at 4
+/// samples per pixel, the least disturbed by whatever else the machine does.
+fn seconds_per_sample(scene: &Scene06) -> anyhow::Result<f64> {
+    let mut best = f64::INFINITY;
+    for _ in 0..2 {
+        let start = Instant::now();
+        render(scene, 4)?;
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    Ok(best / f64::from(PANEL.x * PANEL.y * 4))
+}
+
 /// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
 ///
 /// # Errors
@@ -50,21 +64,18 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let scene = parse_scene(Path::new(GLASS_SCENE_PATH), GLASS_SCENE)?;
     render(&scene, 64)?.write(&paths[0])?;
     progress.step();
-    // Equal rays: each strategy gets the samples per pixel its rays per camera ray allow out of
-    // a budget of 64 rays per pixel of the cheapest.
-    let plan = Plan {
-        size: PANEL,
-        ..Plan::default()
-    };
+    // Equal time: each strategy gets the samples per pixel its time per sample allows out of
+    // the time of 64 samples per pixel of the cheapest.
     let mut panels = Vec::new();
     let mut costs = Vec::new();
     for rays in [Rays::Both, Rays::Half, Rays::Fresnel] {
         let scene = scene_with(rays)?;
-        costs.push((scene.clone(), rays_per_camera_ray(&scene, &plan, 1)?));
+        let cost = seconds_per_sample(&scene)?;
+        costs.push((scene, cost));
     }
     let cheapest = costs.iter().map(|(_, c)| *c).fold(f64::INFINITY, f64::min);
     for (scene, cost) in &costs {
-        let spp = square_at_most(16.0 * cheapest / cost);
+        let spp = square_at_most(64.0 * cheapest / cost);
         let image = render(scene, spp)?;
         panels.push(magnified_crop(&image, UVec2::new(36, 68), 64, 2));
     }

@@ -421,7 +421,11 @@ const BAD: &[Bad] = &[
         from: "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "type = \"microfacet\"\nreflectance = [1.2, 0.5, 0.5]\nfuzz = 0.6",
         at: "[materials.rough]",
-        says: &["materials.rough", "microfacet: reflectance", "must not exceed 1"],
+        says: &[
+            "materials.rough",
+            "microfacet: reflectance",
+            "must not exceed 1",
+        ],
     },
     Bad {
         scene: "metals.toml",
