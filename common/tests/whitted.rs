@@ -352,6 +352,10 @@ impl Material for GlowingHalfMirror {
         Vec3::ONE
     }
 
+    fn gathers_light(&self) -> bool {
+        false
+    }
+
     fn brdf(&self, _hit: &Hit, _wo: Vec3, _wi: Vec3) -> Vec3 {
         Vec3::ZERO
     }
@@ -437,15 +441,19 @@ fn a_point_light_gives_the_inverse_square_and_draws_no_random_numbers() {
     let light = point_light(Vec3::new(1.0, 2.0, 2.0));
     let mut rng = stream_rng(SEED, &[11]);
     let before = rng.clone();
+    let mut samples = SampleStream::independent(&mut rng);
     let sample = light
-        .sample_incident(Vec3::ZERO, &mut rng)
+        .sample_incident(Vec3::ZERO, &mut samples)
         .expect("a sample");
-    assert_eq!(rng, before, "the point light drew random numbers");
+    assert_eq!(samples.dimension(), 1, "the point light drew a dimension");
+    assert_eq!(light.sample_count(), 1);
     assert_eq!(sample.point, light.position());
     assert!((sample.direction - Vec3::new(1.0, 2.0, 2.0) / 3.0).length() < F32_TOLERANCE);
     assert!(relative_error(sample.radiance, INTENSITY / 9.0) < F32_TOLERANCE);
     assert_eq!(sample.pdf, 1.0);
-    assert_eq!(light.sample_incident(light.position(), &mut rng), None);
+    assert_eq!(light.sample_incident(light.position(), &mut samples), None);
+    drop(samples);
+    assert_eq!(rng, before, "the point light drew random numbers");
 }
 
 /// A hit on the plane `y = 0` seen from above, with `shading_normal` as given.
@@ -653,9 +661,13 @@ fn a_light_behind_either_normal_sends_nothing() {
 struct OneOfTwo([PointLight; 2]);
 
 impl Light for OneOfTwo {
-    fn sample_incident(&self, point: Vec3, rng: &mut StreamRng) -> Option<LightSample> {
-        let light = &self.0[usize::from(rng.unit_f32() >= 0.5)];
-        let sample = light.sample_incident(point, rng)?;
+    fn sample_count(&self) -> u32 {
+        1
+    }
+
+    fn sample_incident(&self, point: Vec3, samples: &mut SampleStream<'_>) -> Option<LightSample> {
+        let light = &self.0[usize::from(samples.next_1d() >= 0.5)];
+        let sample = light.sample_incident(point, samples)?;
         Some(LightSample { pdf: 0.5, ..sample })
     }
 }
@@ -688,4 +700,80 @@ fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
             "{radiance} at {target}"
         );
     }
+}
+
+/// A light of `count` samples per shading point whose `k`-th sample, drawn from the sample's
+/// next dimension ξ, brings radiance ξ from straight above; it counts the samples it is asked for.
+struct CountingLight {
+    count: u32,
+    asked: std::sync::atomic::AtomicU32,
+}
+
+impl Light for CountingLight {
+    fn sample_count(&self) -> u32 {
+        self.count
+    }
+
+    fn sample_incident(&self, point: Vec3, samples: &mut SampleStream<'_>) -> Option<LightSample> {
+        self.asked
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let xi = samples.next_1d();
+        Some(LightSample {
+            point: point + Vec3::Y * LIGHT_HEIGHT,
+            direction: Vec3::Y,
+            radiance: Vec3::splat(xi),
+            pdf: 1.0,
+        })
+    }
+}
+
+#[test]
+fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
+    let light = CountingLight {
+        count: 4,
+        asked: 0.into(),
+    };
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    let diffuse = Whitted::new(
+        builder.build(),
+        vec![lambertian(Vec3::ONE)],
+        vec![light],
+        Background::BLACK,
+        0,
+    )
+    .expect("a scene");
+    let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.1, -1.0, 0.0));
+    let mut rng = stream_rng(SEED, &[13]);
+    let mut expected_rng = rng.clone();
+    let radiance = diffuse.radiance(&ray, &mut SampleStream::independent(&mut rng));
+    let xis: Vec<f32> = (0..4).map(|_| expected_rng.unit_f32()).collect();
+    let mean = xis.iter().sum::<f32>() / 4.0;
+    assert!(
+        (radiance.x - FRAC_1_PI * mean).abs() < F32_TOLERANCE,
+        "{radiance} against the mean of {xis:?}"
+    );
+    let asked = |scene: &Whitted<WhittedMaterial, CountingLight>| {
+        scene.lights()[0]
+            .asked
+            .load(std::sync::atomic::Ordering::Relaxed)
+    };
+    assert_eq!(asked(&diffuse), 4);
+    // A mirror over the same plane: the light is never asked, at the mirror or anywhere.
+    let mut builder = GeometryBuilder::new();
+    builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
+    let mirror = Whitted::new(
+        builder.build(),
+        vec![Mirror::new(Vec3::ONE).expect("a mirror").into()],
+        vec![CountingLight {
+            count: 4,
+            asked: 0.into(),
+        }],
+        Background::BLACK,
+        3,
+    )
+    .expect("a scene");
+    let mut rng = stream_rng(SEED, &[14]);
+    let _ = mirror.radiance(&ray, &mut SampleStream::independent(&mut rng));
+    assert_eq!(asked(&mirror), 0, "a mirror drew light samples");
 }

@@ -27,6 +27,13 @@ impl Material for GlassMaterial {
         }
     }
 
+    fn gathers_light(&self) -> bool {
+        match self {
+            Self::Whitted(m) => m.gathers_light(),
+            Self::Dielectric(_) => false,
+        }
+    }
+
     fn brdf(&self, hit: &Hit, wo: Vec3, wi: Vec3) -> Vec3 {
         match self {
             Self::Whitted(m) => m.brdf(hit, wo, wi),

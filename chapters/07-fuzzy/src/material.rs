@@ -37,6 +37,13 @@ impl Material for FuzzyMaterial {
         }
     }
 
+    fn gathers_light(&self) -> bool {
+        match self {
+            Self::Smooth(m) => m.gathers_light(),
+            _ => false,
+        }
+    }
+
     fn brdf(&self, hit: &Hit, wo: Vec3, wi: Vec3) -> Vec3 {
         match self {
             Self::Smooth(m) => m.brdf(hit, wo, wi),

@@ -16,7 +16,7 @@ pub use point::PointLight;
 
 use glam::Vec3;
 
-use crate::rng::StreamRng;
+use crate::sampler::SampleStream;
 
 /// The light one sample of a light brings to a surface point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,10 +35,15 @@ pub struct LightSample {
 
 /// A light that can be sampled from a surface point.
 pub trait Light: Sync {
-    /// One sample of the light reaching `point`, drawing random numbers from `rng` alone (a
-    /// point light draws none); visibility is not tested.
+    /// How many samples, each with its shadow ray, the light takes per shading point; their
+    /// mean is its estimate. 1 for a point light, whose one direction needs no more.
+    fn sample_count(&self) -> u32;
+
+    /// One sample of the light reaching `point`, drawing what it needs from the sample's next
+    /// dimensions (a point light draws none, so a scene of point lights draws exactly what it
+    /// drew before lights could be sampled); visibility is not tested.
     ///
     /// `None` when the light sends nothing to `point` (it is at the point itself, or its
     /// sample has zero density); a returned sample has a positive, finite `pdf`.
-    fn sample_incident(&self, point: Vec3, rng: &mut StreamRng) -> Option<LightSample>;
+    fn sample_incident(&self, point: Vec3, samples: &mut SampleStream<'_>) -> Option<LightSample>;
 }

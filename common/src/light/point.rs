@@ -4,7 +4,7 @@ use glam::Vec3;
 
 use super::error::{LightError, non_negative};
 use super::{Light, LightSample};
-use crate::rng::StreamRng;
+use crate::sampler::SampleStream;
 
 /// A point light at `position` of radiant intensity `I` in every direction.
 ///
@@ -48,9 +48,13 @@ impl PointLight {
 }
 
 impl Light for PointLight {
+    fn sample_count(&self) -> u32 {
+        1
+    }
+
     /// The single direction toward the light with `radiance = I / r²` and `pdf = 1`; `None`
     /// when `point` is the light's position (`r² = 0`) or so close that `I / r²` overflows.
-    fn sample_incident(&self, point: Vec3, _rng: &mut StreamRng) -> Option<LightSample> {
+    fn sample_incident(&self, point: Vec3, _samples: &mut SampleStream<'_>) -> Option<LightSample> {
         let to_light = self.position - point;
         let distance_squared = to_light.length_squared();
         let radiance = self.intensity / distance_squared;

@@ -38,6 +38,10 @@ impl Material for Emissive {
         self.radiance
     }
 
+    fn gathers_light(&self) -> bool {
+        false
+    }
+
     fn brdf(&self, _hit: &Hit, _wo: Vec3, _wi: Vec3) -> Vec3 {
         Vec3::ZERO
     }

@@ -40,6 +40,10 @@ impl Material for Lambertian {
         Vec3::ZERO
     }
 
+    fn gathers_light(&self) -> bool {
+        true
+    }
+
     fn brdf(&self, _hit: &Hit, _wo: Vec3, _wi: Vec3) -> Vec3 {
         self.albedo * FRAC_1_PI
     }

@@ -47,6 +47,10 @@ impl Material for Mirror {
         Vec3::ZERO
     }
 
+    fn gathers_light(&self) -> bool {
+        false
+    }
+
     fn brdf(&self, _hit: &Hit, _wo: Vec3, _wi: Vec3) -> Vec3 {
         Vec3::ZERO
     }

@@ -44,6 +44,11 @@ pub trait Material: Sync {
     /// The radiance `L_e` the surface emits toward `wo`.
     fn emitted(&self, hit: &Hit, wo: Vec3) -> Vec3;
 
+    /// Whether light samples can reach the surface: whether its BRDF is anywhere non-zero. An
+    /// integrator draws no light sample where it is not (an emitter, a perfect mirror), which a
+    /// light that must be sampled (an area light) would otherwise draw and throw away.
+    fn gathers_light(&self) -> bool;
+
     /// The BRDF `f_r(wi → wo)` for a light sample arriving from the unit direction `wi`, which
     /// the caller guarantees lies on the viewer's side of the surface.
     ///

@@ -31,6 +31,11 @@ impl Material for WhittedMaterial {
     }
 
     #[inline]
+    fn gathers_light(&self) -> bool {
+        matches!(self, Self::Lambertian(_))
+    }
+
+    #[inline]
     fn brdf(&self, hit: &Hit, wo: Vec3, wi: Vec3) -> Vec3 {
         match self {
             Self::Emissive(m) => m.brdf(hit, wo, wi),
