@@ -452,7 +452,6 @@ fn a_point_light_gives_the_inverse_square_and_draws_no_random_numbers() {
     assert!(relative_error(sample.radiance, INTENSITY / 9.0) < F32_TOLERANCE);
     assert_eq!(sample.pdf, 1.0);
     assert_eq!(light.sample_incident(light.position(), &mut samples), None);
-    drop(samples);
     assert_eq!(rng, before, "the point light drew random numbers");
 }
 
