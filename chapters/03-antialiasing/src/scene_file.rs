@@ -13,7 +13,7 @@ use std::path::Path;
 use drt_common::camera::Camera;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
-use drt_common::light::PointLight;
+use drt_common::light::{Light, PointLight};
 use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
@@ -119,13 +119,13 @@ pub struct SceneDescription<D = MaterialDescription> {
 /// A loaded scene: its camera and film as described, and the world of materials `M` built and
 /// ready to trace.
 #[derive(Debug, Clone)]
-pub struct Scene03<M = WhittedMaterial> {
+pub struct Scene03<M = WhittedMaterial, L = PointLight> {
     /// The camera.
     pub camera: CameraDescription,
     /// The film.
     pub film: FilmDescription,
     /// The shapes, materials, lights and background under the Whitted integrator.
-    pub world: Whitted<M, PointLight>,
+    pub world: Whitted<M, L>,
 }
 
 /// The error of the `film`'s key `key`.
@@ -240,7 +240,17 @@ pub fn load_scene(path: &Path) -> anyhow::Result<Scene03> {
     Ok(parse_scene(path, &text)?)
 }
 
-impl<M> Scene03<M> {
+impl<M, L> Scene03<M, L> {
+    /// The same scene lit by `lights` instead (a later chapter's own).
+    #[must_use]
+    pub fn with_lights<K>(self, lights: Vec<K>) -> Scene03<M, K> {
+        Scene03 {
+            camera: self.camera,
+            film: self.film,
+            world: self.world.with_lights(lights),
+        }
+    }
+
     /// The image size after `overrides`.
     #[must_use]
     pub fn resolution(&self, overrides: &RenderOverrides) -> UVec2 {
@@ -272,8 +282,8 @@ pub fn render_scene(
 /// # Errors
 /// As [`render_scene`], and when `camera` or the sampler refuses (stratified dimensions need a
 /// square count).
-pub fn render_through<C: Camera, M: Material>(
-    scene: &Scene03<M>,
+pub fn render_through<C: Camera, M: Material, L: Light>(
+    scene: &Scene03<M, L>,
     overrides: &RenderOverrides,
     dimensions: Dimensions,
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
@@ -287,8 +297,8 @@ pub fn render_through<C: Camera, M: Material>(
 ///
 /// # Errors
 /// As [`render_through`].
-pub fn render_world<C: Camera, M>(
-    scene: &Scene03<M>,
+pub fn render_world<C: Camera, M, L>(
+    scene: &Scene03<M, L>,
     overrides: &RenderOverrides,
     dimensions: Dimensions,
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,

@@ -17,6 +17,7 @@ use ch03_antialiasing::scene_file::{
     Scene03, render_through,
 };
 use drt_common::cli::{Progress, SceneFormat};
+use drt_common::light::{Light, PointLight};
 use drt_common::limits::MAX_COORDINATE;
 use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
@@ -89,9 +90,9 @@ pub struct SceneDescription<D = MaterialDescription> {
 
 /// A loaded scene: chapter 03's, of materials `M`, and the lens and sampler in front of its film.
 #[derive(Debug, Clone)]
-pub struct Scene04<M = WhittedMaterial> {
+pub struct Scene04<M = WhittedMaterial, L = PointLight> {
     /// The camera, film and world, as chapter 03 builds them.
-    pub base: Scene03<M>,
+    pub base: Scene03<M, L>,
     /// The aperture radius.
     pub aperture: f32,
     /// The disc map of the lens point.
@@ -100,7 +101,18 @@ pub struct Scene04<M = WhittedMaterial> {
     pub dimensions: Dimensions,
 }
 
-impl<M> Scene04<M> {
+impl<M, L> Scene04<M, L> {
+    /// The same scene lit by `lights` instead (a later chapter's own).
+    #[must_use]
+    pub fn with_lights<K>(self, lights: Vec<K>) -> Scene04<M, K> {
+        Scene04 {
+            base: self.base.with_lights(lights),
+            aperture: self.aperture,
+            lens_sampler: self.lens_sampler,
+            dimensions: self.dimensions,
+        }
+    }
+
     /// The scene's thin lens over `pinhole` (the scene's camera at the size rendered).
     ///
     /// # Errors
@@ -211,8 +223,8 @@ pub fn load_scene(path: &Path) -> anyhow::Result<Scene04> {
 /// # Errors
 /// As chapter 03's `render_scene`, and when stratified dimensions meet a count that is not a
 /// square.
-pub fn render_scene<M: Material>(
-    scene: &Scene04<M>,
+pub fn render_scene<M: Material, L: Light>(
+    scene: &Scene04<M, L>,
     overrides: &RenderOverrides,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {

@@ -26,7 +26,7 @@ use ch04_depth_of_field::scene_file::{
 use drt_common::accel::{BvhLayout, GeometryBuilder};
 use drt_common::cli::{Progress, SceneFormat};
 use drt_common::integrator::Whitted;
-use drt_common::light::PointLight;
+use drt_common::light::{Light, PointLight};
 use drt_common::limits::check_coordinates;
 use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
@@ -122,19 +122,19 @@ pub struct SceneDescription<D = MaterialDescription> {
 
 /// The world of a scene whose shapes move: chapter 03's materials and lights over the static
 /// geometry and the moving shapes' swept tree.
-pub type MovingWorld<M = WhittedMaterial> = Whitted<M, PointLight, SweptGeometry>;
+pub type MovingWorld<M = WhittedMaterial, L = PointLight> = Whitted<M, L, SweptGeometry>;
 
 /// A loaded scene: chapter 04's, its shutter, and the moving world when something moves.
 #[derive(Debug, Clone)]
-pub struct Scene05<M = WhittedMaterial> {
+pub struct Scene05<M = WhittedMaterial, L = PointLight> {
     /// The camera, lens, film and static world, as chapter 04 builds them.
-    pub base: Scene04<M>,
+    pub base: Scene04<M, L>,
     /// The shutter interval.
     pub shutter: Shutter,
     /// The number of strobed images, or `None` for a time per ray.
     pub images: Option<u32>,
     /// The world with its moving shapes, or `None` for a static scene.
-    pub motion: Option<MovingWorld<M>>,
+    pub motion: Option<MovingWorld<M, L>>,
 }
 
 /// The shutter of `description`, or an instant at 0.
@@ -165,7 +165,7 @@ fn check_images(images: u32, spp: u32) -> Result<(), String> {
 
 /// Checks that the pattern and the sampler of `base` accept the `spp/images` samples per pixel
 /// of each strobed image.
-fn check_image_samples<M>(base: &Scene04<M>, images: u32) -> Result<(), DescriptionError> {
+fn check_image_samples<M, L>(base: &Scene04<M, L>, images: u32) -> Result<(), DescriptionError> {
     let film = &base.base.film;
     let per_image = film.spp / images;
     let seed = film.seed.unwrap_or(DEFAULT_SEED);
@@ -337,8 +337,8 @@ pub fn render_scene(
 ///
 /// # Errors
 /// As [`render_scene`].
-pub fn render_scene_with<M: Material + Clone, T: Tracer<M>>(
-    scene: &Scene05<M>,
+pub fn render_scene_with<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
+    scene: &Scene05<M, L>,
     tracer: &T,
     overrides: &RenderOverrides,
     progress: &Progress,

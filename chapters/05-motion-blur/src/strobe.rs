@@ -10,6 +10,7 @@
 use ch03_antialiasing::scene_file::{DEFAULT_SEED, RenderOverrides, render_world};
 use drt_common::accel::BvhLayout;
 use drt_common::cli::Progress;
+use drt_common::light::Light;
 use drt_common::material::Material;
 use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
@@ -55,9 +56,9 @@ pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
 ///
 /// # Errors
 /// As a render of chapter 04's.
-pub fn render_strobed<M: Material + Clone, T: Tracer<M>>(
-    scene: &Scene05<M>,
-    world: &MovingWorld<M>,
+pub fn render_strobed<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
+    scene: &Scene05<M, L>,
+    world: &MovingWorld<M, L>,
     tracer: &T,
     images: u32,
     overrides: &RenderOverrides,

@@ -8,22 +8,23 @@
 
 use drt_common::accel::RayQueries;
 use drt_common::integrator::Whitted;
-use drt_common::light::PointLight;
+use drt_common::light::{Light, PointLight};
 use drt_common::material::Material;
 use drt_common::render::Integrator;
 
-/// Turns a Whitted world of materials `M` into the integrator that renders it.
-pub trait Tracer<M>: Sync {
+/// Turns a Whitted world of materials `M` and lights `L` into the integrator that renders it.
+pub trait Tracer<M, L = PointLight>: Sync {
     /// The integrator over a world whose shapes are `G`.
     type Integrator<'w, G: RayQueries + 'w>: Integrator
     where
         Self: 'w,
-        M: 'w;
+        M: 'w,
+        L: 'w;
 
     /// The integrator that renders `world`.
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, PointLight, G>,
+        world: &'w Whitted<M, L, G>,
     ) -> Self::Integrator<'w, G>;
 }
 
@@ -31,15 +32,16 @@ pub trait Tracer<M>: Sync {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct WhittedTracer;
 
-impl<M: Material> Tracer<M> for WhittedTracer {
+impl<M: Material, L: Light> Tracer<M, L> for WhittedTracer {
     type Integrator<'w, G: RayQueries + 'w>
-        = &'w Whitted<M, PointLight, G>
+        = &'w Whitted<M, L, G>
     where
-        M: 'w;
+        M: 'w,
+        L: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, PointLight, G>,
+        world: &'w Whitted<M, L, G>,
     ) -> Self::Integrator<'w, G> {
         world
     }

@@ -4,7 +4,7 @@
 use ch05_motion_blur::tracer::Tracer;
 use drt_common::accel::RayQueries;
 use drt_common::integrator::Whitted;
-use drt_common::light::PointLight;
+use drt_common::light::Light;
 
 use crate::integrator::{GlassIntegrator, Termination, Tracing};
 use crate::surface::PathMaterial;
@@ -18,15 +18,16 @@ pub struct GlassTracer {
     pub termination: Termination,
 }
 
-impl<M: PathMaterial> Tracer<M> for GlassTracer {
+impl<M: PathMaterial, L: Light> Tracer<M, L> for GlassTracer {
     type Integrator<'w, G: RayQueries + 'w>
-        = GlassIntegrator<'w, M, PointLight, G>
+        = GlassIntegrator<'w, M, L, G>
     where
-        M: 'w;
+        M: 'w,
+        L: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, PointLight, G>,
+        world: &'w Whitted<M, L, G>,
     ) -> Self::Integrator<'w, G> {
         GlassIntegrator::new(world, self.tracing, self.termination)
     }

@@ -6,7 +6,7 @@ use ch06_refraction::integrator::{GlassIntegrator, Tracing};
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::accel::RayQueries;
 use drt_common::integrator::Whitted;
-use drt_common::light::PointLight;
+use drt_common::light::Light;
 
 use crate::integrator::FuzzyIntegrator;
 use crate::material::FuzzyMaterial;
@@ -21,12 +21,15 @@ pub struct FuzzyTracer {
     pub perturbations: u32,
 }
 
-impl Tracer<FuzzyMaterial> for FuzzyTracer {
-    type Integrator<'w, G: RayQueries + 'w> = FuzzyIntegrator<'w, PointLight, G>;
+impl<L: Light> Tracer<FuzzyMaterial, L> for FuzzyTracer {
+    type Integrator<'w, G: RayQueries + 'w>
+        = FuzzyIntegrator<'w, L, G>
+    where
+        L: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<FuzzyMaterial, PointLight, G>,
+        world: &'w Whitted<FuzzyMaterial, L, G>,
     ) -> Self::Integrator<'w, G> {
         let glass = GlassIntegrator::new(world, self.glass.tracing, self.glass.termination);
         match self.glass.tracing {

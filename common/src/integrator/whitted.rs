@@ -96,6 +96,19 @@ impl<M, L, G: RayQueries> Whitted<M, L, G> {
         )
     }
 
+    /// The same shapes, materials, background and depth, lit by `lights` instead (a chapter's
+    /// own lights, areas say).
+    #[must_use]
+    pub fn with_lights<K>(self, lights: Vec<K>) -> Whitted<M, K, G> {
+        Whitted {
+            geometry: self.geometry,
+            materials: self.materials,
+            lights,
+            background: self.background,
+            max_depth: self.max_depth,
+        }
+    }
+
     /// The scene's shapes.
     #[must_use]
     pub fn geometry(&self) -> &G {
