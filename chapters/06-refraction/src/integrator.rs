@@ -138,9 +138,9 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
                 Surface::Onward(Some(onward)) => onward,
                 Surface::Onward(None) => return radiance,
                 Surface::Shaded => {
+                    let emitted = material.emitted(&hit, wo);
                     let hit = hit.oriented_towards(wo);
-                    let local = material.emitted(&hit, wo)
-                        + self.direct(material, &hit, wo, ray.time, samples);
+                    let local = emitted + self.direct(material, &hit, wo, ray.time, samples);
                     radiance += throughput * local;
                     match material.scatter(&hit, wo, samples.rng()) {
                         Some(scatter) => (scatter.direction, scatter.weight),
@@ -186,7 +186,7 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
             Surface::Onward(branches) => branches,
             Surface::Shaded => {
                 let oriented = hit.oriented_towards(wo);
-                radiance += material.emitted(&oriented, wo)
+                radiance += material.emitted(&hit, wo)
                     + self.direct(material, &oriented, wo, ray.time, samples);
                 let scattered = material
                     .scatter(&oriented, wo, samples.rng())

@@ -154,9 +154,10 @@ impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
             let Some(wo) = (-ray.direction).try_normalize() else {
                 return radiance;
             };
-            let hit = hit.oriented_towards(wo);
             let material = &self.materials[hit.material as usize];
-            let local = material.emitted(&hit, wo)
+            let emitted = material.emitted(&hit, wo);
+            let hit = hit.oriented_towards(wo);
+            let local = emitted
                 + direct_light(
                     &self.geometry,
                     &self.lights,

@@ -37,11 +37,13 @@ pub struct Scatter {
 
 /// A surface's response to light.
 ///
-/// Every method receives the hit *oriented toward the viewer* (both normals on the side of `wo`,
-/// see [`Hit::oriented_towards`]) and `wo`, the unit direction from the surface back along the
-/// incoming ray. Results are finite and non-negative.
+/// Every method but [`emitted`](Self::emitted) receives the hit *oriented toward the viewer*
+/// (both normals on the side of `wo`, see [`Hit::oriented_towards`]) and `wo`, the unit
+/// direction from the surface back along the incoming ray. Results are finite and non-negative.
 pub trait Material: Sync {
-    /// The radiance `L_e` the surface emits toward `wo`.
+    /// The radiance `L_e` the surface emits toward `wo`, for the hit as the ray found it: its
+    /// geometric normal the shape's own, so that an emitter that shines from one face only can
+    /// tell which face `wo` sees.
     fn emitted(&self, hit: &Hit, wo: Vec3) -> Vec3;
 
     /// Whether light samples can reach the surface: whether its BRDF is anywhere non-zero. An
