@@ -11,4 +11,5 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch05_motion_blur::MotionBlur,
     &ch06_refraction::Refraction,
     &ch07_fuzzy::Fuzzy,
+    &ch08_area_lights::AreaLights,
 ];

@@ -35,6 +35,8 @@ enum Command {
     Refraction(ch06_refraction::Args),
     /// Chapter 07: fuzzy reflection and refraction.
     Fuzzy(ch07_fuzzy::Args),
+    /// Chapter 08: area lights and soft shadows.
+    AreaLights(ch08_area_lights::Args),
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -69,6 +71,7 @@ fn main() -> std::process::ExitCode {
         Command::MotionBlur(args) => ch05_motion_blur::run(args),
         Command::Refraction(args) => ch06_refraction::run(args),
         Command::Fuzzy(args) => ch07_fuzzy::run(args),
+        Command::AreaLights(args) => ch08_area_lights::run(args),
         Command::Gallery { out, quiet } => gallery::run(&out, quiet),
         Command::Report { out, quiet } => report::run(&out, quiet),
         Command::Render(args) => render::run(args),

@@ -16,7 +16,7 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 7] = [
+const CHAPTERS: [&str; 8] = [
     "ch01-random",
     "ch02-sampling",
     "ch03-antialiasing",
@@ -24,6 +24,7 @@ const CHAPTERS: [&str; 7] = [
     "ch05-motion-blur",
     "ch06-refraction",
     "ch07-fuzzy",
+    "ch08-area-lights",
 ];
 
 #[test]

@@ -137,6 +137,20 @@ pub struct Scene05<M = WhittedMaterial, L = PointLight> {
     pub motion: Option<MovingWorld<M, L>>,
 }
 
+impl<M, L> Scene05<M, L> {
+    /// The same scene lit by `lights` instead (a later chapter's own), in the static world and
+    /// the moving one alike.
+    #[must_use]
+    pub fn with_lights<K: Clone>(self, lights: Vec<K>) -> Scene05<M, K> {
+        Scene05 {
+            motion: self.motion.map(|world| world.with_lights(lights.clone())),
+            base: self.base.with_lights(lights),
+            shutter: self.shutter,
+            images: self.images,
+        }
+    }
+}
+
 /// The shutter of `description`, or an instant at 0.
 fn build_shutter(description: Option<&ShutterDescription>) -> Result<Shutter, DescriptionError> {
     let Some(s) = description else {

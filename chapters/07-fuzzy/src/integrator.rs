@@ -18,20 +18,29 @@ use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
 use glam::Vec3;
 
-use crate::material::FuzzyMaterial;
+use crate::material::{Fuzzy, FuzzyMaterial};
 
-/// Chapter 06's glass integrator over [`FuzzyMaterial`], splitting into `perturbations` rays at
-/// a camera ray's first fuzzy hit.
-#[derive(Debug, Clone, Copy)]
-pub struct FuzzyIntegrator<'w, L, G = Geometry> {
-    glass: GlassIntegrator<'w, FuzzyMaterial, L, G>,
+/// Chapter 06's glass integrator over materials `M` with fuzzy surfaces among them (chapter 07's
+/// [`FuzzyMaterial`], or a later chapter's set), splitting into `perturbations` rays at a camera
+/// ray's first fuzzy hit.
+#[derive(Debug)]
+pub struct FuzzyIntegrator<'w, L, G = Geometry, M = FuzzyMaterial> {
+    glass: GlassIntegrator<'w, M, L, G>,
     split: Option<(RayChoice, u32)>,
 }
 
-impl<'w, L: Light, G: RayQueries> FuzzyIntegrator<'w, L, G> {
+impl<L, G, M> Clone for FuzzyIntegrator<'_, L, G, M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<L, G, M> Copy for FuzzyIntegrator<'_, L, G, M> {}
+
+impl<'w, L: Light, G: RayQueries, M: PathMaterial + Fuzzy> FuzzyIntegrator<'w, L, G, M> {
     /// `glass`, unchanged.
     #[must_use]
-    pub fn new(glass: GlassIntegrator<'w, FuzzyMaterial, L, G>) -> Self {
+    pub fn new(glass: GlassIntegrator<'w, M, L, G>) -> Self {
         Self { glass, split: None }
     }
 
@@ -39,7 +48,7 @@ impl<'w, L: Light, G: RayQueries> FuzzyIntegrator<'w, L, G> {
     /// at a camera ray's first fuzzy hit.
     #[must_use]
     pub fn splitting(
-        glass: GlassIntegrator<'w, FuzzyMaterial, L, G>,
+        glass: GlassIntegrator<'w, M, L, G>,
         choice: RayChoice,
         perturbations: u32,
     ) -> Self {
@@ -81,7 +90,7 @@ impl<'w, L: Light, G: RayQueries> FuzzyIntegrator<'w, L, G> {
     // ANCHOR_END: split
 }
 
-impl<L: Light, G: RayQueries> Integrator for FuzzyIntegrator<'_, L, G> {
+impl<L: Light, G: RayQueries, M: PathMaterial + Fuzzy> Integrator for FuzzyIntegrator<'_, L, G, M> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         match self.split {
             None => self.glass.radiance(ray, samples),

@@ -98,6 +98,18 @@ impl FuzzyMaterial {
     }
 }
 
+/// A material set among which some surfaces are fuzzy: where a camera ray may split.
+pub trait Fuzzy {
+    /// Whether the surface blurs.
+    fn is_fuzzy(&self) -> bool;
+}
+
+impl Fuzzy for FuzzyMaterial {
+    fn is_fuzzy(&self) -> bool {
+        FuzzyMaterial::is_fuzzy(self)
+    }
+}
+
 impl From<GlassMaterial> for FuzzyMaterial {
     fn from(material: GlassMaterial) -> Self {
         Self::Smooth(material)

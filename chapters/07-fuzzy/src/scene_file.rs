@@ -126,7 +126,11 @@ impl Scene07 {
 }
 
 /// The tracer `[tracing]` asks for.
-fn build_tracer(tracing: Option<&TracingDescription>) -> Result<FuzzyTracer, DescriptionError> {
+///
+/// # Errors
+/// [`DescriptionError`] at `[tracing] perturbations` when it is out of range, or above 1 for
+/// the ray tree.
+pub fn build_tracer(tracing: Option<&TracingDescription>) -> Result<FuzzyTracer, DescriptionError> {
     let rays = tracing.and_then(|t| t.rays).unwrap_or_default();
     let perturbations = tracing.and_then(|t| t.perturbations).unwrap_or(1);
     let refuse = |message| {

@@ -3,13 +3,14 @@
 
 use ch05_motion_blur::tracer::Tracer;
 use ch06_refraction::integrator::{GlassIntegrator, Tracing};
+use ch06_refraction::surface::PathMaterial;
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::accel::RayQueries;
 use drt_common::integrator::Whitted;
 use drt_common::light::Light;
 
 use crate::integrator::FuzzyIntegrator;
-use crate::material::FuzzyMaterial;
+use crate::material::Fuzzy;
 
 /// Traces as chapter 06's `glass` tracer does, splitting into `perturbations` rays at a camera
 /// ray's first fuzzy hit when its paths are single.
@@ -21,15 +22,16 @@ pub struct FuzzyTracer {
     pub perturbations: u32,
 }
 
-impl<L: Light> Tracer<FuzzyMaterial, L> for FuzzyTracer {
+impl<M: PathMaterial + Fuzzy, L: Light> Tracer<M, L> for FuzzyTracer {
     type Integrator<'w, G: RayQueries + 'w>
-        = FuzzyIntegrator<'w, L, G>
+        = FuzzyIntegrator<'w, L, G, M>
     where
+        M: 'w,
         L: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<FuzzyMaterial, L, G>,
+        world: &'w Whitted<M, L, G>,
     ) -> Self::Integrator<'w, G> {
         let glass = GlassIntegrator::new(world, self.glass.tracing, self.glass.termination);
         match self.glass.tracing {

@@ -1,0 +1,39 @@
+//! The chapter as the whole-workspace jobs (`drt gallery`, `drt report`) see it.
+
+use std::path::{Path, PathBuf};
+
+use drt_common::chapter::{Chapter, Experiment};
+use drt_common::cli::Progress;
+
+use crate::experiment::{self, Plan};
+use crate::gallery;
+
+/// Chapter 08, area lights and soft shadows.
+pub struct AreaLights;
+
+impl Chapter for AreaLights {
+    fn crate_name(&self) -> &'static str {
+        "ch08-area-lights"
+    }
+
+    fn title(&self) -> &'static str {
+        "Area lights and soft shadows"
+    }
+
+    fn gallery_steps(&self) -> u64 {
+        gallery::FIGURES.len() as u64
+    }
+
+    fn gallery(&self, dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+        gallery::write_figures(dir, progress)
+    }
+
+    fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
+        let plan = Plan::default();
+        Ok(Experiment {
+            description: experiment::description(&plan),
+            measurements: experiment::measure(&plan, progress)?,
+            notes: String::new(),
+        })
+    }
+}

@@ -1,0 +1,106 @@
+//! The chapter's figures, with fixed names:
+//!
+//! - `cornell-box.png`: the shipped Cornell box, direct lighting.
+//! - `penumbrae.png`: a ball over a floor under a small square light (left: a sharp penumbra)
+//!   and a large one of the same power (right: a wide one).
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::gallery::side_by_side;
+use ch03_antialiasing::scene_file::RenderOverrides;
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+use crate::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
+use crate::scene_file::{Scene08, parse_scene, render_scene};
+
+/// The file names of the figures, in the order they are written.
+pub const FIGURES: [&str; 2] = ["cornell-box.png", "penumbrae.png"];
+
+/// A ball over a floor under a square light of half-side `HALF` and radiance `RADIANCE` at
+/// height 3 (both replaced).
+const PENUMBRA_SCENE: &str = r#"
+[camera]
+origin = [0.0, 2.0, 5.0]
+focal = [0.0, -1.4, -5.0]
+up = [0.0, 1.0, 0.0]
+fov = 45.0
+
+[film]
+width = 240
+height = 180
+spp = 64
+pattern = "stratified"
+filter = "mitchell"
+seed = 3
+
+[sampler]
+dimensions = "sobol"
+
+[materials.floor]
+type = "lambertian"
+albedo = [0.75, 0.75, 0.75]
+
+[materials.ball]
+type = "lambertian"
+albedo = [0.8, 0.3, 0.2]
+
+[[shapes]]
+type = "plane"
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+material = "floor"
+
+[[shapes]]
+type = "sphere"
+centre = [0.0, 0.7, 0.0]
+radius = 0.7
+material = "ball"
+
+[[lights]]
+type = "parallelogram"
+p0 = [-HALF, 3.0, -HALF]
+p1 = [HALF, 3.0, -HALF]
+p2 = [-HALF, 3.0, HALF]
+radiance = [RADIANCE, RADIANCE, RADIANCE]
+"#;
+
+/// The penumbra scene under a square light of side `side` and the power of a side-1 light of
+/// radiance 10.
+///
+/// # Errors
+/// When the scene is refused (a bug here).
+pub fn penumbra_scene(side: f32) -> anyhow::Result<Scene08> {
+    let text = PENUMBRA_SCENE
+        .replace("HALF", &format!("{:.4}", side / 2.0))
+        .replace("RADIANCE", &format!("{:.4}", 10.0 / (side * side)));
+    Ok(parse_scene(Path::new("penumbra.toml"), &text)?)
+}
+
+fn render(scene: &Scene08, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(spp),
+        seed: None,
+        resolution: Some(size),
+        threads: None,
+    };
+    render_scene(scene, &overrides, &Progress::hidden())
+}
+
+/// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
+///
+/// # Errors
+/// When a render is refused or a file cannot be written.
+pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
+    let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
+    let cornell = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
+    render(&cornell, UVec2::splat(256), 64)?.write(&paths[0])?;
+    progress.step();
+    let size = UVec2::new(240, 180);
+    let small = render(&penumbra_scene(0.2)?, size, 64)?;
+    let large = render(&penumbra_scene(2.0)?, size, 64)?;
+    side_by_side(&[small, large], 4).write(&paths[1])?;
+    progress.step();
+    Ok(paths)
+}

@@ -1,0 +1,223 @@
+//! Chapter 08's scene files: the Cornell box loads and renders deterministically, every earlier
+//! chapter's shipped scene renders bit for bit as there, and bad area lights are refused at their
+//! line.
+
+use std::path::{Path, PathBuf};
+
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch08_area_lights::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
+use ch08_area_lights::scene_file::{load_scene, parse_scene, render_scene};
+use ch08_area_lights::scene_light::SceneLight;
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+/// The `.toml` files of chapter `folder`'s scenes, sorted.
+fn scenes_of(folder: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join(folder)
+        .join("scenes");
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a scenes folder")
+        .map(|e| e.expect("an entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    scenes.sort();
+    scenes
+}
+
+fn tiny(threads: Option<usize>) -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(4),
+        seed: None,
+        resolution: Some(UVec2::new(24, 16)),
+        threads,
+    }
+}
+
+fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
+    image
+        .pixels()
+        .iter()
+        .map(|v| v.to_array().map(f32::to_bits))
+        .collect()
+}
+
+fn ours(path: &Path) -> LinearImage {
+    let scene = load_scene(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+    assert!(
+        scene
+            .base
+            .base
+            .base
+            .world
+            .lights()
+            .iter()
+            .all(|l| matches!(l, SceneLight::Point(_))),
+        "{}: an earlier scene has point lights only",
+        path.display()
+    );
+    render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders")
+}
+
+#[test]
+fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
+    let (overrides, hidden) = (tiny(Some(2)), Progress::hidden());
+    let mut walked = 0;
+    let mut check = |path: &Path, old: LinearImage| {
+        assert_eq!(bits(&old), bits(&ours(path)), "{}", path.display());
+        walked += 1;
+    };
+    for path in scenes_of("03-antialiasing") {
+        let old = ch03_antialiasing::scene_file::load_scene(&path).expect("a chapter 03 scene");
+        let old = ch03_antialiasing::scene_file::render_scene(&old, &overrides, &hidden);
+        check(&path, old.expect("renders"));
+    }
+    for path in scenes_of("04-depth-of-field") {
+        let old = ch04_depth_of_field::scene_file::load_scene(&path).expect("a chapter 04 scene");
+        let old = ch04_depth_of_field::scene_file::render_scene(&old, &overrides, &hidden);
+        check(&path, old.expect("renders"));
+    }
+    for path in scenes_of("05-motion-blur") {
+        let old = ch05_motion_blur::scene_file::load_scene(&path).expect("a chapter 05 scene");
+        let old = ch05_motion_blur::scene_file::render_scene(&old, &overrides, &hidden);
+        check(&path, old.expect("renders"));
+    }
+    for path in scenes_of("06-refraction") {
+        let old = ch06_refraction::scene_file::load_scene(&path).expect("a chapter 06 scene");
+        let old = ch06_refraction::scene_file::render_scene(&old, &overrides, &hidden);
+        check(&path, old.expect("renders"));
+    }
+    for path in scenes_of("07-fuzzy") {
+        let old = ch07_fuzzy::scene_file::load_scene(&path).expect("a chapter 07 scene");
+        let old = ch07_fuzzy::scene_file::render_scene(&old, &overrides, &hidden);
+        check(&path, old.expect("renders"));
+    }
+    assert_eq!(
+        walked, 8,
+        "three scenes of chapter 03, one each of 04, 05 and 06, two of 07"
+    );
+}
+
+#[test]
+fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light() {
+    let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE).expect("the box");
+    let one = render_scene(&scene, &tiny(Some(1)), &Progress::hidden()).expect("renders");
+    let two = render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders");
+    assert_eq!(bits(&one), bits(&two));
+    assert!(one.pixels().iter().all(|p| p.is_finite()));
+    // The light, seen from below, is brighter than anything it lights (its radiance is 18.4 in
+    // red; a white wall returns at most 0.89·E/π): the brightest pixels are the light's, in the
+    // top quarter of a square image, and nothing below it comes near.
+    let square = RenderOverrides {
+        resolution: Some(UVec2::splat(32)),
+        spp: Some(16),
+        ..tiny(Some(2))
+    };
+    let image = render_scene(&scene, &square, &Progress::hidden()).expect("renders");
+    let red = |y: usize| image.pixels()[y * 32..(y + 1) * 32].iter().map(|p| p.x);
+    let top = (0..8).flat_map(red).fold(0.0, f32::max);
+    let below = (8..32).flat_map(red).fold(0.0, f32::max);
+    assert!(top > 5.0 && below < 2.0, "{top} against {below}");
+}
+
+/// The Cornell box with `from` replaced by `to`, which must occur.
+fn edited(from: &str, to: &str) -> String {
+    assert!(CORNELL_SCENE.contains(from), "{from}");
+    CORNELL_SCENE.replacen(from, to, 1)
+}
+
+#[test]
+fn bad_area_lights_are_refused_at_their_line() {
+    let light = "radiance = [18.387, 13.9873, 6.75357]";
+    let cases = [
+        (
+            light.to_owned(),
+            "radiance = [-1.0, 1.0, 1.0]".to_owned(),
+            "negative",
+        ),
+        (
+            "p2 = [-0.23, 0.99, 0.2]\nradiance".to_owned(),
+            "p2 = [0.69, 0.99, -0.18]\nradiance".to_owned(),
+            "collinear",
+        ),
+        (
+            "samples = 1 ".to_owned(),
+            "samples = 0 ".to_owned(),
+            "between 1 and",
+        ),
+        (
+            light.to_owned(),
+            format!("{light}\nsampling = \"cone\""),
+            "sampling",
+        ),
+        (
+            "type = \"parallelogram\"         # light".to_owned(),
+            "type = \"spotlight\"".to_owned(),
+            "spotlight",
+        ),
+    ];
+    for (from, to, says) in cases {
+        let text = edited(&from, &to);
+        let error = parse_scene(Path::new("cornell-box.toml"), &text)
+            .expect_err("refused")
+            .to_string();
+        assert!(error.contains(says), "{to}: {error}");
+        assert!(error.contains("cornell-box.toml:"), "{to}: {error}");
+        assert!(error.contains("lights"), "{to}: {error}");
+    }
+}
+
+#[test]
+fn a_mesh_light_without_triangles_is_refused() {
+    let dir = tempfile::tempdir().expect("a folder");
+    std::fs::write(dir.path().join("empty.obj"), "# no faces\nv 0 0 0\n").expect("written");
+    let text = edited(
+        "type = \"parallelogram\"         # light\np0 = [-0.23, 0.99, -0.18]\np1 = [0.23, 0.99, -0.18]\np2 = [-0.23, 0.99, 0.2]",
+        "type = \"mesh\"\npath = \"empty.obj\"",
+    );
+    let file = dir.path().join("cornell-box.toml");
+    let error = parse_scene(&file, &text).expect_err("refused").to_string();
+    assert!(
+        error.contains("at least one triangle") || error.contains("no faces"),
+        "{error}"
+    );
+    assert!(error.contains("lights[0] (mesh)"), "{error}");
+}
+
+#[test]
+fn a_light_seen_from_behind_is_black_unless_it_is_two_sided() {
+    let scene = |two_sided: bool| {
+        format!(
+            r#"
+[camera]
+origin = [0.0, 3.0, 0.0]
+focal = [0.0, -1.0, 0.0]
+up = [0.0, 0.0, -1.0]
+fov = 30.0
+
+[film]
+width = 8
+height = 8
+spp = 1
+pattern = "center"
+filter = "box"
+
+[[lights]]
+type = "parallelogram"         # facing down, away from the camera above it
+p0 = [-1.0, 0.0, -1.0]
+p1 = [1.0, 0.0, -1.0]
+p2 = [-1.0, 0.0, 1.0]
+radiance = [2.0, 2.0, 2.0]
+two_sided = {two_sided}
+"#
+        )
+    };
+    for (two_sided, seen) in [(false, 0.0), (true, 2.0)] {
+        let scene = parse_scene(Path::new("behind.toml"), &scene(two_sided)).expect("a scene");
+        let image = render_scene(&scene, &tiny(Some(1)), &Progress::hidden()).expect("renders");
+        let centre = image.pixels()[8 * 24 + 12];
+        assert_eq!(centre, glam::Vec3::splat(seen), "two-sided {two_sided}");
+    }
+}
