@@ -26,13 +26,14 @@ use drt_common::scene::{
     MaterialTable, SceneFileError, ShapeDescription, build_geometry, build_lights, by_name,
     name_the_item, parse_toml,
 };
-use glam::UVec2;
+use glam::{UVec2, Vec2};
 use serde::Deserialize;
 
 use crate::film::FilteredFilm;
-use crate::filter::FilterName;
+use crate::filter::{AnyFilter, FilterName, Gaussian};
 use crate::pattern::PatternName;
 use crate::pinhole::Pinhole;
+use drt_common::render::Filter;
 
 /// The seed of a scene whose film names none and that is not given one.
 pub const DEFAULT_SEED: u64 = 1;
@@ -61,7 +62,8 @@ pub struct CameraDescription {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
     deny_unknown_fields,
-    expecting = "the [film] table: width, height, spp, pattern, filter and an optional seed"
+    expecting = "the [film] table: width, height, spp, pattern, filter and optional filter_sigma, \
+                 filter_radius and seed"
 )]
 pub struct FilmDescription {
     /// The width in pixels, at least 1 (at most `MAX_PIXELS` in all, see `drt_common::limits`).
@@ -76,8 +78,65 @@ pub struct FilmDescription {
     /// How samples are weighted into pixels, by its command-line name (`box`, `mitchell`, …).
     #[serde(deserialize_with = "by_name")]
     pub filter: FilterName,
+    /// The Gaussian's standard deviation in pixels; its default when absent.
+    pub filter_sigma: Option<f32>,
+    /// The Gaussian's radius of truncation in pixels; its default when absent.
+    pub filter_radius: Option<f32>,
     /// The seed of the pixels' streams; [`DEFAULT_SEED`] when absent.
     pub seed: Option<u64>,
+}
+
+/// The widest filter radius a film takes, in pixels: every sample is splatted into
+/// `(2·radius)²` pixels.
+pub const MAX_FILTER_RADIUS: f32 = 8.0;
+
+impl FilmDescription {
+    /// The film's filter: its name's default, or a Gaussian of the parameters given.
+    ///
+    /// # Errors
+    /// The key at fault and why, for parameters given to another filter than the Gaussian, or
+    /// outside `0 < σ`, `0 < radius ≤` [`MAX_FILTER_RADIUS`].
+    pub fn filter(&self) -> Result<AnyFilter, (&'static str, String)> {
+        let (sigma, radius) = (self.filter_sigma, self.filter_radius);
+        if sigma.is_none() && radius.is_none() {
+            return Ok(self.filter.build());
+        }
+        let key = if sigma.is_some() {
+            "filter_sigma"
+        } else {
+            "filter_radius"
+        };
+        if self.filter != FilterName::Gaussian {
+            return Err((
+                key,
+                format!(
+                    "only the gaussian filter takes {key}, not the {}",
+                    self.filter
+                ),
+            ));
+        }
+        let default = Gaussian::default();
+        let sigma = sigma.unwrap_or(default.sigma());
+        let radius = radius.unwrap_or(default.radius().x);
+        if !(sigma > 0.0 && sigma.is_finite()) {
+            return Err((
+                "filter_sigma",
+                format!("filter_sigma, the Gaussian's σ, must be positive and finite, not {sigma}"),
+            ));
+        }
+        if !(radius > 0.0 && radius <= MAX_FILTER_RADIUS) {
+            return Err((
+                "filter_radius",
+                format!(
+                    "filter_radius must be above 0 and at most {MAX_FILTER_RADIUS} pixels, not {radius}"
+                ),
+            ));
+        }
+        Ok(AnyFilter::Gaussian(Gaussian::new(
+            Vec2::splat(radius),
+            sigma,
+        )))
+    }
 }
 
 /// The integrator's settings as a scene file describes them.
@@ -175,6 +234,8 @@ impl<D: BuildMaterial> SceneDescription<D> {
         film.pattern
             .build(film.spp, DEFAULT_SEED)
             .map_err(|e| film_error("spp", e.to_string()))?;
+        film.filter()
+            .map_err(|(key, message)| film_error(key, message))?;
         pinhole(&self.camera, resolution).map_err(|e| DescriptionError {
             item: "camera".into(),
             path: vec!["camera".into()],
@@ -312,7 +373,11 @@ pub fn render_world<C: Camera, M, L>(
     check_samples(resolution, spp)?;
     let camera = camera(pinhole(&scene.camera, resolution)?)?;
     let sampler = Sampler::new(scene.film.pattern.build(spp, seed)?, dimensions)?;
-    let mut film = FilteredFilm::new(resolution, scene.film.filter.build());
+    let filter = scene
+        .film
+        .filter()
+        .map_err(|(_, message)| anyhow::anyhow!(message))?;
+    let mut film = FilteredFilm::new(resolution, filter);
     let mut settings = RenderSettings::new(seed);
     if let Some(threads) = overrides.threads {
         settings = settings.with_threads(threads);

@@ -9,6 +9,7 @@ use ch03_antialiasing::scene_file::{
 };
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::render::Filter;
 use drt_common::shapes::Primitive;
 use glam::{UVec2, Vec2, Vec3};
 
@@ -254,4 +255,45 @@ fn zero_samples_in_the_file_or_the_overrides_are_refused() {
 fn a_camera_looking_along_its_up_vector_is_refused() {
     let e = refused("up = [0.0, 1.0, 0.0]", "up = [0.0, 0.0, -2.0]");
     assert!(e.starts_with("s.toml:18:1: camera: "), "{e}");
+}
+
+#[test]
+fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
+    let gaussian = SCENE.replacen("\"tent\"", "\"gaussian\"", 1);
+    let with = |keys: &str| gaussian.replacen("spp = 4", &format!("spp = 4\n{keys}"), 1);
+    let scene = parse_scene(
+        Path::new("s.toml"),
+        &with("filter_sigma = 0.5\nfilter_radius = 2.0"),
+    )
+    .expect("a Gaussian of σ 0.5 and radius 2");
+    let filter = scene.film.filter().expect("a filter");
+    assert_eq!(filter.radius(), Vec2::splat(2.0));
+    // The reference renderer's filter: exp(−x²/2σ²) − exp(−r²/2σ²) per axis, at the centre.
+    let floor = (-2.0f32 * 2.0 / (2.0 * 0.25)).exp();
+    assert!((filter.evaluate(Vec2::ZERO) - (1.0 - floor).powi(2)).abs() < 1e-6);
+    let plain = parse_scene(Path::new("s.toml"), &gaussian).expect("the default Gaussian");
+    assert_eq!(
+        plain.film.filter().expect("a filter"),
+        ch03_antialiasing::filter::FilterName::Gaussian.build()
+    );
+    for (keys, says) in [
+        ("filter_sigma = 0.0", "filter_sigma"),
+        ("filter_sigma = nan", "filter_sigma"),
+        ("filter_radius = -1.0", "filter_radius"),
+        ("filter_radius = 9.0", "at most 8"),
+    ] {
+        let e = parse_scene(Path::new("s.toml"), &with(keys))
+            .map(|_| ())
+            .expect_err(keys)
+            .to_string();
+        assert!(
+            e.starts_with("s.toml:5:") && e.contains(says),
+            "{keys}: {e}"
+        );
+    }
+    let e = refused("spp = 4", "spp = 4\nfilter_sigma = 0.5");
+    assert!(
+        e.contains("only the gaussian filter takes filter_sigma"),
+        "{e}"
+    );
 }

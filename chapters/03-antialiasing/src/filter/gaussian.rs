@@ -26,6 +26,12 @@ impl Gaussian {
             floor,
         }
     }
+
+    /// Its standard deviation σ.
+    #[must_use]
+    pub fn sigma(&self) -> f32 {
+        self.sigma
+    }
 }
 
 impl Default for Gaussian {
