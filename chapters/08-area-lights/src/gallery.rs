@@ -3,6 +3,8 @@
 //! - `cornell-box.png`: the shipped Cornell box, direct lighting.
 //! - `penumbrae.png`: a ball over a floor under a small square light (left: a sharp penumbra)
 //!   and a large one of the same power (right: a wide one).
+//! - `capstone.png`: the whole lecture in one scene: depth of field, motion blur, glass, fuzzy
+//!   surfaces and area lights.
 
 use std::path::{Path, PathBuf};
 
@@ -16,7 +18,13 @@ use crate::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
 use crate::scene_file::{Scene08, parse_scene, render_scene};
 
 /// The file names of the figures, in the order they are written.
-pub const FIGURES: [&str; 2] = ["cornell-box.png", "penumbrae.png"];
+pub const FIGURES: [&str; 3] = ["cornell-box.png", "penumbrae.png", "capstone.png"];
+
+/// The shipped scene of the whole lecture.
+pub const CAPSTONE_SCENE: &str = include_str!("../scenes/capstone.toml");
+
+/// Where it lies.
+pub const CAPSTONE_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/capstone.toml");
 
 /// A ball over a floor under a square light of half-side `HALF` and radiance `RADIANCE` at
 /// height 3 (both replaced).
@@ -101,6 +109,9 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let small = render(&penumbra_scene(0.2)?, size, 64)?;
     let large = render(&penumbra_scene(2.0)?, size, 64)?;
     side_by_side(&[small, large], 4).write(&paths[1])?;
+    progress.step();
+    let capstone = parse_scene(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
+    render(&capstone, UVec2::new(480, 270), 64)?.write(&paths[2])?;
     progress.step();
     Ok(paths)
 }

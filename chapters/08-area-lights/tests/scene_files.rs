@@ -122,6 +122,35 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
     assert!(top > 5.0 && below < 2.0, "{top} against {below}");
 }
 
+#[test]
+fn the_capstone_uses_every_chapter_and_renders_finite() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/capstone.toml");
+    let scene = load_scene(&path).expect("the capstone");
+    let base = &scene.base;
+    assert!(base.base.aperture > 0.0, "depth of field");
+    assert!(
+        base.motion.is_some() && base.shutter.close() > base.shutter.open(),
+        "motion blur"
+    );
+    assert!(scene.needs_paths(), "glass and fuzzy surfaces");
+    let world = &base.base.base.world;
+    assert!(
+        world
+            .lights()
+            .iter()
+            .all(|l| matches!(l, SceneLight::Area(_))),
+        "area lights"
+    );
+    let fuzzy = world.materials().iter().filter(|m| {
+        use ch07_fuzzy::material::Fuzzy;
+        m.is_fuzzy()
+    });
+    assert_eq!(fuzzy.count(), 2, "a brushed metal and a frosted glass");
+    let image = render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders");
+    // Finite (Mitchell–Netravali's negative lobes may take a pixel a little below 0).
+    assert!(image.pixels().iter().all(|p| p.is_finite()));
+}
+
 /// The Cornell box with `from` replaced by `to`, which must occur.
 fn edited(from: &str, to: &str) -> String {
     assert!(CORNELL_SCENE.contains(from), "{from}");
