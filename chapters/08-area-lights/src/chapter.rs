@@ -30,10 +30,11 @@ impl Chapter for AreaLights {
 
     fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
         let plan = Plan::default();
+        let measurements = experiment::measure(&plan, progress)?;
         Ok(Experiment {
             description: experiment::description(&plan),
-            measurements: experiment::measure(&plan, progress)?,
-            notes: String::new(),
+            notes: experiment::notes(&plan, &measurements)?,
+            measurements,
         })
     }
 }

@@ -13,7 +13,8 @@ use drt_common::sampler::Dimensions;
 use glam::UVec2;
 use rand_core::Rng;
 
-use crate::scene_file::{Scene08, parse_scene, render_scene};
+use crate::scene_file::{Scene08, SceneDescription, parse_scene, render_scene};
+use crate::shadow_rays::{RawObvhs, parallelograms, renderer_occluded, shadow_rays, throughput};
 
 /// The shipped Cornell box.
 pub const CORNELL_SCENE: &str = include_str!("../scenes/cornell-box.toml");
@@ -143,14 +144,15 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
     let strategies = Strategy::all();
     progress.extend((strategies.len() * plan.rays.len()) as u64);
     let mut rows = Vec::new();
-    for (index, strategy) in strategies.into_iter().enumerate() {
+    for strategy in strategies {
         let scene = strategy.scene()?;
         for &rays in &plan.rays {
             let spp = rays / strategy.light_samples;
             let (mut squared, mut seconds) = (0.0, 0.0);
             for repetition in 0..plan.repetitions {
-                let seed =
-                    stream_rng(plan.seed, &[index as u64, u64::from(rays), repetition]).next_u64();
+                // The same seeds for every strategy: at equal samples per pixel their pixels'
+                // positions are the same, so the rows differ by how the light is sampled alone.
+                let seed = stream_rng(plan.seed, &[u64::from(spp), repetition]).next_u64();
                 let start = Instant::now();
                 let image = render_scene(&scene, &overrides(plan, spp, seed), &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
@@ -167,4 +169,56 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
         }
     }
     Ok(rows)
+}
+
+/// The shadow rays timed for the report.
+pub const SHADOW_RAYS: usize = 200_000;
+
+/// The report's notes: camera samples per second of each strategy at the most rays, and the
+/// shadow-ray throughput of the renderer against obvhs alone on the same rays of the box.
+///
+/// # Errors
+/// When the scene is refused (a bug here).
+pub fn notes(plan: &Plan, rows: &[Measurement]) -> anyhow::Result<String> {
+    let most = plan.rays.iter().copied().max().unwrap_or(1);
+    let pixels = f64::from(plan.size.x * plan.size.y);
+    let mut text = format!(
+        "Camera samples per second on both cores at {most} shadow rays per pixel (the image's \
+         samples over its time):"
+    );
+    for row in rows.iter().filter(|r| r.n == u64::from(most)) {
+        let strategy = Strategy::all()
+            .into_iter()
+            .find(|s| s.name() == row.strategy)
+            .map_or(1, |s| s.light_samples);
+        let samples = pixels * f64::from(most / strategy);
+        text.push_str(&format!(
+            " {} {:.2} M;",
+            row.strategy,
+            samples / row.seconds / 1e6
+        ));
+    }
+    text.pop();
+    text.push('.');
+    let description: SceneDescription =
+        drt_common::scene::parse_toml(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
+    let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
+    let rays = shadow_rays(&scene, SHADOW_RAYS, 0.95, plan.seed).unwrap_or_default();
+    let raw = RawObvhs::new(&parallelograms(&description));
+    let (ours, ours_blocked) = throughput(&rays, renderer_occluded(&scene));
+    let (theirs, theirs_blocked) = throughput(&rays, |r| raw.occluded(r));
+    text.push_str(&format!(
+        "\n\nShadow rays of the box on one core, {} rays from points in the box to points on the \
+         light, best of three: the renderer's any-hit traversal (obvhs's tree, its own watertight \
+         tests, stopping at the first blocker) {:.1} M rays/s, {} blocked; obvhs alone (its \
+         tree over the walls' triangles and its own triangle test) {:.1} M rays/s, {} blocked; \
+         ratio {:.2}.\n",
+        rays.len(),
+        ours / 1e6,
+        ours_blocked,
+        theirs / 1e6,
+        theirs_blocked,
+        ours / theirs
+    ));
+    Ok(text)
 }

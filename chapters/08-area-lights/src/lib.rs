@@ -26,6 +26,7 @@ pub mod material;
 pub mod material_description;
 pub mod scene_file;
 pub mod scene_light;
+pub mod shadow_rays;
 
 pub use chapter::AreaLights;
 pub use cli::{Args, Command, run};
