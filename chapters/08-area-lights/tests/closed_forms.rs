@@ -27,8 +27,9 @@
 //!   (a sphere's rim) the same argument bounds the error absolutely instead. The f64 closed forms
 //!   are accurate to about 10⁻¹³ relative; 10⁻¹² is added.
 //!
-//! Every test also states that it has power: the bound `k·se` is a small fraction of the closed
-//! form, so an estimator off by a few per cent would fail.
+//! Every comparison also asserts that it has power: `k·se` is at most a stated fraction of the
+//! closed form (10 % in most, 1 to 2 % where the variance is small, 30 % for the disc seen from a
+//! hundredth of its radius, whose variance grows as 1/h²), so an estimator off by more fails.
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -114,7 +115,7 @@ fn assert_estimate(what: &str, est: &Estimate, exact: f64, k: f64, allowance: f6
         est.se
     );
     assert!(
-        std::env::var_os("NO_POWER").is_some() || k * est.se <= power * exact.abs(),
+        k * est.se <= power * exact.abs(),
         "{what}: {k:.2}·se = {} is more than {power} of {exact}: the test has no power",
         k * est.se
     );
@@ -538,7 +539,14 @@ fn polygon_lights_match_lamberts_formula_at_general_grazing_and_near_plane_point
             let xd = x.as_dvec3();
             let exact = polygon.lambert(xd, n);
             assert!(exact > 0.0, "{name} at {x}: {exact}");
-            let values: Vec<f64> = draw(&light, x, SAMPLES, [1, index as u64, j as u64])
+            // Near the plane cos θ_y = h/|x − y| spreads the values over an order of magnitude
+            // or more: four times the samples keep the test's power.
+            let count = if kind == Kind::NearPlane {
+                4 * SAMPLES
+            } else {
+                SAMPLES
+            };
+            let values: Vec<f64> = draw(&light, x, count, [1, index as u64, j as u64])
                 .map(|s| {
                     let s = s.expect("a point in front of the light gets a sample");
                     // The direction points at the sample's point (to the f32 placement of both,
@@ -584,7 +592,12 @@ fn on_axis_disc_irradiance_is_pi_l_r2_over_r2_plus_h2_from_a_hundredth_to_ten_ra
         let exact = PI * f64::from(L) * r * r / (r * r + h * h);
         // At h = r/100 the estimate's variance is πA/(3h²)·L²: a million samples put some 900
         // of them within 3h of the centre, where 90 % of the irradiance comes from.
-        let count = if ratio < 0.1 { 1_000_000 } else { 200_000 };
+        // The power there is what a million samples give: 4σ is about a quarter of E.
+        let (count, power) = if ratio < 0.1 {
+            (1_000_000, 0.3)
+        } else {
+            (200_000, 0.02)
+        };
         let est = irradiance(&light, x, -normal, count, [2, i as u64, 0]);
         let cos_min = h / (h * h + r * r).sqrt();
         assert_estimate(
@@ -593,7 +606,7 @@ fn on_axis_disc_irradiance_is_pi_l_r2_over_r2_plus_h2_from_a_hundredth_to_ten_ra
             exact,
             k,
             exact * f32_allowance(cos_min),
-            0.05,
+            power,
         );
     }
 }
@@ -659,6 +672,23 @@ impl SpherePoint {
     }
 }
 
+/// A sample of a sphere light seen from `x` outside it lies on the sphere (to the f32 placement
+/// of `x + t·ω`, a few u of `|x| + t`) and on the side that faces `x`.
+fn assert_on_sphere(sphere: &Sphere, x: Vec3, s: &LightSample) {
+    let (c, y, xd) = (sphere.centre().as_dvec3(), s.point.as_dvec3(), x.as_dvec3());
+    let r = f64::from(sphere.radius());
+    let tolerance = 16.0 * U * (xd.length() + (y - xd).length() + c.length() + r);
+    assert!(
+        ((y - c).length() - r).abs() <= tolerance,
+        "{s:?} is {} from the centre, not {r}",
+        (y - c).length()
+    );
+    assert!(
+        (y - c).dot(xd - y) >= -tolerance * (xd - y).length(),
+        "{s:?} is on the far side"
+    );
+}
+
 fn sphere() -> Sphere {
     Sphere::new(Vec3::new(0.4, -0.3, 1.2), 0.6).expect("a valid sphere")
 }
@@ -677,8 +707,18 @@ fn sphere_irradiance_is_pi_l_sin2_alpha_cos_omega_for_area_and_cone_sampling() {
             for sampling in [SphereSampling::Area, SphereSampling::Cone] {
                 let light = light(AreaShape::Sphere(sphere), false, sampling);
                 let ids = [3, i as u64, j as u64];
-                let values: Vec<f64> = draw(&light, p.x, 100_000, ids)
-                    .map(|s| irradiance_value(s, p.n))
+                // Area sampling's variance is a thousand times cone sampling's near the sphere.
+                let (count, power) = match sampling {
+                    SphereSampling::Area => (300_000, 0.1),
+                    SphereSampling::Cone => (100_000, 0.01),
+                };
+                let values: Vec<f64> = draw(&light, p.x, count, ids)
+                    .map(|s| {
+                        if let Some(s) = &s {
+                            assert_on_sphere(&sphere, p.x, s);
+                        }
+                        irradiance_value(s, p.n)
+                    })
                     .collect();
                 let allowance = match sampling {
                     SphereSampling::Area => p.area_allowance(f64::from(L)),
@@ -697,7 +737,7 @@ fn sphere_irradiance_is_pi_l_sin2_alpha_cos_omega_for_area_and_cone_sampling() {
                     exact,
                     k,
                     allowance,
-                    0.05,
+                    power,
                 );
                 variances.push(est);
             }
@@ -728,7 +768,16 @@ fn cone_sampling_draws_every_direction_with_the_density_one_over_the_cones_solid
         let p = sphere_point(&sphere, ratio, 0, &mut rng);
         let exact = 1.0 / p.solid_angle();
         let pdfs: Vec<f32> = draw(&light, p.x, 10_000, [31, i as u64, 0])
-            .map(|s| s.expect("a point outside the sphere gets a sample").pdf)
+            .map(|s| {
+                let s = s.expect("a point outside the sphere gets a sample");
+                assert_on_sphere(&sphere, p.x, &s);
+                // Within the cone: at most α from the direction of the centre (to the f32
+                // placement of the point, as above, over the distance to it).
+                let axis = (sphere.centre().as_dvec3() - p.x.as_dvec3()).normalize();
+                let angle = axis.dot(s.direction.as_dvec3()).clamp(-1.0, 1.0).acos();
+                assert!(angle <= p.alpha + 1e-4, "{angle} beyond α = {}", p.alpha);
+                s.pdf
+            })
             .collect();
         // The density depends on x alone: every sample has the same.
         assert!(pdfs.iter().all(|&q| q == pdfs[0]), "at d = {ratio} r");
@@ -788,7 +837,7 @@ fn mean_inverse_density_is_the_solid_angle_of_a_triangle_and_of_a_sphere() {
     for (i, ratio) in sphere_ratios.into_iter().enumerate() {
         let p = sphere_point(&sphere, ratio, 0, &mut rng);
         let exact = p.solid_angle();
-        let values: Vec<f64> = draw(&area, p.x, 100_000, [4, 1, i as u64])
+        let values: Vec<f64> = draw(&area, p.x, 300_000, [4, 1, i as u64])
             .map(inverse)
             .collect();
         assert_estimate(
@@ -797,7 +846,7 @@ fn mean_inverse_density_is_the_solid_angle_of_a_triangle_and_of_a_sphere() {
             exact,
             k,
             p.area_allowance(1.0),
-            0.05,
+            0.1,
         );
         // Cone sampling's 1/p is the solid angle itself (to the 64u of its density).
         for s in draw(&cone, p.x, 100, [4, 2, i as u64]) {
@@ -1365,6 +1414,8 @@ fn area_lights_refuse_a_bad_radiance_no_samples_and_no_area() {
         new(shape.clone(), Vec3::ZERO, 1).is_ok(),
         "a black light is a light"
     );
+    let light = new(shape.clone(), Vec3::ONE, 7).expect("a valid light");
+    assert_eq!(light.sample_count(), 7);
     assert_eq!(
         new(shape.clone(), Vec3::ONE, 0),
         Err(AreaLightError::NoSamples)
