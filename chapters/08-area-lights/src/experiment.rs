@@ -220,5 +220,12 @@ pub fn notes(plan: &Plan, rows: &[Measurement]) -> anyhow::Result<String> {
         theirs_blocked,
         ours / theirs
     ));
+    text.push_str(&format!(
+        "\nWhat a feature costs where a scene does not use it: the capstone at 160×90 and 16 \
+         samples per pixel with its features switched off one after another, through the \
+         earliest chapter that renders it and through chapter 08's renderer, best of seven \
+         renders on both cores, the two renderers in turns:\n\n{}",
+        crate::feature_cost::feature_cost_table()?
+    ));
     Ok(text)
 }

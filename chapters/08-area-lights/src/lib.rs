@@ -19,6 +19,7 @@ mod cli;
 pub mod cone;
 pub mod emitter;
 pub mod experiment;
+pub mod feature_cost;
 pub mod gallery;
 pub mod geometry_term;
 pub mod light_description;
