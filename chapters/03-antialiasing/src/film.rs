@@ -12,8 +12,16 @@
 //! `|Σ f| < GUARD · Σ |f|`, it returns the average with the weights `|f|` instead.
 
 use drt_common::output::LinearImage;
-use drt_common::render::{Film, Filter, PixelRect};
-use glam::{IVec2, UVec2, Vec2, Vec3};
+use drt_common::render::{Film, PixelRect};
+
+use crate::filter::Separable;
+use glam::{UVec2, Vec2, Vec3};
+
+/// The widest filter the film takes, in pixels of radius.
+pub const MAX_RADIUS: f32 = 16.0;
+
+/// The most pixel centres a sample reaches along one axis: `2·MAX_RADIUS + 1`.
+const MAX_TAPS: usize = 2 * MAX_RADIUS as usize + 1;
 
 /// The fraction of `Σ |f|` below which `|Σ f|` is deemed too small to divide by (1/1000).
 pub const GUARD: f32 = 1e-3;
@@ -90,16 +98,23 @@ impl FilmTile {
 
 /// A film that resolves each pixel as the filter-weighted average of the samples around it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct FilteredFilm<F: Filter> {
+pub struct FilteredFilm<F: Separable> {
     filter: F,
     resolution: UVec2,
     pixels: Vec<PixelSums>,
 }
 
-impl<F: Filter> FilteredFilm<F> {
+impl<F: Separable> FilteredFilm<F> {
     /// An empty film of `resolution` pixels weighting samples with `filter`.
+    ///
+    /// # Panics
+    /// When the filter's radius exceeds [`MAX_RADIUS`] pixels (scene files allow at most 8).
     #[must_use]
     pub fn new(resolution: UVec2, filter: F) -> Self {
+        assert!(
+            filter.radius().max_element() <= MAX_RADIUS,
+            "a filter radius of at most {MAX_RADIUS} pixels"
+        );
         Self {
             filter,
             resolution,
@@ -120,7 +135,7 @@ impl<F: Filter> FilteredFilm<F> {
     }
 }
 
-impl<F: Filter> Film for FilteredFilm<F> {
+impl<F: Separable> Film for FilteredFilm<F> {
     type Tile = FilmTile;
 
     fn resolution(&self) -> UVec2 {
@@ -152,13 +167,28 @@ impl<F: Filter> Film for FilteredFilm<F> {
             .floor()
             .as_ivec2()
             .min(tile.rect.max.as_ivec2() - 1);
+        if hi.cmplt(lo).any() {
+            return;
+        }
+        // The filter is separable: its factor along x for each column and along y for each row,
+        // the k-th of both from one call, then f = f₁(x)·f₁(y) per pixel.
+        let count = (hi - lo + 1).as_uvec2();
+        let mut weights = [Vec2::ZERO; MAX_TAPS];
+        for (k, w) in weights
+            .iter_mut()
+            .enumerate()
+            .take(count.max_element() as usize)
+        {
+            let centre = (lo + k as i32).as_vec2() + 0.5;
+            *w = self.filter.axis_weights(film - centre);
+        }
         let width = tile.rect.size().x as usize;
-        for y in lo.y..=hi.y {
-            for x in lo.x..=hi.x {
-                let centre = IVec2::new(x, y).as_vec2() + 0.5;
-                let f = self.filter.evaluate(film - centre);
-                let local = (IVec2::new(x, y) - tile.rect.min.as_ivec2()).as_uvec2();
-                tile.pixels[local.y as usize * width + local.x as usize].add(f, radiance);
+        let origin = lo - tile.rect.min.as_ivec2();
+        for (j, wy) in weights[..count.y as usize].iter().enumerate() {
+            let row = (origin.y as usize + j) * width + origin.x as usize;
+            let pixels = &mut tile.pixels[row..row + count.x as usize];
+            for (pixel, wx) in pixels.iter_mut().zip(&weights[..count.x as usize]) {
+                pixel.add(wx.x * wy.y, radiance);
             }
         }
     }

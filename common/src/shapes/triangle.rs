@@ -10,7 +10,7 @@
 //! A zero-area triangle is refused by [`Triangle::new`]; should rounding make a triangle
 //! degenerate for some ray anyway (its determinant `U + V + W` is 0), it reports no hit.
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec3Swizzles};
 
 use super::error::{ShapeError, check_area, check_finite};
 use crate::geometry::{Bounds3, Hit, Intersection, Ray, unit_vector};
@@ -123,19 +123,38 @@ fn edge_function(a: Vec2, b: Vec2) -> f32 {
 /// culling.
 pub(crate) fn intersect_watertight(vertices: [Vec3; 3], ray: &Ray) -> Option<Intersection> {
     let d = ray.direction;
-    // Permute so the largest |d| component is z, and keep the winding by swapping x, y when it
-    // is negative.
-    let kz = d.abs().max_position();
-    let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
-    if d[kz] < 0.0 {
-        std::mem::swap(&mut kx, &mut ky);
-    }
-    if d[kz] == 0.0 || !d.is_finite() {
+    if !d.is_finite() {
         return None;
     }
-    let shear = Vec3::new(d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
-    let [a, b, c] = vertices.map(|p| p - ray.origin);
-    let sheared = |p: Vec3| Vec2::new(p[kx] - shear.x * p[kz], p[ky] - shear.y * p[kz]);
+    // Permute so the largest |d| component is z, and keep the winding by swapping x, y when it
+    // is negative. Each of the six permutations is a swizzle, so the test below is compiled once
+    // per permutation with fixed components rather than indexing vectors at run time.
+    let kz = d.abs().max_position();
+    match (kz, d[kz] < 0.0) {
+        (0, false) => sheared_test(vertices, ray, Vec3::yzx),
+        (0, true) => sheared_test(vertices, ray, Vec3::zyx),
+        (1, false) => sheared_test(vertices, ray, Vec3::zxy),
+        (1, true) => sheared_test(vertices, ray, Vec3::xzy),
+        (_, false) => sheared_test(vertices, ray, Vec3::xyz),
+        (_, true) => sheared_test(vertices, ray, Vec3::yxz),
+    }
+}
+
+/// The test with the axes permuted by `permute`, which puts the ray's largest direction
+/// component last: `(p[kx], p[ky], p[kz])`.
+#[inline(always)]
+fn sheared_test(
+    vertices: [Vec3; 3],
+    ray: &Ray,
+    permute: impl Fn(Vec3) -> Vec3,
+) -> Option<Intersection> {
+    let d = permute(ray.direction);
+    if d.z == 0.0 {
+        return None;
+    }
+    let shear = Vec3::new(d.x / d.z, d.y / d.z, 1.0 / d.z);
+    let [a, b, c] = vertices.map(|p| permute(p - ray.origin));
+    let sheared = |p: Vec3| Vec2::new(p.x - shear.x * p.z, p.y - shear.y * p.z);
     let (a2, b2, c2) = (sheared(a), sheared(b), sheared(c));
     let u = edge_function(c2, b2);
     let v = edge_function(a2, c2);
@@ -147,7 +166,7 @@ pub(crate) fn intersect_watertight(vertices: [Vec3; 3], ray: &Ray) -> Option<Int
     if det == 0.0 || !det.is_finite() {
         return None;
     }
-    let t_scaled = shear.z * (u * a[kz] + v * b[kz] + w * c[kz]);
+    let t_scaled = shear.z * (u * a.z + v * b.z + w * c.z);
     // t = t_scaled / det must lie in (0, t_max): compare without dividing, on det's sign.
     let (t_signed, det_abs) = if det < 0.0 {
         (-t_scaled, -det)

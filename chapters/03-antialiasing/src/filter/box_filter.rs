@@ -4,7 +4,7 @@
 use drt_common::render::Filter;
 use glam::Vec2;
 
-use super::FilterIntegral;
+use super::{FilterIntegral, Separable, product_of_axes};
 
 /// Weight 1 for `|x| ≤ r_x` and `|y| ≤ r_y`, 0 beyond.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,15 +32,17 @@ impl Filter for BoxFilter {
         self.radius
     }
 
-    // ANCHOR: evaluate
     fn evaluate(&self, offset: Vec2) -> f32 {
-        // SOLUTION: 1 inside the square |x| ≤ r_x, |y| ≤ r_y (compare offset.abs() with
-        // self.radius, both axes), 0 outside.
-        if offset.abs().cmple(self.radius).all() {
-            1.0
-        } else {
-            0.0
-        }
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for BoxFilter {
+    // ANCHOR: evaluate
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
+        // SOLUTION: per axis, 1 where |x| ≤ r (compare offset.abs() with self.radius) and 0
+        // beyond: Vec2::select picks per component.
+        Vec2::select(offset.abs().cmple(self.radius), Vec2::ONE, Vec2::ZERO)
         // END SOLUTION
     }
     // ANCHOR_END: evaluate

@@ -4,7 +4,7 @@
 use drt_common::render::Filter;
 use glam::Vec2;
 
-use super::FilterIntegral;
+use super::{FilterIntegral, Separable, product_of_axes};
 
 /// The separable truncated Gaussian of standard deviation `sigma` and half-width `radius`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,11 +53,19 @@ impl Filter for Gaussian {
     }
 
     fn evaluate(&self, offset: Vec2) -> f32 {
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for Gaussian {
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
         // SOLUTION: per axis, gaussian(x, self.sigma) − self.floor, clamped at 0 so that it is 0
-        // past the radius; multiply the two axes.
-        let gx = (gaussian(offset.x, self.sigma) - self.floor.x).max(0.0);
-        let gy = (gaussian(offset.y, self.sigma) - self.floor.y).max(0.0);
-        gx * gy
+        // past the radius.
+        let g = Vec2::new(
+            gaussian(offset.x, self.sigma),
+            gaussian(offset.y, self.sigma),
+        );
+        (g - self.floor).max(Vec2::ZERO)
         // END SOLUTION
     }
 }

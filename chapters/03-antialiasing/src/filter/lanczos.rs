@@ -8,7 +8,7 @@ use std::f32::consts::PI;
 use drt_common::render::Filter;
 use glam::Vec2;
 
-use super::FilterIntegral;
+use super::{FilterIntegral, Separable, product_of_axes};
 
 /// The separable Lanczos filter with window width `tau` (also its radius).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -57,7 +57,13 @@ impl Filter for Lanczos {
     }
 
     fn evaluate(&self, offset: Vec2) -> f32 {
-        self.kernel(offset.x) * self.kernel(offset.y)
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for Lanczos {
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
+        Vec2::new(self.kernel(offset.x), self.kernel(offset.y))
     }
 }
 

@@ -5,7 +5,7 @@
 use drt_common::render::Filter;
 use glam::Vec2;
 
-use super::FilterIntegral;
+use super::{FilterIntegral, Separable, product_of_axes};
 
 /// The separable Mitchell–Netravali filter, radius 2 pixels.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,7 +64,13 @@ impl Filter for Mitchell {
     }
 
     fn evaluate(&self, offset: Vec2) -> f32 {
-        self.kernel(offset.x) * self.kernel(offset.y)
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for Mitchell {
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
+        Vec2::new(self.kernel(offset.x), self.kernel(offset.y))
     }
 }
 

@@ -24,6 +24,22 @@ use clap::ValueEnum;
 use drt_common::render::Filter;
 use glam::Vec2;
 
+/// A separable filter, `f(x, y) = f₁(x)·f₁(y)`: its two 1-D factors at once. The film evaluates
+/// them once per column and once per row that a sample reaches, instead of `f` once per pixel.
+pub trait Separable: Filter {
+    /// `(f₁(x), f₁(y))` for `offset = (x, y)`: the weight along each axis, whose product is
+    /// [`Filter::evaluate`].
+    #[must_use]
+    fn axis_weights(&self, offset: Vec2) -> Vec2;
+}
+
+/// `f(x, y)` of a separable filter, the product of its two factors.
+#[must_use]
+pub fn product_of_axes(filter: &impl Separable, offset: Vec2) -> f32 {
+    let w = filter.axis_weights(offset);
+    w.x * w.y
+}
+
 /// What every filter of the chapter offers besides [`Filter`]: its integral.
 pub trait FilterIntegral: Filter {
     /// `∫∫ f(x, y) dx dy` over the support, in pixels². The weighted average divides by `Σ f`,
@@ -115,12 +131,18 @@ impl Filter for AnyFilter {
     }
 
     fn evaluate(&self, offset: Vec2) -> f32 {
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for AnyFilter {
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
         match self {
-            Self::Box(f) => f.evaluate(offset),
-            Self::Tent(f) => f.evaluate(offset),
-            Self::Gaussian(f) => f.evaluate(offset),
-            Self::Mitchell(f) => f.evaluate(offset),
-            Self::Lanczos(f) => f.evaluate(offset),
+            Self::Box(f) => f.axis_weights(offset),
+            Self::Tent(f) => f.axis_weights(offset),
+            Self::Gaussian(f) => f.axis_weights(offset),
+            Self::Mitchell(f) => f.axis_weights(offset),
+            Self::Lanczos(f) => f.axis_weights(offset),
         }
     }
 }

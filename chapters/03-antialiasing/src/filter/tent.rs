@@ -3,7 +3,7 @@
 use drt_common::render::Filter;
 use glam::Vec2;
 
-use super::FilterIntegral;
+use super::{FilterIntegral, Separable, product_of_axes};
 
 /// The separable tent of half-width `radius`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,10 +32,15 @@ impl Filter for Tent {
     }
 
     fn evaluate(&self, offset: Vec2) -> f32 {
-        // SOLUTION: the product of two 1-D hats max(0, 1 − |x|/r): (Vec2::ONE − offset.abs() /
-        // self.radius).max(Vec2::ZERO), then multiply its two components.
-        let hat = (Vec2::ONE - offset.abs() / self.radius).max(Vec2::ZERO);
-        hat.x * hat.y
+        product_of_axes(self, offset)
+    }
+}
+
+impl Separable for Tent {
+    fn axis_weights(&self, offset: Vec2) -> Vec2 {
+        // SOLUTION: the 1-D hat max(0, 1 − |x|/r) on both axes at once: (Vec2::ONE −
+        // offset.abs() / self.radius).max(Vec2::ZERO).
+        (Vec2::ONE - offset.abs() / self.radius).max(Vec2::ZERO)
         // END SOLUTION
     }
 }
