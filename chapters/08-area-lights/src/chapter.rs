@@ -6,7 +6,7 @@ use drt_common::chapter::{Chapter, Experiment};
 use drt_common::cli::Progress;
 
 use crate::experiment::{self, Plan};
-use crate::gallery;
+use crate::{gallery, reference};
 
 /// Chapter 08, area lights and soft shadows.
 pub struct AreaLights;
@@ -30,11 +30,12 @@ impl Chapter for AreaLights {
 
     fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
         let plan = Plan::default();
-        let measurements = experiment::measure(&plan, progress)?;
+        let reference = reference::load()?;
+        let rows = experiment::measure(&plan, &reference.image, progress)?;
         Ok(Experiment {
-            description: experiment::description(&plan),
-            notes: experiment::notes(&plan, &measurements)?,
-            measurements,
+            description: experiment::description(&reference.info),
+            notes: experiment::notes(&plan, &rows)?,
+            measurements: rows.into_iter().map(|row| row.measurement).collect(),
         })
     }
 }

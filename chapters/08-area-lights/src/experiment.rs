@@ -5,14 +5,16 @@
 use std::path::Path;
 use std::time::Instant;
 
+use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::experiment::Measurement;
+use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
 use drt_common::sampler::Dimensions;
-use glam::UVec2;
 use rand_core::Rng;
 
+use crate::reference::ReferenceInfo;
 use crate::scene_file::{Scene08, SceneDescription, parse_scene, render_scene};
 use crate::shadow_rays::{RawObvhs, parallelograms, renderer_occluded, shadow_rays, throughput};
 
@@ -23,9 +25,11 @@ pub const CORNELL_SCENE: &str = include_str!("../scenes/cornell-box.toml");
 pub const CORNELL_SCENE_PATH: &str =
     concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cornell-box.toml");
 
-/// A way to draw the light's points.
+/// A way to draw the pixels' positions and the light's points.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Strategy {
+    /// How the pixels' positions are drawn.
+    pub pattern: PatternName,
     /// How the dimensions after the pixel's are drawn.
     pub dimensions: Dimensions,
     /// Light samples per shading point.
@@ -33,7 +37,9 @@ pub struct Strategy {
 }
 
 impl Strategy {
-    /// The six compared.
+    /// The eight compared: stratified pixels under each way of drawing the light, one or four
+    /// light samples per pixel sample; then everything independent, and Halton pixels with
+    /// Sobol′ light points.
     #[must_use]
     pub fn all() -> Vec<Self> {
         let mut all = Vec::new();
@@ -44,18 +50,33 @@ impl Strategy {
                 Dimensions::Sobol,
             ] {
                 all.push(Self {
+                    pattern: PatternName::Stratified,
                     dimensions,
                     light_samples,
                 });
             }
         }
+        for (pattern, dimensions) in [
+            (PatternName::Uniform, Dimensions::Independent),
+            (PatternName::Halton, Dimensions::Sobol),
+        ] {
+            all.push(Self {
+                pattern,
+                dimensions,
+                light_samples: 1,
+            });
+        }
         all
     }
 
-    /// Its name in the report.
+    /// Its name in the report: the light's part, and the pixels' when they are not stratified.
     #[must_use]
     pub fn name(self) -> String {
-        format!("{} × {}", self.light_samples, self.dimensions.name())
+        let light = format!("{} × {}", self.light_samples, self.dimensions.name());
+        match self.pattern {
+            PatternName::Stratified => light,
+            pattern => format!("{light} + {} pixels", pattern.name()),
+        }
     }
 
     /// The Cornell box drawn this way.
@@ -64,6 +85,10 @@ impl Strategy {
     /// When the scene is refused (a bug here).
     pub fn scene(self) -> anyhow::Result<Scene08> {
         let text = CORNELL_SCENE
+            .replace(
+                "pattern = \"stratified\"",
+                &format!("pattern = \"{}\"", self.pattern.name()),
+            )
             .replace(
                 "dimensions = \"stratified\"",
                 &format!("dimensions = \"{}\"", self.dimensions.name()),
@@ -81,95 +106,145 @@ impl Strategy {
 pub struct Plan {
     /// The seed of every render.
     pub seed: u64,
-    /// Renders per (strategy, rays).
-    pub repetitions: u64,
-    /// The image size.
-    pub size: UVec2,
     /// Shadow rays per pixel: squares whose quarter is a square too.
     pub rays: Vec<u32>,
-    /// The reference's samples per pixel.
-    pub reference_spp: u32,
 }
 
 impl Default for Plan {
-    /// A 64 × 64 image, 2 renders at 16, 64 and 256 shadow rays per pixel, a reference of 4096
-    /// samples per pixel.
+    /// The box at its own 256 × 256 pixels, at 16, 64 and 256 shadow rays per pixel.
     fn default() -> Self {
         Self {
             seed: 10,
-            repetitions: 2,
-            size: UVec2::new(64, 64),
             rays: vec![16, 64, 256],
-            reference_spp: 4096,
         }
     }
 }
 
 /// One line on what the experiment measures.
 #[must_use]
-pub fn description(plan: &Plan) -> String {
+pub fn description(reference: &ReferenceInfo) -> String {
     format!(
-        "The Cornell box at {}×{} pixels, direct lighting, at equal shadow rays per pixel (n): \
-         one light sample per pixel sample at n samples per pixel, or four at n/4, the light's \
-         points independent, stratified or Sobol′. RMSE against {} samples per pixel of Sobol′, \
-         {} renders per row.",
-        plan.size.x, plan.size.y, plan.reference_spp, plan.repetitions
+        "The Cornell box at its 256×256 pixels, direct lighting, at equal shadow rays per pixel \
+         (n): one light sample per pixel sample at n samples per pixel, or four at n/4, the \
+         light's points independent, stratified or Sobol′, the pixels' positions stratified; \
+         then everything independent, and Halton pixels with Sobol′ light points. RMSE against the shipped reference of 2 × {} samples per pixel of Sobol′, whose own \
+         RMSE is about {:.1e}.",
+        reference.half_spp, reference.own_rmse
     )
 }
 
-fn overrides(plan: &Plan, spp: u32, seed: u64) -> RenderOverrides {
+/// One row of the experiment: the measurement, and the RMSE over the pixels that do not see
+/// the light through their filter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Time and RMSE over every pixel.
+    pub measurement: Measurement,
+    /// RMSE over the pixels away from the visible light.
+    pub rmse_away_from_light: f64,
+}
+
+/// The radiance above which a reference pixel sees the light (the lit walls stay below 1).
+const SEES_THE_LIGHT: f32 = 2.0;
+
+/// Pixels farther than this from one that sees the light are away from it: the filter's
+/// radius, so that no sample of the light reaches them.
+const LIGHT_MARGIN: i64 = 2;
+
+/// Which pixels of `reference` are away from the visible light.
+#[must_use]
+pub fn away_from_light(reference: &LinearImage) -> Vec<bool> {
+    let (w, h) = (i64::from(reference.width()), i64::from(reference.height()));
+    let sees = |x: i64, y: i64| {
+        (0..w).contains(&x)
+            && (0..h).contains(&y)
+            && reference.get(x as u32, y as u32).max_element() > SEES_THE_LIGHT
+    };
+    let mut away = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let near = (-LIGHT_MARGIN..=LIGHT_MARGIN)
+                .any(|dy| (-LIGHT_MARGIN..=LIGHT_MARGIN).any(|dx| sees(x + dx, y + dy)));
+            away.push(!near);
+        }
+    }
+    away
+}
+
+/// The summed squared error of `image` against `reference` over the pixels `keep` selects.
+fn squared_error_where(image: &LinearImage, reference: &LinearImage, keep: &[bool]) -> f64 {
+    image
+        .pixels()
+        .iter()
+        .zip(reference.pixels())
+        .zip(keep)
+        .filter(|(_, keep)| **keep)
+        .map(|((a, b), _)| f64::from((*a - *b).length_squared()) / 3.0)
+        .sum()
+}
+
+fn overrides(spp: u32, seed: u64) -> RenderOverrides {
     RenderOverrides {
         spp: Some(spp),
         seed: Some(seed),
-        resolution: Some(plan.size),
+        resolution: None,
         threads: None,
     }
 }
 
-/// Every strategy at every ray count of `plan`; one progress step per row.
+/// Every strategy at every ray count of `plan` against `reference`; one progress step per row.
 ///
 /// # Errors
-/// When a render is refused.
-pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measurement>> {
-    let reference_strategy = Strategy {
-        dimensions: Dimensions::Sobol,
-        light_samples: 1,
-    };
-    let reference = render_scene(
-        &reference_strategy.scene()?,
-        &overrides(plan, plan.reference_spp, plan.seed),
-        &Progress::hidden(),
-    )?;
-    let pixels = reference.pixels().len() as f64;
+/// When a render is refused, or the reference is not of the box's size.
+pub fn measure(
+    plan: &Plan,
+    reference: &LinearImage,
+    progress: &Progress,
+) -> anyhow::Result<Vec<Row>> {
     let strategies = Strategy::all();
+    let away = away_from_light(reference);
+    let (pixels, away_pixels) = (
+        away.len() as f64,
+        away.iter().filter(|a| **a).count() as f64,
+    );
     progress.extend((strategies.len() * plan.rays.len()) as u64);
     let mut rows = Vec::new();
     for strategy in strategies {
         let scene = strategy.scene()?;
         for &rays in &plan.rays {
             let spp = rays / strategy.light_samples;
-            let (mut squared, mut seconds) = (0.0, 0.0);
-            for repetition in 0..plan.repetitions {
-                // The same seeds for every strategy: at equal samples per pixel their pixels'
-                // positions are the same, so the rows differ by how the light is sampled alone.
-                let seed = stream_rng(plan.seed, &[u64::from(spp), repetition]).next_u64();
-                let start = Instant::now();
-                let image = render_scene(&scene, &overrides(plan, spp, seed), &Progress::hidden())?;
-                seconds += start.elapsed().as_secs_f64();
-                squared += image.squared_error(&reference);
-            }
-            let count = plan.repetitions as f64;
-            rows.push(Measurement {
-                strategy: strategy.name(),
-                n: u64::from(rays),
-                seconds: seconds / count,
-                rmse: (squared / (count * pixels)).sqrt(),
+            // The same seeds for every strategy: at equal samples per pixel their pixels'
+            // positions are the same, so the rows differ by how the light is sampled alone.
+            let seed = stream_rng(plan.seed, &[u64::from(spp)]).next_u64();
+            let start = Instant::now();
+            let image = render_scene(&scene, &overrides(spp, seed), &Progress::hidden())?;
+            let seconds = start.elapsed().as_secs_f64();
+            anyhow::ensure!(
+                (image.width(), image.height()) == (reference.width(), reference.height()),
+                "the reference is {}×{} pixels, the box {}×{}: make it again with \
+                 `ch08-area-lights reference`",
+                reference.width(),
+                reference.height(),
+                image.width(),
+                image.height()
+            );
+            rows.push(Row {
+                measurement: Measurement {
+                    strategy: strategy.name(),
+                    n: u64::from(rays),
+                    seconds,
+                    rmse: (image.squared_error(reference) / pixels).sqrt(),
+                },
+                rmse_away_from_light: (squared_error_where(&image, reference, &away) / away_pixels)
+                    .sqrt(),
             });
             progress.step();
         }
     }
     Ok(rows)
 }
+
+/// The box's pixels, 256 × 256.
+const BOX_PIXELS: u32 = 256 * 256;
 
 /// The shadow rays timed for the report.
 pub const SHADOW_RAYS: usize = 200_000;
@@ -179,27 +254,39 @@ pub const SHADOW_RAYS: usize = 200_000;
 ///
 /// # Errors
 /// When the scene is refused (a bug here).
-pub fn notes(plan: &Plan, rows: &[Measurement]) -> anyhow::Result<String> {
+pub fn notes(plan: &Plan, rows: &[Row]) -> anyhow::Result<String> {
     let most = plan.rays.iter().copied().max().unwrap_or(1);
-    let pixels = f64::from(plan.size.x * plan.size.y);
     let mut text = format!(
-        "Camera samples per second on both cores at {most} shadow rays per pixel (the image's \
-         samples over its time):"
+        "At {most} shadow rays per pixel, the error over every pixel and over the pixels away \
+         from the visible light (farther than the filter's radius from a pixel that sees it), and \
+         the camera samples per second on both cores (the image's samples over its time):\n\n\
+         | strategy | samples per pixel | RMSE | RMSE away from the light | efficiency | M camera samples/s |\n\
+         |---|---:|---:|---:|---:|---:|\n"
     );
-    for row in rows.iter().filter(|r| r.n == u64::from(most)) {
-        let strategy = Strategy::all()
+    for row in rows.iter().filter(|r| r.measurement.n == u64::from(most)) {
+        let m = &row.measurement;
+        let light_samples = Strategy::all()
             .into_iter()
-            .find(|s| s.name() == row.strategy)
+            .find(|s| s.name() == m.strategy)
             .map_or(1, |s| s.light_samples);
-        let samples = pixels * f64::from(most / strategy);
+        let spp = most / light_samples;
+        let samples = f64::from(BOX_PIXELS * spp);
         text.push_str(&format!(
-            " {} {:.2} M;",
-            row.strategy,
-            samples / row.seconds / 1e6
+            "| {} | {spp} | {:.3e} | {:.3e} | {:.3e} | {:.2} |\n",
+            m.strategy,
+            m.rmse,
+            row.rmse_away_from_light,
+            1.0 / (m.rmse * m.rmse * m.seconds),
+            samples / m.seconds / 1e6
         ));
     }
-    text.pop();
-    text.push('.');
+    text.push_str(
+        "\nFor scale, an independent vectorised CPU renderer is reported to render the same box \
+         (direct lighting, 256², its Gaussian filter, 256 samples per pixel) on this kind of \
+         machine at about 10 M camera samples/s: RMSE 0.0061 with independent samples \
+         (efficiency about 16,000), 0.00096 in 1.7 s with its best low-discrepancy sampler \
+         (about 650,000).\n",
+    );
     let description: SceneDescription =
         drt_common::scene::parse_toml(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
     let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;

@@ -25,6 +25,7 @@ pub mod geometry_term;
 pub mod light_description;
 pub mod material;
 pub mod material_description;
+pub mod reference;
 pub mod scene_file;
 pub mod scene_light;
 pub mod shadow_rays;

@@ -8,6 +8,16 @@ use image::{ImageFormat, Rgb32FImage, RgbImage};
 
 use super::{OutputError, check_writable, write_atomically};
 
+/// An image that could not be read.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot read the image {path}: {message}")]
+pub struct ReadImageError {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// What went wrong.
+    pub message: String,
+}
+
 /// An image of linear RGB radiance, row by row from the top.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearImage {
@@ -155,6 +165,33 @@ impl LinearImage {
         })
     }
 
+    /// Reads a linear `.exr` image, such as a converged reference written by [`Self::write`].
+    ///
+    /// # Errors
+    /// [`ReadImageError`] when the file cannot be read or decoded, or a pixel is not finite.
+    pub fn read_exr(path: &Path) -> Result<Self, ReadImageError> {
+        let failed = |message: String| ReadImageError {
+            path: path.to_path_buf(),
+            message,
+        };
+        let decoded = image::ImageReader::open(path)
+            .map_err(|e| failed(e.to_string()))?
+            .with_guessed_format()
+            .map_err(|e| failed(e.to_string()))?
+            .decode()
+            .map_err(|e| failed(e.to_string()))?
+            .into_rgb32f();
+        let mut read = Self::new(decoded.width(), decoded.height());
+        for (x, y, p) in decoded.enumerate_pixels() {
+            let value = Vec3::from(p.0);
+            if !value.is_finite() {
+                return Err(failed(format!("pixel ({x}, {y}) is {value} (not finite)")));
+            }
+            read.set(x, y, value);
+        }
+        Ok(read)
+    }
+
     fn to_srgb8(&self) -> RgbImage {
         RgbImage::from_fn(self.width, self.height, |x, y| {
             let p = self.get(x, y);
@@ -210,6 +247,11 @@ mod tests {
         assert_eq!(back.get_pixel(1, 0).0, [118, 255, 0]);
         let back = image::open(&exr).unwrap().to_rgb32f();
         assert_eq!(back.get_pixel(1, 0).0, [0.18, 1.0, 0.0]);
+        img.set(2, 1, Vec3::new(1e-7, 3.5e4, 0.123_456_79));
+        img.write(&exr).unwrap();
+        assert_eq!(LinearImage::read_exr(&exr).unwrap(), img, "bit for bit");
+        let error = LinearImage::read_exr(&dir.path().join("missing.exr")).unwrap_err();
+        assert!(error.to_string().contains("missing.exr"), "{error}");
     }
 
     #[test]

@@ -8,5 +8,5 @@ mod plot;
 
 pub use atomic::{OutputError, check_writable, write_atomically, write_text};
 pub use csv::CsvTable;
-pub use image::{LinearImage, linear_to_srgb};
+pub use image::{LinearImage, ReadImageError, linear_to_srgb};
 pub use plot::{LinePlot, LogLogPlot, ScatterPlot, Series};
