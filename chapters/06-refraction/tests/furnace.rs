@@ -40,6 +40,19 @@ enum Object {
     Nested,
 }
 
+impl Object {
+    /// Its name in the tests' printed means.
+    fn name(&self) -> &'static str {
+        match self {
+            Self::Sphere => "glass sphere",
+            Self::Cube => "glass cube",
+            Self::BubbleInGlass => "air bubble in glass",
+            Self::Touching => "touching spheres",
+            Self::Nested => "nested spheres",
+        }
+    }
+}
+
 /// The six faces of the cube `centre ± half`, each with its normal outward.
 fn cube(centre: Vec3, half: f32) -> Vec<Parallelogram> {
     let mut faces = Vec::new();
@@ -195,6 +208,7 @@ fn the_lectures_choice_renders_the_furnace_white_in_expectation() {
         let pixels = render(&integrator, 2048, seed);
         let all: Vec<f64> = pixels.iter().flatten().copied().collect();
         let (m, se) = (mean(&all), standard_error(&all));
+        println!("{}: ξ < ½, image mean {m:.5} ± {se:.5}", object.name());
         assert!(se > 0.0, "the lecture's weights vary");
         assert!((m - 1.0).abs() < 4.0 * se, "image mean {m} ± {se}");
         for pixel in &pixels {
@@ -216,6 +230,10 @@ fn the_ray_tree_is_white_to_its_depth_cap_and_a_small_cap_darkens_it() {
         let shallow = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let shallow = render(&shallow, 4, 7);
         let shallow_mean = mean(&shallow.iter().flatten().copied().collect::<Vec<_>>());
+        println!(
+            "{}: the ray tree, mean {deep_mean:.5} to depth 16, {shallow_mean:.5} to depth 2",
+            object.name()
+        );
         assert!(
             shallow_mean < deep_mean - 0.01,
             "2 bounces: {shallow_mean} against {deep_mean}"
@@ -237,6 +255,10 @@ fn a_small_depth_cap_biases_a_path_and_roulette_does_not() {
         let capped = render(&capped, 64, 8);
         let all: Vec<f64> = capped.iter().flatten().copied().collect();
         let (m, se) = (mean(&all), standard_error(&all));
+        println!(
+            "{}: Fresnel choice capped at 2, mean {m:.5} ± {se:.5}",
+            object.name()
+        );
         assert!(m < 1.0 - 6.0 * se && m < 0.99, "capped at 2: {m} ± {se}");
     }
 }
