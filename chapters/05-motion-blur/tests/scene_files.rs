@@ -38,14 +38,6 @@ fn tiny() -> RenderOverrides {
     }
 }
 
-fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|v| v.to_array().map(f32::to_bits))
-        .collect()
-}
-
 #[test]
 fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
     let mut walked = 0;
@@ -55,7 +47,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
         let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
         assert!(new.motion.is_none(), "{}: nothing moves", path.display());
         let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
@@ -63,7 +55,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
         let old = chapter04::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
         let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     assert_eq!(walked, 4, "chapter 03's three scenes and chapter 04's one");
@@ -123,15 +115,15 @@ fn a_closed_shutter_or_shapes_that_do_not_move_give_the_static_image_bit_for_bit
     let frozen = chapter04::parse_scene(&shipped_path(), &frozen_at_opening()).expect("scene");
     let frozen = chapter04::render_scene(&frozen, &tiny(), &Progress::hidden()).expect("renders");
     let instant = shipped_with("close = 1.0", "close = 0.0");
-    assert_eq!(bits(&render_text(&instant)), bits(&frozen), "t0 = t1");
+    assert_eq!(render_text(&instant).bits(), frozen.bits(), "t0 = t1");
     let mut still = MOVING_SCENE.to_owned();
     for line in MOVING_SCENE.lines().filter(|l| l.starts_with("translate")) {
         still = still.replace(line, "translate = [0.0, 0.0, 0.0]");
     }
-    assert_eq!(bits(&render_text(&still)), bits(&frozen), "zero velocity");
+    assert_eq!(render_text(&still).bits(), frozen.bits(), "zero velocity");
     assert_ne!(
-        bits(&render_text(MOVING_SCENE)),
-        bits(&frozen),
+        render_text(MOVING_SCENE).bits(),
+        frozen.bits(),
         "and the motion shows"
     );
 }

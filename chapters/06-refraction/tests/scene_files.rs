@@ -8,7 +8,6 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch06_refraction::integrator::{Termination, Tracing};
 use ch06_refraction::scene_file::{load_scene, parse_scene, render_scene};
 use drt_common::cli::Progress;
-use drt_common::output::LinearImage;
 use glam::UVec2;
 
 /// The `.toml` files of chapter `folder`'s scenes, sorted.
@@ -35,14 +34,6 @@ fn tiny() -> RenderOverrides {
     }
 }
 
-fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|v| v.to_array().map(f32::to_bits))
-        .collect()
-}
-
 #[test]
 fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
     let hidden = Progress::hidden();
@@ -54,7 +45,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
         let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
         assert!(!new.has_glass());
         let new = render_scene(&new, &tiny(), &hidden).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
@@ -63,7 +54,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
             ch04_depth_of_field::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
         let new =
             render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
@@ -72,7 +63,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
             ch05_motion_blur::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
         let new =
             render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     assert_eq!(

@@ -62,14 +62,6 @@ fn tiny(threads: Option<usize>) -> RenderOverrides {
     }
 }
 
-fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|v| v.to_array().map(f32::to_bits))
-        .collect()
-}
-
 fn render(scene: &Scene07) -> LinearImage {
     render_scene(scene, &tiny(Some(2)), &Progress::hidden()).expect("renders")
 }
@@ -108,7 +100,7 @@ fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
         assert_eq!((one.width(), one.pixels().len()), (24, 24 * 12), "{name}");
         assert!(one.pixels().iter().all(|p| p.is_finite()), "{name}");
         assert!(one.pixels().iter().any(|p| p.max_element() > 0.0), "{name}");
-        assert_eq!(bits(&one), bits(&two), "{name}");
+        assert_eq!(one.bits(), two.bits(), "{name}");
     }
 }
 
@@ -148,7 +140,7 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
     let without = parse_scene(&shipped_path("metals.toml"), &text).expect("a scene");
     let with = load_scene(&shipped_path("metals.toml")).expect("a scene");
     assert_eq!(without.tracer, with.tracer);
-    assert_eq!(bits(&render(&without)), bits(&render(&with)));
+    assert_eq!(render(&without).bits(), render(&with).bits());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -175,7 +167,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
             .expect("renders");
         let (scene, new) = ours(&path);
         assert!(!scene.needs_paths(), "{}", path.display());
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
@@ -183,7 +175,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         let old = ch04_depth_of_field::scene_file::render_scene(&old, &overrides, &hidden)
             .expect("renders");
         let (_, new) = ours(&path);
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
@@ -191,7 +183,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         let old =
             ch05_motion_blur::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
         let (_, new) = ours(&path);
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("06-refraction") {
@@ -201,7 +193,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         assert_eq!(scene.tracer.glass, old.tracer, "{}", path.display());
         let old =
             ch06_refraction::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{}", path.display());
+        assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     assert_eq!(
@@ -245,7 +237,7 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
             .count();
         assert_eq!(mirrors, 1, "{written}: chapter 03's mirror");
         let new = render_scene(&scene, &overrides, &hidden).expect("renders");
-        assert_eq!(bits(&old), bits(&new), "{written}");
+        assert_eq!(old.bits(), new.bits(), "{written}");
     }
     // Chapter 06's glass balls: traced as chapter 06 traces them, the same image.
     let glass = earlier("06-refraction", "glass.toml");
@@ -261,7 +253,7 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
         .filter(|m| matches!(m, FuzzyMaterial::Smooth(GlassMaterial::Dielectric(_))))
         .count();
     assert_eq!(smooth, 2, "chapter 06's glass");
-    assert_eq!(bits(&old), bits(&render(&scene)));
+    assert_eq!(old.bits(), render(&scene).bits());
     // The chapter's own scenes: the polished ball and the clear one, written with fuzz = 0.
     for (name, from) in [
         (
@@ -283,7 +275,7 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
             materials(&original),
             "{name}: the same materials"
         );
-        assert_eq!(bits(&render(&scene)), bits(&render(&original)), "{name}");
+        assert_eq!(render(&scene).bits(), render(&original).bits(), "{name}");
     }
 }
 

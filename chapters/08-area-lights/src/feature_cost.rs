@@ -152,11 +152,7 @@ pub fn feature_cost_table() -> anyhow::Result<String> {
     );
     for (name, chapter, text) in variants() {
         let [(ours, newest), (theirs, earliest)] = timed_in_turns(chapter, &text, &overrides)?;
-        let same = newest
-            .pixels()
-            .iter()
-            .zip(earliest.pixels())
-            .all(|(a, b)| a.to_array().map(f32::to_bits) == b.to_array().map(f32::to_bits));
+        let same = newest.bits() == earliest.bits();
         table.push_str(&format!(
             "| {name} | {chapter:02} | {:.1} | {:.1} | {:.3} | {} |\n",
             theirs * 1e3,

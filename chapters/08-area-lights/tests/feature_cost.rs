@@ -4,16 +4,7 @@
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch08_area_lights::feature_cost::{render_through, variants};
-use drt_common::output::LinearImage;
 use glam::UVec2;
-
-fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|v| v.to_array().map(f32::to_bits))
-        .collect()
-}
 
 #[test]
 fn every_variant_renders_the_same_through_its_earliest_chapter() {
@@ -38,7 +29,7 @@ fn every_variant_renders_the_same_through_its_earliest_chapter() {
             .unwrap_or_else(|e| panic!("{name} through chapter 08: {e:#}"));
         let earliest = render_through(*chapter, text, &overrides)
             .unwrap_or_else(|e| panic!("{name} through chapter {chapter:02}: {e:#}"));
-        assert_eq!(bits(&newest), bits(&earliest), "{name}");
+        assert_eq!(newest.bits(), earliest.bits(), "{name}");
         if *chapter < 8 {
             // An earlier chapter must refuse what it cannot render, so the variant really
             // switched the feature off rather than letting it be ignored.
@@ -48,7 +39,7 @@ fn every_variant_renders_the_same_through_its_earliest_chapter() {
             );
         }
         // Each variant switches something off that shows.
-        let image = bits(&newest);
+        let image = newest.bits();
         assert_ne!(
             previous.as_ref(),
             Some(&image),

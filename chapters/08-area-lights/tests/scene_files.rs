@@ -36,14 +36,6 @@ fn tiny(threads: Option<usize>) -> RenderOverrides {
     }
 }
 
-fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|v| v.to_array().map(f32::to_bits))
-        .collect()
-}
-
 fn ours(path: &Path) -> LinearImage {
     let scene = load_scene(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
     assert!(
@@ -66,7 +58,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
     let (overrides, hidden) = (tiny(Some(2)), Progress::hidden());
     let mut walked = 0;
     let mut check = |path: &Path, old: LinearImage| {
-        assert_eq!(bits(&old), bits(&ours(path)), "{}", path.display());
+        assert_eq!(old.bits(), ours(path).bits(), "{}", path.display());
         walked += 1;
     };
     for path in scenes_of("03-antialiasing") {
@@ -105,7 +97,7 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
     let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE).expect("the box");
     let one = render_scene(&scene, &tiny(Some(1)), &Progress::hidden()).expect("renders");
     let two = render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders");
-    assert_eq!(bits(&one), bits(&two));
+    assert_eq!(one.bits(), two.bits());
     assert!(one.pixels().iter().all(|p| p.is_finite()));
     // The light, seen from below, is brighter than anything it lights (its radiance is 18.4 in
     // red; a white wall returns at most 0.89·E/π): the brightest pixels are the light's, in the

@@ -100,6 +100,16 @@ impl LinearImage {
         &self.pixels
     }
 
+    /// The pixels' bit patterns, row by row: equal exactly when two images are the same bit for
+    /// bit (which `==` on floats is not, for NaN and signed zeros).
+    #[must_use]
+    pub fn bits(&self) -> Vec<[u32; 3]> {
+        self.pixels
+            .iter()
+            .map(|p| p.to_array().map(f32::to_bits))
+            .collect()
+    }
+
     /// The sum over pixels of the squared difference from `reference`, averaged over the three
     /// channels: divided by the pixel count, the mean squared error of the image.
     #[must_use]

@@ -7,7 +7,7 @@ use drt_common::render::{Film, Integrator, PixelPattern, PixelRect, RenderSettin
 use drt_common::rng::stream_rng;
 use drt_common::sampler::SampleStream;
 
-use crate::films::{BoxFilm, SpreadFilm, bits, whole};
+use crate::films::{BoxFilm, SpreadFilm, whole};
 use crate::scenes::{Orthographic, Roulette, UniformPattern, run};
 
 #[test]
@@ -16,7 +16,7 @@ fn box_film_is_bit_identical_for_any_thread_count_and_tile_size() {
     let render_with = |settings: RenderSettings| {
         let mut film = BoxFilm::new(45, 38);
         run(&pattern, &mut film, &Roulette, &settings).expect("valid settings");
-        bits(&film.image())
+        film.image().bits()
     };
     let settings = RenderSettings::new(11).with_tile_size(4);
     let one_thread = render_with(settings.with_threads(1));
@@ -41,7 +41,7 @@ fn spreading_film_is_bit_identical_for_one_and_two_threads() {
     };
     let one = render_with(1);
     let two = render_with(2);
-    assert_eq!(bits(&two.image()), bits(&one.image()));
+    assert_eq!(two.image().bits(), one.image().bits());
     let merge_order: Vec<_> = two.merged.iter().map(|t| t.rect).collect();
     assert_eq!(
         merge_order,
@@ -62,7 +62,7 @@ fn merging_a_spreading_film_in_another_order_changes_its_bits() {
         backwards.merge(tile);
     }
     let (forward, backward) = (film.image(), backwards.image());
-    assert_ne!(bits(&backward), bits(&forward));
+    assert_ne!(backward.bits(), forward.bits());
     for (a, b) in forward.pixels().iter().zip(backward.pixels()) {
         // Only rounding differs: a few ulps.
         assert!((*a - *b).abs().max_element() < 1e-5, "{a} against {b}");

@@ -206,11 +206,3 @@ impl Film for SpreadFilm {
         image
     }
 }
-
-pub fn bits(image: &LinearImage) -> Vec<[u32; 3]> {
-    image
-        .pixels()
-        .iter()
-        .map(|p| p.to_array().map(f32::to_bits))
-        .collect()
-}
