@@ -1,5 +1,6 @@
 //! The chapters, in lecture order: the one list that the whole-workspace jobs walk.
 
+use anyhow::bail;
 use drt_common::chapter::Chapter;
 
 /// Every chapter of the workspace, in lecture order.
@@ -13,3 +14,75 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch07_fuzzy::Fuzzy,
     &ch08_area_lights::AreaLights,
 ];
+
+/// The chapters that `names` choose, in lecture order: each name is a chapter's number (`03` or
+/// `3`) or its crate name (`ch03-antialiasing`); no names choose every chapter.
+///
+/// # Errors
+/// When a name chooses no chapter.
+pub fn select(names: &[String]) -> anyhow::Result<Vec<&'static dyn Chapter>> {
+    if names.is_empty() {
+        return Ok(CHAPTERS.to_vec());
+    }
+    for name in names {
+        if !CHAPTERS.iter().any(|c| chosen_by(*c, name)) {
+            let known: Vec<&str> = CHAPTERS.iter().map(|c| c.crate_name()).collect();
+            bail!(
+                "--chapter {name:?} names no chapter: give a number such as 03 or a crate name, \
+                 one of {}",
+                known.join(", ")
+            );
+        }
+    }
+    Ok(CHAPTERS
+        .iter()
+        .copied()
+        .filter(|c| names.iter().any(|name| chosen_by(*c, name)))
+        .collect())
+}
+
+/// Whether `name` is the chapter's crate name or its number.
+fn chosen_by(chapter: &dyn Chapter, name: &str) -> bool {
+    let crate_name = chapter.crate_name();
+    let number = crate_name
+        .strip_prefix("ch")
+        .and_then(|rest| rest.split('-').next())
+        .and_then(|digits| digits.parse::<u32>().ok());
+    crate_name == name || (number.is_some() && name.parse::<u32>().ok() == number)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(chosen: &[&dyn Chapter]) -> Vec<&'static str> {
+        chosen.iter().map(|c| c.crate_name()).collect()
+    }
+
+    #[test]
+    fn the_list_holds_every_chapter_folder_in_lecture_order() {
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/chapters");
+        let mut folders: Vec<String> = std::fs::read_dir(root)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        folders.sort();
+        let expected: Vec<String> = folders.iter().map(|f| format!("ch{f}")).collect();
+        assert_eq!(names(CHAPTERS), expected);
+    }
+
+    #[test]
+    fn chapters_are_chosen_by_number_or_crate_name_in_lecture_order() {
+        let chosen = select(&["8".into(), "ch03-antialiasing".into(), "03".into()]).unwrap();
+        assert_eq!(names(&chosen), ["ch03-antialiasing", "ch08-area-lights"]);
+        assert_eq!(select(&[]).unwrap().len(), CHAPTERS.len());
+    }
+
+    #[test]
+    fn a_name_that_chooses_nothing_is_refused_with_the_known_names() {
+        for bad in ["09", "ch03", "antialiasing", ""] {
+            let message = select(&[bad.into()]).err().unwrap().to_string();
+            assert!(message.contains("ch01-random"), "{bad}: {message}");
+        }
+    }
+}

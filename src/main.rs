@@ -45,6 +45,10 @@ enum Command {
         /// Show no progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Only this chapter, by number (`03`) or crate name; repeat for several. Every chapter
+        /// without it.
+        #[arg(long = "chapter", value_name = "CHAPTER")]
+        chapters: Vec<String>,
     },
     /// Run every chapter's speed-against-error experiment: CSV, plot and table per chapter.
     Report {
@@ -54,8 +58,12 @@ enum Command {
         /// Show no progress bar.
         #[arg(long)]
         quiet: bool,
+        /// Only this chapter, by number (`03`) or crate name; repeat for several. Every chapter
+        /// without it.
+        #[arg(long = "chapter", value_name = "CHAPTER")]
+        chapters: Vec<String>,
     },
-    /// Render a scene file (the newest chapter's format, chapter 06's for now) into an image.
+    /// Render a scene file (the newest chapter's format: chapter 08's) into an image.
     Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
@@ -72,8 +80,16 @@ fn main() -> std::process::ExitCode {
         Command::Refraction(args) => ch06_refraction::run(args),
         Command::Fuzzy(args) => ch07_fuzzy::run(args),
         Command::AreaLights(args) => ch08_area_lights::run(args),
-        Command::Gallery { out, quiet } => gallery::run(&out, quiet),
-        Command::Report { out, quiet } => report::run(&out, quiet),
+        Command::Gallery {
+            out,
+            quiet,
+            chapters,
+        } => gallery::run(&out, quiet, &chapters),
+        Command::Report {
+            out,
+            quiet,
+            chapters,
+        } => report::run(&out, quiet, &chapters),
         Command::Render(args) => render::run(args),
         Command::Assignment(args) => assignment::run(args),
     })

@@ -8,11 +8,13 @@ use drt_common::cli::{Progress, ensure_folder};
 use drt_common::experiment::{efficiency_table, write_experiment_files};
 use drt_common::output::write_text;
 
-use crate::chapters::CHAPTERS;
+use crate::chapters;
 
-/// Runs every chapter's experiment and writes `out/<crate>.csv`, `out/<crate>.svg`,
+/// Runs the experiment of each chapter that `names` choose (every chapter for none) and writes
+/// `out/<crate>.csv`, `out/<crate>.svg`,
 /// `out/<crate>.md` and `out/report.md`.
-pub fn run(out: &Path, quiet: bool) -> anyhow::Result<()> {
+pub fn run(out: &Path, quiet: bool, names: &[String]) -> anyhow::Result<()> {
+    let chosen = chapters::select(names)?;
     ensure_folder(out)?;
     let progress = Progress::new(0, "report", quiet);
     let mut report = String::from(
@@ -20,7 +22,7 @@ pub fn run(out: &Path, quiet: bool) -> anyhow::Result<()> {
          seconds per estimate, efficiency 1 / (MSE × seconds), efficiency relative to the \
          chapter's best strategy, and the slope of log RMSE against log n.\n",
     );
-    for chapter in CHAPTERS {
+    for chapter in &chosen {
         progress.label(chapter.crate_name());
         let experiment = chapter.experiment(&progress)?;
         write_experiment_files(out, *chapter, &experiment)?;

@@ -1,10 +1,15 @@
-//! The whole-workspace jobs: `drt gallery` writes every chapter's figures, `drt report` every
-//! chapter's CSV, plot and table, named as the rest of the workspace names them.
+//! The whole-workspace jobs: `drt gallery` writes the chosen chapters' figures, `drt report` their
+//! CSV, plot and table, named as the rest of the workspace names them.
+//!
+//! The jobs run here on the first three chapters, whose figures and experiments take seconds: the
+//! jobs walk every chapter through the same code, `src/chapters.rs` tests that its list holds every
+//! chapter, and `.ci/run` runs both jobs on every chapter for the book, which refuses a page whose
+//! generated files are missing.
 
 use std::path::Path;
 use std::process::Command;
 
-fn drt(args: &[&str]) {
+fn drt(args: &[String]) {
     let out = Command::new(env!("CARGO_BIN_EXE_drt"))
         .args(args)
         .output()
@@ -16,22 +21,31 @@ fn drt(args: &[&str]) {
     );
 }
 
-const CHAPTERS: [&str; 8] = [
-    "ch01-random",
-    "ch02-sampling",
+/// The chapters run, chosen below by number and by crate name alike.
+const CHAPTERS: [&str; 3] = ["ch01-random", "ch02-sampling", "ch03-antialiasing"];
+const CHOSEN: [&str; 6] = [
+    "--chapter",
+    "01",
+    "--chapter",
+    "2",
+    "--chapter",
     "ch03-antialiasing",
-    "ch04-depth-of-field",
-    "ch05-motion-blur",
-    "ch06-refraction",
-    "ch07-fuzzy",
-    "ch08-area-lights",
 ];
+
+fn job(name: &str, out: &Path) -> Vec<String> {
+    let mut args = vec![name.to_owned(), "--quiet".into(), "--out".into()];
+    args.push(out.to_str().unwrap().to_owned());
+    args.extend(CHOSEN.iter().map(|a| (*a).to_owned()));
+    args
+}
 
 #[test]
 fn gallery_writes_figures_for_every_chapter() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("gallery");
-    drt(&["gallery", "--quiet", "--out", out.to_str().unwrap()]);
+    drt(&job("gallery", &out));
+    let written: Vec<_> = std::fs::read_dir(&out).unwrap().collect();
+    assert_eq!(written.len(), CHAPTERS.len(), "only the chosen chapters");
     for chapter in CHAPTERS {
         let figures: Vec<_> = std::fs::read_dir(out.join(chapter))
             .unwrap_or_else(|e| panic!("{chapter}: {e}"))
@@ -80,7 +94,7 @@ fn csv_strategies(path: &Path) -> Vec<String> {
 fn report_writes_csv_plot_and_table_per_chapter() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path();
-    drt(&["report", "--quiet", "--out", out.to_str().unwrap()]);
+    drt(&job("report", out));
     for chapter in CHAPTERS {
         assert!(
             out.join(format!("{chapter}.svg")).is_file(),
@@ -122,5 +136,35 @@ fn report_writes_csv_plot_and_table_per_chapter() {
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     for chapter in CHAPTERS {
         assert!(report.contains(chapter), "report.md lacks {chapter}");
+    }
+    assert!(
+        !report.contains("ch04-depth-of-field"),
+        "report.md holds a chapter not chosen"
+    );
+}
+
+#[test]
+fn a_chapter_that_does_not_exist_is_refused_and_nothing_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["gallery", "report"] {
+        let out = dir.path().join(name);
+        let status = Command::new(env!("CARGO_BIN_EXE_drt"))
+            .args([
+                name,
+                "--quiet",
+                "--out",
+                out.to_str().unwrap(),
+                "--chapter",
+                "09",
+            ])
+            .output()
+            .expect("the drt binary runs");
+        assert!(!status.status.success(), "{name} accepted chapter 09");
+        let message = String::from_utf8_lossy(&status.stderr);
+        assert!(
+            message.contains("\"09\" names no chapter"),
+            "{name}: {message}"
+        );
+        assert!(!out.exists(), "{name} wrote {}", out.display());
     }
 }

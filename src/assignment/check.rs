@@ -1,13 +1,18 @@
 //! `drt assignment --check`: the proof that the tests test.
 //!
 //! For each chosen chapter, in one copy of the workspace rewritten in place between steps:
-//! (a) with every solution in place, the chapter's tests pass; (b) with every region stubbed,
-//! the tests compile and fail; (c) with each region alone stubbed, the tests compile and fail,
-//! so every region is covered by at least one test. Cargo builds into one target folder that
-//! every step and every run reuses, so a step recompiles the chapter's crates and nothing else.
-//! The copy's sources are newer than the workspace's, so a stubbed build left in that folder would
-//! look up to date to the workspace itself: each chapter's artifacts are cleaned from it when the
-//! chapter is done, and the workspace's next build compiles them again from its own sources.
+//! (a) with every solution in place, the chapter's tests pass; (b) with each region alone
+//! stubbed, the tests fail, so every region is covered by at least one test; (c) with every
+//! region stubbed, as the student's copy has them, the tests compile and fail. Steps (a) and (b)
+//! share one build, in which each region's stub is switched on at run time by its number
+//! (the switch behaves as the stub: see [`super::markers::switchable`]); (c) builds the student's
+//! copy. Cargo builds into one target folder that every step and every run reuses, so a build
+//! recompiles the chapter's crates and nothing else.
+//! The copy's crates build under the workspace's names, and its sources are newer, so a build of
+//! the copy left in that folder would look up to date to the workspace itself (stubbed, and with
+//! the copy's paths compiled in). When the check ends, every library crate of the copy, `common`
+//! and each chapter's, is cleaned from it; the workspace's next build compiles them again from
+//! its own sources.
 
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
@@ -17,8 +22,9 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
+use super::markers::STUB_SWITCH;
 use super::readme::plural;
-use super::workspace::Chapter;
+use super::workspace::{Chapter, library_packages};
 
 /// How many lines of cargo's output a violated step shows.
 const TAIL_LINES: usize = 40;
@@ -56,9 +62,11 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
         target_dir: places.target_dir.clone(),
     };
     let mut log = Log::default();
-    for chapter in chapters {
-        check_chapter(&cargo, &copy, chapter, &mut log)?;
-    }
+    let checked = chapters
+        .iter()
+        .try_for_each(|chapter| check_chapter(&cargo, &copy, chapter, &mut log));
+    cargo.clean(&library_packages(&places.root)?)?;
+    checked?;
     let regions: usize = chapters.iter().map(Chapter::region_count).sum();
     let seconds = started.elapsed().as_secs_f64();
     let scope = format!(
@@ -92,63 +100,62 @@ fn check_chapter(
     let package = &chapter.package;
     let count = chapter.region_count();
 
-    write_chapter(copy, chapter, Stubs::None)?;
+    // One build serves the solution and every region alone: each region's stub is switched
+    // on at run time by its number.
+    write_chapter(copy, chapter, Stubs::Switchable)?;
     let step = format!("{package}  solution");
-    let tests = cargo.test(package, false)?;
+    let build = cargo.test(package, Mode::Build)?;
+    let (tests, seconds) = if build.success {
+        let tests = cargo.test(package, Mode::Run { stubbed: None })?;
+        let seconds = build.seconds + tests.seconds;
+        (tests, seconds)
+    } else {
+        let seconds = build.seconds;
+        (build, seconds)
+    };
     if !tests.success {
         let why = "the tests fail with every solution in place, so no stub was tried";
-        log.record(&step, "tests pass", tests.seconds, Some((why, &tests)));
-        return Ok(());
+        log.record(&step, "tests pass", seconds, Some((why, &tests)));
+        return write_chapter(copy, chapter, Stubs::None);
     }
-    log.record(&step, "tests pass", tests.seconds, None);
-
-    write_chapter(copy, chapter, Stubs::All)?;
-    let step = format!("{package}  all {count} regions");
-    let why = "the tests pass with every region stubbed";
-    stubbed_tests_fail(cargo, package, &step, why, log)?;
+    log.record(&step, "tests pass", seconds, None);
 
     let mut number = 0;
-    for (file_index, file) in chapter.files.iter().enumerate() {
-        for (region_index, region) in file.regions.iter().enumerate() {
+    for file in &chapter.files {
+        for region in &file.regions {
             number += 1;
-            let stubs = Stubs::One {
-                file: file_index,
-                region: region_index,
-            };
-            write_chapter(copy, chapter, stubs)?;
             let step = format!(
                 "{package}  region {number}/{count} {}:{} {}",
                 file.path.display(),
                 region.open_line,
                 region.function
             );
+            let tests = cargo.test(
+                package,
+                Mode::Run {
+                    stubbed: Some(number),
+                },
+            )?;
             let why = "the tests pass with this region stubbed: no test covers it";
-            stubbed_tests_fail(cargo, package, &step, why, log)?;
+            let verdict = tests.success.then_some((why, &tests));
+            log.record(&step, "tests fail", tests.seconds, verdict);
         }
     }
-    write_chapter(copy, chapter, Stubs::None)?;
-    cargo.clean(package)
-}
 
-/// The step in which some regions are stubbed: the tests must compile, then fail; `passing`
-/// says what it means when they pass.
-fn stubbed_tests_fail(
-    cargo: &Cargo,
-    package: &str,
-    step: &str,
-    passing: &str,
-    log: &mut Log,
-) -> anyhow::Result<()> {
-    let build = cargo.test(package, true)?;
-    if !build.success {
+    // The student's copy itself: every region stubbed must compile, and its tests fail.
+    write_chapter(copy, chapter, Stubs::All)?;
+    let step = format!("{package}  all {count} regions");
+    let build = cargo.test(package, Mode::Build)?;
+    if build.success {
+        let tests = cargo.test(package, Mode::Run { stubbed: None })?;
+        let why = "the tests pass with every region stubbed";
+        let verdict = tests.success.then_some((why, &tests));
+        log.record(&step, "tests fail", build.seconds + tests.seconds, verdict);
+    } else {
         let why = ("the stubbed code does not compile", &build);
-        log.record(step, "tests fail", build.seconds, Some(why));
-        return Ok(());
+        log.record(&step, "tests fail", build.seconds, Some(why));
     }
-    let tests = cargo.test(package, false)?;
-    let verdict = tests.success.then_some((passing, &tests));
-    log.record(step, "tests fail", build.seconds + tests.seconds, verdict);
-    Ok(())
+    write_chapter(copy, chapter, Stubs::None)
 }
 
 /// What the check has seen so far.
@@ -199,34 +206,49 @@ impl Run {
 }
 
 impl Cargo {
-    /// `cargo clean -p <package>`: the package's artifacts, stubbed or not, leave the target
+    /// `cargo clean -p <package>…`: the packages' artifacts, stubbed or not, leave the target
     /// folder.
-    fn clean(&self, package: &str) -> anyhow::Result<()> {
-        let output = Command::new(&self.program)
-            .args(["clean", "--quiet", "-p", package])
+    fn clean(&self, packages: &[String]) -> anyhow::Result<()> {
+        let mut command = Command::new(&self.program);
+        command.args(["clean", "--quiet"]);
+        for package in packages {
+            command.args(["-p", package]);
+        }
+        let output = command
             .current_dir(&self.copy)
             .env("CARGO_TARGET_DIR", &self.target_dir)
             .output()
             .with_context(|| format!("cannot run {}", self.program.to_string_lossy()))?;
         if !output.status.success() {
             bail!(
-                "cargo clean -p {package} failed: {}",
+                "cargo clean -p {} failed: {}",
+                packages.join(" -p "),
                 String::from_utf8_lossy(&output.stderr)
             );
         }
         Ok(())
     }
 
-    /// `cargo test -p <package> --quiet`, building only with `no_run`; output captured.
-    fn test(&self, package: &str, no_run: bool) -> anyhow::Result<Run> {
+    /// `cargo test -p <package> --quiet`, building only or running as `mode` says; output
+    /// captured.
+    fn test(&self, package: &str, mode: Mode) -> anyhow::Result<Run> {
         let started = Instant::now();
         let mut command = Command::new(&self.program);
         command
             .args(["test", "--quiet", "-p", package])
             .current_dir(&self.copy)
-            .env("CARGO_TARGET_DIR", &self.target_dir);
-        if no_run {
-            command.arg("--no-run");
+            .env("CARGO_TARGET_DIR", &self.target_dir)
+            .env_remove(STUB_SWITCH);
+        match mode {
+            Mode::Build => {
+                command.arg("--no-run");
+            }
+            Mode::Run {
+                stubbed: Some(number),
+            } => {
+                command.env(STUB_SWITCH, number.to_string());
+            }
+            Mode::Run { stubbed: None } => {}
         }
         let output = command
             .output()
@@ -239,4 +261,13 @@ impl Cargo {
             seconds: started.elapsed().as_secs_f64(),
         })
     }
+}
+
+/// What one `cargo test` of the check does.
+#[derive(Debug, Clone, Copy)]
+enum Mode {
+    /// Build the tests, run none.
+    Build,
+    /// Run the built tests, with the region of this number stubbed by the switch, or none.
+    Run { stubbed: Option<usize> },
 }

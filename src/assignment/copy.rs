@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, bail};
 
-use super::markers::{Selection, stub};
+use super::markers::{stub, switchable};
 use super::workspace::Chapter;
 
 /// The top-level entries a copy holds, when they exist; `Cargo.toml` must.
@@ -113,13 +113,9 @@ pub enum Stubs {
     None,
     /// Every region of the chapter stubbed.
     All,
-    /// One region alone stubbed: region `region` of the chapter's file `file`.
-    One {
-        /// The index of the file in the chapter's list.
-        file: usize,
-        /// The index of the region in that file.
-        region: usize,
-    },
+    /// Every solution in place behind a switch that stubs one region, chosen by its number in
+    /// the chapter when the tests run (see [`switchable`]).
+    Switchable,
 }
 
 /// Writes every marked file of `chapter` into the copy at `out`, stubbed as `stubs` says.
@@ -127,16 +123,14 @@ pub enum Stubs {
 /// # Errors
 /// When a file cannot be written.
 pub fn write_chapter(out: &Path, chapter: &Chapter, stubs: Stubs) -> anyhow::Result<()> {
-    for (index, marked) in chapter.files.iter().enumerate() {
-        let selection = match stubs {
-            Stubs::None => None,
-            Stubs::All => Some(Selection::All),
-            Stubs::One { file, region } => (file == index).then_some(Selection::One(region)),
+    let mut first = 1;
+    for marked in &chapter.files {
+        let text = match stubs {
+            Stubs::None => marked.text.clone(),
+            Stubs::All => stub(&marked.text, &marked.regions),
+            Stubs::Switchable => switchable(&marked.text, &marked.regions, first),
         };
-        let text = match selection {
-            Some(selection) => stub(&marked.text, &marked.regions, selection),
-            None => marked.text.clone(),
-        };
+        first += marked.regions.len();
         let path = out.join(&marked.path);
         fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))?;
     }

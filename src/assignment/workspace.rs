@@ -129,6 +129,29 @@ pub fn select_chapters(root: &Path, selector: &str) -> anyhow::Result<Vec<Chapte
         .collect()
 }
 
+/// The packages that a chapter's tests build from the workspace's own sources: `common` (when
+/// the workspace has it) and every chapter, whether chosen or not.
+///
+/// # Errors
+/// When a manifest cannot be read or names no package.
+pub fn library_packages(root: &Path) -> anyhow::Result<Vec<String>> {
+    let mut folders = Vec::new();
+    if root.join("common/Cargo.toml").is_file() {
+        folders.push(PathBuf::from("common"));
+    }
+    for (_, name) in chapter_folders(root)? {
+        folders.push(Path::new("chapters").join(name));
+    }
+    folders
+        .iter()
+        .map(|dir| {
+            let manifest = dir.join("Cargo.toml");
+            package_name(&read(&root.join(&manifest))?)
+                .with_context(|| format!("in {}", manifest.display()))
+        })
+        .collect()
+}
+
 /// The `(number, folder name)` of every `chapters/NN-*` folder, sorted.
 fn chapter_folders(root: &Path) -> anyhow::Result<Vec<(String, String)>> {
     let dir = root.join("chapters");

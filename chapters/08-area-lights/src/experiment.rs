@@ -137,6 +137,8 @@ pub fn description(reference: &ReferenceInfo) -> String {
 /// the light through their filter.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
+    /// The strategy measured.
+    pub strategy: Strategy,
     /// Time and RMSE over every pixel.
     pub measurement: Measurement,
     /// RMSE over the pixels away from the visible light.
@@ -228,6 +230,7 @@ pub fn measure(
                 image.height()
             );
             rows.push(Row {
+                strategy,
                 measurement: Measurement {
                     strategy: strategy.name(),
                     n: u64::from(rays),
@@ -265,11 +268,7 @@ pub fn notes(plan: &Plan, rows: &[Row]) -> anyhow::Result<String> {
     );
     for row in rows.iter().filter(|r| r.measurement.n == u64::from(most)) {
         let m = &row.measurement;
-        let light_samples = Strategy::all()
-            .into_iter()
-            .find(|s| s.name() == m.strategy)
-            .map_or(1, |s| s.light_samples);
-        let spp = most / light_samples;
+        let spp = most / row.strategy.light_samples;
         let samples = f64::from(BOX_PIXELS * spp);
         text.push_str(&format!(
             "| {} | {spp} | {:.3e} | {:.3e} | {:.3e} | {:.2} |\n",

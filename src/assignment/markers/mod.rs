@@ -13,7 +13,7 @@ mod stub;
 use std::path::Path;
 
 pub use self::error::{MarkerError, Problem};
-pub use self::stub::{Selection, stub, stub_lines};
+pub use self::stub::{STUB_SWITCH, stub, stub_lines, switchable};
 
 /// The opening marker, followed by the first hint line.
 const OPEN: &str = "// SOLUTION:";

@@ -3,29 +3,14 @@
 
 use super::Region;
 
-/// Which regions of a text a stub replaces.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Selection {
-    /// Every region of the text.
-    All,
-    /// The region at this 0-based index of the parsed list, and no other.
-    One(usize),
-}
-
-/// `text` with the selected `regions` (as parsed from that very text) replaced by their stubs;
+/// `text` with every one of `regions` (as parsed from that very text) replaced by its stub;
 /// every other line, and every line ending, is kept.
-///
-/// An index past the end of `regions` in [`Selection::One`] selects nothing.
 #[must_use]
-pub fn stub(text: &str, regions: &[Region], selection: Selection) -> String {
-    let chosen: Vec<&Region> = match selection {
-        Selection::All => regions.iter().collect(),
-        Selection::One(index) => regions.get(index).into_iter().collect(),
-    };
+pub fn stub(text: &str, regions: &[Region]) -> String {
     let mut out = String::with_capacity(text.len());
     for (index, raw) in text.split_inclusive('\n').enumerate() {
         let number = index + 1;
-        match chosen
+        match regions
             .iter()
             .find(|r| (r.open_line..=r.end_line).contains(&number))
         {
@@ -35,6 +20,43 @@ pub fn stub(text: &str, regions: &[Region], selection: Selection) -> String {
             }
             Some(_) => {}
             None => out.push_str(raw),
+        }
+    }
+    out
+}
+
+/// The environment variable that chooses, at run time, which region of a [`switchable`] text
+/// behaves as its stub: the region's 1-based number in its chapter.
+pub const STUB_SWITCH: &str = "DRT_ASSIGNMENT_STUB";
+
+/// `text` with each of `regions` (as parsed from that very text) kept, and preceded by a switch
+/// that ends the function with the region's stub when [`STUB_SWITCH`] holds the region's
+/// number: `first + i` for the `i`-th region. With the variable unset, every solution runs.
+///
+/// One build then runs the chapter's tests with each region stubbed in turn. A stub replaces the
+/// tail of a function body and leaves its signature, so it behaves the same as the switch.
+#[must_use]
+pub fn switchable(text: &str, regions: &[Region], first: usize) -> String {
+    let mut out = String::with_capacity(text.len() + regions.len() * 256);
+    for (index, raw) in text.split_inclusive('\n').enumerate() {
+        out.push_str(raw);
+        let number = index + 1;
+        if let Some((k, region)) = regions
+            .iter()
+            .enumerate()
+            .find(|(_, r)| r.open_line == number)
+        {
+            let eol = if raw.ends_with("\r\n") { "\r\n" } else { "\n" };
+            let message = todo_message(&region.hint[0]);
+            // A cached flag: the switch costs one atomic load where the function runs hot.
+            out.push_str(&format!(
+                "{indent}if {{ static STUBBED: ::std::sync::OnceLock<bool> = \
+                 ::std::sync::OnceLock::new(); *STUBBED.get_or_init(|| \
+                 ::std::env::var_os(\"{STUB_SWITCH}\").is_some_and(|v| v == \"{id}\")) }} \
+                 {{ todo!(\"{message}\") }}{eol}",
+                indent = region.indent,
+                id = first + k,
+            ));
         }
     }
     out
@@ -114,13 +136,13 @@ impl Disc {
     }
 }
 ";
-        assert_eq!(stub(TRIANGLE, &regions, Selection::All), expected);
+        assert_eq!(stub(TRIANGLE, &regions), expected);
     }
 
     #[test]
     fn stub_lines_are_where_the_stubs_start_in_the_stubbed_text() {
         let regions = parse(TRIANGLE);
-        let stubbed = stub(TRIANGLE, &regions, Selection::All);
+        let stubbed = stub(TRIANGLE, &regions);
         let lines = stub_lines(&regions);
         assert_eq!(lines, vec![3, 12]);
         for line in lines {
@@ -130,13 +152,31 @@ impl Disc {
     }
 
     #[test]
-    fn stubbing_one_region_keeps_the_other_solution() {
+    fn switchable_keeps_every_solution_behind_a_numbered_switch() {
         let regions = parse(TRIANGLE);
-        let one = stub(TRIANGLE, &regions, Selection::One(1));
-        assert!(one.contains("(1.0 - u - v) * p0 + u * p1 + v * p2\n    // END SOLUTION\n"));
-        assert!(!one.contains("std::f32::consts::PI * self.r"));
-        assert_eq!(one.matches("todo!(").count(), 1);
-        assert_eq!(stub(TRIANGLE, &regions, Selection::One(2)), TRIANGLE);
+        let text = switchable(TRIANGLE, &regions, 4);
+        for (kept, line) in TRIANGLE
+            .lines()
+            .zip(text.lines().filter(|l| !l.contains("STUBBED")))
+        {
+            assert_eq!(kept, line);
+        }
+        let switches: Vec<&str> = text.lines().filter(|l| l.contains("STUBBED")).collect();
+        assert_eq!(switches.len(), 2);
+        assert!(switches[0].contains("v == \"4\""), "{}", switches[0]);
+        assert!(switches[1].contains("v == \"5\""), "{}", switches[1]);
+        assert!(switches[1].contains(&format!("var_os(\"{STUB_SWITCH}\")")));
+        assert!(
+            switches[1].ends_with(
+                r#"{ todo!("π r² with \"std::f32::consts::PI\"; {{r}} is a \\field") }"#
+            ),
+            "{}",
+            switches[1]
+        );
+        let lines: Vec<&str> = text.lines().collect();
+        let after = lines.iter().position(|l| l.contains("v == \"4\"")).unwrap();
+        assert!(lines[after - 1].trim_start().starts_with("// SOLUTION:"));
+        assert!(lines[after].starts_with("    if {"), "{}", lines[after]);
     }
 
     #[test]
@@ -145,7 +185,7 @@ impl Disc {
             "fn f() -> u8 {\r\n    // SOLUTION: one\r\n    1\r\n    // END SOLUTION\r\n}\r\n";
         let regions = parse(text);
         assert_eq!(
-            stub(text, &regions, Selection::All),
+            stub(text, &regions),
             "fn f() -> u8 {\r\n    // TODO: one\r\n    todo!(\"one\")\r\n}\r\n"
         );
     }
