@@ -1,5 +1,6 @@
 //! The book's listings cannot drift: every `{{#include file:anchor}}` names a file that exists and an
-//! anchor that is opened and closed in it, and every page of the summary exists.
+//! anchor that is opened and closed in it, every page of the summary exists, and the math survives
+//! Markdown.
 
 use std::path::{Path, PathBuf};
 
@@ -99,4 +100,44 @@ fn every_page_of_the_summary_exists() {
             );
         }
     }
+}
+
+/// Markdown takes a backslash before punctuation as an escape, so the math on a page doubles it:
+/// `\\(`, `\\)`, `\\[`, `\\]` and `\\,`. A single one loses its backslash before MathJax sees it
+/// (a stray comma in a formula, an inline formula shown as text). Fenced code keeps its text.
+#[test]
+fn math_on_every_page_doubles_its_backslashes() {
+    let mut single = Vec::new();
+    for page in pages() {
+        let text = std::fs::read_to_string(&page).expect("a readable page");
+        let mut fenced = false;
+        for (number, line) in text.lines().enumerate() {
+            if line.trim_start().starts_with("```") {
+                fenced = !fenced;
+                continue;
+            }
+            let bytes = line.as_bytes();
+            let mut k = 0;
+            while k < bytes.len() {
+                if bytes[k] == b'\\' {
+                    let next = bytes.get(k + 1).copied();
+                    if next == Some(b'\\') {
+                        k += 2;
+                        continue;
+                    }
+                    if !fenced && matches!(next, Some(b'(' | b')' | b'[' | b']' | b',')) {
+                        let name = page.file_name().unwrap().to_string_lossy().into_owned();
+                        single.push(format!("{name}:{}: {line}", number + 1));
+                        break;
+                    }
+                }
+                k += 1;
+            }
+        }
+    }
+    assert!(
+        single.is_empty(),
+        "single backslashes in math:\n{}",
+        single.join("\n")
+    );
 }

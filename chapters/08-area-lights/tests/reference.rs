@@ -1,5 +1,5 @@
-//! The shipped reference of the Cornell box is the box the renderer renders today: a fresh
-//! render agrees with it in the mean, block by block, at a stated confidence. A change to the
+//! The shipped reference of the Cornell box is the box the renderer renders today: fresh renders
+//! agree with it in the mean over the image and block by block, at stated confidences. A change to the
 //! renderer that moves the image's expectation (or a reference of another scene) fails here
 //! until the reference is made again.
 
@@ -60,6 +60,82 @@ fn the_shipped_reference_is_the_box_rendered_today() {
     assert!(
         t.abs() < 4.0,
         "a fresh render differs from the reference by {mean:.2e} per pixel (t = {t:.2})"
+    );
+}
+
+/// Where two fresh renders `a` and `b` (independent seeds) disagree with `reference`, block by
+/// block away from the light: the statistic and the bound it must stay under.
+///
+/// Per block, `D = (a + b)/2 − reference` and `N = (a − b)/2`. When the renderer renders the
+/// reference's image, both are zero-mean with the same variance (the reference's own error is
+/// neglected: it has a thousand times the samples of a 16-spp render) and independent,
+/// so `S = ΣD² / ΣN²` is close to F-distributed with ν degrees of freedom each side, ν the
+/// Satterthwaite count of the blocks' variances. A change of the image's expectation in some
+/// blocks adds to ΣD² alone. The bound is F's upper quantile at 1e-4. The blocks that see the
+/// light through the filter are left out: their noise would swamp every other block's.
+fn local_disagreement(a: &LinearImage, b: &LinearImage, reference: &LinearImage) -> (f64, f64) {
+    use statrs::distribution::{ContinuousCDF, FisherSnedecor};
+    let away = away_from_light(reference);
+    let width = reference.width() as usize;
+    let block_away = |index: usize| {
+        let blocks_per_row = width / 16;
+        let (bx, by) = (index % blocks_per_row, index / blocks_per_row);
+        (by * 16..by * 16 + 16).all(|y| (bx * 16..bx * 16 + 16).all(|x| away[y * width + x]))
+    };
+    let (ma, mb, mr) = (block_means(a), block_means(b), block_means(reference));
+    let (mut signal, mut noise, mut variances) = (0.0, 0.0, Vec::new());
+    for index in (0..mr.len()).filter(|&i| block_away(i)) {
+        let d = (ma[index] + mb[index]) / 2.0 - mr[index];
+        let n = (ma[index] - mb[index]) / 2.0;
+        signal += d * d;
+        noise += n * n;
+        variances.push((d * d + n * n) / 2.0);
+    }
+    // Each block's variance estimate has 2 degrees of freedom: E[v²] = 2σ⁴.
+    let total: f64 = variances.iter().sum();
+    let squares: f64 = variances.iter().map(|v| v * v).sum();
+    let nu = 2.0 * total * total / squares;
+    let f = FisherSnedecor::new(nu, nu).expect("positive degrees of freedom");
+    (signal / noise, f.inverse_cdf(1.0 - 1e-4))
+}
+
+fn fresh(seed: u64) -> LinearImage {
+    let scene = reference::strategy().scene().expect("the box");
+    let overrides = RenderOverrides {
+        spp: Some(16),
+        seed: Some(seed),
+        resolution: None,
+        threads: None,
+    };
+    render_scene(&scene, &overrides, &Progress::hidden()).expect("a render")
+}
+
+#[test]
+fn no_block_away_from_the_light_moves_from_the_reference() {
+    let shipped = reference::load().expect("the shipped reference").image;
+    let (a, b) = (fresh(81), fresh(82));
+    let (statistic, bound) = local_disagreement(&a, &b, &shipped);
+    println!("fresh renders against the reference: S = {statistic:.3}, bound {bound:.3}");
+    assert!(
+        statistic < bound,
+        "the blocks away from the light disagree with the reference: S = {statistic:.3} ≥ {bound:.3}"
+    );
+    // The same renders with a band of blocks (32 pixel columns, an eighth of the image) 2 %
+    // darker: a change that moves the image's mean by about a quarter of a percent.
+    let darken = |image: &LinearImage| {
+        let mut changed = image.clone();
+        for y in 0..image.height() {
+            for x in 32..64 {
+                changed.set(x, y, image.get(x, y) * 0.98);
+            }
+        }
+        changed
+    };
+    let (statistic, bound) = local_disagreement(&darken(&a), &darken(&b), &shipped);
+    println!("with a band 2 % darker: S = {statistic:.3}, bound {bound:.3}");
+    assert!(
+        statistic > bound,
+        "a band 2 % darker went unseen: S = {statistic:.3} < {bound:.3}"
     );
 }
 
