@@ -104,14 +104,12 @@ fn check_chapter(
     // on at run time by its number.
     write_chapter(copy, chapter, Stubs::Switchable)?;
     let step = format!("{package}  solution");
-    let build = cargo.test(package, Mode::Build)?;
-    let (tests, seconds) = if build.success {
-        let tests = cargo.test(package, Mode::Run { stubbed: None })?;
-        let seconds = build.seconds + tests.seconds;
-        (tests, seconds)
-    } else {
-        let seconds = build.seconds;
-        (build, seconds)
+    let (tests, seconds) = match cargo.build_then_run(package)? {
+        Built::Ran { tests, seconds } => (tests, seconds),
+        Built::Failed(build) => {
+            let seconds = build.seconds;
+            (build, seconds)
+        }
     };
     if !tests.success {
         let why = "the tests fail with every solution in place, so no stub was tried";
@@ -145,15 +143,16 @@ fn check_chapter(
     // The student's copy itself: every region stubbed must compile, and its tests fail.
     write_chapter(copy, chapter, Stubs::All)?;
     let step = format!("{package}  all {count} regions");
-    let build = cargo.test(package, Mode::Build)?;
-    if build.success {
-        let tests = cargo.test(package, Mode::Run { stubbed: None })?;
-        let why = "the tests pass with every region stubbed";
-        let verdict = tests.success.then_some((why, &tests));
-        log.record(&step, "tests fail", build.seconds + tests.seconds, verdict);
-    } else {
-        let why = ("the stubbed code does not compile", &build);
-        log.record(&step, "tests fail", build.seconds, Some(why));
+    match cargo.build_then_run(package)? {
+        Built::Ran { tests, seconds } => {
+            let why = "the tests pass with every region stubbed";
+            let verdict = tests.success.then_some((why, &tests));
+            log.record(&step, "tests fail", seconds, verdict);
+        }
+        Built::Failed(build) => {
+            let why = ("the stubbed code does not compile", &build);
+            log.record(&step, "tests fail", build.seconds, Some(why));
+        }
     }
     write_chapter(copy, chapter, Stubs::None)
 }
@@ -229,6 +228,17 @@ impl Cargo {
         Ok(())
     }
 
+    /// Builds the package's tests, then runs them with no region stubbed if they built.
+    fn build_then_run(&self, package: &str) -> anyhow::Result<Built> {
+        let build = self.test(package, Mode::Build)?;
+        if !build.success {
+            return Ok(Built::Failed(build));
+        }
+        let tests = self.test(package, Mode::Run { stubbed: None })?;
+        let seconds = build.seconds + tests.seconds;
+        Ok(Built::Ran { tests, seconds })
+    }
+
     /// `cargo test -p <package> --quiet`, building only or running as `mode` says; output
     /// captured.
     fn test(&self, package: &str, mode: Mode) -> anyhow::Result<Run> {
@@ -261,6 +271,14 @@ impl Cargo {
             seconds: started.elapsed().as_secs_f64(),
         })
     }
+}
+
+/// A build of the tests and, if it succeeded, their run.
+enum Built {
+    /// The tests did not compile: the build's run.
+    Failed(Run),
+    /// The tests compiled and ran: their run, and the seconds of the build and the run.
+    Ran { tests: Run, seconds: f64 },
 }
 
 /// What one `cargo test` of the check does.

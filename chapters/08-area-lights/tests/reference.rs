@@ -27,20 +27,25 @@ fn block_means(image: &LinearImage) -> Vec<f64> {
     means
 }
 
+/// The box at 16 samples per pixel with `seed`, as the reference strategy renders it.
+fn fresh(seed: u64) -> LinearImage {
+    let scene = reference::strategy().scene().expect("the box");
+    let overrides = RenderOverrides {
+        spp: Some(16),
+        seed: Some(seed),
+        resolution: None,
+        threads: None,
+    };
+    render_scene(&scene, &overrides, &Progress::hidden()).expect("a render")
+}
+
 #[test]
 fn the_shipped_reference_is_the_box_rendered_today() {
     let shipped = reference::load().expect("the shipped reference");
     assert_eq!(shipped.info.half_spp, HALF_SPP);
     assert_eq!(shipped.info.seeds, SEEDS);
     assert!(shipped.info.own_rmse.is_finite() && shipped.info.own_rmse < 1e-3);
-    let scene = reference::strategy().scene().expect("the box");
-    let overrides = RenderOverrides {
-        spp: Some(16),
-        seed: Some(77),
-        resolution: None,
-        threads: None,
-    };
-    let fresh = render_scene(&scene, &overrides, &Progress::hidden()).expect("a render");
+    let fresh = fresh(77);
     assert_eq!(
         (fresh.width(), fresh.height()),
         (shipped.image.width(), shipped.image.height())
@@ -97,17 +102,6 @@ fn local_disagreement(a: &LinearImage, b: &LinearImage, reference: &LinearImage)
     let nu = 2.0 * total * total / squares;
     let f = FisherSnedecor::new(nu, nu).expect("positive degrees of freedom");
     (signal / noise, f.inverse_cdf(1.0 - 1e-4))
-}
-
-fn fresh(seed: u64) -> LinearImage {
-    let scene = reference::strategy().scene().expect("the box");
-    let overrides = RenderOverrides {
-        spp: Some(16),
-        seed: Some(seed),
-        resolution: None,
-        threads: None,
-    };
-    render_scene(&scene, &overrides, &Progress::hidden()).expect("a render")
 }
 
 #[test]
