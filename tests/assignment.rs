@@ -5,6 +5,7 @@
 use std::fs;
 use std::path::Path;
 use std::process::{Command, Output};
+use std::time::{Duration, SystemTime};
 
 use tempfile::TempDir;
 
@@ -83,10 +84,24 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
+/// A file of the fixture that the copy takes unchanged.
+const MANIFEST_PATH: &str = "chapters/01-demo/Cargo.toml";
+
+/// A time long past, for that file.
+fn old() -> SystemTime {
+    SystemTime::UNIX_EPOCH + Duration::from_secs(1 << 30)
+}
+
 #[test]
 fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     let dir = fixture(true);
     let out = dir.path().join("copy");
+    fs::File::options()
+        .write(true)
+        .open(dir.path().join("ws").join(MANIFEST_PATH))
+        .unwrap()
+        .set_modified(old())
+        .unwrap();
     let run = drt(
         &dir.path().join("ws/chapters/01-demo/src"),
         &["--chapter", "01", "--out", out.to_str().unwrap()],
@@ -113,6 +128,9 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
 
     assert!(out.join("Cargo.toml").is_file() && out.join("README.md").is_file());
     assert!(out.join(".ci/file").is_file() && out.join("book/src/page.md").is_file());
+    // A file copied unchanged keeps its time, so cargo may take its build as up to date.
+    let modified = |path: &Path| fs::metadata(path).unwrap().modified().unwrap();
+    assert_eq!(modified(&out.join(MANIFEST_PATH)), old());
     for left_out in ["target", ".git", "out", "book/book", "book/src/generated"] {
         assert!(!out.join(left_out).exists(), "{left_out} was copied");
     }
@@ -180,6 +198,79 @@ fn check_reports_the_uncovered_region_and_fails() {
         stderr.contains("region 2/2 chapters/01-demo/src/lib.rs:22 twice"),
         "{stderr}"
     );
+}
+
+/// A second chapter on top of the first: its one region, `thrice`, no test covers; its test
+/// calls chapter 01's `answer`, whose region has the same number in its own chapter.
+const NEXT: &str = "\
+//! A chapter that builds on 01.
+
+/// Chapter 01's answer.
+#[must_use]
+pub fn answer_again() -> u32 {
+    ch01_demo::answer()
+}
+
+/// Three times `x`; no test calls it.
+#[must_use]
+pub fn thrice(x: u32) -> u32 {
+    // SOLUTION: add x to itself twice
+    x + x + x
+    // END SOLUTION
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn answer_again_is_42() {
+        assert_eq!(super::answer_again(), 42);
+    }
+}
+";
+
+#[test]
+fn a_region_switch_stubs_its_own_chapter_only_and_the_copy_keeps_the_solutions() {
+    let dir = fixture(false);
+    let root = dir.path().join("ws");
+    let next = root.join("chapters/02-next");
+    fs::create_dir_all(next.join("src")).unwrap();
+    let manifest = "[package]\nname = \"ch02-next\"\nversion = \"0.1.0\"\nedition = \"2024\"\n\n\
+                    [dependencies]\nch01-demo = { path = \"../01-demo\" }\n";
+    fs::write(next.join("Cargo.toml"), manifest).unwrap();
+    fs::write(next.join("src/lib.rs"), NEXT).unwrap();
+    let target = dir.path().join("target");
+    let copy = dir.path().join("copy");
+    let run = drt(
+        &root,
+        &[
+            "--chapter",
+            "all",
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+            "--out",
+            copy.to_str().unwrap(),
+        ],
+    );
+    let stdout = text(&run.stdout);
+    assert!(!run.status.success(), "{stdout}");
+    // Chapter 01, checked first, stays switchable under chapter 02: were its switch to answer
+    // to region 1 of chapter 02, chapter 02's test would fail there and hide the gap.
+    let uncovered = "ch02-next  region 1/1 chapters/02-next/src/lib.rs:12 thrice  tests fail  \
+                     VIOLATED: the tests pass with this region stubbed: no test covers it";
+    assert!(stdout.contains(uncovered), "{stdout}");
+    assert!(
+        stdout.contains("ch02-next  solution  tests pass  ok"),
+        "{stdout}"
+    );
+    let unstubbed = "ch02-next  all 1 regions  tests fail  \
+                     VIOLATED: the tests pass with every region stubbed";
+    assert!(stdout.contains(unstubbed), "{stdout}");
+    assert!(stdout.contains("6 steps: 2 violated"), "{stdout}");
+    for (chapter, text) in [("01-demo", COVERED), ("02-next", NEXT)] {
+        let kept = fs::read_to_string(copy.join("chapters").join(chapter).join("src/lib.rs"));
+        assert_eq!(kept.unwrap(), text, "chapter {chapter} of the copy");
+    }
 }
 
 #[test]

@@ -1,12 +1,14 @@
 //! `drt assignment --check`: the proof that the tests test.
 //!
 //! For each chosen chapter, in one copy of the workspace rewritten in place between steps:
-//! (a) with every solution in place, the chapter's tests pass; (b) with each region alone
-//! stubbed, the tests fail, so every region is covered by at least one test; (c) with every
-//! region stubbed, as the student's copy has them, the tests compile and fail. Steps (a) and (b)
-//! share one build, in which each region's stub is switched on at run time by its number
-//! (the switch behaves as the stub: see [`super::markers::switchable`]); (c) builds the student's
-//! copy. Cargo builds into one target folder that every step and every run reuses, so a build
+//! (a) with every region stubbed, as the student's copy has them, the tests compile and fail;
+//! (b) with every solution in place, the tests pass; (c) with each region alone stubbed, the
+//! tests fail, so every region is covered by at least one test. Steps (b) and (c) share one
+//! build, in which each region's stub is switched on at run time by its chapter and number (the
+//! switch behaves as the stub: see [`super::markers::switchable`]). The chapter is left so: with
+//! the switch naming another chapter it runs every solution, so the chapters checked after it
+//! build on it as it is, and only the copy's last step restores the solutions.
+//! Cargo builds into one target folder that every step and every run reuses, so a build
 //! recompiles the chapter's crates and nothing else.
 //! The copy's crates build under the workspace's names, and its sources are newer, so a build of
 //! the copy left in that folder would look up to date to the workspace itself (stubbed, and with
@@ -22,7 +24,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
-use super::markers::STUB_SWITCH;
+use super::markers::{STUB_SWITCH, switch_value};
 use super::readme::plural;
 use super::workspace::{Chapter, library_packages};
 
@@ -65,8 +67,13 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
     let checked = chapters
         .iter()
         .try_for_each(|chapter| check_chapter(&cargo, &copy, chapter, &mut log));
+    // The copy keeps the solutions (for `--out`), and the target folder none of its crates.
+    let restored = chapters
+        .iter()
+        .try_for_each(|chapter| write_chapter(&copy, chapter, Stubs::None));
     cargo.clean(&library_packages(&places.root)?)?;
     checked?;
+    restored?;
     let regions: usize = chapters.iter().map(Chapter::region_count).sum();
     let seconds = started.elapsed().as_secs_f64();
     let scope = format!(
@@ -90,7 +97,7 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
     )
 }
 
-/// The steps of one chapter; the copy holds every solution again when this returns `Ok`.
+/// The steps of one chapter, which it leaves switchable.
 fn check_chapter(
     cargo: &Cargo,
     copy: &Path,
@@ -99,46 +106,6 @@ fn check_chapter(
 ) -> anyhow::Result<()> {
     let package = &chapter.package;
     let count = chapter.region_count();
-
-    // One build serves the solution and every region alone: each region's stub is switched
-    // on at run time by its number.
-    write_chapter(copy, chapter, Stubs::Switchable)?;
-    let step = format!("{package}  solution");
-    let (tests, seconds) = match cargo.build_then_run(package)? {
-        Built::Ran { tests, seconds } => (tests, seconds),
-        Built::Failed(build) => {
-            let seconds = build.seconds;
-            (build, seconds)
-        }
-    };
-    if !tests.success {
-        let why = "the tests fail with every solution in place, so no stub was tried";
-        log.record(&step, "tests pass", seconds, Some((why, &tests)));
-        return write_chapter(copy, chapter, Stubs::None);
-    }
-    log.record(&step, "tests pass", seconds, None);
-
-    let mut number = 0;
-    for file in &chapter.files {
-        for region in &file.regions {
-            number += 1;
-            let step = format!(
-                "{package}  region {number}/{count} {}:{} {}",
-                file.path.display(),
-                region.open_line,
-                region.function
-            );
-            let tests = cargo.test(
-                package,
-                Mode::Run {
-                    stubbed: Some(number),
-                },
-            )?;
-            let why = "the tests pass with this region stubbed: no test covers it";
-            let verdict = tests.success.then_some((why, &tests));
-            log.record(&step, "tests fail", tests.seconds, verdict);
-        }
-    }
 
     // The student's copy itself: every region stubbed must compile, and its tests fail.
     write_chapter(copy, chapter, Stubs::All)?;
@@ -154,7 +121,48 @@ fn check_chapter(
             log.record(&step, "tests fail", build.seconds, Some(why));
         }
     }
-    write_chapter(copy, chapter, Stubs::None)
+
+    // One build serves the solution and every region alone: each region's stub is switched
+    // on at run time by its chapter and number.
+    write_chapter(copy, chapter, Stubs::Switchable)?;
+    let step = format!("{package}  solution");
+    let (tests, seconds) = match cargo.build_then_run(package)? {
+        Built::Ran { tests, seconds } => (tests, seconds),
+        Built::Failed(build) => {
+            let seconds = build.seconds;
+            (build, seconds)
+        }
+    };
+    if !tests.success {
+        let why = "the tests fail with every solution in place, so no region alone was tried";
+        log.record(&step, "tests pass", seconds, Some((why, &tests)));
+        return Ok(());
+    }
+    log.record(&step, "tests pass", seconds, None);
+
+    let mut number = 0;
+    for file in &chapter.files {
+        for region in &file.regions {
+            number += 1;
+            let step = format!(
+                "{package}  region {number}/{count} {}:{} {}",
+                file.path.display(),
+                region.open_line,
+                region.function
+            );
+            let switch = switch_value(package, number);
+            let tests = cargo.test(
+                package,
+                Mode::Run {
+                    stubbed: Some(&switch),
+                },
+            )?;
+            let why = "the tests pass with this region stubbed: no test covers it";
+            let verdict = tests.success.then_some((why, &tests));
+            log.record(&step, "tests fail", tests.seconds, verdict);
+        }
+    }
+    Ok(())
 }
 
 /// What the check has seen so far.
@@ -241,7 +249,7 @@ impl Cargo {
 
     /// `cargo test -p <package> --quiet`, building only or running as `mode` says; output
     /// captured.
-    fn test(&self, package: &str, mode: Mode) -> anyhow::Result<Run> {
+    fn test(&self, package: &str, mode: Mode<'_>) -> anyhow::Result<Run> {
         let started = Instant::now();
         let mut command = Command::new(&self.program);
         command
@@ -254,9 +262,9 @@ impl Cargo {
                 command.arg("--no-run");
             }
             Mode::Run {
-                stubbed: Some(number),
+                stubbed: Some(switch),
             } => {
-                command.env(STUB_SWITCH, number.to_string());
+                command.env(STUB_SWITCH, switch);
             }
             Mode::Run { stubbed: None } => {}
         }
@@ -283,9 +291,10 @@ enum Built {
 
 /// What one `cargo test` of the check does.
 #[derive(Debug, Clone, Copy)]
-enum Mode {
+enum Mode<'a> {
     /// Build the tests, run none.
     Build,
-    /// Run the built tests, with the region of this number stubbed by the switch, or none.
-    Run { stubbed: Option<usize> },
+    /// Run the built tests, with the region that this value of the switch names stubbed, or
+    /// none.
+    Run { stubbed: Option<&'a str> },
 }

@@ -102,8 +102,23 @@ fn copy_tree(from: &Path, to: &Path, relative: &Path) -> anyhow::Result<()> {
     } else {
         fs::copy(from, to)
             .with_context(|| format!("cannot copy {} to {}", from.display(), to.display()))?;
+        keep_modified(from, to)?;
     }
     Ok(())
+}
+
+/// Gives `to` the modification time of `from`. Cargo judges a crate's sources by their times, so
+/// a build of the same sources in a shared target folder stays up to date for the copy: only
+/// what the copy rewrites is compiled again.
+fn keep_modified(from: &Path, to: &Path) -> anyhow::Result<()> {
+    let modified = fs::metadata(from)
+        .and_then(|m| m.modified())
+        .with_context(|| format!("cannot read the modification time of {}", from.display()))?;
+    fs::File::options()
+        .write(true)
+        .open(to)
+        .and_then(|file| file.set_modified(modified))
+        .with_context(|| format!("cannot set the modification time of {}", to.display()))
 }
 
 /// Which solution regions of a chapter a copy shows as stubs.
@@ -113,8 +128,8 @@ pub enum Stubs {
     None,
     /// Every region of the chapter stubbed.
     All,
-    /// Every solution in place behind a switch that stubs one region, chosen by its number in
-    /// the chapter when the tests run (see [`switchable`]).
+    /// Every solution in place behind a switch that stubs one region, chosen by its chapter and
+    /// number when the tests run (see [`switchable`]).
     Switchable,
 }
 
@@ -128,7 +143,7 @@ pub fn write_chapter(out: &Path, chapter: &Chapter, stubs: Stubs) -> anyhow::Res
         let text = match stubs {
             Stubs::None => marked.text.clone(),
             Stubs::All => stub(&marked.text, &marked.regions),
-            Stubs::Switchable => switchable(&marked.text, &marked.regions, first),
+            Stubs::Switchable => switchable(&marked.text, &marked.regions, &chapter.package, first),
         };
         first += marked.regions.len();
         let path = out.join(&marked.path);

@@ -13,7 +13,7 @@ mod stub;
 use std::path::Path;
 
 pub use self::error::{MarkerError, Problem};
-pub use self::stub::{STUB_SWITCH, stub, stub_lines, switchable};
+pub use self::stub::{STUB_SWITCH, stub, stub_lines, switch_value, switchable};
 
 /// The opening marker, followed by the first hint line.
 const OPEN: &str = "// SOLUTION:";

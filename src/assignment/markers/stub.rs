@@ -26,17 +26,25 @@ pub fn stub(text: &str, regions: &[Region]) -> String {
 }
 
 /// The environment variable that chooses, at run time, which region of a [`switchable`] text
-/// behaves as its stub: the region's 1-based number in its chapter.
+/// behaves as its stub: [`switch_value`] of the region's chapter and number.
 pub const STUB_SWITCH: &str = "DRT_ASSIGNMENT_STUB";
 
+/// The value of [`STUB_SWITCH`] that stubs region `number` (1-based) of the chapter `package`.
+/// The chapter is part of it, so switchable chapters built together stub one region at a time.
+#[must_use]
+pub fn switch_value(package: &str, number: usize) -> String {
+    format!("{package}:{number}")
+}
+
 /// `text` with each of `regions` (as parsed from that very text) kept, and preceded by a switch
-/// that ends the function with the region's stub when [`STUB_SWITCH`] holds the region's
-/// number: `first + i` for the `i`-th region. With the variable unset, every solution runs.
+/// that ends the function with the region's stub when [`STUB_SWITCH`] holds
+/// [`switch_value`] of `package` and the region's number: `first + i` for the `i`-th region.
+/// With the variable unset, or naming another region, every solution runs.
 ///
 /// One build then runs the chapter's tests with each region stubbed in turn. A stub replaces the
 /// tail of a function body and leaves its signature, so it behaves the same as the switch.
 #[must_use]
-pub fn switchable(text: &str, regions: &[Region], first: usize) -> String {
+pub fn switchable(text: &str, regions: &[Region], package: &str, first: usize) -> String {
     let mut out = String::with_capacity(text.len() + regions.len() * 256);
     for (index, raw) in text.split_inclusive('\n').enumerate() {
         out.push_str(raw);
@@ -55,7 +63,7 @@ pub fn switchable(text: &str, regions: &[Region], first: usize) -> String {
                  ::std::env::var_os(\"{STUB_SWITCH}\").is_some_and(|v| v == \"{id}\")) }} \
                  {{ todo!(\"{message}\") }}{eol}",
                 indent = region.indent,
-                id = first + k,
+                id = switch_value(package, first + k),
             ));
         }
     }
@@ -154,7 +162,7 @@ impl Disc {
     #[test]
     fn switchable_keeps_every_solution_behind_a_numbered_switch() {
         let regions = parse(TRIANGLE);
-        let text = switchable(TRIANGLE, &regions, 4);
+        let text = switchable(TRIANGLE, &regions, "ch09-demo", 4);
         for (kept, line) in TRIANGLE
             .lines()
             .zip(text.lines().filter(|l| !l.contains("STUBBED")))
@@ -163,8 +171,16 @@ impl Disc {
         }
         let switches: Vec<&str> = text.lines().filter(|l| l.contains("STUBBED")).collect();
         assert_eq!(switches.len(), 2);
-        assert!(switches[0].contains("v == \"4\""), "{}", switches[0]);
-        assert!(switches[1].contains("v == \"5\""), "{}", switches[1]);
+        assert!(
+            switches[0].contains("v == \"ch09-demo:4\""),
+            "{}",
+            switches[0]
+        );
+        assert!(
+            switches[1].contains("v == \"ch09-demo:5\""),
+            "{}",
+            switches[1]
+        );
         assert!(switches[1].contains(&format!("var_os(\"{STUB_SWITCH}\")")));
         assert!(
             switches[1].ends_with(
@@ -174,7 +190,10 @@ impl Disc {
             switches[1]
         );
         let lines: Vec<&str> = text.lines().collect();
-        let after = lines.iter().position(|l| l.contains("v == \"4\"")).unwrap();
+        let after = lines
+            .iter()
+            .position(|l| l.contains("v == \"ch09-demo:4\""))
+            .unwrap();
         assert!(lines[after - 1].trim_start().starts_with("// SOLUTION:"));
         assert!(lines[after].starts_with("    if {"), "{}", lines[after]);
     }
