@@ -356,3 +356,92 @@ fn marker_errors_name_file_and_line() {
         "{stderr}"
     );
 }
+
+/// A chapter 01 whose solution has a line long enough to be looked for in the student's book.
+const LONG: &str = "\
+/// The answer.
+#[must_use]
+pub fn answer() -> u32 {
+    // SOLUTION: multiply six by seven
+    let answer = 6 * 7;
+    answer
+    // END SOLUTION
+}
+";
+
+/// `drt assignment --book` with `$MDBOOK` set to `mdbook`.
+fn drt_book(root: &Path, out: &Path, mdbook: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_drt"))
+        .args(["assignment", "--chapter", "01", "--book", "--out"])
+        .arg(out)
+        .current_dir(root)
+        .env("MDBOOK", mdbook)
+        .output()
+        .unwrap()
+}
+
+/// A stand-in for mdBook in `dir`: `--version`, and `build <book>`, which writes the text of the
+/// book's pages into one HTML page, escaped as mdBook escapes code.
+#[cfg(unix)]
+fn fake_mdbook(dir: &Path) -> std::path::PathBuf {
+    use std::os::unix::fs::PermissionsExt;
+    let path = dir.join("mdbook");
+    let script = "#!/bin/sh\n[ \"$1\" = --version ] && exit 0\nmkdir -p \"$2/book\" && \
+                  sed 's/</\\&lt;/g' \"$2\"/src/*.md > \"$2/book/index.html\"\n";
+    fs::write(&path, script).unwrap();
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o755)).unwrap();
+    path
+}
+
+#[cfg(unix)]
+#[test]
+fn the_student_book_is_built_with_the_figures_and_refused_when_a_page_shows_a_solution() {
+    let dir = fixture(false);
+    let root = dir.path().join("ws");
+    fs::write(root.join("chapters/01-demo/src/lib.rs"), LONG).unwrap();
+    let mdbook = fake_mdbook(dir.path());
+
+    let out = dir.path().join("clean");
+    let run = drt_book(&root, &out, &mdbook);
+    let stdout = text(&run.stdout);
+    assert!(run.status.success(), "{stdout}\n{}", text(&run.stderr));
+    assert!(
+        stdout.contains("no page shows any of the 1 solution line looked for"),
+        "{stdout}"
+    );
+    assert!(out.join("book/book/index.html").is_file());
+    assert!(out.join("book/src/generated/file").is_file());
+
+    fs::write(
+        root.join("book/src/page.md"),
+        "# Page\n\nWrite `let answer = 6 * 7;` and `a < b`.\n",
+    )
+    .unwrap();
+    let out = dir.path().join("leaky");
+    let run = drt_book(&root, &out, &mdbook);
+    let stderr = text(&run.stderr);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        stderr.contains(
+            "the student's book shows 1 solution line:\n  index.html shows \
+             `let answer = 6 * 7;` of answer"
+        ),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn the_student_book_without_mdbook_is_a_clear_error_and_writes_nothing() {
+    let dir = fixture(false);
+    let out = dir.path().join("copy");
+    let run = drt_book(
+        &dir.path().join("ws"),
+        &out,
+        &dir.path().join("no-such-mdbook"),
+    );
+    assert!(!run.status.success());
+    let stderr = text(&run.stderr);
+    assert!(stderr.contains("--book needs mdBook"), "{stderr}");
+    assert!(stderr.contains("cargo install --locked mdbook"), "{stderr}");
+    assert!(!out.exists());
+}

@@ -10,6 +10,7 @@ mod check;
 mod copy;
 mod markers;
 mod readme;
+mod student_book;
 mod workspace;
 
 use std::path::{Path, PathBuf};
@@ -33,6 +34,11 @@ pub struct Args {
     /// that the stubs compile and that each region alone stubbed makes a test fail.
     #[arg(long)]
     check: bool,
+    /// Also build the copy's book, the student's edition: its listings show the stubs and their
+    /// hints, and it is checked to show no line of a solution. Needs mdBook (`$MDBOOK` or
+    /// `mdbook`) and the workspace's figures in `book/src/generated`.
+    #[arg(long, conflicts_with = "check")]
+    book: bool,
     /// The workspace to copy [default: the one around the current folder].
     #[arg(long)]
     workspace: Option<PathBuf>,
@@ -71,7 +77,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         return check::run(&places, &chapters);
     }
     let out = out.context("--out is required without --check")?;
-    generate(&root, &chapters, &out)
+    if args.book {
+        student_book::check_prerequisites(&root)?;
+    }
+    generate(&root, &chapters, &out)?;
+    if args.book {
+        let (built, lines) = student_book::write(&root, &out, &chapters)?;
+        println!(
+            "wrote the student's book, {}; no page shows any of the {lines} solution {} looked for",
+            built.join("index.html").display(),
+            readme::plural(lines, "line")
+        );
+    }
+    Ok(())
 }
 
 /// Writes the copy with every region of `chapters` stubbed, and its `ASSIGNMENT.md`.

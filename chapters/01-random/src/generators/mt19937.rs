@@ -78,8 +78,9 @@ impl Mt19937 {
 #[must_use]
 #[inline]
 pub fn temper(y: u32) -> u32 {
-    // SOLUTION: four xor-shifts in this order: y ^= y >> 11; y ^= (y << 7) & 0x9d2c5680;
-    // y ^= (y << 15) & 0xefc60000; y ^= y >> 18.
+    // SOLUTION: the paper's tempering, with (u, s, b, t, c, l) = (11, 7, 0x9d2c5680, 15,
+    // 0xefc60000, 18): xor y with y >> u, then with (y << s) & b, then (y << t) & c, then y >> l.
+    // Each step takes the y of the step before, and a mask applies to the shifted word.
     let mut y = y;
     y ^= y >> 11;
     y ^= (y << 7) & 0x9d2c_5680;

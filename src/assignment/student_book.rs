@@ -1,0 +1,307 @@
+//! The student's edition of the book: the book of a stubbed copy, whose included listings show
+//! the stubs and their hints. mdBook builds it from the copy's own sources, and every built page
+//! is then searched for the lines that would give a solution away.
+
+use std::collections::HashSet;
+use std::ffi::OsString;
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{Context, bail};
+
+use super::readme::plural;
+use super::workspace::{Chapter, read};
+
+/// The book's folder in a workspace.
+const BOOK: &str = "book";
+/// What mdBook builds, inside the book's folder.
+const BUILT: &str = "book";
+/// The figures and the report that the book shows, made by `drt gallery` and `drt report`.
+const GENERATED: &str = "book/src/generated";
+/// How to install mdBook, as CI does.
+const INSTALL: &str = "cargo install --locked mdbook --version 0.5.4";
+/// The shortest solution line that is looked for: shorter ones (`}`, `x + y`) occur anywhere.
+const SHORTEST: usize = 12;
+
+/// One line of a solution, from the region that ends `function`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SolutionLine {
+    /// The function whose region holds the line.
+    pub function: String,
+    /// The line, without its indentation.
+    pub line: String,
+}
+
+/// A solution line found in a built page.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Leak {
+    /// The page, relative to the built book.
+    pub page: PathBuf,
+    /// What was found there.
+    pub line: SolutionLine,
+}
+
+/// The mdBook program: `$MDBOOK`, or `mdbook` on the path.
+fn mdbook() -> OsString {
+    std::env::var_os("MDBOOK").unwrap_or_else(|| "mdbook".into())
+}
+
+/// Checks, before anything is written, that the student's book can be built: mdBook runs and
+/// the workspace's figures are there to copy.
+///
+/// # Errors
+/// When mdBook cannot be run or the figures are missing, saying how to get them.
+pub fn check_prerequisites(root: &Path) -> anyhow::Result<()> {
+    let program = mdbook();
+    let runs = Command::new(&program)
+        .arg("--version")
+        .output()
+        .is_ok_and(|output| output.status.success());
+    if !runs {
+        bail!(
+            "--book needs mdBook, and {} does not run; install it with `{INSTALL}`",
+            program.to_string_lossy()
+        );
+    }
+    if !root.join(GENERATED).is_dir() {
+        bail!(
+            "--book needs the book's figures in {GENERATED}; make them first with \
+             `drt gallery --out {GENERATED}/gallery` and `drt report --out {GENERATED}/report`"
+        );
+    }
+    Ok(())
+}
+
+/// Builds the book of the stubbed copy at `copy`, with the figures of the workspace at `root`,
+/// and checks that no page shows a solution line of `chapters`. Returns the built book's folder
+/// and how many lines were looked for.
+///
+/// # Errors
+/// When a file cannot be copied or read, mdBook fails or warns, or a page shows a solution line
+/// (each one named).
+pub fn write(root: &Path, copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(PathBuf, usize)> {
+    copy_folder(&root.join(GENERATED), &copy.join(GENERATED))?;
+    let book = copy.join(BOOK);
+    let output = Command::new(mdbook())
+        .arg("build")
+        .arg(&book)
+        .output()
+        .with_context(|| format!("cannot run {}", mdbook().to_string_lossy()))?;
+    let log = String::from_utf8_lossy(&output.stderr);
+    if !output.status.success() || log.contains("WARN") || log.contains("ERROR") {
+        bail!("mdBook did not build the student's book cleanly:\n{log}");
+    }
+    let lines = solution_lines(chapters, &source_lines(copy)?);
+    let built = book.join(BUILT);
+    let mut leaks = Vec::new();
+    for page in pages(&built)? {
+        let text = unescape_html(&read(&page)?);
+        let relative = page.strip_prefix(&built).unwrap_or(&page).to_path_buf();
+        leaks.extend(find_leaks(&relative, &text, &lines));
+    }
+    if !leaks.is_empty() {
+        let named: Vec<String> = leaks
+            .iter()
+            .map(|leak| {
+                format!(
+                    "{} shows `{}` of {}",
+                    leak.page.display(),
+                    leak.line.line,
+                    leak.line.function
+                )
+            })
+            .collect();
+        bail!(
+            "the student's book shows {} solution {}:\n  {}",
+            leaks.len(),
+            plural(leaks.len(), "line"),
+            named.join("\n  ")
+        );
+    }
+    Ok((built, lines.len()))
+}
+
+/// The lines of the regions of `chapters` that would give a solution away: code, not comments,
+/// at least [`SHORTEST`] characters long, and found nowhere in the stubbed copy (`kept`, its
+/// sources' lines without indentation), so that a page can only show them by copying them.
+#[must_use]
+pub fn solution_lines(chapters: &[Chapter], kept: &HashSet<String>) -> Vec<SolutionLine> {
+    let mut lines = Vec::new();
+    for chapter in chapters {
+        for file in &chapter.files {
+            let text: Vec<&str> = file.text.lines().collect();
+            for region in &file.regions {
+                // The lines strictly between the markers: the hint's comments and the code.
+                for line in &text[region.open_line..region.end_line - 1] {
+                    let line = line.trim();
+                    if line.starts_with("//") || line.chars().count() < SHORTEST {
+                        continue;
+                    }
+                    if !kept.contains(line) {
+                        lines.push(SolutionLine {
+                            function: region.function.clone(),
+                            line: line.to_owned(),
+                        });
+                    }
+                }
+            }
+        }
+    }
+    lines
+}
+
+/// The solution lines that `text`, the unescaped text of `page`, shows.
+#[must_use]
+pub fn find_leaks(page: &Path, text: &str, lines: &[SolutionLine]) -> Vec<Leak> {
+    lines
+        .iter()
+        .filter(|l| text.contains(&l.line))
+        .map(|l| Leak {
+            page: page.to_path_buf(),
+            line: l.clone(),
+        })
+        .collect()
+}
+
+/// `html` with the entities that mdBook writes in code decoded, `&amp;` last.
+#[must_use]
+pub fn unescape_html(html: &str) -> String {
+    html.replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&#x27;", "'")
+        .replace("&amp;", "&")
+}
+
+/// Every line, without indentation, of the Rust sources of the copy at `copy`.
+fn source_lines(copy: &Path) -> anyhow::Result<HashSet<String>> {
+    let mut files = Vec::new();
+    collect(copy, &mut files, &|path| {
+        path.extension().is_some_and(|e| e == "rs")
+    })?;
+    let mut lines = HashSet::new();
+    for file in files {
+        lines.extend(read(&file)?.lines().map(|l| l.trim().to_owned()));
+    }
+    Ok(lines)
+}
+
+/// The HTML pages of the built book at `built`.
+fn pages(built: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let mut pages = Vec::new();
+    collect(built, &mut pages, &|path| {
+        path.extension().is_some_and(|e| e == "html")
+    })?;
+    pages.sort();
+    Ok(pages)
+}
+
+/// Collects the files under `dir` that `keep` accepts, skipping `target` folders.
+fn collect(dir: &Path, out: &mut Vec<PathBuf>, keep: &dyn Fn(&Path) -> bool) -> anyhow::Result<()> {
+    let entries = fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))?;
+    for entry in entries {
+        let entry = entry.with_context(|| format!("cannot list {}", dir.display()))?;
+        let path = entry.path();
+        let kind = entry.file_type()?;
+        if kind.is_dir() && entry.file_name() != "target" {
+            collect(&path, out, keep)?;
+        } else if kind.is_file() && keep(&path) {
+            out.push(path);
+        }
+    }
+    Ok(())
+}
+
+/// Copies the folder `from` to `to`, which must not exist yet.
+fn copy_folder(from: &Path, to: &Path) -> anyhow::Result<()> {
+    fs::create_dir_all(to).with_context(|| format!("cannot create {}", to.display()))?;
+    let entries = fs::read_dir(from).with_context(|| format!("cannot list {}", from.display()))?;
+    for entry in entries {
+        let entry = entry.with_context(|| format!("cannot list {}", from.display()))?;
+        let (source, target) = (entry.path(), to.join(entry.file_name()));
+        if entry.file_type()?.is_dir() {
+            copy_folder(&source, &target)?;
+        } else {
+            fs::copy(&source, &target).with_context(|| {
+                format!("cannot copy {} to {}", source.display(), target.display())
+            })?;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assignment::markers::{parse_regions, stub};
+    use crate::assignment::workspace::MarkedFile;
+
+    const LIB: &str = "\
+pub fn area(r: f32) -> f32 {
+    // SOLUTION: π r², from the radius
+    // (the constant is in std)
+    let squared = r * r;
+    std::f32::consts::PI * squared
+    // END SOLUTION
+}
+
+pub fn also(r: f32) -> f32 {
+    let squared = r * r;
+    squared
+}
+";
+
+    fn chapter() -> Chapter {
+        let path = PathBuf::from("chapters/01-demo/src/lib.rs");
+        Chapter {
+            number: "01".into(),
+            package: "ch01-demo".into(),
+            files: vec![MarkedFile {
+                regions: parse_regions(&path, LIB).unwrap(),
+                path,
+                text: LIB.into(),
+            }],
+        }
+    }
+
+    fn kept(text: &str) -> HashSet<String> {
+        text.lines().map(|l| l.trim().to_owned()).collect()
+    }
+
+    #[test]
+    fn solution_lines_are_the_code_that_the_stubbed_copy_does_not_hold() {
+        let chapter = chapter();
+        let stubbed = stub(LIB, &chapter.files[0].regions);
+        let lines = solution_lines(&[chapter], &kept(&stubbed));
+        // The hint's comments are in the stub; `let squared = r * r;` is in `also` too.
+        assert_eq!(
+            lines,
+            vec![SolutionLine {
+                function: "area".into(),
+                line: "std::f32::consts::PI * squared".into(),
+            }]
+        );
+    }
+
+    #[test]
+    fn a_page_that_shows_a_solution_line_is_named() {
+        let chapter = chapter();
+        let stubbed = stub(LIB, &chapter.files[0].regions);
+        let lines = solution_lines(&[chapter], &kept(&stubbed));
+        let page = Path::new("ch01.html");
+        let shown = "<code>    std::f32::consts::PI * squared\n</code>";
+        assert_eq!(find_leaks(page, shown, &lines).len(), 1);
+        let stub_only = format!("<code>{stubbed}</code>");
+        assert!(find_leaks(page, &stub_only, &lines).is_empty());
+    }
+
+    #[test]
+    fn entities_are_decoded_ampersand_last() {
+        assert_eq!(
+            unescape_html("a &lt; b &amp;&amp; c &gt; &quot;d&quot; &#39;e&#x27; &amp;lt;"),
+            "a < b && c > \"d\" 'e' &lt;"
+        );
+    }
+}
