@@ -102,12 +102,13 @@ fn every_page_of_the_summary_exists() {
     }
 }
 
-/// Markdown takes a backslash before punctuation as an escape, so the math on a page doubles it:
-/// `\\(`, `\\)`, `\\[`, `\\]` and `\\,`. A single one loses its backslash before MathJax sees it
-/// (a stray comma in a formula, an inline formula shown as text). Fenced code keeps its text.
+/// The math is rendered at build time from the page's own text, before Markdown reads it: a
+/// formula is TeX between `\(` `\)` or `\[` `\]`. A doubled backslash before one of those or
+/// before `,` (as Markdown, read first, would need) is TeX's line break: the formula would show
+/// a break and a bracket, or not be found at all. Fenced code keeps its text.
 #[test]
-fn math_on_every_page_doubles_its_backslashes() {
-    let mut single = Vec::new();
+fn math_on_every_page_is_plain_tex() {
+    let mut doubled = Vec::new();
     for page in pages() {
         let text = std::fs::read_to_string(&page).expect("a readable page");
         let mut fenced = false;
@@ -116,28 +117,18 @@ fn math_on_every_page_doubles_its_backslashes() {
                 fenced = !fenced;
                 continue;
             }
-            let bytes = line.as_bytes();
-            let mut k = 0;
-            while k < bytes.len() {
-                if bytes[k] == b'\\' {
-                    let next = bytes.get(k + 1).copied();
-                    if next == Some(b'\\') {
-                        k += 2;
-                        continue;
-                    }
-                    if !fenced && matches!(next, Some(b'(' | b')' | b'[' | b']' | b',')) {
-                        let name = page.file_name().unwrap().to_string_lossy().into_owned();
-                        single.push(format!("{name}:{}: {line}", number + 1));
-                        break;
-                    }
-                }
-                k += 1;
+            let found = ["\\\\(", "\\\\)", "\\\\[", "\\\\]", "\\\\,"]
+                .iter()
+                .any(|d| line.contains(d));
+            if !fenced && found {
+                let name = page.file_name().unwrap().to_string_lossy().into_owned();
+                doubled.push(format!("{name}:{}: {line}", number + 1));
             }
         }
     }
     assert!(
-        single.is_empty(),
-        "single backslashes in math:\n{}",
-        single.join("\n")
+        doubled.is_empty(),
+        "doubled backslashes in math:\n{}",
+        doubled.join("\n")
     );
 }

@@ -19,8 +19,9 @@ const BOOK: &str = "book";
 const BUILT: &str = "book";
 /// The figures and the report that the book shows, made by `drt gallery` and `drt report`.
 const GENERATED: &str = "book/src/generated";
-/// How to install mdBook, as CI does.
-const INSTALL: &str = "cargo install --locked mdbook --version 0.5.4";
+/// How to install mdBook and the preprocessor the book uses, as CI does.
+const INSTALL: &str = "cargo install --locked mdbook --version 0.5.3` and \
+                       `cargo install --locked mdbook-katex --version 0.10.0";
 /// The shortest solution line that is looked for: shorter ones (`}`, `x + y`) occur anywhere.
 const SHORTEST: usize = 12;
 
