@@ -10,8 +10,8 @@
 //! build on it as it is, and only the copy's last step restores the solutions.
 //! Cargo builds into one target folder that every step and every run reuses, so a build
 //! recompiles the chapter's crates and nothing else.
-//! The copy's crates build under the workspace's names, and its sources are newer, so a build of
-//! the copy left in that folder would look up to date to the workspace itself (stubbed, and with
+//! The copy's crates build under the workspace's names, and the sources it rewrites are newer, so
+//! a build of the copy left in that folder would look up to date to the workspace itself (stubbed, and with
 //! the copy's paths compiled in). When the check ends, every library crate of the copy, `common`
 //! and each chapter's, is cleaned from it; the workspace's next build compiles them again from
 //! its own sources.

@@ -11,7 +11,7 @@ use std::process::Command;
 use anyhow::{Context, bail};
 
 use super::readme::plural;
-use super::workspace::{Chapter, read};
+use super::workspace::{Chapter, files_with_extension, read};
 
 /// The book's folder in a workspace.
 const BOOK: &str = "book";
@@ -97,9 +97,8 @@ pub fn write(root: &Path, copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(
     let built = book.join(BUILT);
     let mut leaks = Vec::new();
     for page in pages(&built)? {
-        let text = unescape_html(&read(&page)?);
-        let relative = page.strip_prefix(&built).unwrap_or(&page).to_path_buf();
-        leaks.extend(find_leaks(&relative, &text, &lines));
+        let text = unescape_html(&read(&built.join(&page))?);
+        leaks.extend(find_leaks(&page, &text, &lines));
     }
     if !leaks.is_empty() {
         let named: Vec<String> = leaks
@@ -179,40 +178,20 @@ pub fn unescape_html(html: &str) -> String {
 /// Every line, without indentation, of the Rust sources of the copy at `copy`.
 fn source_lines(copy: &Path) -> anyhow::Result<HashSet<String>> {
     let mut files = Vec::new();
-    collect(copy, &mut files, &|path| {
-        path.extension().is_some_and(|e| e == "rs")
-    })?;
+    files_with_extension(copy, Path::new(""), "rs", &mut files)?;
     let mut lines = HashSet::new();
     for file in files {
-        lines.extend(read(&file)?.lines().map(|l| l.trim().to_owned()));
+        lines.extend(read(&copy.join(file))?.lines().map(|l| l.trim().to_owned()));
     }
     Ok(lines)
 }
 
-/// The HTML pages of the built book at `built`.
+/// The HTML pages of the built book at `built`, relative to it.
 fn pages(built: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let mut pages = Vec::new();
-    collect(built, &mut pages, &|path| {
-        path.extension().is_some_and(|e| e == "html")
-    })?;
+    files_with_extension(built, Path::new(""), "html", &mut pages)?;
     pages.sort();
     Ok(pages)
-}
-
-/// Collects the files under `dir` that `keep` accepts, skipping `target` folders.
-fn collect(dir: &Path, out: &mut Vec<PathBuf>, keep: &dyn Fn(&Path) -> bool) -> anyhow::Result<()> {
-    let entries = fs::read_dir(dir).with_context(|| format!("cannot list {}", dir.display()))?;
-    for entry in entries {
-        let entry = entry.with_context(|| format!("cannot list {}", dir.display()))?;
-        let path = entry.path();
-        let kind = entry.file_type()?;
-        if kind.is_dir() && entry.file_name() != "target" {
-            collect(&path, out, keep)?;
-        } else if kind.is_file() && keep(&path) {
-            out.push(path);
-        }
-    }
-    Ok(())
 }
 
 /// Copies the folder `from` to `to`, which must not exist yet.

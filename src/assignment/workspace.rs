@@ -177,7 +177,7 @@ fn load_chapter(root: &Path, number: String, folder: &str) -> anyhow::Result<Cha
     let package = package_name(&read(&root.join(&dir).join("Cargo.toml"))?)
         .with_context(|| format!("in {}", dir.join("Cargo.toml").display()))?;
     let mut sources = Vec::new();
-    rust_files(root, &dir, &mut sources)?;
+    files_with_extension(root, &dir, "rs", &mut sources)?;
     sources.sort();
     let mut files = Vec::new();
     for path in sources {
@@ -243,8 +243,17 @@ fn is_library_source(dir: &Path, path: &Path) -> bool {
     inside != Path::new("main.rs") && !inside.starts_with("bin")
 }
 
-/// Collects the `.rs` files under `root/dir` (relative to `root`), skipping `target` folders.
-fn rust_files(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) -> anyhow::Result<()> {
+/// Collects the files named `*.extension` under `root/dir` (relative to `root`), skipping
+/// `target` folders.
+///
+/// # Errors
+/// When a folder cannot be listed.
+pub fn files_with_extension(
+    root: &Path,
+    dir: &Path,
+    extension: &str,
+    out: &mut Vec<PathBuf>,
+) -> anyhow::Result<()> {
     let full = root.join(dir);
     let entries = fs::read_dir(&full).with_context(|| format!("cannot list {}", full.display()))?;
     for entry in entries {
@@ -252,8 +261,8 @@ fn rust_files(root: &Path, dir: &Path, out: &mut Vec<PathBuf>) -> anyhow::Result
         let path = dir.join(entry.file_name());
         let kind = entry.file_type()?;
         if kind.is_dir() && entry.file_name() != "target" {
-            rust_files(root, &path, out)?;
-        } else if kind.is_file() && path.extension().is_some_and(|e| e == "rs") {
+            files_with_extension(root, &path, extension, out)?;
+        } else if kind.is_file() && path.extension().is_some_and(|e| e == extension) {
             out.push(path);
         }
     }
