@@ -56,7 +56,14 @@ fn fixture(uncovered: bool) -> TempDir {
     fs::write(root.join("README.md"), "# Demo\n").unwrap();
     fs::write(root.join("target/debug/junk"), "built").unwrap();
     fs::write(root.join(".git/HEAD"), "ref").unwrap();
-    for dir in ["book/src/generated", "book/book", ".ci", "out"] {
+    for dir in [
+        "book/src/generated",
+        "book/src/generated/interactive",
+        "book/book",
+        "book/browser-check/node_modules",
+        ".ci",
+        "out",
+    ] {
         fs::create_dir_all(root.join(dir)).unwrap();
         fs::write(root.join(dir).join("file"), "made").unwrap();
     }
@@ -131,7 +138,14 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     // A file copied unchanged keeps its time, so cargo may take its build as up to date.
     let modified = |path: &Path| fs::metadata(path).unwrap().modified().unwrap();
     assert_eq!(modified(&out.join(MANIFEST_PATH)), old());
-    for left_out in ["target", ".git", "out", "book/book", "book/src/generated"] {
+    for left_out in [
+        "target",
+        ".git",
+        "out",
+        "book/book",
+        "book/src/generated",
+        "book/browser-check/node_modules",
+    ] {
         assert!(!out.join(left_out).exists(), "{left_out} was copied");
     }
     let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
@@ -411,6 +425,8 @@ fn the_student_book_is_built_with_the_figures_and_refused_when_a_page_shows_a_so
     );
     assert!(out.join("book/book/index.html").is_file());
     assert!(out.join("book/src/generated/file").is_file());
+    // The interactive figures' module is compiled from the solutions.
+    assert!(!out.join("book/src/generated/interactive").exists());
 
     fs::write(
         root.join("book/src/page.md"),

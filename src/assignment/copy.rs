@@ -31,8 +31,9 @@ const ENTRIES: &[&str] = &[
 /// Paths below the root that a copy leaves out: what `mdbook` and `drt gallery` produce.
 const SKIPPED: &[&str] = &["book/book", "book/src/generated"];
 
-/// Folder names a copy leaves out at any depth: build output and version control.
-const SKIPPED_NAMES: &[&str] = &["target", ".git"];
+/// Folder names a copy leaves out at any depth: build output, installed packages and version
+/// control.
+const SKIPPED_NAMES: &[&str] = &["target", "node_modules", ".git"];
 
 /// Checks that `out` does not exist or is an empty folder.
 ///

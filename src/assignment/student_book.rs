@@ -19,6 +19,9 @@ const BOOK: &str = "book";
 const BUILT: &str = "book";
 /// The figures and the report that the book shows, made by `drt gallery` and `drt report`.
 const GENERATED: &str = "book/src/generated";
+/// What the student's book leaves out of the figures: the interactive figures' WebAssembly
+/// module, compiled from the solutions. Its pages keep the static figures.
+const COMPILED_SOLUTIONS: &str = "interactive";
 /// How to install mdBook and the preprocessor the book uses, as CI does.
 const INSTALL: &str = "cargo install --locked mdbook --version 0.5.3` and \
                        `cargo install --locked mdbook-katex --version 0.10.0";
@@ -82,7 +85,11 @@ pub fn check_prerequisites(root: &Path) -> anyhow::Result<()> {
 /// When a file cannot be copied or read, mdBook fails or warns, or a page shows a solution line
 /// (each one named).
 pub fn write(root: &Path, copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(PathBuf, usize)> {
-    copy_folder(&root.join(GENERATED), &copy.join(GENERATED))?;
+    copy_folder(
+        &root.join(GENERATED),
+        &copy.join(GENERATED),
+        &[COMPILED_SOLUTIONS],
+    )?;
     let book = copy.join(BOOK);
     let output = Command::new(mdbook())
         .arg("build")
@@ -194,15 +201,19 @@ fn pages(built: &Path) -> anyhow::Result<Vec<PathBuf>> {
     Ok(pages)
 }
 
-/// Copies the folder `from` to `to`, which must not exist yet.
-fn copy_folder(from: &Path, to: &Path) -> anyhow::Result<()> {
+/// Copies the folder `from` to `to`, which must not exist yet, but for the entries of `from`
+/// named in `left_out`.
+fn copy_folder(from: &Path, to: &Path, left_out: &[&str]) -> anyhow::Result<()> {
     fs::create_dir_all(to).with_context(|| format!("cannot create {}", to.display()))?;
     let entries = fs::read_dir(from).with_context(|| format!("cannot list {}", from.display()))?;
     for entry in entries {
         let entry = entry.with_context(|| format!("cannot list {}", from.display()))?;
+        if left_out.iter().any(|name| entry.file_name() == *name) {
+            continue;
+        }
         let (source, target) = (entry.path(), to.join(entry.file_name()));
         if entry.file_type()?.is_dir() {
-            copy_folder(&source, &target)?;
+            copy_folder(&source, &target, &[])?;
         } else {
             fs::copy(&source, &target).with_context(|| {
                 format!("cannot copy {} to {}", source.display(), target.display())

@@ -80,10 +80,18 @@ radiance = [RADIANCE, RADIANCE, RADIANCE]
 /// # Errors
 /// When the scene is refused (a bug here).
 pub fn penumbra_scene(side: f32) -> anyhow::Result<Scene08> {
-    let text = PENUMBRA_SCENE
+    Ok(parse_scene(
+        Path::new("penumbra.toml"),
+        &penumbra_scene_text(side),
+    )?)
+}
+
+/// The scene file of [`penumbra_scene`].
+#[must_use]
+pub fn penumbra_scene_text(side: f32) -> String {
+    PENUMBRA_SCENE
         .replace("HALF", &format!("{:.4}", side / 2.0))
-        .replace("RADIANCE", &format!("{:.4}", 10.0 / (side * side)));
-    Ok(parse_scene(Path::new("penumbra.toml"), &text)?)
+        .replace("RADIANCE", &format!("{:.4}", 10.0 / (side * side)))
 }
 
 fn render(scene: &Scene08, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {

@@ -11,8 +11,10 @@
 //! the BVH2 in a fixed array of 96 or 192 entries chosen from the tree's depth (obvhs's
 //! `fast_stack!`; only a tree deeper than 192 would fall back to a heap stack).
 
-use std::time::Duration;
-
+use obvhs::bvh2::leaf_collapser::collapse;
+use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
+use obvhs::cwbvh::bvh2_to_cwbvh::bvh2_to_cwbvh;
+use obvhs::ploc::PlocBuilder;
 use obvhs::{BvhBuildParams, aabb::Aabb, bvh2::Bvh2, cwbvh::CwBvh, ray::RayHit};
 
 use crate::geometry::{Bounds3, Intersection, Ray};
@@ -105,18 +107,36 @@ impl Bvh {
         }
         let boxes: Vec<Aabb> = primitives.iter().map(|p| obvhs_aabb(p.bounds())).collect();
         let params = build_params();
-        let mut build_time = Duration::ZERO;
+        // The steps of obvhs's `build_cwbvh` and `build_bvh2`, which it offers as examples to
+        // adapt: they also time themselves with `Instant`, which panics in a web page (the
+        // book's interactive figures). The trees are the same.
+        let mut bvh2 = PlocBuilder::with_capacity(boxes.len()).build(
+            params.ploc_search_distance,
+            &boxes,
+            (0..boxes.len() as u32).collect(),
+            params.sort_precision,
+            params.search_depth_threshold,
+        );
+        let mut reinsertion = ReinsertionOptimizer::default();
+        reinsertion.run(&mut bvh2, params.reinsertion_batch_ratio, None);
         match layout {
-            BvhLayout::Cwbvh => Self::Cwbvh(obvhs::cwbvh::builder::build_cwbvh(
-                &boxes,
-                params,
-                &mut build_time,
+            BvhLayout::Cwbvh => Self::Cwbvh(bvh2_to_cwbvh(
+                &bvh2,
+                params.max_prims_per_leaf.clamp(1, 3),
+                true,
+                false,
             )),
-            BvhLayout::Bvh2 => Self::Bvh2(Box::new(obvhs::bvh2::builder::build_bvh2(
-                &boxes,
-                params,
-                &mut build_time,
-            ))),
+            BvhLayout::Bvh2 => {
+                collapse(
+                    &mut bvh2,
+                    params.max_prims_per_leaf.clamp(1, 255),
+                    params.collapse_traversal_cost,
+                );
+                let ratio = params.reinsertion_batch_ratio
+                    * params.post_collapse_reinsertion_batch_ratio_multiplier;
+                reinsertion.run(&mut bvh2, ratio, None);
+                Self::Bvh2(Box::new(bvh2))
+            }
         }
     }
 

@@ -1,13 +1,26 @@
 //! SVG plots with plotters: scatter plots of sample sets, log–log plots of error against time, and
 //! line plots of a quantity against a parameter.
+//!
+//! A web page (the book's interactive figures, on `wasm32-unknown-unknown`) draws no plots, and
+//! plotters would bring JavaScript glue there: on that target `write_svg` says so instead.
+
+// There, what only the drawing reads is left unread.
+#![cfg_attr(
+    all(target_family = "wasm", target_os = "unknown"),
+    allow(dead_code, unused_imports)
+)]
 
 use std::ops::Range;
 use std::path::Path;
 
+#[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
 use plotters::coord::Shift;
+#[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
 use plotters::prelude::*;
 
-use super::{OutputError, write_text};
+use super::OutputError;
+#[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
+use super::write_text;
 
 /// A named sequence of points, one line (or cloud) in a plot.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,6 +61,7 @@ pub struct LogLogPlot {
     series: Vec<Series>,
 }
 
+#[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
 fn encode_error(path: &Path, e: impl std::fmt::Display) -> OutputError {
     OutputError::Encode {
         path: path.to_path_buf(),
@@ -89,6 +103,7 @@ impl ScatterPlot {
     ///
     /// # Errors
     /// When plotting or writing fails.
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
         let mut svg = String::new();
         {
@@ -106,6 +121,7 @@ impl ScatterPlot {
         write_text(path, &svg)
     }
 
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     fn draw_panel<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
@@ -159,6 +175,7 @@ impl LogLogPlot {
         self
     }
 
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     fn range(&self, axis: impl Fn(&(f64, f64)) -> f64) -> Range<f64> {
         let values = self.series.iter().flat_map(|s| s.points.iter().map(&axis));
         let (lo, hi) = values.fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| {
@@ -177,6 +194,7 @@ impl LogLogPlot {
     ///
     /// # Errors
     /// When plotting or writing fails.
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
         let mut svg = String::new();
         {
@@ -187,6 +205,7 @@ impl LogLogPlot {
         write_text(path, &svg)
     }
 
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     fn draw<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
@@ -245,6 +264,7 @@ impl LinePlot {
     ///
     /// # Errors
     /// When plotting or writing fails.
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
         let mut svg = String::new();
         {
@@ -255,6 +275,7 @@ impl LinePlot {
         write_text(path, &svg)
     }
 
+    #[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
     fn draw<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
@@ -276,6 +297,7 @@ impl LinePlot {
 }
 
 /// Draws each of `series` as a line with dots, in its own colour, and their legend at `legend`.
+#[cfg(not(all(target_family = "wasm", target_os = "unknown")))]
 fn draw_lines<'a, DB: DrawingBackend + 'a, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     series: &[Series],
@@ -305,6 +327,50 @@ where
         .position(legend)
         .draw()?;
     Ok(())
+}
+
+#[cfg(all(target_family = "wasm", target_os = "unknown"))]
+mod web {
+    use std::path::Path;
+
+    use super::{LinePlot, LogLogPlot, OutputError, ScatterPlot};
+
+    fn no_plots_here(path: &Path) -> OutputError {
+        OutputError::Encode {
+            path: path.to_path_buf(),
+            message: "a web page draws no plots".to_owned(),
+        }
+    }
+
+    impl ScatterPlot {
+        /// Refuses: a web page draws no plots.
+        ///
+        /// # Errors
+        /// Always.
+        pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
+            Err(no_plots_here(path))
+        }
+    }
+
+    impl LogLogPlot {
+        /// Refuses: a web page draws no plots.
+        ///
+        /// # Errors
+        /// Always.
+        pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
+            Err(no_plots_here(path))
+        }
+    }
+
+    impl LinePlot {
+        /// Refuses: a web page draws no plots.
+        ///
+        /// # Errors
+        /// Always.
+        pub fn write_svg(&self, path: &Path) -> Result<(), OutputError> {
+            Err(no_plots_here(path))
+        }
+    }
 }
 
 #[cfg(test)]

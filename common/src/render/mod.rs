@@ -2,6 +2,7 @@
 //! ([`PixelPattern`]), how they are weighted into pixels ([`Filter`], [`Film`]), and what
 //! radiance a ray brings back ([`Integrator`]); and the loop that drives them ([`render`]).
 
+mod clock;
 mod film;
 mod filter;
 mod integrator;

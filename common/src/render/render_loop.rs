@@ -34,11 +34,10 @@
 //! camera over a static scene draws exactly what the pattern and the integrator draw, and its
 //! image does not change when the camera learns of lenses and shutters.
 
-use std::time::Instant;
-
 use glam::UVec2;
 use rayon::prelude::*;
 
+use super::clock::Stopwatch;
 use super::settings::{RenderError, RenderSettings};
 use super::tiles::tiles;
 use super::{Film, Integrator, PixelPattern, PixelRect};
@@ -55,7 +54,8 @@ pub struct RenderStats {
     /// The samples whose radiance was NaN or infinite: dropped, never added to the film. Any
     /// non-zero count is a bug in the integrator or the scene, which this number makes visible.
     pub non_finite: u64,
-    /// Wall-clock seconds from the start of the render to its last merged tile.
+    /// Wall-clock seconds from the start of the render to its last merged tile; 0 in a web
+    /// page, which has no clock for it (the page times the render itself).
     pub seconds: f64,
 }
 
@@ -88,7 +88,7 @@ pub fn render<P: PixelPattern>(
     settings: &RenderSettings,
     progress: &Progress,
 ) -> Result<RenderStats, RenderError> {
-    let start = Instant::now();
+    let stopwatch = Stopwatch::start();
     let spp = sampler.samples_per_pixel();
     let region = settings.region(film.resolution(), spp)?;
     let tiles = tiles(region, settings.tile_size);
@@ -128,7 +128,7 @@ pub fn render<P: PixelPattern>(
     Ok(RenderStats {
         samples: region.area() * u64::from(spp),
         non_finite,
-        seconds: start.elapsed().as_secs_f64(),
+        seconds: stopwatch.seconds(),
     })
 }
 

@@ -1,0 +1,191 @@
+// The browser check of the built book: every page loaded in headless Chromium from a local HTTP
+// server, as a reader opens it.
+//
+// It fails when a page logs a console error or loads a file that is missing, an image did not
+// load, TeX was left unrendered, an internal link leads to no page or no anchor, or an
+// interactive figure does not draw, or does not draw again, differently, when a control changes.
+// A screenshot of every page and a table of each figure's times are written to the output folder.
+//
+// node check.mjs BOOK_DIR OUT_DIR   (Chromium from $CHROMIUM, else /usr/bin/chromium)
+
+import { createServer } from "node:http";
+import { readFile, readdir, mkdir, writeFile } from "node:fs/promises";
+import { existsSync } from "node:fs";
+import { extname, join, normalize } from "node:path";
+import { chromium } from "playwright-core";
+
+const [bookDir, outDir] = process.argv.slice(2);
+if (!bookDir || !outDir) {
+  console.error("usage: node check.mjs BOOK_DIR OUT_DIR");
+  process.exit(2);
+}
+
+const types = {
+  ".html": "text/html", ".js": "text/javascript", ".css": "text/css", ".svg": "image/svg+xml",
+  ".png": "image/png", ".woff2": "font/woff2", ".woff": "font/woff", ".ttf": "font/ttf",
+  ".json": "application/json", ".wasm": "application/wasm", ".ico": "image/x-icon",
+  ".txt": "text/plain",
+};
+
+// The book as a static site; a path outside it, or missing, is a 404.
+const server = createServer(async (request, response) => {
+  const path = normalize(decodeURIComponent(new URL(request.url, "http://x").pathname));
+  // A page without an icon link (mdBook's toc.html) makes the browser ask for one.
+  if (path === "/favicon.ico" && !existsSync(join(bookDir, path))) {
+    response.writeHead(204);
+    response.end();
+    return;
+  }
+  const file = join(bookDir, path.endsWith("/") ? path + "index.html" : path);
+  try {
+    const body = await readFile(file);
+    response.writeHead(200, { "content-type": types[extname(file)] ?? "application/octet-stream" });
+    response.end(body);
+  } catch {
+    response.writeHead(404);
+    response.end();
+  }
+});
+await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+  args: ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+});
+const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+
+const failures = [];
+const fail = (page, what) => failures.push(`${page}: ${what}`);
+const links = [];
+const figureTimes = [];
+await mkdir(join(outDir, "screenshots"), { recursive: true });
+
+const pages = (await readdir(bookDir)).filter((name) => name.endsWith(".html")).sort();
+for (const name of pages) {
+  const page = await context.newPage();
+  page.on("console", (message) => {
+    if (message.type() === "error") fail(name, `console error: ${message.text()}`);
+  });
+  page.on("pageerror", (error) => fail(name, `uncaught: ${error.message}`));
+  page.on("response", (response) => {
+    if (response.status() >= 400) fail(name, `${response.status()} for ${response.url()}`);
+  });
+  page.on("requestfailed", (request) => fail(name, `request failed: ${request.url()}`));
+  await page.goto(`${origin}/${name}`, { waitUntil: "load" });
+
+  const broken = await page.$$eval("img", (images) =>
+    images.filter((img) => !img.complete || img.naturalWidth === 0).map((img) => img.src));
+  for (const src of broken) fail(name, `image did not load: ${src}`);
+
+  // TeX left in the text a reader sees (code listings aside).
+  const rawTex = await page.evaluate(() => {
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    const found = [];
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      if (node.parentElement.closest("pre, code, .katex, script, style")) continue;
+      if (/\\[(\[]/.test(node.textContent)) found.push(node.textContent.trim().slice(0, 60));
+    }
+    return found;
+  });
+  for (const tex of rawTex) fail(name, `raw TeX: ${tex}`);
+
+  const hrefs = await page.$$eval("a[href]", (anchors) => anchors.map((a) => a.href));
+  for (const href of hrefs) {
+    const url = new URL(href);
+    // 404.html is served at whatever path is missing, so its links are written against the
+    // site's root (a <base>); its heading's link to itself cannot resolve there, by design.
+    if (url.origin === origin && name !== "404.html") links.push({ from: name, url });
+  }
+
+  // Each interactive figure (print.html repeats the chapters' and is not driven again).
+  const holders = name === "print.html" ? [] : await page.$$(".drt-figure");
+  for (const holder of holders) {
+    const id = await holder.getAttribute("data-figure");
+    const refined = async () => {
+      await holder.evaluate((h) => new Promise((resolve, reject) => {
+        const start = performance.now();
+        const poll = () => {
+          if (h.dataset.state === "refined") resolve();
+          else if (["error", "unavailable", "unknown"].includes(h.dataset.state)) reject(new Error(h.textContent));
+          else if (performance.now() - start > 120000) reject(new Error("not refined in 120 s"));
+          else setTimeout(poll, 20);
+        };
+        poll();
+      }));
+      return holder.evaluate((h) => {
+        const canvas = h.querySelector("canvas");
+        const data = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+        let hash = 2166136261;
+        let lit = 0;
+        for (let i = 0; i < data.length; i += 1) {
+          hash = Math.imul(hash ^ data[i], 16777619) >>> 0;
+          if (i % 4 !== 3 && data[i] > 0) lit += 1;
+        }
+        return { hash, lit, first: Number(h.dataset.firstMs), refinedMs: Number(h.dataset.refinedMs) };
+      });
+    };
+    try {
+      const initial = await refined();
+      if (initial.lit === 0) fail(name, `${id} drew a black canvas`);
+      figureTimes.push({ figure: id, change: "opening values", first: initial.first, refined: initial.refinedMs });
+      const controls = await holder.$$(".drt-figure-controls select, .drt-figure-controls input");
+      for (const [index, control] of controls.entries()) {
+        const changed = await control.evaluate((input) => {
+          if (input.tagName === "SELECT") {
+            input.selectedIndex = (input.selectedIndex + 1) % input.options.length;
+          } else {
+            input.value = Number(input.value) === Number(input.max) ? input.min : input.max;
+          }
+          input.dispatchEvent(new Event("input"));
+          return input.tagName === "SELECT" ? input.options[input.selectedIndex].text : input.value;
+        });
+        const after = await refined();
+        figureTimes.push({ figure: id, change: `control ${index + 1} → ${changed}`, first: after.first, refined: after.refinedMs });
+        if (after.hash === initial.hash) fail(name, `${id}: control ${index + 1} changed nothing on the canvas`);
+      }
+    } catch (error) {
+      fail(name, `${id} did not draw: ${error.message}`);
+    }
+  }
+
+  await page.screenshot({
+    path: join(outDir, "screenshots", name.replace(/\.html$/, ".png")),
+    fullPage: name !== "print.html",
+  });
+  await page.close();
+}
+
+// Internal links: the page exists, and so does the anchor.
+const ids = new Map();
+for (const { from, url } of links) {
+  const path = decodeURIComponent(url.pathname).replace(/\/$/, "/index.html");
+  const file = join(bookDir, path);
+  if (!existsSync(file)) {
+    fail(from, `link to a missing page: ${url.pathname}`);
+    continue;
+  }
+  if (url.hash.length > 1 && file.endsWith(".html")) {
+    if (!ids.has(file)) {
+      const html = await readFile(file, "utf8");
+      ids.set(file, new Set(Array.from(html.matchAll(/\sid="([^"]+)"/g), (m) => m[1])));
+    }
+    if (!ids.get(file).has(decodeURIComponent(url.hash.slice(1)))) {
+      fail(from, `link to a missing anchor: ${url.pathname}${url.hash}`);
+    }
+  }
+}
+
+await browser.close();
+server.close();
+
+const table = ["| figure | change | first image (ms) | full size (ms) |", "|---|---|---:|---:|",
+  ...figureTimes.map((t) => `| ${t.figure} | ${t.change} | ${t.first} | ${t.refined} |`)].join("\n");
+await writeFile(join(outDir, "figure-times.md"), table + "\n");
+console.log(`${pages.length} pages, ${links.length} internal links, ${new Set(figureTimes.map((t) => t.figure)).size} interactive figures`);
+console.log(table);
+if (failures.length > 0) {
+  console.error(`\n${failures.length} problems:\n` + failures.map((f) => "  " + f).join("\n"));
+  process.exit(1);
+}

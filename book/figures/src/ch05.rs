@@ -1,0 +1,69 @@
+//! Chapter 05: the moving spheres, a time per ray against strobed images, for any shutter.
+
+use std::path::Path;
+
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch05_motion_blur::gallery::MOVING_SCENE;
+use ch05_motion_blur::scene_file::{parse_scene, render_scene};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+use toml::Value;
+
+use crate::figure::{Control, Figure, Values};
+use crate::scene_text::{SceneText, number};
+
+/// The samples per pixel, which the strobed images divide.
+const SPP: u32 = 16;
+
+/// The menu of how a pixel's samples get their times: `None` is a time per ray.
+const TIMES: [(&str, Option<i64>); 3] = [
+    ("a time per ray", None),
+    ("4 strobed images", Some(4)),
+    ("16 strobed images", Some(16)),
+];
+
+pub(crate) fn figure() -> Figure {
+    Figure {
+        id: "ch05-shutter",
+        caption: "The shipped moving spheres. The shutter stays open for a fraction of the \
+                  motion's time; a time per ray smears each shape along its path, strobed \
+                  images break the smear into copies.",
+        controls: vec![
+            Control::range("shutter open for", 0.0, 1.0, 0.05, 1.0),
+            Control::choice("times", &TIMES.map(|(name, _)| name), 0),
+        ],
+        size: UVec2::new(240, 160),
+        levels: 3,
+        render,
+    }
+}
+
+fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
+    let meshes = [(
+        "meshes/octahedron.obj",
+        include_str!("../../../chapters/05-motion-blur/scenes/meshes/octahedron.obj"),
+    )];
+    let mut scene = SceneText::new(MOVING_SCENE, &meshes)?;
+    // The same speeds seen through a shorter shutter: each motion scaled by the fraction.
+    let fraction = values.number(0);
+    for entry in scene.array_mut("moving") {
+        if let Some(Value::Array(translate)) = entry.get_mut("translate") {
+            for x in translate.iter_mut() {
+                let length = x.as_float().or_else(|| x.as_integer().map(|n| n as f64));
+                *x = number(fraction * length.unwrap_or_default() as f32);
+            }
+        }
+    }
+    match TIMES[values.option(1)].1 {
+        Some(images) => scene.set(&["shutter", "images"], images)?,
+        None => scene.remove(&["shutter", "images"]),
+    }
+    let scene = parse_scene(Path::new("moving-spheres.toml"), &scene.text())?;
+    let overrides = RenderOverrides {
+        spp: Some(SPP),
+        resolution: Some(size),
+        ..RenderOverrides::default()
+    };
+    render_scene(&scene, &overrides, &Progress::hidden())
+}

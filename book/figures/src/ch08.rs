@@ -1,0 +1,50 @@
+//! Chapter 08: the ball under a square light of any size, with any number of light samples.
+
+use std::path::Path;
+
+use ch03_antialiasing::scene_file::RenderOverrides;
+use ch08_area_lights::gallery::penumbra_scene_text;
+use ch08_area_lights::scene_file::{parse_scene, render_scene};
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use glam::UVec2;
+
+use crate::figure::{Control, Figure, Values};
+use crate::scene_text::SceneText;
+
+/// The light samples per shading point of the menu.
+const LIGHT_SAMPLES: [u32; 3] = [1, 4, 16];
+
+/// The samples per pixel.
+const SPP: u32 = 4;
+
+pub(crate) fn figure() -> Figure {
+    Figure {
+        id: "ch08-penumbra",
+        caption: "A ball under a square light of the same power at every size: a small light \
+                  casts a sharp shadow, a large one a wide penumbra. More light samples per \
+                  shading point make the penumbra smoother at the same pixel samples.",
+        controls: vec![
+            Control::range("light side", 0.1, 3.0, 0.05, 1.0),
+            Control::choice("light samples", &LIGHT_SAMPLES, 0),
+        ],
+        size: UVec2::new(240, 180),
+        levels: 3,
+        render,
+    }
+}
+
+fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
+    let mut scene = SceneText::new(&penumbra_scene_text(values.number(0)), &[])?;
+    let samples = i64::from(LIGHT_SAMPLES[values.option(1)]);
+    for light in scene.array_mut("lights") {
+        light.insert("samples".into(), samples.into());
+    }
+    let scene = parse_scene(Path::new("penumbra.toml"), &scene.text())?;
+    let overrides = RenderOverrides {
+        spp: Some(SPP),
+        resolution: Some(size),
+        ..RenderOverrides::default()
+    };
+    render_scene(&scene, &overrides, &Progress::hidden())
+}

@@ -1,0 +1,41 @@
+//! The book's interactive figures: each chapter's own renderer, compiled to WebAssembly
+//! (`wasm32-unknown-unknown`), drawing into a canvas on the chapter's page.
+//!
+//! A figure is a scene of its chapter and a few controls (the sampler and n, the aperture and
+//! the focus, η, g, …). The page asks for the picture at increasing levels: level 0 at a
+//! quarter of the size, at once; each further level at twice the size of the one before, one
+//! frame each, the last at the full size. Every level is the chapter's own render of the scene
+//! at that size, so the last one is exactly the image the chapter makes of it.
+//!
+//! The static figures of the gallery stay on the pages, for readers without WebAssembly.
+//! `exports.rs` is the module's interface to the page; `figure.rs` what every figure shares;
+//! one file per chapter holds its figure.
+
+mod ch02;
+mod ch03;
+mod ch04;
+mod ch05;
+mod ch06;
+mod ch07;
+mod ch08;
+mod exports;
+mod figure;
+mod picture;
+mod scene_text;
+
+pub use figure::{Control, ControlKind, Figure, FigureError, Values, catalogue};
+pub use picture::Picture;
+
+/// Every interactive figure, in chapter order.
+#[must_use]
+pub fn figures() -> Vec<Figure> {
+    vec![
+        ch02::figure(),
+        ch03::figure(),
+        ch04::figure(),
+        ch05::figure(),
+        ch06::figure(),
+        ch07::figure(),
+        ch08::figure(),
+    ]
+}

@@ -1,0 +1,194 @@
+//! A shipped scene file, edited as the controls say, for the chapter's own scene reader.
+//!
+//! A web page has no files to read, so the meshes a scene names by path are written into it as
+//! triangles, from the same OBJ files compiled into the module.
+
+use std::path::Path;
+
+use anyhow::Context;
+use drt_common::shapes::TriangleMesh;
+use toml::{Table, Value};
+
+/// A scene file's tables, to edit and write back.
+#[derive(Debug, Clone)]
+pub struct SceneText(Table);
+
+impl SceneText {
+    /// The scene file `text`, its meshes (by the paths it names them) taken from `meshes`.
+    ///
+    /// # Errors
+    /// When the text is not TOML, or names a mesh that `meshes` lacks or cannot read.
+    pub fn new(text: &str, meshes: &[(&str, &str)]) -> anyhow::Result<Self> {
+        let mut table: Table = text.parse().context("a shipped scene is not TOML")?;
+        if let Some(Value::Array(shapes)) = table.get_mut("shapes") {
+            let mut inlined = Vec::with_capacity(shapes.len());
+            for shape in shapes.drain(..) {
+                inlined.extend(inline_mesh(shape, meshes)?);
+            }
+            *shapes = inlined;
+        }
+        // A moving mesh (chapter 05) becomes its triangles, each with the mesh's motion.
+        if let Some(Value::Array(moving)) = table.get_mut("moving") {
+            let mut inlined = Vec::with_capacity(moving.len());
+            for entry in moving.drain(..) {
+                let Some(shape) = entry.get("shape") else {
+                    inlined.push(entry);
+                    continue;
+                };
+                for triangle in inline_mesh(shape.clone(), meshes)? {
+                    let mut entry = entry.clone();
+                    if let Some(table) = entry.as_table_mut() {
+                        table.insert("shape".into(), triangle);
+                    }
+                    inlined.push(entry);
+                }
+            }
+            *moving = inlined;
+        }
+        Ok(Self(table))
+    }
+
+    /// Sets the key at `path` (tables, then the key) to `value`.
+    ///
+    /// # Errors
+    /// When a table of the path is missing.
+    pub fn set(&mut self, path: &[&str], value: impl Into<Value>) -> anyhow::Result<()> {
+        let (key, tables) = path.split_last().context("an empty key path")?;
+        let mut table = &mut self.0;
+        for name in tables {
+            table = table
+                .get_mut(*name)
+                .and_then(Value::as_table_mut)
+                .with_context(|| format!("the scene has no table [{name}]"))?;
+        }
+        table.insert((*key).to_owned(), value.into());
+        Ok(())
+    }
+
+    /// Removes the key at `path`, if it is there.
+    pub fn remove(&mut self, path: &[&str]) {
+        let Some((key, tables)) = path.split_last() else {
+            return;
+        };
+        let mut table = &mut self.0;
+        for name in tables {
+            match table.get_mut(*name).and_then(Value::as_table_mut) {
+                Some(inner) => table = inner,
+                None => return,
+            }
+        }
+        table.remove(*key);
+    }
+
+    /// The tables of the array `name` (`shapes`, `moving`, `lights`), to edit each.
+    pub fn array_mut(&mut self, name: &str) -> impl Iterator<Item = &mut Table> {
+        self.0
+            .get_mut(name)
+            .and_then(Value::as_array_mut)
+            .into_iter()
+            .flatten()
+            .filter_map(Value::as_table_mut)
+    }
+
+    /// The scene file as text again.
+    #[must_use]
+    pub fn text(&self) -> String {
+        self.0.to_string()
+    }
+}
+
+/// A number of a scene file: f32 values are written exactly.
+#[must_use]
+pub fn number(x: f32) -> Value {
+    Value::Float(f64::from(x))
+}
+
+/// A point or colour `[x, y, z]`.
+#[must_use]
+pub fn triple(p: glam::Vec3) -> Value {
+    Value::Array(p.to_array().map(number).to_vec())
+}
+
+/// `shape`, or its triangles if it is a mesh (each with the mesh's other keys: its material,
+/// its motion).
+fn inline_mesh(shape: Value, meshes: &[(&str, &str)]) -> anyhow::Result<Vec<Value>> {
+    let Some(table) = shape.as_table() else {
+        return Ok(vec![shape]);
+    };
+    if table.get("type").and_then(Value::as_str) != Some("mesh") {
+        return Ok(vec![shape]);
+    }
+    let path = table
+        .get("path")
+        .and_then(Value::as_str)
+        .context("a mesh without a path")?;
+    let (_, obj) = meshes
+        .iter()
+        .find(|(name, _)| *name == path)
+        .with_context(|| format!("the mesh {path} is not compiled into the figures"))?;
+    let mesh = TriangleMesh::parse_obj(obj, Path::new(path))?;
+    let mut rest = table.clone();
+    rest.remove("path");
+    rest.insert("type".into(), "triangle".into());
+    Ok(mesh
+        .triangles
+        .iter()
+        .map(|corners| {
+            let mut triangle = rest.clone();
+            for (key, &corner) in ["p0", "p1", "p2"].into_iter().zip(corners) {
+                triangle.insert(key.into(), triple(mesh.positions[corner as usize]));
+            }
+            Value::Table(triangle)
+        })
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const OBJ: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
+
+    #[test]
+    fn a_mesh_becomes_its_triangles_with_its_other_keys() {
+        let text = "[[shapes]]\ntype = \"mesh\"\npath = \"m.obj\"\nmaterial = \"a\"\n\n\
+                    [[shapes]]\ntype = \"sphere\"\ncentre = [0.0, 0.0, 0.0]\nradius = 1.0\n\
+                    material = \"b\"\n";
+        let mut scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let shapes: Vec<_> = scene.array_mut("shapes").map(|t| t.clone()).collect();
+        assert_eq!(shapes.len(), 3);
+        assert_eq!(shapes[0]["type"].as_str(), Some("triangle"));
+        assert_eq!(shapes[1]["material"].as_str(), Some("a"));
+        assert!(shapes[1].get("path").is_none());
+        assert_eq!(shapes[1]["p1"], triple(glam::Vec3::new(1.0, 1.0, 0.0)));
+        assert_eq!(shapes[2]["type"].as_str(), Some("sphere"));
+    }
+
+    #[test]
+    fn a_moving_mesh_becomes_moving_triangles_with_its_motion() {
+        let text = "[[moving]]\ntranslate = [0.0, 1.0, 0.0]\n[moving.shape]\ntype = \"mesh\"\n\
+                    path = \"m.obj\"\nmaterial = \"a\"\n";
+        let mut scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let moving: Vec<_> = scene.array_mut("moving").map(|t| t.clone()).collect();
+        assert_eq!(moving.len(), 2);
+        for entry in &moving {
+            assert_eq!(entry["translate"], triple(glam::Vec3::Y));
+            assert_eq!(entry["shape"]["type"].as_str(), Some("triangle"));
+        }
+    }
+
+    #[test]
+    fn a_mesh_that_is_not_compiled_in_is_an_error() {
+        let text = "[[shapes]]\ntype = \"mesh\"\npath = \"other.obj\"\nmaterial = \"a\"\n";
+        let error = SceneText::new(text, &[("m.obj", OBJ)]).unwrap_err();
+        assert!(error.to_string().contains("other.obj"), "{error}");
+    }
+
+    #[test]
+    fn a_key_of_a_missing_table_is_an_error() {
+        let mut scene = SceneText::new("[film]\nspp = 1\n", &[]).unwrap();
+        scene.set(&["film", "spp"], 4).unwrap();
+        assert!(scene.text().contains("spp = 4"));
+        assert!(scene.set(&["lens", "aperture"], number(0.1)).is_err());
+    }
+}
