@@ -149,9 +149,11 @@ fn every_figure_sits_on_one_page_and_every_page_names_a_figure_that_exists() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "md") {
             let text = std::fs::read_to_string(&path).unwrap();
+            // A holder as the page script finds it (the appendix names the form in prose).
+            let holder = "<div class=\"drt-figure\" data-figure=\"";
             for (_, rest) in text
-                .match_indices("data-figure=\"")
-                .map(|(i, _)| text.split_at(i + 13))
+                .match_indices(holder)
+                .map(|(i, _)| text.split_at(i + holder.len()))
             {
                 let id = rest.split('"').next().unwrap().to_owned();
                 assert!(
