@@ -21,6 +21,7 @@ const COVERED: &str = "\
 #[must_use]
 pub fn answer() -> u32 {
     // SOLUTION: multiply \"six\" by seven
+    // DETAIL: the product of the two numbers
     6 * 7
     // END SOLUTION
 }
@@ -100,6 +101,37 @@ fn old() -> SystemTime {
 }
 
 #[test]
+fn detailed_hints_add_the_detail_under_the_short_hint() {
+    let dir = fixture(false);
+    let out = dir.path().join("copy");
+    let run = drt(
+        &dir.path().join("ws"),
+        &[
+            "--chapter",
+            "01",
+            "--hints",
+            "detailed",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let lib = fs::read_to_string(out.join("chapters/01-demo/src/lib.rs")).unwrap();
+    assert!(
+        lib.contains(
+            "    // TODO: multiply \"six\" by seven\n    // In detail: the product of the two \
+             numbers\n    todo!("
+        ),
+        "{lib}"
+    );
+    let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
+    assert!(
+        readme.contains("`chapters/01-demo/src/lib.rs:6` `answer`"),
+        "{readme}"
+    );
+}
+
+#[test]
 fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     let dir = fixture(true);
     let out = dir.path().join("copy");
@@ -132,6 +164,8 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     assert!(lib.contains("todo!(\"add x to itself\")"), "{lib}");
     assert!(!lib.contains("6 * 7") && !lib.contains("x + x"), "{lib}");
     assert!(!lib.contains("SOLUTION"), "{lib}");
+    // Short hints unless the instructor asks for the detailed ones.
+    assert!(!lib.contains("product of the two"), "{lib}");
 
     assert!(out.join("Cargo.toml").is_file() && out.join("README.md").is_file());
     assert!(out.join(".ci/file").is_file() && out.join("book/src/page.md").is_file());
@@ -204,12 +238,12 @@ fn check_reports_the_uncovered_region_and_fails() {
     assert!(!run.status.success(), "{stdout}");
     let covered = "ch01-demo  region 1/2 chapters/01-demo/src/lib.rs:6 answer  tests fail  ok";
     assert!(stdout.contains(covered), "{stdout}");
-    let uncovered = "ch01-demo  region 2/2 chapters/01-demo/src/lib.rs:22 twice  tests fail  \
+    let uncovered = "ch01-demo  region 2/2 chapters/01-demo/src/lib.rs:23 twice  tests fail  \
                      VIOLATED: the tests pass with this region stubbed: no test covers it";
     assert!(stdout.contains(uncovered), "{stdout}");
     assert!(stderr.contains("1 of 4 requirements violated"), "{stderr}");
     assert!(
-        stderr.contains("region 2/2 chapters/01-demo/src/lib.rs:22 twice"),
+        stderr.contains("region 2/2 chapters/01-demo/src/lib.rs:23 twice"),
         "{stderr}"
     );
 }

@@ -24,7 +24,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
-use super::markers::{STUB_SWITCH, switch_value};
+use super::markers::{Hints, STUB_SWITCH, switch_value};
 use super::readme::plural;
 use super::workspace::{Chapter, library_packages};
 
@@ -108,7 +108,7 @@ fn check_chapter(
     let count = chapter.region_count();
 
     // The student's copy itself: every region stubbed must compile, and its tests fail.
-    write_chapter(copy, chapter, Stubs::All)?;
+    write_chapter(copy, chapter, Stubs::All(Hints::Short))?;
     let step = format!("{package}  all {count} regions");
     match cargo.build_then_run(package)? {
         Built::Ran { tests, seconds } => {

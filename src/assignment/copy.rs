@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, bail};
 
-use super::markers::{stub, switchable};
+use super::markers::{Hints, stub, switchable};
 use super::workspace::Chapter;
 
 /// The top-level entries a copy holds, when they exist; `Cargo.toml` must.
@@ -127,8 +127,8 @@ fn keep_modified(from: &Path, to: &Path) -> anyhow::Result<()> {
 pub enum Stubs {
     /// Every solution in place.
     None,
-    /// Every region of the chapter stubbed.
-    All,
+    /// Every region of the chapter stubbed, with these hints.
+    All(Hints),
     /// Every solution in place behind a switch that stubs one region, chosen by its chapter and
     /// number when the tests run (see [`switchable`]).
     Switchable,
@@ -143,7 +143,7 @@ pub fn write_chapter(out: &Path, chapter: &Chapter, stubs: Stubs) -> anyhow::Res
     for marked in &chapter.files {
         let text = match stubs {
             Stubs::None => marked.text.clone(),
-            Stubs::All => stub(&marked.text, &marked.regions),
+            Stubs::All(hints) => stub(&marked.text, &marked.regions, hints),
             Stubs::Switchable => switchable(&marked.text, &marked.regions, &chapter.package, first),
         };
         first += marked.regions.len();

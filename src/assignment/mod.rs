@@ -18,6 +18,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 
 use self::copy::{Stubs, copy_workspace, write_chapter};
+use self::markers::Hints;
 use self::workspace::{Chapter, check_root, find_root, select_chapters};
 
 /// The options of `drt assignment`.
@@ -39,6 +40,10 @@ pub struct Args {
     /// `mdbook`) and the workspace's figures in `book/src/generated`.
     #[arg(long, conflicts_with = "check")]
     book: bool,
+    /// Which hints the stubs keep: the short ones (the idea, the lecture's formula, the pitfall
+    /// the tests check) or the detailed ones too, which may all but give the solution.
+    #[arg(long, value_enum, default_value_t = Hints::Short, conflicts_with = "check")]
+    hints: Hints,
     /// The workspace to copy [default: the one around the current folder].
     #[arg(long)]
     workspace: Option<PathBuf>,
@@ -80,7 +85,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.book {
         student_book::check_prerequisites(&root)?;
     }
-    generate(&root, &chapters, &out)?;
+    generate(&root, &chapters, &out, args.hints)?;
     if args.book {
         let (built, lines) = student_book::write(&root, &out, &chapters)?;
         println!(
@@ -92,14 +97,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the copy with every region of `chapters` stubbed, and its `ASSIGNMENT.md`.
-fn generate(root: &Path, chapters: &[Chapter], out: &Path) -> anyhow::Result<()> {
+/// Writes the copy with every region of `chapters` stubbed with `hints`, and its
+/// `ASSIGNMENT.md`.
+fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyhow::Result<()> {
     copy_workspace(root, out)?;
     for chapter in chapters {
-        write_chapter(out, chapter, Stubs::All)?;
+        write_chapter(out, chapter, Stubs::All(hints))?;
     }
     let readme = out.join("ASSIGNMENT.md");
-    std::fs::write(&readme, readme::assignment_readme(chapters))
+    std::fs::write(&readme, readme::assignment_readme(chapters, hints))
         .with_context(|| format!("cannot write {}", readme.display()))?;
     println!("{}", readme::summary(chapters, &out.display().to_string()));
     Ok(())

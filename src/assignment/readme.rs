@@ -3,15 +3,15 @@
 
 use std::fmt::Write as _;
 
-use super::markers::stub_lines;
+use super::markers::{Hints, stub_lines};
 use super::workspace::Chapter;
 
 /// Up to how many files the summary names one by one.
 const NAMED_FILES: usize = 3;
 
-/// The student README for a copy in which every region of `chapters` is stubbed.
+/// The student README for a copy in which every region of `chapters` is stubbed with `hints`.
 #[must_use]
-pub fn assignment_readme(chapters: &[Chapter]) -> String {
+pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
     let mut page = format!("# Assignment: {}\n\n", chapter_list(chapters));
     page.push_str(
         "This is a copy of the distribution ray tracing workspace in which some of the lecture's \
@@ -26,7 +26,7 @@ pub fn assignment_readme(chapters: &[Chapter]) -> String {
             chapter.number, chapter.package
         );
         for file in &chapter.files {
-            for (region, line) in file.regions.iter().zip(stub_lines(&file.regions)) {
+            for (region, line) in file.regions.iter().zip(stub_lines(&file.regions, hints)) {
                 let _ = writeln!(
                     page,
                     "- `{}:{line}` `{}`: {}",
@@ -117,7 +117,7 @@ mod tests {
 
     #[test]
     fn readme_lists_each_region_at_its_stub_line_and_the_commands() {
-        let page = assignment_readme(&[demo()]);
+        let page = assignment_readme(&[demo()], Hints::Short);
         assert!(
             page.starts_with("# Assignment: chapter 01 (ch01-demo)\n"),
             "{page}"

@@ -226,7 +226,7 @@ fn copy_folder(from: &Path, to: &Path, left_out: &[&str]) -> anyhow::Result<()> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::assignment::markers::{parse_regions, stub};
+    use crate::assignment::markers::{Hints, parse_regions, stub};
     use crate::assignment::workspace::MarkedFile;
 
     const LIB: &str = "\
@@ -264,7 +264,7 @@ pub fn also(r: f32) -> f32 {
     #[test]
     fn solution_lines_are_the_code_that_the_stubbed_copy_does_not_hold() {
         let chapter = chapter();
-        let stubbed = stub(LIB, &chapter.files[0].regions);
+        let stubbed = stub(LIB, &chapter.files[0].regions, Hints::Short);
         let lines = solution_lines(&[chapter], &kept(&stubbed));
         // The hint's comments are in the stub; `let squared = r * r;` is in `also` too.
         assert_eq!(
@@ -279,7 +279,7 @@ pub fn also(r: f32) -> f32 {
     #[test]
     fn a_page_that_shows_a_solution_line_is_named() {
         let chapter = chapter();
-        let stubbed = stub(LIB, &chapter.files[0].regions);
+        let stubbed = stub(LIB, &chapter.files[0].regions, Hints::Short);
         let lines = solution_lines(&[chapter], &kept(&stubbed));
         let page = Path::new("ch01.html");
         let shown = "<code>    std::f32::consts::PI * squared\n</code>";

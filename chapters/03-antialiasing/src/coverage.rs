@@ -61,7 +61,10 @@ pub fn clip_square(half_plane: &HalfPlane, min: DVec2, side: f64) -> Vec<DVec2> 
         min + DVec2::new(side, side),
         min + DVec2::new(0.0, side),
     ];
-    // SOLUTION: for each edge (a, b) = (corners[i], corners[(i + 1) % 4]) with signed distances
+    // SOLUTION: one Sutherland–Hodgman step: walk the square's edges, keep what is inside the line
+    // Keep vertices of signed distance ≤ 0; an edge whose ends differ in sign adds its crossing,
+    // which splits it in the ratio of the distances. The tests: a line through a vertex adds none.
+    // DETAIL: for each edge (a, b) = (corners[i], corners[(i + 1) % 4]) with signed distances
     // sa = half_plane.signed(a), sb = …(b): push a when sa ≤ 0; when one is < 0 and the other
     // > 0 (strictly: a corner on the line adds no crossing), push a + (b − a)·sa/(sa − sb).
     let mut clipped = Vec::with_capacity(5);

@@ -66,7 +66,10 @@ impl PixelSums {
 /// Always finite for finite sums.
 #[must_use]
 pub fn resolve(sums: &PixelSums) -> Vec3 {
-    // SOLUTION: black when sums.abs_weight is 0 (no weight at all); the plain quotient
+    // SOLUTION: the lecture's weighted average Σ f·L / Σ f, guarded against a vanishing Σ f
+    // Black when no weight arrived; when |Σ f| < 10⁻³·Σ |f| (negative lobes cancel), weight by |f|.
+    // The tests cancel two weights exactly (Σ f = 0) and want the |f|-average, finite, never NaN.
+    // DETAIL: black when sums.abs_weight is 0 (no weight at all); the plain quotient
     // weighted / weight when |weight| ≥ GUARD · abs_weight; otherwise the |f|-weighted average
     // abs_weighted / abs_weight. Never divide by a weight that the guard has not checked.
     if sums.abs_weight <= 0.0 {

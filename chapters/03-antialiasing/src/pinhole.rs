@@ -148,7 +148,10 @@ impl Pinhole {
     /// The direction `d = f + p_x·s_x + p_y·s_y` through film point `film` (in pixels).
     #[must_use]
     pub fn direction(&self, film: Vec2) -> Vec3 {
-        // SOLUTION: p = 2·film / self.resolution − 1 (the lecture's p_x, p_y with x + 0.5
+        // SOLUTION: the lecture's pinhole ray: film point → screen coordinates → direction
+        // p_x = 2x/X − 1, p_y = 2y/Y − 1 for any film point (x, y); d = f + p_x·s_x + p_y·s_y.
+        // The tests: the centre looks along f, the edges span the field of view, film y runs down.
+        // DETAIL: p = 2·film / self.resolution − 1 (the lecture's p_x, p_y with x + 0.5
         // generalised to any film point), then d = f + p.x·s_x + p.y·s_y.
         let p = 2.0 * film / self.resolution - Vec2::ONE;
         self.focal + p.x * self.s_x + p.y * self.s_y

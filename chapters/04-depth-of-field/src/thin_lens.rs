@@ -78,7 +78,10 @@ impl ThinLens {
     /// The ray origin `o'` on the lens for the lens sample `u ∈ [0, 1)²`.
     #[must_use]
     pub fn lens_point(&self, u: Vec2) -> Vec3 {
-        // SOLUTION: (ζ1, ζ2) = self.sampler.sample(u), a point of the unit disc; then
+        // SOLUTION: the lens point: a unit-disc sample scaled to the aperture, in the lens plane
+        // o' = o + ζ1·r·s_x/|s_x| + ζ2·r·s_y/|s_y|, with (ζ1, ζ2) from the lens's disc sampler.
+        // The tests keep points within r and in the plane; concentric (½, ½) gives o itself.
+        // DETAIL: (ζ1, ζ2) = self.sampler.sample(u), a point of the unit disc; then
         // o' = o + ζ1·r·s_x/|s_x| + ζ2·r·s_y/|s_y|, with the unit axes self.right and self.down.
         let zeta = self.sampler.sample(u);
         self.pinhole.origin() + self.aperture * (zeta.x * self.right + zeta.y * self.down)
@@ -89,7 +92,10 @@ impl ThinLens {
     // ANCHOR: ray
     /// The ray from the lens point of `sample.lens` toward the focal point of `sample.film`.
     fn lens_ray(&self, sample: &CameraSample) -> Ray {
-        // SOLUTION: o' = self.lens_point(sample.lens), h = self.focal_point(sample.film), and
+        // SOLUTION: the thin-lens ray: from the lens point toward the film point's focal point h
+        // d' = h − o', h = o + d on the focal plane, where all rays of a film point meet.
+        // The tests check each ray meets the focal plane at h, finite at the disc's centre and rim.
+        // DETAIL: o' = self.lens_point(sample.lens), h = self.focal_point(sample.film), and
         // the ray from o' with d' = h − o'.
         let origin = self.lens_point(sample.lens);
         Ray::new(origin, self.focal_point(sample.film) - origin)

@@ -45,7 +45,10 @@ impl MovingPrimitive {
     #[must_use]
     #[inline]
     pub fn at(&self, time: f32) -> Primitive {
-        // SOLUTION: s = self.shutter.fraction(time) ∈ [0, 1]; the keyframe at t0 moved by
+        // SOLUTION: the shape at a time: the keyframe at t0 moved by its share of the motion
+        // x(t) = x0 + λ·Δ with λ ∈ [0, 1] the shutter's fraction of t, clamped outside the shutter.
+        // At λ = 0 the tests want the keyframe bit for bit: adding a zero offset turns −0 into +0.
+        // DETAIL: s = self.shutter.fraction(time) ∈ [0, 1]; the keyframe at t0 moved by
         // s·motion. At s = 0 return the keyframe itself, so that t0 is the static shape bit for
         // bit (adding a zero offset would turn a −0 coordinate into +0).
         let s = self.shutter.fraction(time);
@@ -71,7 +74,9 @@ impl BoundedShape for MovingPrimitive {
     /// The crossing of the shape where it is at the ray's time.
     #[inline]
     fn intersect(&self, ray: &Ray) -> Option<Intersection> {
-        // SOLUTION: the static shape's own test, on the shape at the ray's time.
+        // SOLUTION: a moving shape's crossing: the static test, on the shape at the ray's time
+        // The tests agree with brute force at random times and with a frame's frozen tree.
+        // DETAIL: the static shape's own test, on the shape at the ray's time.
         self.at(ray.time).intersect(ray)
         // END SOLUTION
     }

@@ -70,7 +70,10 @@ impl Shutter {
     /// reach `t1` itself).
     #[must_use]
     pub fn time(&self, xi: f32) -> f32 {
-        // SOLUTION: the lecture's t = t0 + (t1 − t0)·ξ.
+        // SOLUTION: a ray's time: the uniform ξ spread linearly over the shutter interval
+        // The lecture's t = t0 + (t1 − t0)·ξ; a shutter with t0 = t1 is an instant, t0 for every ξ.
+        // The tests check t0 exactly at ξ = 0, linear steps, and that ξ next to 1 stays within t1.
+        // DETAIL: the lecture's t = t0 + (t1 − t0)·ξ.
         self.open + (self.close - self.open) * xi
         // END SOLUTION
     }

@@ -30,7 +30,10 @@ fn image_seed(seed: u64, image: u32) -> u64 {
 /// The instant of image `image` of `images`: the middle of its share of the shutter.
 #[must_use]
 pub fn image_time(shutter: &Shutter, image: u32, images: u32) -> f32 {
-    // SOLUTION: image k's constant ξ is (k + ½)/N, and its instant the shutter's time of that ξ.
+    // SOLUTION: a strobed image's instant: the middle of its 1/N share of the shutter
+    // Image k of N takes one constant ξ = (k + ½)/N, through the lecture's t = t0 + (t1 − t0)·ξ.
+    // The tests expect a moving edge at four such instants: four half-covered pixels.
+    // DETAIL: image k's constant ξ is (k + ½)/N, and its instant the shutter's time of that ξ.
     shutter.time((image as f32 + 0.5) / images as f32)
     // END SOLUTION
 }
@@ -39,7 +42,10 @@ pub fn image_time(shutter: &Shutter, image: u32, images: u32) -> f32 {
 // ANCHOR: superimpose
 /// Adds `image`, one of `images` superimposed, to `sum`: `1/N` of each of its pixels.
 pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
-    // SOLUTION: the superimposed image is the average of the N images: add image/N, pixel by
+    // SOLUTION: superimposing: the strobed result is the plain average of the N images
+    // Each image adds 1/N of its value to every pixel, so after N images the sum is their mean.
+    // The tests compare each pixel with the mean of the edge's coverage at the N instants.
+    // DETAIL: the superimposed image is the average of the N images: add image/N, pixel by
     // pixel (sum.get, image.get, sum.set).
     let weight = 1.0 / images as f32;
     for y in 0..sum.height() {

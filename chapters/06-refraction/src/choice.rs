@@ -30,7 +30,10 @@ pub enum RayChoice {
 /// weight its radiance carries.
 #[must_use]
 pub fn choose(choice: RayChoice, reflectance: f32, xi: f32) -> (Branch, f32) {
-    // SOLUTION: with p the probability of reflecting (½, or R), reflect when ξ < p with weight
+    // SOLUTION: trace one ray, chosen at random, and divide it by the probability of the choice
+    // Reflect with probability P (½, or R for Fresnel): weights R/P and (1 − R)/(1 − P).
+    // The tests check the weights 2R, 2(1 − R) and 1, and that R = 1 reflects even at ξ next to 1.
+    // DETAIL: with p the probability of reflecting (½, or R), reflect when ξ < p with weight
     // R/p, else refract with weight (1 − R)/(1 − p). For p = R both weights are 1 (and R = 1
     // always reflects: ξ < 1).
     match choice {

@@ -26,7 +26,10 @@ fn transmitted_cosine(cos_i: f32, eta_i: f32, eta_t: f32) -> Option<f32> {
 /// index `eta_i` into one of `eta_t`: 1 past the critical angle.
 #[must_use]
 pub fn fresnel_exact(cos_i: f32, eta_i: f32, eta_t: f32) -> f32 {
-    // SOLUTION: cos θ_t from Snell's law (1 past the critical angle); then r_s, r_p as in the
+    // SOLUTION: the exact Fresnel reflectance: the mean power of the s and p amplitudes
+    // cos θ_t from Snell's law η_i sin θ_i = η_t sin θ_t; with no transmitted ray, R = 1.
+    // The tests check R + T = 1, Brewster's angle, and R = 1 at and past the critical angle.
+    // DETAIL: cos θ_t from Snell's law (1 past the critical angle); then r_s, r_p as in the
     // module documentation and R = (r_s² + r_p²)/2.
     let cos_i = cos_i.clamp(0.0, 1.0);
     let Some(cos_t) = transmitted_cosine(cos_i, eta_i, eta_t) else {

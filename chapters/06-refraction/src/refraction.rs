@@ -15,7 +15,10 @@ use glam::Vec3;
 /// the index it comes from to the index it enters; `None` under total internal reflection.
 #[must_use]
 pub fn refract(d: Vec3, normal: Vec3, eta_ratio: f32) -> Option<Vec3> {
-    // SOLUTION: c = −d·n (clamped to [0, 1] against rounding), sin²θ_t = r²(1 − c²); None when it
+    // SOLUTION: Snell's law as a direction: the refracted ray, none under total internal reflection
+    // η_i sin θ_i = η_t sin θ_t gives sin²θ_t from cos θ_i; at sin²θ_t ≥ 1 nothing is transmitted.
+    // The tests check Snell, the plane of incidence, the way back, grazing and critical angles.
+    // DETAIL: c = −d·n (clamped to [0, 1] against rounding), sin²θ_t = r²(1 − c²); None when it
     // reaches 1; else t = r·d + (r·c − cos θ_t)·n with cos θ_t = √(1 − sin²θ_t).
     let cos_i = (-d.dot(normal)).clamp(0.0, 1.0);
     let sin2_t = eta_ratio * eta_ratio * (1.0 - cos_i * cos_i);

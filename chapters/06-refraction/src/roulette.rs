@@ -13,7 +13,10 @@ use glam::Vec3;
 /// factor its throughput is multiplied by.
 #[must_use]
 pub fn survive(throughput: Vec3, xi: f32) -> Option<f32> {
-    // SOLUTION: q = min(1, the largest channel of the throughput); survive when ξ < q, and then
+    // SOLUTION: Russian roulette: survive with probability P and divide the survivor by P
+    // P = min(1, the throughput's largest channel): P·(1/P) = 1 keeps the expectation unchanged.
+    // The tests: a throughput of 1 always survives (ξ next to 1 too), 0 never, even at ξ = 0.
+    // DETAIL: q = min(1, the largest channel of the throughput); survive when ξ < q, and then
     // carry 1/q. A throughput of zero (q = 0) never survives.
     let q = throughput.max_element().min(1.0);
     (xi < q).then(|| 1.0 / q)

@@ -15,7 +15,10 @@ use glam::{Vec2, Vec3};
 /// `ideal` itself, bit for bit (the perfect mirror and glass of chapter 06).
 #[must_use]
 pub fn perturb(ideal: Vec3, g: f32, xi: Vec2) -> Vec3 {
-    // SOLUTION: with g = 0 return ideal untouched. Otherwise r = ideal normalised, (s, t) =
+    // SOLUTION: the lecture's blur disc: move the ideal direction within a disc of radius g
+    // Normalise the unit ideal plus g times a uniform disc point (ζ1, ζ2) in the plane across it.
+    // The tests: g = 0 gives the input bit for bit; else its length is irrelevant, angles ≤ atan g.
+    // DETAIL: with g = 0 return ideal untouched. Otherwise r = ideal normalised, (s, t) =
     // r.any_orthonormal_pair(), ζ = sample_uniform_disk_concentric(xi), and the result is
     // r + g·(ζ.x·s + ζ.y·t), normalised.
     if g == 0.0 {
@@ -35,7 +38,10 @@ pub fn perturb(ideal: Vec3, g: f32, xi: Vec2) -> Vec3 {
 /// A direction in the tangent plane is on neither side.
 #[must_use]
 pub fn on_its_side(direction: Vec3, normal: Vec3, toward_normal: bool) -> bool {
-    // SOLUTION: the sign of direction · normal: positive for the normal's side, negative for the
+    // SOLUTION: the lecture's side check: the sign of the cosine between direction and normal
+    // Reflections leave on the normal's side, refractions on the other; tangent is neither.
+    // The tests put a direction exactly in the tangent plane and want it rejected either way.
+    // DETAIL: the sign of direction · normal: positive for the normal's side, negative for the
     // other; zero is neither.
     let cos = direction.dot(normal);
     if toward_normal { cos > 0.0 } else { cos < 0.0 }

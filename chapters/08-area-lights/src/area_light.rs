@@ -101,7 +101,10 @@ impl AreaLight {
     /// The light sample toward `x` of the surface point `y` drawn with density `area_density`
     /// per unit area; `None` where it sends nothing to `x`.
     fn toward(&self, x: Vec3, y: SurfacePoint, area_density: f32) -> Option<LightSample> {
-        // SOLUTION: the direction ω from x to y and the cosine at the light, cos θ_y = −ω·n_y.
+        // SOLUTION: one light point seen from x: where it lies, its cosine, whether it emits
+        // ω from x to y, cos θ_y = −ω·n_y (its magnitude if two-sided), p_ω by the geometry term.
+        // The tests: no sample behind a one-sided light or edge-on, nothing non-finite on it.
+        // DETAIL: the direction ω from x to y and the cosine at the light, cos θ_y = −ω·n_y.
         // The front face alone emits (cos θ_y > 0) unless the light is two-sided (|cos θ_y|);
         // the density per unit solid angle comes from the geometry term.
         let to_light = y.point - x;

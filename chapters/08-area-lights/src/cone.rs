@@ -29,7 +29,10 @@ pub struct ConeSample {
 /// axis toward the centre, and its density per unit solid angle.
 #[must_use]
 pub fn cone_direction(distance: f32, radius: f32, u: Vec2) -> (f32, f32, f32) {
-    // SOLUTION: sin α = r/d. cos θ = 1 − u.y·(1 − cos α) is uniform in the cone's solid angle
+    // SOLUTION: uniform directions in the cone a sphere fills: cos θ uniform between cos α and 1
+    // sin α = r/d; the cone's solid angle is 2π(1 − cos α), the density its reciprocal; φ = 2π·ξ1.
+    // Far away 1 − cos α cancels in f32: the tests check the density from d = 1.001r to 1000r.
+    // DETAIL: sin α = r/d. cos θ = 1 − u.y·(1 − cos α) is uniform in the cone's solid angle
     // 2π(1 − cos α), φ = 2π·u.x, and the density is 1/(2π(1 − cos α)). Compute 1 − cos α as
     // r²/(d²(1 + cos α)): 1 − √(1 − r²/d²) cancels far from the sphere.
     let (r2, d2) = (radius * radius, distance * distance);

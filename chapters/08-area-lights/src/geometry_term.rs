@@ -18,7 +18,10 @@ pub fn solid_angle_density(
     distance_squared: f32,
     cos_light: f32,
 ) -> Option<f32> {
-    // SOLUTION: p_ω = p_A · |x − y|² / cos θ_y, refused (None) unless finite and positive.
+    // SOLUTION: from a probability per unit area on the light to one per unit solid angle at x
+    // dω = cos θ_y·dA / |x − y|², so p_ω = p_A·dA/dω.
+    // Refuse what is not finite and positive: the tests see the light edge-on and x on the light.
+    // DETAIL: p_ω = p_A · |x − y|² / cos θ_y, refused (None) unless finite and positive.
     let density = area_density * distance_squared / cos_light;
     (density.is_finite() && density > 0.0).then_some(density)
     // END SOLUTION

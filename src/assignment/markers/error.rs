@@ -3,7 +3,7 @@
 use std::fmt;
 use std::path::PathBuf;
 
-use super::{CLOSE, OPEN};
+use super::{CLOSE, DETAIL, OPEN};
 
 /// What is wrong with the markers at one line.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -38,6 +38,10 @@ pub enum Problem {
     AnchorInside,
     /// The line looks like a marker but is not one of the two forms.
     Malformed,
+    /// A second `DETAIL:` line in one hint.
+    DetailTwice,
+    /// A `DETAIL:` line without text.
+    EmptyDetail,
 }
 
 impl fmt::Display for Problem {
@@ -77,6 +81,14 @@ impl fmt::Display for Problem {
             Self::Malformed => write!(
                 f,
                 "this looks like a solution marker but is neither `{OPEN} <hint>` nor `{CLOSE}`"
+            ),
+            Self::DetailTwice => write!(
+                f,
+                "a second `{DETAIL}` line; the detailed hint starts once and runs to the code"
+            ),
+            Self::EmptyDetail => write!(
+                f,
+                "`{DETAIL}` has no text; the detailed hint starts on its line"
             ),
         }
     }

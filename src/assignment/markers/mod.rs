@@ -2,8 +2,11 @@
 //!
 //! A region opens with `// SOLUTION: <hint>`, may continue its hint on the plain `//` comment
 //! lines right after, and closes with `// END SOLUTION` at the same indentation, on the line
-//! before the function's closing brace. The stub keeps the hint as a `// TODO:` comment and ends
-//! the body with `todo!("<first hint line>")`, so it compiles with the signature alone. The
+//! before the function's closing brace. The hint is short: the idea, the lecture's formula, the
+//! pitfall the tests check. A `// DETAIL: <text>` line among the hint's lines starts the detailed
+//! hint, which runs to the end of the comment: a student's copy shows it only when the instructor
+//! asks (`--hints detailed`). The stub keeps the hint as a `// TODO:` comment and ends the body
+//! with `todo!("<first hint line>")`, so it compiles with the signature alone. The
 //! marker style follows the assignments of the Dartmouth teaching renderer darts, reduced to one
 //! form, and the exercise checks of rustlings.
 
@@ -13,12 +16,14 @@ mod stub;
 use std::path::Path;
 
 pub use self::error::{MarkerError, Problem};
-pub use self::stub::{STUB_SWITCH, stub, stub_lines, switch_value, switchable};
+pub use self::stub::{Hints, STUB_SWITCH, stub, stub_lines, switch_value, switchable};
 
 /// The opening marker, followed by the first hint line.
 const OPEN: &str = "// SOLUTION:";
 /// The closing marker, alone on its line.
 const CLOSE: &str = "// END SOLUTION";
+/// The label of the hint line that starts the detailed hint.
+const DETAIL: &str = "DETAIL:";
 
 /// One solution region of a source text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -29,8 +34,11 @@ pub struct Region {
     pub end_line: usize,
     /// The whitespace before both markers: the indentation of the function body.
     pub indent: String,
-    /// The hint, one entry per comment line, without the comment slashes and the label.
+    /// The short hint, one entry per comment line, without the comment slashes and the label.
     pub hint: Vec<String>,
+    /// The detailed hint, after the `DETAIL:` label, one entry per comment line; empty when the
+    /// region has none.
+    pub detail: Vec<String>,
     /// The name of the function whose body the region ends.
     pub function: String,
 }
@@ -125,6 +133,7 @@ struct Open {
     line: usize,
     indent: String,
     hint: Vec<String>,
+    detail: Vec<String>,
     in_hint: bool,
     code_lines: usize,
 }
@@ -160,6 +169,7 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
                     line: number,
                     indent: indent.to_owned(),
                     hint: vec![hint.to_owned()],
+                    detail: Vec::new(),
                     in_hint: true,
                     code_lines: 0,
                 });
@@ -180,7 +190,23 @@ pub fn parse_regions(file: &Path, text: &str) -> Result<Vec<Region>, MarkerError
                 }
                 match plain_comment(code) {
                     Some(text) if region.in_hint && indent == region.indent => {
-                        region.hint.push(text.to_owned());
+                        if let Some(detail) = text.strip_prefix(DETAIL) {
+                            let problem = if !region.detail.is_empty() {
+                                Some(Problem::DetailTwice)
+                            } else if detail.trim().is_empty() {
+                                Some(Problem::EmptyDetail)
+                            } else {
+                                None
+                            };
+                            if let Some(problem) = problem {
+                                return Err(error(number, problem));
+                            }
+                            region.detail.push(detail.trim().to_owned());
+                        } else if region.detail.is_empty() {
+                            region.hint.push(text.to_owned());
+                        } else {
+                            region.detail.push(text.to_owned());
+                        }
                     }
                     _ => {
                         region.in_hint = false;
@@ -243,6 +269,7 @@ fn close(
         end_line: number,
         indent: open.indent,
         hint: open.hint,
+        detail: open.detail,
         function: function.to_owned(),
     })
 }
@@ -297,6 +324,7 @@ mod tests {
                     "fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),".into(),
                     "then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.".into(),
                 ],
+                detail: vec![],
                 function: "sample_triangle".into(),
             }
         );
@@ -311,6 +339,25 @@ mod tests {
                     x\n    // END SOLUTION\n}\n";
         let regions = parse(text).unwrap();
         assert_eq!(regions[0].hint, vec!["a", "b"]);
+    }
+
+    #[test]
+    fn a_detail_line_starts_the_detailed_hint_which_runs_to_the_code() {
+        let text = "fn f() -> u8 {\n    // SOLUTION: a\n    // b\n    // DETAIL: c\n    // d\n    \
+                    1\n    // END SOLUTION\n}\n";
+        let regions = parse(text).unwrap();
+        assert_eq!(regions[0].hint, vec!["a", "b"]);
+        assert_eq!(regions[0].detail, vec!["c", "d"]);
+    }
+
+    #[test]
+    fn a_second_or_empty_detail_line_is_an_error() {
+        let twice = "fn f() -> u8 {\n    // SOLUTION: a\n    // DETAIL: c\n    // DETAIL: d\n    \
+                     1\n    // END SOLUTION\n}\n";
+        assert_eq!(problem(twice), (4, Problem::DetailTwice));
+        let empty = "fn f() -> u8 {\n    // SOLUTION: a\n    // DETAIL:\n    1\n    \
+                     // END SOLUTION\n}\n";
+        assert_eq!(problem(empty), (3, Problem::EmptyDetail));
     }
 
     #[test]

@@ -3,10 +3,35 @@
 
 use super::Region;
 
-/// `text` with every one of `regions` (as parsed from that very text) replaced by its stub;
-/// every other line, and every line ending, is kept.
+/// Which hints a stub keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Hints {
+    /// The short hint: the idea, the lecture's formula, the pitfall the tests check.
+    #[default]
+    Short,
+    /// The short hint and the detailed one, which may all but give the solution.
+    Detailed,
+}
+
+impl Hints {
+    /// The lines of `region`'s hint that a stub shows: the short hint, then the detailed one
+    /// (its first line labelled) if asked for.
+    fn lines(self, region: &Region) -> Vec<String> {
+        let mut lines = region.hint.clone();
+        if self == Self::Detailed
+            && let Some((first, rest)) = region.detail.split_first()
+        {
+            lines.push(format!("In detail: {first}"));
+            lines.extend(rest.iter().cloned());
+        }
+        lines
+    }
+}
+
+/// `text` with every one of `regions` (as parsed from that very text) replaced by its stub,
+/// with `hints`; every other line, and every line ending, is kept.
 #[must_use]
-pub fn stub(text: &str, regions: &[Region]) -> String {
+pub fn stub(text: &str, regions: &[Region], hints: Hints) -> String {
     let mut out = String::with_capacity(text.len());
     for (index, raw) in text.split_inclusive('\n').enumerate() {
         let number = index + 1;
@@ -16,7 +41,7 @@ pub fn stub(text: &str, regions: &[Region]) -> String {
         {
             Some(region) if region.open_line == number => {
                 let eol = if raw.ends_with("\r\n") { "\r\n" } else { "\n" };
-                push_stub(&mut out, region, eol);
+                push_stub(&mut out, region, hints, eol);
             }
             Some(_) => {}
             None => out.push_str(raw),
@@ -71,24 +96,25 @@ pub fn switchable(text: &str, regions: &[Region], package: &str, first: usize) -
 }
 
 /// The 1-based line at which each region's stub starts once every region of the text is
-/// stubbed: the opening line, moved up by what the stubs of earlier regions saved.
+/// stubbed with `hints`: the opening line, moved by what the stubs of earlier regions saved.
 #[must_use]
-pub fn stub_lines(regions: &[Region]) -> Vec<usize> {
-    let mut saved = 0;
+pub fn stub_lines(regions: &[Region], hints: Hints) -> Vec<usize> {
+    let mut saved = 0_isize;
     regions
         .iter()
         .map(|r| {
-            let line = r.open_line - saved;
-            saved += (r.end_line - r.open_line + 1) - (r.hint.len() + 1);
+            let line = r.open_line.saturating_add_signed(-saved);
+            let kept = hints.lines(r).len() + 1;
+            saved += (r.end_line - r.open_line + 1) as isize - kept as isize;
             line
         })
         .collect()
 }
 
 /// Appends the stub of `region`: the hint as a `// TODO:` comment, then `todo!`.
-fn push_stub(out: &mut String, region: &Region, eol: &str) {
+fn push_stub(out: &mut String, region: &Region, hints: Hints, eol: &str) {
     let indent = &region.indent;
-    for (k, line) in region.hint.iter().enumerate() {
+    for (k, line) in hints.lines(region).iter().enumerate() {
         let label = if k == 0 { " TODO:" } else { "" };
         let sep = if k == 0 || !line.is_empty() { " " } else { "" };
         out.push_str(&format!("{indent}//{label}{sep}{line}{eol}"));
@@ -144,18 +170,66 @@ impl Disc {
     }
 }
 ";
-        assert_eq!(stub(TRIANGLE, &regions), expected);
+        assert_eq!(stub(TRIANGLE, &regions, Hints::Short), expected);
     }
 
     #[test]
     fn stub_lines_are_where_the_stubs_start_in_the_stubbed_text() {
         let regions = parse(TRIANGLE);
-        let stubbed = stub(TRIANGLE, &regions);
-        let lines = stub_lines(&regions);
+        let stubbed = stub(TRIANGLE, &regions, Hints::Short);
+        let lines = stub_lines(&regions, Hints::Short);
         assert_eq!(lines, vec![3, 12]);
         for line in lines {
             let text = stubbed.lines().nth(line - 1).unwrap();
             assert!(text.trim_start().starts_with("// TODO: "), "{text}");
+        }
+    }
+
+    /// A region with a short and a detailed hint, then one with a short hint alone.
+    const DETAILED: &str = "\
+fn f() -> u8 {
+    // SOLUTION: the idea
+    // DETAIL: one
+    // two
+    // three
+    1
+    // END SOLUTION
+}
+
+fn g() -> u8 {
+    // SOLUTION: g's idea
+    2
+    // END SOLUTION
+}
+";
+
+    #[test]
+    fn a_stub_keeps_the_detailed_hint_only_when_asked() {
+        let regions = parse(DETAILED);
+        let short = stub(DETAILED, &regions, Hints::Short);
+        assert!(
+            short.contains("// TODO: the idea\n    todo!(\"the idea\")"),
+            "{short}"
+        );
+        assert!(
+            !short.contains("one") && !short.contains("three"),
+            "{short}"
+        );
+        let detailed = stub(DETAILED, &regions, Hints::Detailed);
+        assert!(
+            detailed.contains(
+                "// TODO: the idea\n    // In detail: one\n    // two\n    // three\n    \
+                 todo!(\"the idea\")"
+            ),
+            "{detailed}"
+        );
+        for hints in [Hints::Short, Hints::Detailed] {
+            let stubbed = stub(DETAILED, &regions, hints);
+            let lines = stub_lines(&regions, hints);
+            for (line, idea) in lines.into_iter().zip(["the idea", "g's idea"]) {
+                let text = stubbed.lines().nth(line - 1).unwrap();
+                assert_eq!(text.trim_start(), format!("// TODO: {idea}"), "{hints:?}");
+            }
         }
     }
 
@@ -204,7 +278,7 @@ impl Disc {
             "fn f() -> u8 {\r\n    // SOLUTION: one\r\n    1\r\n    // END SOLUTION\r\n}\r\n";
         let regions = parse(text);
         assert_eq!(
-            stub(text, &regions),
+            stub(text, &regions, Hints::Short),
             "fn f() -> u8 {\r\n    // TODO: one\r\n    todo!(\"one\")\r\n}\r\n"
         );
     }

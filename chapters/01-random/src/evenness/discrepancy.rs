@@ -12,7 +12,10 @@
 /// `O(N²)` time. Zero points give `1/3`, the discrepancy of the empty set.
 #[must_use]
 pub fn l2_star_discrepancy(points: &[[f64; 2]]) -> f64 {
-    // SOLUTION: T² = 1/9 − (1/2N) Σ_i (1 − x_i²)(1 − y_i²) + (1/N²) Σ_i Σ_j (1 − max x)(1 − max y),
+    // SOLUTION: Warnock's formula: T² as a sum over the points and a sum over pairs, then T = √T²
+    // T² as in the module docs; the pair sum takes all ordered pairs, each point with itself too.
+    // No points give 1/3; rounding can push T² below 0. The tests check against exact integration.
+    // DETAIL: T² = 1/9 − (1/2N) Σ_i (1 − x_i²)(1 − y_i²) + (1/N²) Σ_i Σ_j (1 − max x)(1 − max y),
     // the double sum over ALL ordered pairs, i = j included. Guard N = 0 (T² = 1/9) and clamp
     // T² at zero before the square root (rounding can make it slightly negative).
     if points.is_empty() {

@@ -18,7 +18,10 @@ pub const PLANE_NORMAL: [f64; 3] = [9.0, -6.0, 1.0];
 #[must_use]
 #[inline]
 pub fn randu_plane_offset(t: [f64; 3]) -> f64 {
-    // SOLUTION: the dot product of the triple with PLANE_NORMAL, i.e. 9·t[0] − 6·t[1] + t[2].
+    // SOLUTION: how far a triple lies along RANDU's plane normal (9, −6, 1), unnormalised
+    // x_{n+2} = 6·x_{n+1} − 9·x_n (mod 2³¹) makes 9x − 6y + z an integer in {−5, …, 9} (Marsaglia).
+    // The tests check the cube's corners and that RANDU's triples fall on exactly 15 planes.
+    // DETAIL: the dot product of the triple with PLANE_NORMAL, i.e. 9·t[0] − 6·t[1] + t[2].
     PLANE_NORMAL[0] * t[0] + PLANE_NORMAL[1] * t[1] + PLANE_NORMAL[2] * t[2]
     // END SOLUTION
 }

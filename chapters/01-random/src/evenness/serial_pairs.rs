@@ -16,7 +16,10 @@ use super::uniform_bin;
 /// If `k` is zero.
 pub fn serial_pair_counts<R: Rng + ?Sized>(rng: &mut R, pairs: u64, k: usize) -> Vec<u64> {
     assert!(k > 0, "the serial test needs cells");
-    // SOLUTION: for each pair draw x = ξ then y = ξ (two fresh numbers: pairs do not overlap),
+    // SOLUTION: the serial test: count non-overlapping consecutive pairs in a grid of cells
+    // Two fresh numbers per pair; the second picks the row, the first the column, binned as in 1-D.
+    // The tests count every pair once and catch a generator that repeats each number.
+    // DETAIL: for each pair draw x = ξ then y = ξ (two fresh numbers: pairs do not overlap),
     // bin each with uniform_bin(·, k) and count cell y_bin · k + x_bin.
     let mut counts = vec![0u64; k * k];
     for _ in 0..pairs {

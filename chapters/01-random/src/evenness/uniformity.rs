@@ -12,7 +12,9 @@ use rand_core::Rng;
 #[must_use]
 #[inline]
 pub fn uniform_bin(xi: f64, bins: usize) -> usize {
-    // SOLUTION: scale ξ by the number of bins and truncate; clamp with .min(bins - 1) so that
+    // SOLUTION: equal bins of [0, 1): ξ falls in bin ⌊N·ξ⌋ of N, never past the last one
+    // The tests check the bin edges, ξ just below 1 in the last bin, and ξ = 1 (a caller's bug).
+    // DETAIL: scale ξ by the number of bins and truncate; clamp with .min(bins - 1) so that
     // no index can fall off the end.
     ((xi * bins as f64) as usize).min(bins - 1)
     // END SOLUTION

@@ -31,7 +31,10 @@ impl Lcg64 {
 impl Generator for Lcg64 {
     #[inline]
     fn next_raw(&mut self) -> u32 {
-        // SOLUTION: x_{n+1} = a·x_n + c mod 2^64 with wrapping_mul / wrapping_add (the
+        // SOLUTION: a 64-bit LCG step whose output is the high half of the new state
+        // x_{n+1} = a·x_n + c mod 2⁶⁴, the wrap-around being the reduction; low bits repeat soon.
+        // The tests check seed 1's first output, the top 32 bits of a + c, and the new state.
+        // DETAIL: x_{n+1} = a·x_n + c mod 2^64 with wrapping_mul / wrapping_add (the
         // wrap-around is the reduction), then return the HIGH 32 bits (state >> 32): the low
         // bits have short periods.
         self.state = self.state.wrapping_mul(MULTIPLIER).wrapping_add(INCREMENT);

@@ -65,7 +65,10 @@ impl Generator for Minstd {
 
     #[inline]
     fn next_raw(&mut self) -> u32 {
-        // SOLUTION: x_{n+1} = a·x_n mod (2^31 − 1). Multiply in u64 (the product needs up to
+        // SOLUTION: Park–Miller's step x_{n+1} = a·x_n mod (2³¹ − 1), without overflow or division
+        // a·x_n overflows 32 bits; 2³¹ ≡ 1 (mod 2³¹ − 1) turns the reduction into a cheap fold.
+        // The tests check x_10000 = 1043618065 from seed 1 (Park–Miller) and the 1993 multiplier's.
+        // DETAIL: x_{n+1} = a·x_n mod (2^31 − 1). Multiply in u64 (the product needs up to
         // 47 bits and would overflow u32). Reduce without a division: 2^31 ≡ 1 (mod 2^31 − 1),
         // so p = hi·2^31 + lo ≡ hi + lo; subtract MODULUS once if that sum reaches it.
         let product = u64::from(self.state) * u64::from(self.multiplier);

@@ -59,7 +59,10 @@ impl Mt19937 {
     /// of word i + 1, shifts that right by one, xors in `MATRIX_A` when its low bit was set, and
     /// xors the result with word i + 397.
     fn twist(&mut self) {
-        // SOLUTION: for i in 0..624: y = (s[i] & UPPER_MASK) | (s[(i + 1) % N] & LOWER_MASK);
+        // SOLUTION: the twist: renew all 624 words by the Mersenne Twister's linear recurrence
+        // x_{k+624} = x_{k+397} ⊕ (x_k^u | x_{k+1}^l)·A (Matsumoto–Nishimura), indices modulo 624;
+        // work in place and in order, as the reference code does: the tests match it exactly.
+        // DETAIL: for i in 0..624: y = (s[i] & UPPER_MASK) | (s[(i + 1) % N] & LOWER_MASK);
         // s[i] = s[(i + M) % N] ^ (y >> 1) ^ (if y is odd { MATRIX_A } else { 0 }).
         // Work in place and in order: words before i are already new, as the reference code has it.
         for i in 0..N {
@@ -78,7 +81,10 @@ impl Mt19937 {
 #[must_use]
 #[inline]
 pub fn temper(y: u32) -> u32 {
-    // SOLUTION: the paper's tempering, with (u, s, b, t, c, l) = (11, 7, 0x9d2c5680, 15,
+    // SOLUTION: MT19937's tempering: four xor-shift steps that scramble one state word
+    // The paper's shifts (11, 7, 15, 18) and masks b, c; each step works on the last one's result.
+    // The tests temper the word 1 by hand (it becomes 0x00400091) and match the reference outputs.
+    // DETAIL: the paper's tempering, with (u, s, b, t, c, l) = (11, 7, 0x9d2c5680, 15,
     // 0xefc60000, 18): xor y with y >> u, then with (y << s) & b, then (y << t) & c, then y >> l.
     // Each step takes the y of the step before, and a mask applies to the shifted word.
     let mut y = y;

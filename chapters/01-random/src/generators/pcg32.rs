@@ -46,7 +46,10 @@ impl Pcg32 {
 #[must_use]
 #[inline]
 pub fn xsh_rr(state: u64) -> u32 {
-    // SOLUTION: xorshift high: x = ((state >> 18) ^ state) >> 27, truncated to u32; then rotate
+    // SOLUTION: PCG's XSH-RR: fold the high bits down by a xorshift, rotate by the top five bits
+    // The state's good high bits go into a 32-bit word; its top 5 bits say how far to rotate it.
+    // The tests rotate by one for a state whose top five bits are 00001, and map 0 to 0.
+    // DETAIL: xorshift high: x = ((state >> 18) ^ state) >> 27, truncated to u32; then rotate
     // right by the top five bits, state >> 59 (u32::rotate_right).
     let xorshifted = (((state >> 18) ^ state) >> 27) as u32;
     xorshifted.rotate_right((state >> 59) as u32)
@@ -58,7 +61,10 @@ pub fn xsh_rr(state: u64) -> u32 {
 impl Generator for Pcg32 {
     #[inline]
     fn next_raw(&mut self) -> u32 {
-        // SOLUTION: keep the old state, advance the LCG (state·MULTIPLIER + increment, wrapping),
+        // SOLUTION: a PCG step: advance the 64-bit LCG, but output a permutation of the prior state
+        // s_{n+1} = a·s_n + c mod 2⁶⁴, output XSH-RR(s_n): it need not wait for the multiply.
+        // The tests match the reference library's first six outputs for the seed (42, 54).
+        // DETAIL: keep the old state, advance the LCG (state·MULTIPLIER + increment, wrapping),
         // and return xsh_rr of the OLD state (so the output does not wait for the multiply).
         let old = self.state;
         self.state = old.wrapping_mul(MULTIPLIER).wrapping_add(self.increment);

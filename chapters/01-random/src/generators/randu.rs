@@ -45,7 +45,10 @@ impl Generator for Randu {
 
     #[inline]
     fn next_raw(&mut self) -> u32 {
-        // SOLUTION: x_{n+1} = 65539·x_n mod 2^31. A wrapping u32 multiply already reduces
+        // SOLUTION: RANDU's step x_{n+1} = 65539·x_n mod 2³¹: a power-of-two modulus is cheap
+        // 32-bit arithmetic wraps modulo 2³² already; 2³¹ keeps one bit fewer.
+        // The tests check the powers of 65539 from seed 1, and that every output stays odd.
+        // DETAIL: x_{n+1} = 65539·x_n mod 2^31. A wrapping u32 multiply already reduces
         // mod 2^32; masking with 0x7fff_ffff finishes the reduction mod 2^31.
         self.state = self.state.wrapping_mul(MULTIPLIER) & MASK;
         self.state

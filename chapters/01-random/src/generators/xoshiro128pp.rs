@@ -41,7 +41,10 @@ impl Xoshiro128PlusPlus {
 impl Generator for Xoshiro128PlusPlus {
     #[inline]
     fn next_raw(&mut self) -> u32 {
-        // SOLUTION: output = rotl(s0 + s3, 7) + s0 (wrapping), from the state BEFORE the update.
+        // SOLUTION: xoshiro128++: scramble the state into the output, then advance it linearly
+        // The scrambler reads the state before the update, whose steps go in the paper's order.
+        // The tests match the reference outputs from the state (1, 2, 3, 4).
+        // DETAIL: output = rotl(s0 + s3, 7) + s0 (wrapping), from the state BEFORE the update.
         // Update: t = s1 << 9; s2 ^= s0; s3 ^= s1; s1 ^= s2; s0 ^= s3; s2 ^= t; s3 = rotl(s3, 11).
         let s = &mut self.s;
         let result = s[0].wrapping_add(s[3]).rotate_left(7).wrapping_add(s[0]);

@@ -17,7 +17,10 @@ use super::{invert_uniform_disk_concentric_sample, sample_uniform_disk_concentri
 /// `z = √(1 − x² − y²)`.
 #[must_use]
 pub fn sample_cosine_hemisphere(u: Vec2) -> Vec3 {
-    // SOLUTION: Malley's method: d = sample_uniform_disk_concentric(u), then lift it with
+    // SOLUTION: Malley's method: a uniform disc point lifted straight up onto the hemisphere
+    // The concentric disc point (x, y) with z = √(1 − x² − y²) has the density cos θ/π.
+    // A point rounded past the rim must give the horizon, not NaN: the tests sample ξ1 next to 1.
+    // DETAIL: Malley's method: d = sample_uniform_disk_concentric(u), then lift it with
     // z = √(1 − |d|²), clamping 1 − |d|² at 0 so that a point rounded past the rim gives the
     // horizon, not NaN.
     let d = sample_uniform_disk_concentric(u);
@@ -30,7 +33,10 @@ pub fn sample_cosine_hemisphere(u: Vec2) -> Vec3 {
 /// NaN), so that callers can test for zero before they divide by it.
 #[must_use]
 pub fn cosine_hemisphere_pdf(cos_theta: f32) -> f32 {
-    // SOLUTION: cos θ / π above the horizon; guard the horizon and below (and NaN) with 0 —
+    // SOLUTION: the cosine-weighted density cos θ/π per steradian, exactly 0 from the horizon down
+    // Callers test the density for 0 before they divide: cos θ = 0, −0, negative or NaN all give 0.
+    // The tests check each of those, and that the density integrates to 1 over the hemisphere.
+    // DETAIL: cos θ / π above the horizon; guard the horizon and below (and NaN) with 0 —
     // `f32::max` returns its other argument when one is NaN.
     cos_theta.max(0.0) * FRAC_1_PI
     // END SOLUTION

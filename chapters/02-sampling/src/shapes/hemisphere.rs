@@ -12,7 +12,10 @@ use super::{direction_at, turns_of};
 /// ξ1 and ξ2).
 #[must_use]
 pub fn sample_uniform_hemisphere(u: Vec2) -> Vec3 {
-    // SOLUTION: the upper half of the sphere's map: z = ξ2 ∈ [0, 1) uniformly (hat-box theorem),
+    // SOLUTION: uniform on the upper hemisphere: a uniform height and angle (hat-box theorem)
+    // z = ξ2 ∈ [0, 1) and φ = 2π·ξ1, on the ring of radius √(1 − z²) at that height.
+    // The tests sample ξ = 0 and next to 1 and want unit, finite directions with z ≥ 0.
+    // DETAIL: the upper half of the sphere's map: z = ξ2 ∈ [0, 1) uniformly (hat-box theorem),
     // ring radius √(1 − z²) clamped at 0 under the root, angle 2π·ξ1 via `direction_at`.
     let z = u.y;
     let r = (1.0 - z * z).max(0.0).sqrt();

@@ -51,7 +51,10 @@ impl Parallelogram {
     /// The map is affine, so equal areas of the unit square land on equal areas of the shape.
     #[must_use]
     pub fn sample(&self, u: Vec2) -> Vec2 {
-        // SOLUTION: the unit square is the parallelogram's own parameter domain: evaluate
+        // SOLUTION: the unit square is the parallelogram's parameter domain: sample p(ξ1, ξ2)
+        // p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2 is affine: equal areas map to equal areas.
+        // The tests send the square's corners to the parallelogram's and invert samples back.
+        // DETAIL: the unit square is the parallelogram's own parameter domain: evaluate
         // the lecture's p(u, v) at (ξ1, ξ2) with `self.point`.
         self.point(u)
         // END SOLUTION

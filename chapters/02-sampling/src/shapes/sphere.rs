@@ -15,7 +15,10 @@ use super::{direction_at, turns_of};
 /// of ξ1 and ξ2).
 #[must_use]
 pub fn sample_uniform_sphere(u: Vec2) -> Vec3 {
-    // SOLUTION: z = 1 − 2ξ2 covers [−1, 1] uniformly; the ring at height z has radius
+    // SOLUTION: uniform on the sphere: a uniform height and angle (Archimedes' hat-box theorem)
+    // z = 1 − 2ξ2 and φ = 2π·ξ1, on the ring of radius √(1 − z²) at height z.
+    // At the poles 1 − z² may round below 0: the tests reach both poles and want no NaN.
+    // DETAIL: z = 1 − 2ξ2 covers [−1, 1] uniformly; the ring at height z has radius
     // √(1 − z²) — clamp 1 − z² at 0 so that rounding never takes a root of a negative.
     let z = 1.0 - 2.0 * u.y;
     let r = (1.0 - z * z).max(0.0).sqrt();

@@ -15,7 +15,10 @@ use super::{ShapeError, parametric_point, spanned_area};
 /// one, so it has no inverse.
 #[must_use]
 pub fn sample_uniform_triangle(u: Vec2) -> Vec2 {
-    // SOLUTION: keep (ξ1, ξ2) when ξ1 + ξ2 ≤ 1; otherwise fold it back with (1 − ξ1, 1 − ξ2).
+    // SOLUTION: fold the square's half beyond the diagonal back onto the triangle u + v ≤ 1
+    // The lecture: p(ξ1, ξ2) if ξ1 + ξ2 < 1, else p(1 − ξ1, 1 − ξ2); the reflection keeps area.
+    // The tests try ξ1 + ξ2 = 1 exactly and one step past it: both must land in the triangle.
+    // DETAIL: keep (ξ1, ξ2) when ξ1 + ξ2 ≤ 1; otherwise fold it back with (1 − ξ1, 1 − ξ2).
     // Do not reject and redraw: the fold keeps every sample and needs no generator.
     if u.x + u.y > 1.0 {
         Vec2::new(1.0 - u.x, 1.0 - u.y)

@@ -40,7 +40,9 @@ impl Filter for BoxFilter {
 impl Separable for BoxFilter {
     // ANCHOR: evaluate
     fn axis_weights(&self, offset: Vec2) -> Vec2 {
-        // SOLUTION: per axis, 1 where |x| ≤ r (compare offset.abs() with self.radius) and 0
+        // SOLUTION: the box filter: weight 1 within the radius on each axis, 0 beyond
+        // f(x) = 1 for |x| ≤ r, else 0, per axis; at r = ½ the tests want 0.49 in, 0.51 out.
+        // DETAIL: per axis, 1 where |x| ≤ r (compare offset.abs() with self.radius) and 0
         // beyond: Vec2::select picks per component.
         Vec2::select(offset.abs().cmple(self.radius), Vec2::ONE, Vec2::ZERO)
         // END SOLUTION

@@ -59,7 +59,10 @@ impl Filter for Gaussian {
 
 impl Separable for Gaussian {
     fn axis_weights(&self, offset: Vec2) -> Vec2 {
-        // SOLUTION: per axis, gaussian(x, self.sigma) − self.floor, clamped at 0 so that it is 0
+        // SOLUTION: the truncated Gaussian: lowered by its value at the radius, to end at 0
+        // f(x) = exp(−x²/2σ²) − exp(−r²/2σ²) per axis, and never below 0 past r.
+        // The tests check exactly 0 past the radius and the value at one σ on one axis.
+        // DETAIL: per axis, gaussian(x, self.sigma) − self.floor, clamped at 0 so that it is 0
         // past the radius.
         let g = Vec2::new(
             gaussian(offset.x, self.sigma),

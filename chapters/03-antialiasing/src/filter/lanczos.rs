@@ -26,7 +26,10 @@ impl Lanczos {
     /// `sinc(x)·sinc(x/τ)` for `|x| < τ`, 0 beyond.
     #[must_use]
     pub fn kernel(&self, x: f32) -> f32 {
-        // SOLUTION: 0 for |x| ≥ τ; otherwise sinc(x)·sinc(x / self.tau) with the `sinc` helper,
+        // SOLUTION: Lanczos: the sinc windowed by a sinc τ times as wide, zero outside |x| < τ
+        // f(x) = sinc(x)·sinc(x/τ) with sinc(x) = sin(πx)/(πx), whose value at 0 is the limit 1.
+        // The tests check f(0) = 1, the zeros at x = 1 and 2, and exactly 0 past τ.
+        // DETAIL: 0 for |x| ≥ τ; otherwise sinc(x)·sinc(x / self.tau) with the `sinc` helper,
         // which handles x = 0 (where sin(πx)/(πx) is 0/0 but the limit is 1).
         if x.abs() >= self.tau {
             0.0

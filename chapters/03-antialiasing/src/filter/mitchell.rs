@@ -30,7 +30,10 @@ impl Mitchell {
     /// ```
     #[must_use]
     pub fn kernel(&self, x: f32) -> f32 {
-        // SOLUTION: the two cubics above in |x|, each divided by 6, and 0 from |x| = 2 on.
+        // SOLUTION: Mitchell–Netravali: two cubic pieces in |x|, meeting at 1, zero from 2 on
+        // k(x) as in the doc comment above, the paper's eq. 8 divided by 6; it is even in x.
+        // The tests check k(0) = 8/9, k(1) = 1/18 from both sides, k(1.5) = −5/144 and k(2) = 0.
+        // DETAIL: the two cubics above in |x|, each divided by 6, and 0 from |x| = 2 on.
         let (b, c) = (self.b, self.c);
         let x = x.abs();
         let value = if x < 1.0 {

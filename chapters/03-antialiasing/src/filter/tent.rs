@@ -38,7 +38,10 @@ impl Filter for Tent {
 
 impl Separable for Tent {
     fn axis_weights(&self, offset: Vec2) -> Vec2 {
-        // SOLUTION: the 1-D hat max(0, 1 − |x|/r) on both axes at once: (Vec2::ONE −
+        // SOLUTION: the tent filter: a hat on each axis, 1 at the centre and 0 at the radius
+        // f(x) = max(0, 1 − |x|/r) per axis; the tests want exactly 0 past r, never negative,
+        // and f = 0.5·0.75 at (0.5, 0.25) for r = 1.
+        // DETAIL: the 1-D hat max(0, 1 − |x|/r) on both axes at once: (Vec2::ONE −
         // offset.abs() / self.radius).max(Vec2::ZERO).
         (Vec2::ONE - offset.abs() / self.radius).max(Vec2::ZERO)
         // END SOLUTION

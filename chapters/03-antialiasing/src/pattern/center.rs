@@ -25,7 +25,9 @@ impl PixelPattern for Center {
     }
 
     fn offset(&self, _pixel: UVec2, _index: u32, _rng: &mut StreamRng) -> Vec2 {
-        // SOLUTION: the lecture's unperturbed sample: the middle of the pixel, in both axes.
+        // SOLUTION: the unperturbed sample: the pixel's centre, whatever the index or the stream
+        // The lecture's (x + 0.5, y + 0.5) as an offset in the pixel; the tests check every index.
+        // DETAIL: the lecture's unperturbed sample: the middle of the pixel, in both axes.
         Vec2::splat(0.5)
         // END SOLUTION
     }

@@ -19,7 +19,10 @@ use glam::{UVec2, Vec2};
 #[must_use]
 #[inline]
 pub fn radical_inverse(base: u32, index: u32) -> f32 {
-    // SOLUTION: peel the digits off with % base and / base; each one goes one place further
+    // SOLUTION: the radical inverse: the index's digits in its base, mirrored about the point
+    // Φ_b(Σ d_k·b^k) = Σ d_k·b^(−k−1); in base 2, 1000 = 1111101000₂ becomes 95/1024 exactly.
+    // Keep the sum exact (integers, f64) and the f32 result below 1: base 2 is compared exactly.
+    // DETAIL: peel the digits off with % base and / base; each one goes one place further
     // right: accumulate reversed = reversed·base + digit and inv_base_n *= 1/base, then return
     // reversed·inv_base_n in f64, clamped to ONE_MINUS_EPSILON (f32 rounding may reach 1).
     let inv_base = 1.0 / f64::from(base);
@@ -40,7 +43,10 @@ pub fn radical_inverse(base: u32, index: u32) -> f32 {
 #[must_use]
 #[inline]
 pub fn sample_halton_rotated(index: u32, shift: Vec2) -> Vec2 {
-    // SOLUTION: the point is (radical_inverse(2, index), radical_inverse(3, index)); add shift
+    // SOLUTION: a Halton point in bases 2 and 3, shifted by a Cranley–Patterson rotation modulo 1
+    // (Φ₂(i), Φ₃(i)) + δ modulo 1, per axis; in f32 a fractional part can round up to 1 itself.
+    // The tests check point 1 is (½, ⅓), its shift by ¾ wraps, and offsets stay in [0, 1)².
+    // DETAIL: the point is (radical_inverse(2, index), radical_inverse(3, index)); add shift
     // and wrap each coordinate by subtracting 1 when it reaches 1 (not fract(), whose result can
     // round to 1.0 for inputs just below an integer), then clamp to ONE_MINUS_EPSILON.
     let p = Vec2::new(radical_inverse(2, index), radical_inverse(3, index)) + shift;

@@ -20,7 +20,10 @@ use super::PatternError;
 #[must_use]
 #[inline]
 pub fn sample_stratified(cell: UVec2, m: u32, u: Vec2) -> Vec2 {
-    // SOLUTION: scale the stratum's corner plus u by 1/m, i.e. (cell.as_vec2() + u) / m, and
+    // SOLUTION: jittered sampling: a uniform point inside stratum (i, j) of the m × m grid
+    // Stratum (i, j) is [i/m, (i + 1)/m) × [j/m, (j + 1)/m); place ξ inside it, one sample each.
+    // In f32, (m − 1 + ξ)/m can round to 1 for ξ next to 1: the tests want every offset below 1.
+    // DETAIL: scale the stratum's corner plus u by 1/m, i.e. (cell.as_vec2() + u) / m, and
     // clamp each coordinate to ONE_MINUS_EPSILON: f32 rounding can reach 1.0 in the last stratum.
     ((cell.as_vec2() + u) / m as f32).min(Vec2::splat(ONE_MINUS_EPSILON))
     // END SOLUTION

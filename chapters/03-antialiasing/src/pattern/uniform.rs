@@ -10,7 +10,9 @@ use glam::{UVec2, Vec2};
 #[must_use]
 #[inline]
 pub fn sample_uniform(u: Vec2) -> Vec2 {
-    // SOLUTION: the lecture's (x + ξ1, y + ξ2): the offset is the pair of uniforms unchanged.
+    // SOLUTION: Cook's stochastic sampling: the lecture's (x + ξ1, y + ξ2), with ξ used as it comes
+    // The tests want the offset to equal (ξ1, ξ2) and to stay in [0, 1)², even at ξ next to 1.
+    // DETAIL: the lecture's (x + ξ1, y + ξ2): the offset is the pair of uniforms unchanged.
     u
     // END SOLUTION
 }

@@ -14,7 +14,10 @@ use glam::Vec2;
 /// formulas would divide zero by zero.
 #[must_use]
 pub fn sample_uniform_disk_concentric(u: Vec2) -> Vec2 {
-    // SOLUTION: offset u to o = 2u − 1 ∈ [−1, 1)²; return the centre when o is exactly zero
+    // SOLUTION: Shirley–Chiu: map the concentric squares of [−1, 1]² onto concentric circles
+    // After 2ξ − 1 the larger |coordinate| is the radius; the angle runs linearly along the edge.
+    // The square's centre is 0/0 in the angle: the tests want exactly the origin there, and no NaN.
+    // DETAIL: offset u to o = 2u − 1 ∈ [−1, 1)²; return the centre when o is exactly zero
     // (else 0/0 = NaN). In the wedges where |o.x| > |o.y| take r = o.x, θ = π/4 · o.y/o.x;
     // otherwise r = o.y, θ = π/2 − π/4 · o.x/o.y. The point is r·(cos θ, sin θ).
     let o = 2.0 * u - Vec2::ONE;
@@ -36,7 +39,10 @@ pub fn sample_uniform_disk_concentric(u: Vec2) -> Vec2 {
 /// `InvertUniformDiskConcentricSample`): find the wedge from the angle, then undo its formula.
 #[must_use]
 pub fn invert_uniform_disk_concentric_sample(p: Vec2) -> Vec2 {
-    // SOLUTION: take θ = atan2(y, x) moved into [−π/4, 7π/4) and r = |p|. By the wedge
+    // SOLUTION: the inverse concentric map: find the wedge from the angle, then undo its formula
+    // Take θ in [−π/4, 7π/4) and the radius |p|: each quarter turn is one edge of the square.
+    // The tests round-trip the forward map on a grid and send the centre back to (½, ½) exactly.
+    // DETAIL: take θ = atan2(y, x) moved into [−π/4, 7π/4) and r = |p|. By the wedge
     // θ < π/4, < 3π/4, < 5π/4, else: o = (r, r·θ/(π/4)), (r·(π/2 − θ)/(π/4), r),
     // (−r, −r·(θ − π)/(π/4)), (−r·(3π/2 − θ)/(π/4), −r). Return (o + 1)/2.
     let mut theta = p.y.atan2(p.x);

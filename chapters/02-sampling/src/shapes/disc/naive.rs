@@ -13,7 +13,10 @@ use crate::shapes::{direction_at, turns_of};
 /// density is [`naive_disk_pdf`].
 #[must_use]
 pub fn sample_disk_naive(u: Vec2) -> Vec2 {
-    // SOLUTION: the lecture's polar_to_cartesian(R·v, 2π·u) with R = 1: scale the unit vector
+    // SOLUTION: the lecture's first disc map: radius ξ2, angle 2π·ξ1, not uniform in area
+    // p = ξ2·(cos 2πξ1, sin 2πξ1) on the unit disc; half the samples fall within r < ½.
+    // The tests invert it back to (ξ1, ξ2), so keep the lecture's roles of ξ1 and ξ2.
+    // DETAIL: the lecture's polar_to_cartesian(R·v, 2π·u) with R = 1: scale the unit vector
     // at angle 2π·ξ1 (`direction_at(u.x)`) by the radius ξ2.
     u.y * direction_at(u.x)
     // END SOLUTION
@@ -27,7 +30,10 @@ pub fn sample_disk_naive(u: Vec2) -> Vec2 {
 /// whole difference from a uniform sampler.
 #[must_use]
 pub fn naive_disk_pdf(r: f32) -> f32 {
-    // SOLUTION: the samples are uniform in (r, φ) with density 1/(2π); the area element is
+    // SOLUTION: the naive map's density per unit area: uniform in (r, φ), divided by the Jacobian r
+    // dA = r dr dφ turns the (r, φ) density 1/(2π) into 1/(2π·r) inside the disc, and 0 outside.
+    // The tests want +∞ at r = 0 (never NaN), 0 past the rim, and a total of 1 over the disc.
+    // DETAIL: the samples are uniform in (r, φ) with density 1/(2π); the area element is
     // dA = r dr dφ, so divide by r. Return 0 beyond r = 1, and let r = 0 give +∞, never NaN.
     if r > 1.0 { 0.0 } else { 1.0 / (2.0 * PI * r) }
     // END SOLUTION

@@ -15,7 +15,10 @@ use crate::shapes::{direction_at, turns_of};
 /// gives the square root.
 #[must_use]
 pub fn sample_uniform_disk_polar(u: Vec2) -> Vec2 {
-    // SOLUTION: as the naive map, but the radius is the inverse of the enclosed-area fraction
+    // SOLUTION: uniform in area: choose the radius so that the enclosed area fraction r² is uniform
+    // r = R·√ξ2, φ = 2π·ξ1; half the radius now holds a quarter of the samples, not half.
+    // The tests check ξ2 = ¼ lands at radius ½, and that the inverse map gives back (ξ1, ξ2).
+    // DETAIL: as the naive map, but the radius is the inverse of the enclosed-area fraction
     // r²: use u.y.sqrt() (ξ2 ≥ 0, so no NaN) times `direction_at(u.x)`.
     u.y.sqrt() * direction_at(u.x)
     // END SOLUTION
