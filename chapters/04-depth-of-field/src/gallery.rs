@@ -118,11 +118,13 @@ fn render_panel(scene: &Scene04, panel: Panel) -> anyhow::Result<LinearImage> {
 }
 
 fn aperture_sweep(scene: &Scene04) -> anyhow::Result<LinearImage> {
-    let panels = [0.0, 0.04, 0.12, 0.36]
+    let apertures = [0.0, 0.04, 0.12, 0.36];
+    let panels = apertures
         .map(|aperture| render_panel(scene, Panel::new(aperture, 64)))
         .into_iter()
         .collect::<anyhow::Result<Vec<_>>>()?;
-    Ok(side_by_side(&panels, 6))
+    let labels = apertures.map(|r| format!("r = {r}"));
+    Ok(side_by_side(&panels, &labels, 6))
 }
 
 fn focus_pull(scene: &Scene04) -> anyhow::Result<LinearImage> {
@@ -145,7 +147,8 @@ fn focus_pull(scene: &Scene04) -> anyhow::Result<LinearImage> {
         })
         .into_iter()
         .collect::<anyhow::Result<Vec<_>>>()?;
-    Ok(side_by_side(&panels, 6))
+    let labels = depths.map(|depth| format!("focus at {depth:.1}"));
+    Ok(side_by_side(&panels, &labels, 6))
 }
 
 /// Small bright lamps 24 units away, the focal plane at 4, through an aperture of radius 0.2.
@@ -180,7 +183,11 @@ fn bokeh() -> anyhow::Result<LinearImage> {
         })
         .into_iter()
         .collect::<anyhow::Result<Vec<_>>>()?;
-    Ok(side_by_side(&panels, 6))
+    Ok(side_by_side(
+        &panels,
+        &["naive disc map", "concentric map"],
+        6,
+    ))
 }
 
 fn correlated_strata(scene: &Scene04) -> anyhow::Result<LinearImage> {
@@ -198,5 +205,9 @@ fn correlated_strata(scene: &Scene04) -> anyhow::Result<LinearImage> {
         })
         .into_iter()
         .collect::<anyhow::Result<Vec<_>>>()?;
-    Ok(side_by_side(&panels, 6))
+    Ok(side_by_side(
+        &panels,
+        &["lens strata paired", "lens strata shuffled"],
+        6,
+    ))
 }

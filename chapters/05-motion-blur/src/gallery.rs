@@ -95,13 +95,16 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
         .iter()
         .map(|shutter| panel(&moving_scene_with(shutter)?, 16))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    side_by_side(&panels, 4).write(&paths[0])?;
+    let labels = ["a time per ray", "4 strobed images", "16 strobed images"];
+    side_by_side(&panels, &labels, 4).write(&paths[0])?;
     progress.step();
-    let panels = [0.0, 0.25, 0.5, 1.0]
+    let fractions = [0.0, 0.25, 0.5, 1.0];
+    let panels = fractions
         .iter()
         .map(|&fraction| panel(&moving_scene_exposed(fraction)?, 64))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    side_by_side(&panels, 4).write(&paths[1])?;
+    let labels = fractions.map(|f| format!("shutter open {f}"));
+    side_by_side(&panels, &labels, 4).write(&paths[1])?;
     progress.step();
     Ok(paths)
 }

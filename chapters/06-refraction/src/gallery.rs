@@ -74,18 +74,21 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
         costs.push((scene, cost));
     }
     let cheapest = costs.iter().map(|(_, c)| *c).fold(f64::INFINITY, f64::min);
-    for (scene, cost) in &costs {
+    let mut labels = Vec::new();
+    for ((scene, cost), rays) in costs.iter().zip(["both", "half", "fresnel"]) {
         let spp = square_at_most(64.0 * cheapest / cost);
         let image = render(scene, spp)?;
         panels.push(magnified_crop(&image, UVec2::new(36, 68), 64, 2));
+        labels.push(format!("{rays}, {spp} spp"));
     }
-    side_by_side(&panels, 4).write(&paths[1])?;
+    side_by_side(&panels, &labels, 4).write(&paths[1])?;
     progress.step();
     let capped = GLASS_SCENE
         .replace("termination = \"roulette\"", "termination = \"depth\"")
         .replace("max_depth = 64", "max_depth = 2");
     let capped = parse_scene(Path::new(GLASS_SCENE_PATH), &capped)?;
-    side_by_side(&[render(&capped, 16)?, render(&scene, 16)?], 4).write(&paths[2])?;
+    let panels = [render(&capped, 16)?, render(&scene, 16)?];
+    side_by_side(&panels, &["depth cap 2", "Russian roulette"], 4).write(&paths[2])?;
     progress.step();
     Ok(paths)
 }

@@ -155,13 +155,20 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     render(&frosted, wide, 64)?.write(&paths[1])?;
     progress.step();
     let ggx = parse_scene(Path::new(METALS_SCENE_PATH), &metals_as_ggx())?;
-    side_by_side(&[lecture, render(&ggx, wide, 64)?], 4).write(&paths[2])?;
+    let panels = [lecture, render(&ggx, wide, 64)?];
+    side_by_side(
+        &panels,
+        &["the lecture's disc", "GGX, matched roughness"],
+        4,
+    )
+    .write(&paths[2])?;
     progress.step();
     let mut balls = Vec::new();
     for model in Model::ALL {
         balls.push(render(&furnace_scene(model)?, UVec2::splat(160), 64)?);
     }
-    side_by_side(&balls, 4).write(&paths[3])?;
+    let labels = Model::ALL.map(Model::name);
+    side_by_side(&balls, &labels, 4).write(&paths[3])?;
     progress.step();
     write_energy_plot(&paths[4])?;
     progress.step();

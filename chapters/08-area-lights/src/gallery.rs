@@ -116,7 +116,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let size = UVec2::new(240, 180);
     let small = render(&penumbra_scene(0.2)?, size, 64)?;
     let large = render(&penumbra_scene(2.0)?, size, 64)?;
-    side_by_side(&[small, large], 4).write(&paths[1])?;
+    side_by_side(&[small, large], &["light side 0.2", "light side 2"], 4).write(&paths[1])?;
     progress.step();
     let capstone = parse_scene(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
     render(&capstone, UVec2::new(480, 270), 64)?.write(&paths[2])?;

@@ -4,9 +4,11 @@
 mod atomic;
 mod csv;
 mod image;
+mod label;
 mod plot;
 
 pub use atomic::{OutputError, check_writable, write_atomically, write_text};
 pub use csv::CsvTable;
 pub use image::{LinearImage, ReadImageError, linear_to_srgb};
+pub use label::{GLYPH_SIZE, text_width};
 pub use plot::{LinePlot, LogLogPlot, ScatterPlot, Series};
