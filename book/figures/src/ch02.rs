@@ -4,9 +4,10 @@ use ch02_sampling::ShapeName;
 use ch02_sampling::demo::{DemoPoint, DemoShapes};
 use drt_common::output::LinearImage;
 use drt_common::rng::{UnitInterval, stream_rng};
-use glam::{UVec2, Vec2, Vec3};
+use glam::{UVec2, Vec2};
 
 use crate::figure::{Control, Figure, Values};
+use crate::scatter::scatter;
 
 /// The point counts of the menu.
 const COUNTS: [u32; 5] = [100, 300, 1000, 3000, 10_000];
@@ -40,27 +41,10 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     } else {
         (Vec2::splat(-1.1), 2.2)
     };
-    let mut image = LinearImage::new(size.x, size.y);
-    for y in 0..size.y {
-        for x in 0..size.x {
-            image.set(x, y, Vec3::ONE);
-        }
-    }
     let mut rng = stream_rng(SEED, &[shape as u64]);
-    for _ in 0..count {
-        let point = match shapes.sample(shape, rng.unit_pair()) {
-            DemoPoint::Plane(p) => p,
-            DemoPoint::Direction(w) => w.truncate(),
-        };
-        let at = (point - min) / extent * size.as_vec2();
-        // A dot of 2 × 2 pixels, y up.
-        let (px, py) = (at.x.floor() as i64, size.y as i64 - 1 - at.y.floor() as i64);
-        for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-            let (x, y) = (px + dx, py + dy);
-            if (0..i64::from(size.x)).contains(&x) && (0..i64::from(size.y)).contains(&y) {
-                image.set(x as u32, y as u32, Vec3::new(0.05, 0.12, 0.35));
-            }
-        }
-    }
-    Ok(image)
+    let points = (0..count).map(|_| match shapes.sample(shape, rng.unit_pair()) {
+        DemoPoint::Plane(p) => p,
+        DemoPoint::Direction(w) => w.truncate(),
+    });
+    Ok(scatter(points, min, extent, size))
 }

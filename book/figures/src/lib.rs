@@ -1,16 +1,18 @@
-//! The book's interactive figures: each chapter's own renderer, compiled to WebAssembly
+//! The book's interactive figures: each chapter's own code, compiled to WebAssembly
 //! (`wasm32-unknown-unknown`), drawing into a canvas on the chapter's page.
 //!
-//! A figure is a scene of its chapter and a few controls (the sampler and n, the aperture and
-//! the focus, η, g, …). The page asks for the picture at increasing levels: level 0 at a
-//! quarter of the size, at once; each further level at twice the size of the one before, one
-//! frame each, the last at the full size. Every level is the chapter's own render of the scene
-//! at that size, so the last one is exactly the image the chapter makes of it.
+//! A figure is a sample set or a scene of its chapter and a few controls (the generator, the
+//! sampler and n, the aperture and the focus, η, g, …). The page asks for the picture at
+//! increasing levels: level 0 at a quarter of the size, at once; each further level at twice the
+//! size of the one before, one frame each, the last at the full size. Every level of a scene is
+//! the chapter's own render of it at that size, so the last one is exactly the image the chapter
+//! makes of it. A sample set is drawn whole at once (one level).
 //!
 //! The static figures of the gallery stay on the pages, for readers without WebAssembly.
 //! `exports.rs` is the module's interface to the page; `figure.rs` what every figure shares;
 //! one file per chapter holds its figure.
 
+mod ch01;
 mod ch02;
 mod ch03;
 mod ch04;
@@ -21,6 +23,7 @@ mod ch08;
 mod exports;
 mod figure;
 mod picture;
+mod scatter;
 mod scene_text;
 
 pub use figure::{Control, ControlKind, Figure, FigureError, Values, catalogue};
@@ -30,6 +33,7 @@ pub use picture::Picture;
 #[must_use]
 pub fn figures() -> Vec<Figure> {
     vec![
+        ch01::figure(),
         ch02::figure(),
         ch03::figure(),
         ch04::figure(),
