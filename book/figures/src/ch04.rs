@@ -2,15 +2,14 @@
 
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::gallery::FOCUS_SCENE;
 use ch04_depth_of_field::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use glam::{UVec2, Vec3};
+use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number, triple};
+use crate::scene_text::{SceneText, number, overrides, triple};
 
 /// The samples per pixel: enough that the blur reads as blur, few enough for a frame.
 const SPP: u32 = 16;
@@ -32,16 +31,12 @@ pub(crate) fn figure() -> Figure {
 }
 
 fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
+    let shipped = parse_scene(Path::new("focus.toml"), FOCUS_SCENE)?;
     let mut scene = SceneText::new(FOCUS_SCENE, &[])?;
     scene.set(&["lens", "aperture"], number(values.number(0)))?;
     // The focal plane lies at the focal vector's length, along its direction.
-    let view = Vec3::new(0.0, -0.16, -7.0).normalize();
+    let view = shipped.base.camera.focal.vec3().normalize();
     scene.set(&["camera", "focal"], triple(view * values.number(1)))?;
     let scene = parse_scene(Path::new("focus.toml"), &scene.text())?;
-    let overrides = RenderOverrides {
-        spp: Some(SPP),
-        resolution: Some(size),
-        ..RenderOverrides::default()
-    };
-    render_scene(&scene, &overrides, &Progress::hidden())
+    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
 }

@@ -2,16 +2,14 @@
 
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::RenderOverrides;
-use ch05_motion_blur::gallery::MOVING_SCENE;
+use ch05_motion_blur::gallery::moving_scene_text_exposed;
 use ch05_motion_blur::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
-use toml::Value;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number};
+use crate::scene_text::{SceneText, overrides};
 
 /// The samples per pixel, which the strobed images divide.
 const SPP: u32 = 16;
@@ -44,26 +42,13 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         "meshes/octahedron.obj",
         include_str!("../../../chapters/05-motion-blur/scenes/meshes/octahedron.obj"),
     )];
-    let mut scene = SceneText::new(MOVING_SCENE, &meshes)?;
-    // The same speeds seen through a shorter shutter: each motion scaled by the fraction.
-    let fraction = values.number(0);
-    for entry in scene.array_mut("moving") {
-        if let Some(Value::Array(translate)) = entry.get_mut("translate") {
-            for x in translate.iter_mut() {
-                let length = x.as_float().or_else(|| x.as_integer().map(|n| n as f64));
-                *x = number(fraction * length.unwrap_or_default() as f32);
-            }
-        }
-    }
+    // The same speeds through a shorter shutter, edited as chapter 05's shutter sweep is.
+    let exposed = moving_scene_text_exposed(values.number(0))?;
+    let mut scene = SceneText::new(&exposed, &meshes)?;
     match TIMES[values.option(1)].1 {
         Some(images) => scene.set(&["shutter", "images"], images)?,
         None => scene.remove(&["shutter", "images"]),
     }
     let scene = parse_scene(Path::new("moving-spheres.toml"), &scene.text())?;
-    let overrides = RenderOverrides {
-        spp: Some(SPP),
-        resolution: Some(size),
-        ..RenderOverrides::default()
-    };
-    render_scene(&scene, &overrides, &Progress::hidden())
+    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
 }

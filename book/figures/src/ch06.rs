@@ -2,17 +2,14 @@
 
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::RenderOverrides;
+use ch06_refraction::experiment::GLASS_SCENE;
 use ch06_refraction::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number};
-
-/// The shipped glass scene.
-const GLASS_SCENE: &str = include_str!("../../../chapters/06-refraction/scenes/glass.toml");
+use crate::scene_text::{SceneText, number, overrides};
 
 /// Its checkered floor.
 pub(crate) const CHECKER_LIGHT: &str =
@@ -56,10 +53,5 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     scene.set(&["materials", "air_in_glass", "eta"], number(1.0 / eta))?;
     scene.set(&["tracing", "rays"], RAYS[values.option(1)])?;
     let scene = parse_scene(Path::new("glass.toml"), &scene.text())?;
-    let overrides = RenderOverrides {
-        spp: Some(SPP),
-        resolution: Some(size),
-        ..RenderOverrides::default()
-    };
-    render_scene(&scene, &overrides, &Progress::hidden())
+    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
 }

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::RenderOverrides;
+use ch07_fuzzy::experiment::METALS_SCENE;
 use ch07_fuzzy::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
@@ -10,10 +10,7 @@ use glam::UVec2;
 
 use crate::ch06::{CHECKER_DARK, CHECKER_LIGHT};
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number};
-
-/// The shipped metal balls.
-const METALS_SCENE: &str = include_str!("../../../chapters/07-fuzzy/scenes/metals.toml");
+use crate::scene_text::{SceneText, number, overrides};
 
 /// The mirrors of the scene, all given the same g.
 const MIRRORS: [&str; 4] = ["polished", "satin", "brushed", "rough"];
@@ -56,10 +53,5 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         }
     }
     let scene = parse_scene(Path::new("metals.toml"), &scene.text())?;
-    let overrides = RenderOverrides {
-        spp: Some(SPP),
-        resolution: Some(size),
-        ..RenderOverrides::default()
-    };
-    render_scene(&scene, &overrides, &Progress::hidden())
+    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
 }

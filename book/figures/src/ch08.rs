@@ -2,7 +2,6 @@
 
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::RenderOverrides;
 use ch08_area_lights::gallery::penumbra_scene_text;
 use ch08_area_lights::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
@@ -10,7 +9,7 @@ use drt_common::output::LinearImage;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::SceneText;
+use crate::scene_text::{SceneText, overrides};
 
 /// The light samples per shading point of the menu.
 const LIGHT_SAMPLES: [u32; 3] = [1, 4, 16];
@@ -41,10 +40,5 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         light.insert("samples".into(), samples.into());
     }
     let scene = parse_scene(Path::new("penumbra.toml"), &scene.text())?;
-    let overrides = RenderOverrides {
-        spp: Some(SPP),
-        resolution: Some(size),
-        ..RenderOverrides::default()
-    };
-    render_scene(&scene, &overrides, &Progress::hidden())
+    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
 }

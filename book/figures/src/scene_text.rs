@@ -6,6 +6,7 @@
 use std::path::Path;
 
 use anyhow::Context;
+use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::shapes::TriangleMesh;
 use toml::{Table, Value};
 
@@ -94,6 +95,16 @@ impl SceneText {
     #[must_use]
     pub fn text(&self) -> String {
         self.0.to_string()
+    }
+}
+
+/// A figure's render of its scene: `spp` samples per pixel at `size`, the scene's seed.
+#[must_use]
+pub fn overrides(spp: u32, size: glam::UVec2) -> RenderOverrides {
+    RenderOverrides {
+        spp: Some(spp),
+        resolution: Some(size),
+        ..RenderOverrides::default()
     }
 }
 

@@ -49,6 +49,15 @@ pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene05> {
 /// # Errors
 /// When the edited scene is refused.
 pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene05> {
+    let text = moving_scene_text_exposed(fraction)?;
+    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+}
+
+/// The scene file of [`moving_scene_exposed`].
+///
+/// # Errors
+/// When a `translate` of the shipped scene is not three numbers.
+pub fn moving_scene_text_exposed(fraction: f32) -> anyhow::Result<String> {
     let mut text = String::new();
     for line in MOVING_SCENE.lines() {
         match line.strip_prefix("translate = [") {
@@ -66,7 +75,7 @@ pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene05> {
             }
         }
     }
-    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+    Ok(text)
 }
 
 /// A panel of `scene` at `spp`.
