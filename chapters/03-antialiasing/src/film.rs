@@ -9,13 +9,15 @@
 //!
 //! Filters with negative lobes (Mitchell, Lanczos) can make `Σ f` of a pixel almost 0 while its
 //! `Σ |f|` is not, and then the quotient explodes. The resolve guards against it: when
-//! `|Σ f| < GUARD · Σ |f|`, it returns the average with the weights `|f|` instead.
+//! `|Σ f| < GUARD · Σ |f|`, it returns the average with the weights `|f|` instead. For a filter
+//! without negative lobes those sums are the plain ones, so the film adds them only for a filter
+//! with negative lobes: half the additions per pixel for the box, tent and Gaussian.
 
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, PixelRect};
 
 use crate::filter::Separable;
-use glam::{UVec2, Vec2, Vec3};
+use glam::{UVec2, Vec2, Vec3, Vec4};
 
 /// The widest filter the film takes, in pixels of radius.
 pub const MAX_RADIUS: f32 = 16.0;
@@ -48,15 +50,6 @@ impl PixelSums {
         self.abs_weighted += f.abs() * radiance;
         self.abs_weight += f.abs();
     }
-
-    /// Adds another pixel's sums.
-    #[inline]
-    pub fn merge(&mut self, other: &Self) {
-        self.weighted += other.weighted;
-        self.weight += other.weight;
-        self.abs_weighted += other.abs_weighted;
-        self.abs_weight += other.abs_weight;
-    }
 }
 
 // ANCHOR: resolve
@@ -83,12 +76,50 @@ pub fn resolve(sums: &PixelSums) -> Vec3 {
 }
 // ANCHOR_END: resolve
 
+/// What a tile, and then the film, holds of one pixel: `(Σ f·L, Σ f)` and `(Σ |f|·L, Σ |f|)`,
+/// each as one 4-vector, so that a sample is added to a pixel with one vector operation. Lane by
+/// lane these are the operations of [`PixelSums::add`], so the sums are the same to the bit.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Accumulated {
+    plain: Vec4,
+    abs: Vec4,
+}
+
+impl Accumulated {
+    /// Adds `sample = (L, 1)` with weight `f`; the `|f|` sums too when `signed`.
+    #[inline]
+    fn add(&mut self, f: f32, sample: Vec4, signed: bool) {
+        self.plain += f * sample;
+        if signed {
+            self.abs += f.abs() * sample;
+        }
+    }
+
+    /// Adds another pixel's sums.
+    #[inline]
+    fn merge(&mut self, other: &Self) {
+        self.plain += other.plain;
+        self.abs += other.abs;
+    }
+
+    /// The sums as [`PixelSums`]; the `|f|` sums are the plain ones when no weight was signed.
+    fn sums(&self, signed: bool) -> PixelSums {
+        let abs = if signed { self.abs } else { self.plain };
+        PixelSums {
+            weighted: self.plain.truncate(),
+            weight: self.plain.w,
+            abs_weighted: abs.truncate(),
+            abs_weight: abs.w,
+        }
+    }
+}
+
 /// The accumulator of one tile: the tile plus a margin of `⌈radius⌉` pixels (clipped to the
 /// image), since the filter carries the tile's samples that far.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FilmTile {
     rect: PixelRect,
-    pixels: Vec<PixelSums>,
+    pixels: Vec<Accumulated>,
 }
 
 impl FilmTile {
@@ -103,8 +134,10 @@ impl FilmTile {
 #[derive(Debug, Clone, PartialEq)]
 pub struct FilteredFilm<F: Separable> {
     filter: F,
+    /// Whether the filter has negative lobes, so that the film keeps the `|f|` sums apart.
+    signed: bool,
     resolution: UVec2,
-    pixels: Vec<PixelSums>,
+    pixels: Vec<Accumulated>,
 }
 
 impl<F: Separable> FilteredFilm<F> {
@@ -119,16 +152,17 @@ impl<F: Separable> FilteredFilm<F> {
             "a filter radius of at most {MAX_RADIUS} pixels"
         );
         Self {
+            signed: filter.has_negative_lobes(),
             filter,
             resolution,
-            pixels: vec![PixelSums::default(); resolution.x as usize * resolution.y as usize],
+            pixels: vec![Accumulated::default(); resolution.x as usize * resolution.y as usize],
         }
     }
 
     /// The sums of pixel `(x, y)`, which must lie in the image.
     #[must_use]
     pub fn sums(&self, x: u32, y: u32) -> PixelSums {
-        self.pixels[y as usize * self.resolution.x as usize + x as usize]
+        self.pixels[y as usize * self.resolution.x as usize + x as usize].sums(self.signed)
     }
 
     /// The filter.
@@ -153,7 +187,7 @@ impl<F: Separable> Film for FilteredFilm<F> {
         };
         FilmTile {
             rect,
-            pixels: vec![PixelSums::default(); rect.area() as usize],
+            pixels: vec![Accumulated::default(); rect.area() as usize],
         }
     }
 
@@ -187,11 +221,12 @@ impl<F: Separable> Film for FilteredFilm<F> {
         }
         let width = tile.rect.size().x as usize;
         let origin = lo - tile.rect.min.as_ivec2();
+        let sample = radiance.extend(1.0); // (L, 1): f·L and f in one product
         for (j, wy) in weights[..count.y as usize].iter().enumerate() {
             let row = (origin.y as usize + j) * width + origin.x as usize;
             let pixels = &mut tile.pixels[row..row + count.x as usize];
             for (pixel, wx) in pixels.iter_mut().zip(&weights[..count.x as usize]) {
-                pixel.add(wx.x * wy.y, radiance);
+                pixel.add(wx.x * wy.y, sample, self.signed);
             }
         }
     }

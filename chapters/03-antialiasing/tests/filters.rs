@@ -1,7 +1,8 @@
 //! The filters: zero past the radius, symmetric in both axes, integrals that match a numerical
-//! integral, the negative lobes of Mitchell and Lanczos, and Mitchell's published values.
+//! integral, the negative lobes of Mitchell and Lanczos (and of no other filter), and Mitchell's
+//! published values.
 
-use ch03_antialiasing::filter::{FilterIntegral, FilterName, Mitchell};
+use ch03_antialiasing::filter::{FilterIntegral, FilterName, Mitchell, Separable};
 use drt_common::render::Filter;
 use glam::Vec2;
 
@@ -38,6 +39,30 @@ fn every_filter_is_symmetric_in_both_axes() {
                 }
             }
         }
+    }
+}
+
+/// A filter that says it has no negative lobes has none: the film then keeps no `|f|` sums, and
+/// a negative weight would go unguarded. One that says it has them shows one.
+#[test]
+fn every_filter_says_truly_whether_it_has_negative_lobes() {
+    for name in FilterName::ALL {
+        let f = name.build();
+        let r = f.radius();
+        let steps = 400;
+        let lowest = (0..=steps)
+            .flat_map(|i| (0..=steps).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let p = Vec2::new(i as f32, j as f32) / steps as f32 * r * 1.1;
+                let w = f.axis_weights(p);
+                w.min_element().min(w.x * w.y)
+            })
+            .fold(f32::INFINITY, f32::min);
+        assert_eq!(
+            lowest < 0.0,
+            f.has_negative_lobes(),
+            "{name}: lowest weight {lowest}"
+        );
     }
 }
 

@@ -3,12 +3,14 @@
 //! It spans `p0 → p1` and `p0 → p2`; its fourth corner is `p3 = p1 + p2 − p0`. It is intersected
 //! as the two triangles `(p0, p1, p2)` and `(p3, p2, p1)` with the watertight test of Woop,
 //! Benthin & Wald (JCGT 2013), so no ray slips through its diagonal, and rays through its outer
-//! edges are decided as consistently as for a triangle.
+//! edges are decided as consistently as for a triangle. The ray's frame of that test (its
+//! permutation of axes and its shear, three divisions) is set up once for both triangles, and
+//! each of the four corners is moved into it once.
 
 use glam::{Vec2, Vec3};
 
 use super::error::{ShapeError, check_area, check_finite};
-use super::triangle::intersect_watertight;
+use super::triangle::intersect_watertight_pair;
 use crate::geometry::{Bounds3, Hit, Intersection, Ray};
 
 /// A parallelogram with corner `p0` spanning `p0 → p1` and `p0 → p2`.
@@ -53,13 +55,17 @@ impl Parallelogram {
     /// The crossing with `0 < t < ray.t_max`, seen from either side, with the lecture's `(u, v)`.
     #[must_use]
     pub fn intersect(&self, ray: &Ray) -> Option<Intersection> {
-        if let Some(first) = intersect_watertight([self.p0, self.p1, self.p2], ray) {
-            return Some(first);
-        }
-        // In (p3, p2, p1) barycentrics (a, b) of p2, p1: p = p0 + (1 − a)·e1 + (1 − b)·e2.
-        intersect_watertight([self.p3, self.p2, self.p1], ray).map(|second| Intersection {
-            t: second.t,
-            uv: Vec2::new(1.0 - second.uv.x, 1.0 - second.uv.y),
+        let corners = [self.p0, self.p1, self.p2, self.p3];
+        intersect_watertight_pair(corners, ray).map(|(crossing, second)| {
+            if second {
+                // In (p3, p2, p1) barycentrics (a, b) of p2, p1: p = p0 + (1 − a)·e1 + (1 − b)·e2.
+                Intersection {
+                    t: crossing.t,
+                    uv: Vec2::new(1.0 - crossing.uv.x, 1.0 - crossing.uv.y),
+                }
+            } else {
+                crossing
+            }
         })
     }
 

@@ -122,40 +122,80 @@ fn edge_function(a: Vec2, b: Vec2) -> f32 {
 /// Woop, Benthin & Wald's test of the triangle `[p0, p1, p2]` against `ray`, no back-face
 /// culling.
 pub(crate) fn intersect_watertight(vertices: [Vec3; 3], ray: &Ray) -> Option<Intersection> {
+    in_ray_frame(vertices, ray, |[a, b, c], scale_z| {
+        triangle_in_frame([a, b, c], scale_z, ray.t_max)
+    })
+}
+
+/// The same test of the two triangles `(p0, p1, p2)` and `(p3, p2, p1)` of a parallelogram
+/// `[p0, p1, p2, p3]`: the first crossing found, with its triangle's barycentrics and whether it
+/// is the second. The ray's frame is set up once for both, and each corner moved into it once.
+pub(crate) fn intersect_watertight_pair(
+    corners: [Vec3; 4],
+    ray: &Ray,
+) -> Option<(Intersection, bool)> {
+    in_ray_frame(corners, ray, |[a, b, c, d], scale_z| {
+        triangle_in_frame([a, b, c], scale_z, ray.t_max)
+            .map(|first| (first, false))
+            .or_else(|| {
+                triangle_in_frame([d, c, b], scale_z, ray.t_max).map(|second| (second, true))
+            })
+    })
+}
+
+/// `test` of `vertices` moved into the ray's frame: the origin at 0, the axes permuted so that
+/// the largest |d| component is z (keeping the winding by swapping x, y when it is negative), and
+/// x, y sheared so that the ray runs along z. `test` also takes the scale `1/d_z` of z.
+///
+/// Each of the six permutations is a swizzle, so the test is compiled once per permutation with
+/// fixed components rather than indexing vectors at run time.
+#[inline(always)]
+fn in_ray_frame<const N: usize, T>(
+    vertices: [Vec3; N],
+    ray: &Ray,
+    test: impl Fn([Vec3; N], f32) -> Option<T>,
+) -> Option<T> {
     let d = ray.direction;
     if !d.is_finite() {
         return None;
     }
-    // Permute so the largest |d| component is z, and keep the winding by swapping x, y when it
-    // is negative. Each of the six permutations is a swizzle, so the test below is compiled once
-    // per permutation with fixed components rather than indexing vectors at run time.
     let kz = d.abs().max_position();
     match (kz, d[kz] < 0.0) {
-        (0, false) => sheared_test(vertices, ray, Vec3::yzx),
-        (0, true) => sheared_test(vertices, ray, Vec3::zyx),
-        (1, false) => sheared_test(vertices, ray, Vec3::zxy),
-        (1, true) => sheared_test(vertices, ray, Vec3::xzy),
-        (_, false) => sheared_test(vertices, ray, Vec3::xyz),
-        (_, true) => sheared_test(vertices, ray, Vec3::yxz),
+        (0, false) => sheared(vertices, ray, Vec3::yzx, test),
+        (0, true) => sheared(vertices, ray, Vec3::zyx, test),
+        (1, false) => sheared(vertices, ray, Vec3::zxy, test),
+        (1, true) => sheared(vertices, ray, Vec3::xzy, test),
+        (_, false) => sheared(vertices, ray, Vec3::xyz, test),
+        (_, true) => sheared(vertices, ray, Vec3::yxz, test),
     }
 }
 
-/// The test with the axes permuted by `permute`, which puts the ray's largest direction
-/// component last: `(p[kx], p[ky], p[kz])`.
+/// [`in_ray_frame`] with the axes permuted by `permute`, which puts the ray's largest direction
+/// component last: `(p[kx], p[ky], p[kz])`. The vertices keep their unsheared z.
 #[inline(always)]
-fn sheared_test(
-    vertices: [Vec3; 3],
+fn sheared<const N: usize, T>(
+    vertices: [Vec3; N],
     ray: &Ray,
     permute: impl Fn(Vec3) -> Vec3,
-) -> Option<Intersection> {
+    test: impl Fn([Vec3; N], f32) -> Option<T>,
+) -> Option<T> {
     let d = permute(ray.direction);
     if d.z == 0.0 {
         return None;
     }
     let shear = Vec3::new(d.x / d.z, d.y / d.z, 1.0 / d.z);
-    let [a, b, c] = vertices.map(|p| permute(p - ray.origin));
-    let sheared = |p: Vec3| Vec2::new(p.x - shear.x * p.z, p.y - shear.y * p.z);
-    let (a2, b2, c2) = (sheared(a), sheared(b), sheared(c));
+    let moved = vertices.map(|p| {
+        let p = permute(p - ray.origin);
+        Vec3::new(p.x - shear.x * p.z, p.y - shear.y * p.z, p.z)
+    });
+    test(moved, shear.z)
+}
+
+/// The triangle test proper, on vertices in the ray's frame: three edge functions, then the
+/// distance `t = 1/d_z · (U·a_z + V·b_z + W·c_z) / (U + V + W)` checked against `(0, t_max)`.
+#[inline(always)]
+fn triangle_in_frame([a, b, c]: [Vec3; 3], scale_z: f32, t_max: f32) -> Option<Intersection> {
+    let (a2, b2, c2) = (a.xy(), b.xy(), c.xy());
     let u = edge_function(c2, b2);
     let v = edge_function(a2, c2);
     let w = edge_function(b2, a2);
@@ -166,20 +206,20 @@ fn sheared_test(
     if det == 0.0 || !det.is_finite() {
         return None;
     }
-    let t_scaled = shear.z * (u * a.z + v * b.z + w * c.z);
+    let t_scaled = scale_z * (u * a.z + v * b.z + w * c.z);
     // t = t_scaled / det must lie in (0, t_max): compare without dividing, on det's sign.
     let (t_signed, det_abs) = if det < 0.0 {
         (-t_scaled, -det)
     } else {
         (t_scaled, det)
     };
-    let in_range = t_signed > 0.0 && t_signed < ray.t_max * det_abs;
+    let in_range = t_signed > 0.0 && t_signed < t_max * det_abs;
     if !in_range {
         return None; // also for NaN
     }
     let inv_det = 1.0 / det;
     let t = t_scaled * inv_det;
-    (t > 0.0 && t < ray.t_max && t.is_finite()).then(|| Intersection {
+    (t > 0.0 && t < t_max && t.is_finite()).then(|| Intersection {
         t,
         uv: Vec2::new(v * inv_det, w * inv_det),
     })

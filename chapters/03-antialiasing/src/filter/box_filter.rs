@@ -48,6 +48,10 @@ impl Separable for BoxFilter {
         // END SOLUTION
     }
     // ANCHOR_END: evaluate
+
+    fn has_negative_lobes(&self) -> bool {
+        false
+    }
 }
 
 impl FilterIntegral for BoxFilter {

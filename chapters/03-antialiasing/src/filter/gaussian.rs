@@ -71,6 +71,10 @@ impl Separable for Gaussian {
         (g - self.floor).max(Vec2::ZERO)
         // END SOLUTION
     }
+
+    fn has_negative_lobes(&self) -> bool {
+        false
+    }
 }
 
 impl FilterIntegral for Gaussian {

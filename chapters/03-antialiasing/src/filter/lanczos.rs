@@ -68,6 +68,10 @@ impl Separable for Lanczos {
     fn axis_weights(&self, offset: Vec2) -> Vec2 {
         Vec2::new(self.kernel(offset.x), self.kernel(offset.y))
     }
+
+    fn has_negative_lobes(&self) -> bool {
+        true
+    }
 }
 
 impl FilterIntegral for Lanczos {

@@ -75,6 +75,10 @@ impl Separable for Mitchell {
     fn axis_weights(&self, offset: Vec2) -> Vec2 {
         Vec2::new(self.kernel(offset.x), self.kernel(offset.y))
     }
+
+    fn has_negative_lobes(&self) -> bool {
+        true
+    }
 }
 
 impl FilterIntegral for Mitchell {

@@ -31,6 +31,12 @@ pub trait Separable: Filter {
     /// [`Filter::evaluate`].
     #[must_use]
     fn axis_weights(&self, offset: Vec2) -> Vec2;
+
+    /// Whether some weight is negative (Mitchell–Netravali, Lanczos). Only for such a filter
+    /// does the film keep the sums of `|f|` that guard its weighted average: for the others they
+    /// are the plain sums, term by term.
+    #[must_use]
+    fn has_negative_lobes(&self) -> bool;
 }
 
 /// `f(x, y)` of a separable filter, the product of its two factors.
@@ -143,6 +149,16 @@ impl Separable for AnyFilter {
             Self::Gaussian(f) => f.axis_weights(offset),
             Self::Mitchell(f) => f.axis_weights(offset),
             Self::Lanczos(f) => f.axis_weights(offset),
+        }
+    }
+
+    fn has_negative_lobes(&self) -> bool {
+        match self {
+            Self::Box(f) => f.has_negative_lobes(),
+            Self::Tent(f) => f.has_negative_lobes(),
+            Self::Gaussian(f) => f.has_negative_lobes(),
+            Self::Mitchell(f) => f.has_negative_lobes(),
+            Self::Lanczos(f) => f.has_negative_lobes(),
         }
     }
 }

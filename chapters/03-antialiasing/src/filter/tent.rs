@@ -46,6 +46,10 @@ impl Separable for Tent {
         (Vec2::ONE - offset.abs() / self.radius).max(Vec2::ZERO)
         // END SOLUTION
     }
+
+    fn has_negative_lobes(&self) -> bool {
+        false
+    }
 }
 
 impl FilterIntegral for Tent {
