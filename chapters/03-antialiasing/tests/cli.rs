@@ -115,8 +115,8 @@ fn unwritable_outputs_are_clear_errors() {
 fn unknown_names_are_clear_errors() {
     let out = run(&["render", "--filter", "sinc", "--out", "a.png"]);
     assert_clear_error(&out, "sinc");
-    let out = run(&["render", "--pattern", "sobol", "--out", "a.png"]);
-    assert_clear_error(&out, "sobol");
+    let out = run(&["render", "--pattern", "blue-noise", "--out", "a.png"]);
+    assert_clear_error(&out, "blue-noise");
 }
 
 #[test]

@@ -1,9 +1,10 @@
 //! The pixel patterns: offsets stay in the pixel, strata get one sample each, the Halton radical
-//! inverse has its known values, and uniform and stratified offsets are uniform by a χ² test.
+//! inverse has its known values, Sobol′ is a (0, m, 2)-net in every pixel, and uniform and
+//! stratified offsets are uniform by a χ² test.
 
 use ch03_antialiasing::pattern::{
-    Center, Halton, PatternName, Stratified, Uniform, radical_inverse, sample_halton_rotated,
-    sample_stratified, sample_uniform,
+    Center, Halton, PatternName, Sobol, Stratified, Uniform, radical_inverse,
+    sample_halton_rotated, sample_sobol_scrambled, sample_stratified, sample_uniform,
 };
 use drt_common::render::PixelPattern;
 use drt_common::rng::{ONE_MINUS_EPSILON, stream_rng};
@@ -32,6 +33,10 @@ fn offsets_stay_in_the_pixel_at_extreme_uniforms() {
             for index in [0, 1, 2, 3, 100, 65_535, u32::MAX] {
                 let p = sample_halton_rotated(index, u);
                 assert!(in_unit_square(p), "halton {index} {u} -> {p}");
+                for scrambles in [[0, 0], [u32::MAX, u32::MAX], [0, u32::MAX]] {
+                    let p = sample_sobol_scrambled(index, scrambles);
+                    assert!(in_unit_square(p), "sobol {index} {scrambles:?} -> {p}");
+                }
             }
         }
     }
@@ -160,4 +165,38 @@ fn uniform_and_stratified_offsets_are_uniform_over_the_pixel() {
     let stratified = offsets_chi_square(&Stratified::new(16).unwrap());
     assert!(uniform >= alpha, "uniform: p = {uniform}");
     assert!(stratified >= alpha, "stratified: p = {stratified}");
+}
+
+/// Each pixel's first `2^m` Sobol′ offsets put exactly one in every elementary interval of area
+/// `2^−m` (`2^a × 2^(m−a)` cells for every `a`), after the pixel's own scrambles; and two pixels
+/// get different sets.
+#[test]
+fn sobol_is_a_0_m_2_net_in_every_pixel() {
+    let pattern = Sobol::new(256, 7);
+    let mut rng = stream_rng(7, &[]);
+    let mut sets = Vec::new();
+    for pixel in [UVec2::ZERO, UVec2::new(1, 0), UVec2::new(40, 17)] {
+        let points: Vec<Vec2> = (0..256)
+            .map(|i| pattern.offset(pixel, i, &mut rng))
+            .collect();
+        for m in [2u32, 4, 6, 8] {
+            let first = &points[..1 << m];
+            for a in 0..=m {
+                let (columns, rows) = (1u32 << a, 1u32 << (m - a));
+                let mut hits = vec![0u32; 1 << m];
+                for p in first {
+                    // Exact: every offset is a multiple of 2^−24.
+                    let cell = (p.x * columns as f32) as u32 + columns * (p.y * rows as f32) as u32;
+                    hits[cell as usize] += 1;
+                }
+                assert!(
+                    hits.iter().all(|&h| h == 1),
+                    "{pixel}: 2^{m} points in {columns} × {rows} cells: {hits:?}"
+                );
+            }
+        }
+        sets.push(points);
+    }
+    assert_ne!(sets[0], sets[1], "two pixels share one scramble");
+    assert_ne!(sets[1], sets[2], "two pixels share one scramble");
 }

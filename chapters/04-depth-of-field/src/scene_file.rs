@@ -127,7 +127,7 @@ impl<M, L> Scene04<M, L> {
 pub fn default_dimensions(pattern: PatternName) -> Dimensions {
     match pattern {
         PatternName::Stratified => Dimensions::Stratified,
-        PatternName::Halton => Dimensions::Sobol,
+        PatternName::Halton | PatternName::Sobol => Dimensions::Sobol,
         PatternName::Center | PatternName::Uniform => Dimensions::Independent,
     }
 }

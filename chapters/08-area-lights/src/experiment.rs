@@ -37,9 +37,9 @@ pub struct Strategy {
 }
 
 impl Strategy {
-    /// The eight compared: stratified pixels under each way of drawing the light, one or four
-    /// light samples per pixel sample; then everything independent, and Halton pixels with
-    /// Sobol′ light points.
+    /// The nine compared: stratified pixels under each way of drawing the light, one or four
+    /// light samples per pixel sample; then everything independent, and Halton or Sobol′ pixels
+    /// with Sobol′ light points.
     #[must_use]
     pub fn all() -> Vec<Self> {
         let mut all = Vec::new();
@@ -59,6 +59,7 @@ impl Strategy {
         for (pattern, dimensions) in [
             (PatternName::Uniform, Dimensions::Independent),
             (PatternName::Halton, Dimensions::Sobol),
+            (PatternName::Sobol, Dimensions::Sobol),
         ] {
             all.push(Self {
                 pattern,
@@ -127,7 +128,8 @@ pub fn description(reference: &ReferenceInfo) -> String {
         "The Cornell box at its 256×256 pixels, direct lighting, at equal shadow rays per pixel \
          (n): one light sample per pixel sample at n samples per pixel, or four at n/4, the \
          light's points independent, stratified or Sobol′, the pixels' positions stratified; \
-         then everything independent, and Halton pixels with Sobol′ light points. RMSE against the shipped reference of 2 × {} samples per pixel of Sobol′, whose own \
+         then everything independent, and Halton or Sobol′ pixels with Sobol′ light points. \
+         RMSE against the shipped reference of 2 × {} samples per pixel of Sobol′, whose own \
          RMSE is about {:.1e}.",
         reference.half_spp, reference.own_rmse
     )

@@ -1,5 +1,5 @@
 //! Where in its pixel each sample goes: the lecture's offset `(x + 0.5, y + 0.5) → (x + ξ1, y + ξ2)`
-//! and three ways of choosing `(ξ1, ξ2)`.
+//! and four ways of choosing `(ξ1, ξ2)`.
 //!
 //! - [`Center`]: every sample at the pixel centre, the aliased image of one ray per pixel.
 //! - [`Uniform`]: independent uniform offsets (Cook 1986, stochastic sampling).
@@ -7,17 +7,21 @@
 //!   Shirley 1991 and Kollig & Keller 2002 on its convergence).
 //! - [`Halton`]: the Halton points in bases 2 and 3, randomised per pixel by a Cranley–Patterson
 //!   rotation (pbrt-v4, `HaltonSampler` with `RandomizeStrategy::PermuteDigits` is the cousin).
+//! - [`Sobol`]: the first two dimensions of Sobol′, a (0, 2)-sequence stratified in strata of
+//!   every aspect ratio, Owen-scrambled per pixel.
 //!
 //! Each pattern's offset is a pure function of canonical uniforms (`sample_*` below); the
 //! [`PixelPattern`] impls only decide where the uniforms come from.
 
 mod center;
 mod halton;
+mod sobol;
 mod stratified;
 mod uniform;
 
 pub use center::Center;
 pub use halton::{Halton, radical_inverse, sample_halton_rotated};
+pub use sobol::{Sobol, sample_sobol_scrambled};
 pub use stratified::{Stratified, sample_stratified};
 pub use uniform::{Uniform, sample_uniform};
 
@@ -58,11 +62,19 @@ pub enum PatternName {
     Stratified,
     /// Halton points in bases 2 and 3 with a random per-pixel rotation.
     Halton,
+    /// The (0, 2)-sequence of Sobol′'s first two dimensions, Owen-scrambled per pixel.
+    Sobol,
 }
 
 impl PatternName {
     /// Every pattern, from the crudest to the most even.
-    pub const ALL: [Self; 4] = [Self::Center, Self::Uniform, Self::Stratified, Self::Halton];
+    pub const ALL: [Self; 5] = [
+        Self::Center,
+        Self::Uniform,
+        Self::Stratified,
+        Self::Halton,
+        Self::Sobol,
+    ];
 
     /// The name as the command line spells it.
     #[must_use]
@@ -72,10 +84,11 @@ impl PatternName {
             Self::Uniform => "uniform",
             Self::Stratified => "stratified",
             Self::Halton => "halton",
+            Self::Sobol => "sobol",
         }
     }
 
-    /// The pattern with `spp` samples per pixel; `seed` keys the Halton rotations.
+    /// The pattern with `spp` samples per pixel; `seed` keys the Halton rotations and the Sobol′ scrambles.
     ///
     /// # Errors
     /// [`PatternError::NoSamples`] for `spp = 0`; [`PatternError::NotSquare`] for a stratified
@@ -89,6 +102,7 @@ impl PatternName {
             Self::Uniform => AnyPattern::Uniform(Uniform::new(spp)),
             Self::Stratified => AnyPattern::Stratified(Stratified::new(spp)?),
             Self::Halton => AnyPattern::Halton(Halton::new(spp, seed)),
+            Self::Sobol => AnyPattern::Sobol(Sobol::new(spp, seed)),
         })
     }
 }
@@ -110,6 +124,8 @@ pub enum AnyPattern {
     Stratified(Stratified),
     /// See [`Halton`].
     Halton(Halton),
+    /// See [`Sobol`].
+    Sobol(Sobol),
 }
 
 impl PixelPattern for AnyPattern {
@@ -119,6 +135,7 @@ impl PixelPattern for AnyPattern {
             Self::Uniform(p) => p.samples_per_pixel(),
             Self::Stratified(p) => p.samples_per_pixel(),
             Self::Halton(p) => p.samples_per_pixel(),
+            Self::Sobol(p) => p.samples_per_pixel(),
         }
     }
 
@@ -128,6 +145,7 @@ impl PixelPattern for AnyPattern {
             Self::Uniform(p) => p.offset(pixel, index, rng),
             Self::Stratified(p) => p.offset(pixel, index, rng),
             Self::Halton(p) => p.offset(pixel, index, rng),
+            Self::Sobol(p) => p.offset(pixel, index, rng),
         }
     }
 }
