@@ -45,8 +45,15 @@ pub fn permutation_element(i: u32, n: u32, key: u32) -> u32 {
             break;
         }
     }
-    // In 64 bits: a sum that wrapped at 2^32 would break the bijection (2^32 is no multiple of n).
-    ((u64::from(i) + u64::from(p)) % u64::from(n)) as u32
+    // (i + p) mod n in 64 bits, as a sum that wrapped at 2^32 would break the bijection (2^32 is
+    // no multiple of n); p is reduced first, in a 32-bit division, so that both terms are below n
+    // and one subtraction reduces their sum.
+    let sum = u64::from(i) + u64::from(p % n);
+    (if sum >= u64::from(n) {
+        sum - u64::from(n)
+    } else {
+        sum
+    }) as u32
 }
 
 #[cfg(test)]
@@ -62,6 +69,17 @@ mod tests {
                     let j = permutation_element(i, n, key);
                     assert!(j < n && !seen[j as usize], "n {n}, key {key:#x}: {i} → {j}");
                     seen[j as usize] = true;
+                }
+            }
+        }
+        // Past 2^31 the reduced sum exceeds 32 bits: it must still land below n.
+        for n in [(1u32 << 31) + 3, u32::MAX] {
+            for key in [0, 0xdead_beef, u32::MAX] {
+                for i in [0, 1, n / 2, n - 1] {
+                    assert!(
+                        permutation_element(i, n, key) < n,
+                        "n {n}, key {key:#x}, {i}"
+                    );
                 }
             }
         }

@@ -17,17 +17,28 @@ pub fn sobol_0(i: u32) -> u32 {
     i.reverse_bits()
 }
 
-/// Dimension 1 of the Sobol′ sequence as 32 bits.
+/// The direction numbers of dimension 1, one per bit of the index: `v_0 = 2^31`,
+/// `v_k = v_{k−1} ⊕ (v_{k−1} >> 1)`.
+const DIRECTIONS_1: [u32; 32] = {
+    let mut v = [0u32; 32];
+    v[0] = 1 << 31;
+    let mut k = 1;
+    while k < 32 {
+        v[k] = v[k - 1] ^ (v[k - 1] >> 1);
+        k += 1;
+    }
+    v
+};
+
+/// Dimension 1 of the Sobol′ sequence as 32 bits: the XOR of the direction numbers of the set
+/// bits of `i`, visited set bit by set bit (no branch on each bit of the index).
 #[must_use]
 #[inline]
 pub fn sobol_1(i: u32) -> u32 {
-    let (mut bits, mut direction, mut result) = (i, 1u32 << 31, 0);
+    let (mut bits, mut result) = (i, 0);
     while bits != 0 {
-        if bits & 1 != 0 {
-            result ^= direction;
-        }
-        bits >>= 1;
-        direction ^= direction >> 1;
+        result ^= DIRECTIONS_1[bits.trailing_zeros() as usize];
+        bits &= bits - 1;
     }
     result
 }
@@ -87,6 +98,25 @@ mod tests {
                     .collect();
                 assert!(is_0_m_2_net(&scrambled, m), "seed {seed:#x}, 2^{m}");
             }
+        }
+    }
+
+    /// The table against the recurrence bit by bit, for indices with low, high and all bits set.
+    #[test]
+    fn the_direction_table_is_the_recurrence() {
+        let by_recurrence = |i: u32| {
+            let (mut bits, mut direction, mut result) = (i, 1u32 << 31, 0);
+            while bits != 0 {
+                if bits & 1 != 0 {
+                    result ^= direction;
+                }
+                bits >>= 1;
+                direction ^= direction >> 1;
+            }
+            result
+        };
+        for i in (0..4096).chain([1 << 31, u32::MAX, 0xdead_beef, 0x8000_0001]) {
+            assert_eq!(sobol_1(i), by_recurrence(i), "index {i:#x}");
         }
     }
 
