@@ -241,10 +241,41 @@ fn check_reports_the_uncovered_region_and_fails() {
     let uncovered = "ch01-demo  region 2/2 chapters/01-demo/src/lib.rs:23 twice  tests fail  \
                      VIOLATED: the tests pass with this region stubbed: no test covers it";
     assert!(stdout.contains(uncovered), "{stdout}");
-    assert!(stderr.contains("1 of 4 requirements violated"), "{stderr}");
+    assert!(stderr.contains("1 of 6 requirements violated"), "{stderr}");
     assert!(
         stderr.contains("region 2/2 chapters/01-demo/src/lib.rs:23 twice"),
         "{stderr}"
+    );
+}
+
+#[test]
+fn a_stub_that_does_not_compile_is_reported_and_the_solutions_are_still_run() {
+    let dir = fixture(true);
+    let lib = dir.path().join("ws/chapters/01-demo/src/lib.rs");
+    // With `twice` stubbed its parameter goes unused, which this chapter denies.
+    let text_of_lib = fs::read_to_string(&lib).unwrap();
+    fs::write(&lib, format!("#![deny(unused_variables)]\n{text_of_lib}")).unwrap();
+    let target = dir.path().join("target");
+    let run = drt(
+        &dir.path().join("ws"),
+        &[
+            "--chapter",
+            "01",
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+        ],
+    );
+    let stdout = text(&run.stdout);
+    assert!(!run.status.success(), "{stdout}");
+    let broken = "stubbed copy (1 chapter)  compiles  VIOLATED: the stubbed code does not compile";
+    assert!(stdout.contains(broken), "{stdout}");
+    assert!(stdout.contains("unused variable: `x`"), "{stdout}");
+    let built = "switchable copy (1 chapter)  builds  ok";
+    assert!(stdout.contains(built), "{stdout}");
+    assert!(
+        stdout.contains("ch01-demo  solution  tests pass  ok"),
+        "{stdout}"
     );
 }
 
@@ -314,7 +345,7 @@ fn a_region_switch_stubs_its_own_chapter_only_and_the_copy_keeps_the_solutions()
     let unstubbed = "ch02-next  all 1 regions  tests fail  \
                      VIOLATED: the tests pass with every region stubbed";
     assert!(stdout.contains(unstubbed), "{stdout}");
-    assert!(stdout.contains("6 steps: 2 violated"), "{stdout}");
+    assert!(stdout.contains("8 steps: 2 violated"), "{stdout}");
     for (chapter, text) in [("01-demo", COVERED), ("02-next", NEXT)] {
         let kept = fs::read_to_string(copy.join("chapters").join(chapter).join("src/lib.rs"));
         assert_eq!(kept.unwrap(), text, "chapter {chapter} of the copy");

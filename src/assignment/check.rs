@@ -1,15 +1,17 @@
 //! `drt assignment --check`: the proof that the tests test.
 //!
-//! For each chosen chapter, in one copy of the workspace rewritten in place between steps:
-//! (a) with every region stubbed, as the student's copy has them, the tests compile and fail;
-//! (b) with every solution in place, the tests pass; (c) with each region alone stubbed, the
-//! tests fail, so every region is covered by at least one test. Steps (b) and (c) share one
-//! build, in which each region's stub is switched on at run time by its chapter and number (the
-//! switch behaves as the stub: see [`super::markers::switchable`]). The chapter is left so: with
-//! the switch naming another chapter it runs every solution, so the chapters checked after it
-//! build on it as it is, and only the copy's last step restores the solutions.
+//! In one copy of the workspace, rewritten in place between steps, for the chosen chapters:
+//! (a) with every region stubbed, as the student's copy has them, every target compiles;
+//! (b) with every region of a chapter stubbed, its tests fail; (c) with every solution in place,
+//! its tests pass; (d) with each region alone stubbed, its tests fail, so every region is covered
+//! by at least one test. Steps (b) to (d) share one build of every chosen chapter, in which each
+//! region's stub is switched on at run time by its chapter and number, or by its chapter alone
+//! (the switch behaves as the stub: see [`super::markers::switchable`]); with the switch naming
+//! another chapter a chapter runs every solution, so each chapter's tests run on the solutions of
+//! the chapters it builds on. Step (a) needs no code generation, so `cargo check` does it.
 //! Cargo builds into one target folder that every step and every run reuses, so a build
-//! recompiles the chapter's crates and nothing else.
+//! recompiles the chapters' crates and nothing else, and building them together keeps both cores
+//! busy.
 //! The copy's crates build under the workspace's names, and the sources it rewrites are newer, so
 //! a build of the copy left in that folder would look up to date to the workspace itself (stubbed, and with
 //! the copy's paths compiled in). When the check ends, every library crate of the copy, `common`
@@ -24,7 +26,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
-use super::markers::{Hints, STUB_SWITCH, switch_value};
+use super::markers::{Hints, STUB_SWITCH, switch_all, switch_value};
 use super::readme::plural;
 use super::workspace::{Chapter, library_packages};
 
@@ -64,9 +66,7 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
         target_dir: places.target_dir.clone(),
     };
     let mut log = Log::default();
-    let checked = chapters
-        .iter()
-        .try_for_each(|chapter| check_chapter(&cargo, &copy, chapter, &mut log));
+    let checked = check_chapters(&cargo, &copy, chapters, &mut log);
     // The copy keeps the solutions (for `--out`), and the target folder none of its crates.
     let restored = chapters
         .iter()
@@ -97,48 +97,65 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
     )
 }
 
-/// The steps of one chapter, which it leaves switchable.
-fn check_chapter(
+/// Every step: the stubbed copy's compilation, the switchable build, then each chapter's runs.
+/// It leaves the chapters switchable.
+fn check_chapters(
     cargo: &Cargo,
     copy: &Path,
-    chapter: &Chapter,
+    chapters: &[Chapter],
     log: &mut Log,
 ) -> anyhow::Result<()> {
-    let package = &chapter.package;
+    let packages: Vec<&str> = chapters.iter().map(|c| c.package.as_str()).collect();
+    let scope = format!("{} {}", chapters.len(), plural(chapters.len(), "chapter"));
+
+    // The student's copy itself: with every region stubbed, every target must compile.
+    for chapter in chapters {
+        write_chapter(copy, chapter, Stubs::All(Hints::Short))?;
+    }
+    let compiled = cargo.run(&packages, Mode::Check)?;
+    let why = "the stubbed code does not compile";
+    let verdict = (!compiled.success).then_some((why, &compiled));
+    let step = format!("stubbed copy ({scope})");
+    log.record(&step, "compiles", compiled.seconds, verdict);
+
+    // One build serves every run: each region's stub is switched on at run time by its chapter
+    // and number, or by its chapter.
+    for chapter in chapters {
+        write_chapter(copy, chapter, Stubs::Switchable)?;
+    }
+    let built = cargo.run(&packages, Mode::Build)?;
+    let why = "the solutions do not compile, so no test ran";
+    let verdict = (!built.success).then_some((why, &built));
+    let step = format!("switchable copy ({scope})");
+    log.record(&step, "builds", built.seconds, verdict);
+    if built.success {
+        for chapter in chapters {
+            check_chapter(cargo, chapter, log)?;
+        }
+    }
+    Ok(())
+}
+
+/// The runs of one chapter's tests on the switchable build.
+fn check_chapter(cargo: &Cargo, chapter: &Chapter, log: &mut Log) -> anyhow::Result<()> {
+    let package = chapter.package.as_str();
     let count = chapter.region_count();
 
-    // The student's copy itself: every region stubbed must compile, and its tests fail.
-    write_chapter(copy, chapter, Stubs::All(Hints::Short))?;
+    // The chapter as the student's copy has it, on the solutions of the chapters it builds on.
     let step = format!("{package}  all {count} regions");
-    match cargo.build_then_run(package)? {
-        Built::Ran { tests, seconds } => {
-            let why = "the tests pass with every region stubbed";
-            let verdict = tests.success.then_some((why, &tests));
-            log.record(&step, "tests fail", seconds, verdict);
-        }
-        Built::Failed(build) => {
-            let why = ("the stubbed code does not compile", &build);
-            log.record(&step, "tests fail", build.seconds, Some(why));
-        }
-    }
+    let tests = cargo.run(&[package], Mode::Run(Some(&switch_all(package))))?;
+    let why = "the tests pass with every region stubbed";
+    let verdict = tests.success.then_some((why, &tests));
+    log.record(&step, "tests fail", tests.seconds, verdict);
 
-    // One build serves the solution and every region alone: each region's stub is switched
-    // on at run time by its chapter and number.
-    write_chapter(copy, chapter, Stubs::Switchable)?;
     let step = format!("{package}  solution");
-    let (tests, seconds) = match cargo.build_then_run(package)? {
-        Built::Ran { tests, seconds } => (tests, seconds),
-        Built::Failed(build) => {
-            let seconds = build.seconds;
-            (build, seconds)
-        }
-    };
+    let tests = cargo.run(&[package], Mode::Run(None))?;
     if !tests.success {
         let why = "the tests fail with every solution in place, so no region alone was tried";
-        log.record(&step, "tests pass", seconds, Some((why, &tests)));
+        log.record(&step, "tests pass", tests.seconds, Some((why, &tests)));
         return Ok(());
     }
-    log.record(&step, "tests pass", seconds, None);
+    log.record(&step, "tests pass", tests.seconds, None);
 
     let mut number = 0;
     for file in &chapter.files {
@@ -151,12 +168,7 @@ fn check_chapter(
                 region.function
             );
             let switch = switch_value(package, number);
-            let tests = cargo.test(
-                package,
-                Mode::Run {
-                    stubbed: Some(&switch),
-                },
-            )?;
+            let tests = cargo.run(&[package], Mode::Run(Some(&switch)))?;
             let why = "the tests pass with this region stubbed: no test covers it";
             let verdict = tests.success.then_some((why, &tests));
             log.record(&step, "tests fail", tests.seconds, verdict);
@@ -236,37 +248,25 @@ impl Cargo {
         Ok(())
     }
 
-    /// Builds the package's tests, then runs them with no region stubbed if they built.
-    fn build_then_run(&self, package: &str) -> anyhow::Result<Built> {
-        let build = self.test(package, Mode::Build)?;
-        if !build.success {
-            return Ok(Built::Failed(build));
-        }
-        let tests = self.test(package, Mode::Run { stubbed: None })?;
-        let seconds = build.seconds + tests.seconds;
-        Ok(Built::Ran { tests, seconds })
-    }
-
-    /// `cargo test -p <package> --quiet`, building only or running as `mode` says; output
-    /// captured.
-    fn test(&self, package: &str, mode: Mode<'_>) -> anyhow::Result<Run> {
+    /// `cargo check` or `cargo test` of the packages, as `mode` says; output captured.
+    fn run(&self, packages: &[&str], mode: Mode<'_>) -> anyhow::Result<Run> {
         let started = Instant::now();
         let mut command = Command::new(&self.program);
+        match mode {
+            Mode::Check => command.args(["check", "--all-targets"]),
+            Mode::Build => command.args(["test", "--no-run"]),
+            Mode::Run(_) => command.arg("test"),
+        };
+        command.arg("--quiet");
+        for package in packages {
+            command.args(["-p", package]);
+        }
         command
-            .args(["test", "--quiet", "-p", package])
             .current_dir(&self.copy)
             .env("CARGO_TARGET_DIR", &self.target_dir)
             .env_remove(STUB_SWITCH);
-        match mode {
-            Mode::Build => {
-                command.arg("--no-run");
-            }
-            Mode::Run {
-                stubbed: Some(switch),
-            } => {
-                command.env(STUB_SWITCH, switch);
-            }
-            Mode::Run { stubbed: None } => {}
+        if let Mode::Run(Some(switch)) = mode {
+            command.env(STUB_SWITCH, switch);
         }
         let output = command
             .output()
@@ -281,20 +281,14 @@ impl Cargo {
     }
 }
 
-/// A build of the tests and, if it succeeded, their run.
-enum Built {
-    /// The tests did not compile: the build's run.
-    Failed(Run),
-    /// The tests compiled and ran: their run, and the seconds of the build and the run.
-    Ran { tests: Run, seconds: f64 },
-}
-
-/// What one `cargo test` of the check does.
+/// What one cargo run of the check does.
 #[derive(Debug, Clone, Copy)]
 enum Mode<'a> {
+    /// Compile every target without generating code (`cargo check --all-targets`).
+    Check,
     /// Build the tests, run none.
     Build,
-    /// Run the built tests, with the region that this value of the switch names stubbed, or
+    /// Run the built tests, with the regions that this value of the switch names stubbed, or
     /// none.
-    Run { stubbed: Option<&'a str> },
+    Run(Option<&'a str>),
 }

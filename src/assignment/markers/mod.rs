@@ -16,7 +16,7 @@ mod stub;
 use std::path::Path;
 
 pub use self::error::{MarkerError, Problem};
-pub use self::stub::{Hints, STUB_SWITCH, stub, stub_lines, switch_value, switchable};
+pub use self::stub::{Hints, STUB_SWITCH, stub, stub_lines, switch_all, switch_value, switchable};
 
 /// The opening marker, followed by the first hint line.
 const OPEN: &str = "// SOLUTION:";

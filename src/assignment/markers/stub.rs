@@ -50,8 +50,9 @@ pub fn stub(text: &str, regions: &[Region], hints: Hints) -> String {
     out
 }
 
-/// The environment variable that chooses, at run time, which region of a [`switchable`] text
-/// behaves as its stub: [`switch_value`] of the region's chapter and number.
+/// The environment variable that chooses, at run time, which regions of a [`switchable`] text
+/// behave as their stubs: [`switch_value`] of one region's chapter and number, or
+/// [`switch_all`] of a chapter.
 pub const STUB_SWITCH: &str = "DRT_ASSIGNMENT_STUB";
 
 /// The value of [`STUB_SWITCH`] that stubs region `number` (1-based) of the chapter `package`.
@@ -61,10 +62,18 @@ pub fn switch_value(package: &str, number: usize) -> String {
     format!("{package}:{number}")
 }
 
+/// The value of [`STUB_SWITCH`] that stubs every region of the chapter `package`, and none of
+/// another chapter's: the chapter as the student's copy has it, on the solutions of the others.
+#[must_use]
+pub fn switch_all(package: &str) -> String {
+    format!("{package}:all")
+}
+
 /// `text` with each of `regions` (as parsed from that very text) kept, and preceded by a switch
 /// that ends the function with the region's stub when [`STUB_SWITCH`] holds
-/// [`switch_value`] of `package` and the region's number: `first + i` for the `i`-th region.
-/// With the variable unset, or naming another region, every solution runs.
+/// [`switch_value`] of `package` and the region's number (`first + i` for the `i`-th region)
+/// or [`switch_all`] of `package`. With the variable unset, or naming another chapter or
+/// region, every solution runs.
 ///
 /// One build then runs the chapter's tests with each region stubbed in turn. A stub replaces the
 /// tail of a function body and leaves its signature, so it behaves the same as the switch.
@@ -85,10 +94,12 @@ pub fn switchable(text: &str, regions: &[Region], package: &str, first: usize) -
             out.push_str(&format!(
                 "{indent}if {{ static STUBBED: ::std::sync::OnceLock<bool> = \
                  ::std::sync::OnceLock::new(); *STUBBED.get_or_init(|| \
-                 ::std::env::var_os(\"{STUB_SWITCH}\").is_some_and(|v| v == \"{id}\")) }} \
+                 ::std::env::var_os(\"{STUB_SWITCH}\")\
+                 .is_some_and(|v| v == \"{id}\" || v == \"{all}\")) }} \
                  {{ todo!(\"{message}\") }}{eol}",
                 indent = region.indent,
                 id = switch_value(package, first + k),
+                all = switch_all(package),
             ));
         }
     }
@@ -246,12 +257,12 @@ fn g() -> u8 {
         let switches: Vec<&str> = text.lines().filter(|l| l.contains("STUBBED")).collect();
         assert_eq!(switches.len(), 2);
         assert!(
-            switches[0].contains("v == \"ch09-demo:4\""),
+            switches[0].contains("v == \"ch09-demo:4\" || v == \"ch09-demo:all\""),
             "{}",
             switches[0]
         );
         assert!(
-            switches[1].contains("v == \"ch09-demo:5\""),
+            switches[1].contains("v == \"ch09-demo:5\" || v == \"ch09-demo:all\""),
             "{}",
             switches[1]
         );
