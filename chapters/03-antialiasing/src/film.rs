@@ -17,7 +17,7 @@ use drt_common::output::LinearImage;
 use drt_common::render::{Film, PixelRect};
 
 use crate::filter::Separable;
-use glam::{UVec2, Vec2, Vec3, Vec4};
+use glam::{IVec2, UVec2, Vec2, Vec3, Vec4};
 
 /// The widest filter the film takes, in pixels of radius.
 pub const MAX_RADIUS: f32 = 16.0;
@@ -75,6 +75,36 @@ pub fn resolve(sums: &PixelSums) -> Vec3 {
     // END SOLUTION
 }
 // ANCHOR_END: resolve
+
+/// `⌈x⌉ as i32` per lane, from the truncation: x86-64's baseline has no rounding instruction,
+/// so `f32::ceil` would call libm twice a sample. Equal to `x.ceil().as_ivec2()` for every `x`,
+/// infinities and NaN included (tested).
+#[inline]
+fn ceil_to_int(x: Vec2) -> IVec2 {
+    let lane = |x: f32| {
+        let t = x as i32;
+        if (t as f32) < x {
+            t.saturating_add(1)
+        } else {
+            t
+        }
+    };
+    IVec2::new(lane(x.x), lane(x.y))
+}
+
+/// `⌊x⌋ as i32` per lane, as [`ceil_to_int`]; equal to `x.floor().as_ivec2()` for every `x`.
+#[inline]
+fn floor_to_int(x: Vec2) -> IVec2 {
+    let lane = |x: f32| {
+        let t = x as i32;
+        if (t as f32) > x {
+            t.saturating_sub(1)
+        } else {
+            t
+        }
+    };
+    IVec2::new(lane(x.x), lane(x.y))
+}
 
 /// What a tile, and then the film, holds of one pixel: `(Σ f·L, Σ f)` and `(Σ |f|·L, Σ |f|)`,
 /// each as one 4-vector, so that a sample is added to a pixel with one vector operation. Lane by
@@ -196,14 +226,8 @@ impl<F: Separable> Film for FilteredFilm<F> {
         // Pixel centres (i + 1/2, j + 1/2) within the radius r of p: i from ⌈p − 1/2 − r⌉ to
         // ⌊p − 1/2 + r⌋, clipped to the tile's accumulator.
         let r = self.filter.radius();
-        let lo = (film - 0.5 - r)
-            .ceil()
-            .as_ivec2()
-            .max(tile.rect.min.as_ivec2());
-        let hi = (film - 0.5 + r)
-            .floor()
-            .as_ivec2()
-            .min(tile.rect.max.as_ivec2() - 1);
+        let lo = ceil_to_int(film - 0.5 - r).max(tile.rect.min.as_ivec2());
+        let hi = floor_to_int(film - 0.5 + r).min(tile.rect.max.as_ivec2() - 1);
         if hi.cmplt(lo).any() {
             return;
         }
@@ -255,5 +279,49 @@ impl<F: Separable> Film for FilteredFilm<F> {
             }
         }
         image
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{ceil_to_int, floor_to_int};
+    use glam::Vec2;
+
+    #[test]
+    fn integer_rounding_equals_the_float_rounding_then_the_cast() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            f32::EPSILON,
+            -f32::EPSILON,
+            1.0 - f32::EPSILON,
+            16_777_216.0,
+            16_777_217.5,
+            2_147_483_520.0,
+            2_147_483_648.0,
+            -2_147_483_648.0,
+            -2_147_483_904.0,
+            3e9,
+            -3e9,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        // Every 1/64 across the film coordinates a filter reaches, and their neighbours.
+        for k in -40_000..40_000 {
+            let x = k as f32 / 64.0;
+            values.extend([x, x.next_up(), x.next_down()]);
+        }
+        for x in values {
+            let v = Vec2::new(x, -x);
+            assert_eq!(ceil_to_int(v), v.ceil().as_ivec2(), "⌈{x}⌉");
+            assert_eq!(floor_to_int(v), v.floor().as_ivec2(), "⌊{x}⌋");
+        }
     }
 }
