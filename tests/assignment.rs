@@ -88,6 +88,21 @@ fn drt(current_dir: &Path, args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `drt assignment --chapter <chapter> --check` on the fixture, with a target folder beside it.
+fn check(dir: &TempDir, chapter: &str) -> Output {
+    let target = dir.path().join("target");
+    drt(
+        &dir.path().join("ws"),
+        &[
+            "--chapter",
+            chapter,
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+        ],
+    )
+}
+
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
@@ -193,17 +208,7 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
 #[test]
 fn check_passes_when_every_region_is_covered() {
     let dir = fixture(false);
-    let target = dir.path().join("target");
-    let run = drt(
-        &dir.path().join("ws"),
-        &[
-            "--chapter",
-            "all",
-            "--check",
-            "--target-dir",
-            target.to_str().unwrap(),
-        ],
-    );
+    let run = check(&dir, "all");
     let stdout = text(&run.stdout);
     assert!(run.status.success(), "{stdout}\n{}", text(&run.stderr));
     assert!(
@@ -222,17 +227,7 @@ fn check_passes_when_every_region_is_covered() {
 #[test]
 fn check_reports_the_uncovered_region_and_fails() {
     let dir = fixture(true);
-    let target = dir.path().join("target");
-    let run = drt(
-        &dir.path().join("ws"),
-        &[
-            "--chapter",
-            "01",
-            "--check",
-            "--target-dir",
-            target.to_str().unwrap(),
-        ],
-    );
+    let run = check(&dir, "01");
     let stdout = text(&run.stdout);
     let stderr = text(&run.stderr);
     assert!(!run.status.success(), "{stdout}");
@@ -255,17 +250,7 @@ fn a_stub_that_does_not_compile_is_reported_and_the_solutions_are_still_run() {
     // With `twice` stubbed its parameter goes unused, which this chapter denies.
     let text_of_lib = fs::read_to_string(&lib).unwrap();
     fs::write(&lib, format!("#![deny(unused_variables)]\n{text_of_lib}")).unwrap();
-    let target = dir.path().join("target");
-    let run = drt(
-        &dir.path().join("ws"),
-        &[
-            "--chapter",
-            "01",
-            "--check",
-            "--target-dir",
-            target.to_str().unwrap(),
-        ],
-    );
+    let run = check(&dir, "01");
     let stdout = text(&run.stdout);
     assert!(!run.status.success(), "{stdout}");
     let broken = "stubbed copy (1 chapter)  compiles  VIOLATED: the stubbed code does not compile";

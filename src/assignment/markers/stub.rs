@@ -75,8 +75,9 @@ pub fn switch_all(package: &str) -> String {
 /// or [`switch_all`] of `package`. With the variable unset, or naming another chapter or
 /// region, every solution runs.
 ///
-/// One build then runs the chapter's tests with each region stubbed in turn. A stub replaces the
-/// tail of a function body and leaves its signature, so it behaves the same as the switch.
+/// One build then runs the chapter's tests with all its regions, and then each alone, stubbed.
+/// A stub replaces the tail of a function body and leaves its signature, so it behaves the same
+/// as the switch.
 #[must_use]
 pub fn switchable(text: &str, regions: &[Region], package: &str, first: usize) -> String {
     let mut out = String::with_capacity(text.len() + regions.len() * 256);
