@@ -1,0 +1,7 @@
+//! Chapter 01's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod cli;
+mod evenness;
+mod reference_crates;
+mod snapshots;

@@ -1,0 +1,9 @@
+//! Chapter 02's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod boundaries;
+mod chi_square;
+mod cli;
+mod densities;
+mod experiment;
+mod snapshots;

@@ -1,0 +1,15 @@
+//! Chapter 03's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod cli;
+mod coverage;
+mod experiment;
+mod film;
+mod filtered_reference;
+mod filters;
+mod patterns;
+mod pinhole;
+mod scene_files;
+mod snapshots;
+mod supported_range;
+mod throughput;

@@ -1,0 +1,7 @@
+//! Chapter 04's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod circle_of_confusion;
+mod scene_files;
+mod snapshots;
+mod thin_lens;

@@ -1,0 +1,8 @@
+//! Chapter 05's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod motion_geometry;
+mod moving_edge;
+mod scene_files;
+mod secondary_rays;
+mod snapshots;

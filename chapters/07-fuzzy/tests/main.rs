@@ -1,0 +1,8 @@
+//! Chapter 07's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod fuzzy_surfaces;
+mod microfacet;
+mod perturbation;
+mod scene_files;
+mod snapshots;

@@ -1,0 +1,9 @@
+//! The common crate's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod bvh;
+mod render;
+mod robustness;
+mod sampler;
+mod watertight;
+mod whitted;

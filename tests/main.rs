@@ -1,0 +1,9 @@
+//! The `drt` command's integration tests: every file here is a module of this one test binary, which is linked once
+//! instead of once per file.
+
+mod assignment;
+mod book;
+mod cli;
+mod jobs;
+mod render;
+mod scene_mutations;
