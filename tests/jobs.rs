@@ -1,10 +1,11 @@
 //! The whole-workspace jobs: `drt gallery` writes the chosen chapters' figures, `drt report` their
 //! CSV, plot and table, named as the rest of the workspace names them.
 //!
-//! The jobs run here on the first three chapters, whose figures and experiments take seconds: the
-//! jobs walk every chapter through the same code, `src/chapters.rs` tests that its list holds every
-//! chapter, and `.ci/run` runs both jobs on every chapter for the book, which refuses a page whose
-//! generated files are missing.
+//! The jobs run here on the first two chapters, whose figures and experiments take two seconds in
+//! a test build (chapter 03's experiment alone takes half a minute): the jobs walk every chapter
+//! through the same code, `src/chapters.rs` tests that its list holds every chapter and how a
+//! chapter is named, and `.ci/run` runs both jobs on every chapter for the book, which refuses a
+//! page whose generated files are missing.
 
 use std::path::Path;
 use std::process::Command;
@@ -22,15 +23,8 @@ fn drt(args: &[String]) {
 }
 
 /// The chapters run, chosen below by number and by crate name alike.
-const CHAPTERS: [&str; 3] = ["ch01-random", "ch02-sampling", "ch03-antialiasing"];
-const CHOSEN: [&str; 6] = [
-    "--chapter",
-    "01",
-    "--chapter",
-    "2",
-    "--chapter",
-    "ch03-antialiasing",
-];
+const CHAPTERS: [&str; 2] = ["ch01-random", "ch02-sampling"];
+const CHOSEN: [&str; 4] = ["--chapter", "01", "--chapter", "ch02-sampling"];
 
 fn job(name: &str, out: &Path) -> Vec<String> {
     let mut args = vec![name.to_owned(), "--quiet".into(), "--out".into()];
@@ -126,19 +120,12 @@ fn report_writes_csv_plot_and_table_per_chapter() {
             "{name} missing: {sampling:?}"
         );
     }
-    let antialiasing = csv_strategies(&out.join("ch03-antialiasing.csv"));
-    for name in ["center", "uniform", "stratified", "halton"] {
-        assert!(
-            antialiasing.iter().any(|s| s == name),
-            "{name} missing: {antialiasing:?}"
-        );
-    }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     for chapter in CHAPTERS {
         assert!(report.contains(chapter), "report.md lacks {chapter}");
     }
     assert!(
-        !report.contains("ch04-depth-of-field"),
+        !report.contains("ch03-antialiasing"),
         "report.md holds a chapter not chosen"
     );
 }
