@@ -1,5 +1,5 @@
-//! The `drt` command's integration tests: every file here is a module of this one test binary, which is linked once
-//! instead of once per file.
+//! The `drt` command's integration tests. Every file here is a module of this one test binary,
+//! which is linked once instead of once per file.
 
 mod assignment;
 mod book;

@@ -1,5 +1,5 @@
-//! The common crate's integration tests: every file here is a module of this one test binary, which is linked once
-//! instead of once per file.
+//! The common crate's integration tests. Every file here is a module of this one test binary, which
+//! is linked once instead of once per file.
 
 mod bvh;
 mod render;

@@ -1,5 +1,5 @@
-//! Chapter 02's integration tests: every file here is a module of this one test binary, which is linked once
-//! instead of once per file.
+//! Chapter 02's integration tests. Every file here is a module of this one test binary, which is
+//! linked once instead of once per file.
 
 mod boundaries;
 mod chi_square;

@@ -3,8 +3,8 @@
 use drt_common::glam::Vec3;
 use drt_common::render::{Film, RenderSettings};
 
-use crate::films::BoxFilm;
-use crate::scenes::{CentrePattern, FilmPosition, UniformPattern, run};
+use super::films::BoxFilm;
+use super::scenes::{CentrePattern, FilmPosition, UniformPattern, run};
 
 #[test]
 fn every_pixel_gets_exactly_its_samples_when_tiles_do_not_divide_the_image() {

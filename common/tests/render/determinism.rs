@@ -7,8 +7,8 @@ use drt_common::render::{Film, Integrator, PixelPattern, PixelRect, RenderSettin
 use drt_common::rng::stream_rng;
 use drt_common::sampler::SampleStream;
 
-use crate::films::{BoxFilm, SpreadFilm, whole};
-use crate::scenes::{Orthographic, Roulette, UniformPattern, run};
+use super::films::{BoxFilm, SpreadFilm, whole};
+use super::scenes::{Orthographic, Roulette, UniformPattern, run};
 
 #[test]
 fn box_film_is_bit_identical_for_any_thread_count_and_tile_size() {

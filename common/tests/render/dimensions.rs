@@ -8,8 +8,8 @@ use drt_common::glam::Vec3;
 use drt_common::render::{RenderSettings, render};
 use drt_common::sampler::{Dimensions, Sampler};
 
-use crate::films::BoxFilm;
-use crate::scenes::{Orthographic, Roulette, UniformPattern};
+use super::films::BoxFilm;
+use super::scenes::{Orthographic, Roulette, UniformPattern};
 
 /// The orthographic camera that says it uses `dimensions` and carries the lens point and time
 /// in its ray: the origin's z is the lens x, the ray's time its time.

@@ -4,8 +4,8 @@ use drt_common::glam::{UVec2, Vec3};
 use drt_common::render::{Film, PixelPattern, RenderSettings};
 use drt_common::rng::stream_rng;
 
-use crate::films::BoxFilm;
-use crate::scenes::{Broken, UniformPattern, run};
+use super::films::BoxFilm;
+use super::scenes::{Broken, UniformPattern, run};
 
 #[test]
 fn non_finite_radiance_is_dropped_and_counted() {

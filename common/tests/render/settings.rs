@@ -3,8 +3,8 @@
 use drt_common::glam::UVec2;
 use drt_common::render::{PixelRect, RenderError, RenderSettings};
 
-use crate::films::BoxFilm;
-use crate::scenes::{FilmPosition, UniformPattern, run};
+use super::films::BoxFilm;
+use super::scenes::{FilmPosition, UniformPattern, run};
 
 fn error_of(film: &mut BoxFilm, spp: u32, settings: RenderSettings) -> RenderError {
     match run(&UniformPattern { spp }, film, &FilmPosition, &settings) {
