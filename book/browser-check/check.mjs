@@ -15,6 +15,8 @@ import { extname, join, normalize } from "node:path";
 import { chromium } from "playwright-core";
 
 const [bookDir, outDir] = process.argv.slice(2);
+// How many pages are checked at once.
+const CONCURRENT_PAGES = 4;
 if (!bookDir || !outDir) {
   console.error("usage: node check.mjs BOOK_DIR OUT_DIR");
   process.exit(2);
@@ -57,13 +59,14 @@ const browser = await chromium.launch({
 const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
 
 const failures = [];
-const fail = (page, what) => failures.push(`${page}: ${what}`);
+const fail = (page, what) => failures.push({ page, what });
 const links = [];
 const figureTimes = [];
 await mkdir(join(outDir, "screenshots"), { recursive: true });
 
 const pages = (await readdir(bookDir)).filter((name) => name.endsWith(".html")).sort();
-for (const name of pages) {
+
+async function checkPage(name) {
   const page = await context.newPage();
   page.on("console", (message) => {
     if (message.type() === "error") fail(name, `console error: ${message.text()}`);
@@ -129,7 +132,7 @@ for (const name of pages) {
     try {
       const initial = await refined();
       if (initial.lit === 0) fail(name, `${id} drew a black canvas`);
-      figureTimes.push({ figure: id, change: "opening values", first: initial.first, refined: initial.refinedMs });
+      figureTimes.push({ page: name, figure: id, change: "opening values", first: initial.first, refined: initial.refinedMs });
       const controls = await holder.$$(".drt-figure-controls select, .drt-figure-controls input");
       for (const [index, control] of controls.entries()) {
         const changed = await control.evaluate((input) => {
@@ -142,7 +145,7 @@ for (const name of pages) {
           return input.tagName === "SELECT" ? input.options[input.selectedIndex].text : input.value;
         });
         const after = await refined();
-        figureTimes.push({ figure: id, change: `control ${index + 1} → ${changed}`, first: after.first, refined: after.refinedMs });
+        figureTimes.push({ page: name, figure: id, change: `control ${index + 1} → ${changed}`, first: after.first, refined: after.refinedMs });
         if (after.hash === initial.hash) fail(name, `${id}: control ${index + 1} changed nothing on the canvas`);
       }
     } catch (error) {
@@ -156,6 +159,17 @@ for (const name of pages) {
   });
   await page.close();
 }
+
+// A page spends most of its time waiting (for its load, a figure's next frame, a screenshot), so
+// several are checked at once, each by one worker taking the next page in line. What they report
+// is put back in the pages' order afterwards.
+const queue = [...pages];
+await Promise.all(Array.from({ length: CONCURRENT_PAGES }, async () => {
+  for (let name = queue.shift(); name !== undefined; name = queue.shift()) await checkPage(name);
+}));
+const byPage = (a, b) => pages.indexOf(a.page) - pages.indexOf(b.page);
+failures.sort(byPage);
+figureTimes.sort(byPage);
 
 // Internal links: the page exists, and so does the anchor.
 const ids = new Map();
@@ -186,6 +200,6 @@ await writeFile(join(outDir, "figure-times.md"), table + "\n");
 console.log(`${pages.length} pages, ${links.length} internal links, ${new Set(figureTimes.map((t) => t.figure)).size} interactive figures`);
 console.log(table);
 if (failures.length > 0) {
-  console.error(`\n${failures.length} problems:\n` + failures.map((f) => "  " + f).join("\n"));
+  console.error(`\n${failures.length} problems:\n` + failures.map((f) => `  ${f.page}: ${f.what}`).join("\n"));
   process.exit(1);
 }
