@@ -15,7 +15,8 @@ import { extname, join, normalize } from "node:path";
 import { chromium } from "playwright-core";
 
 const [bookDir, outDir] = process.argv.slice(2);
-// How many pages are checked at once.
+// How many pages are checked at once; the figures' times are then those of four pages sharing
+// the machine, slower than a reader's.
 const CONCURRENT_PAGES = 4;
 if (!bookDir || !outDir) {
   console.error("usage: node check.mjs BOOK_DIR OUT_DIR");
