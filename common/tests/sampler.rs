@@ -81,6 +81,58 @@ fn stratified_and_correlated_dimensions_put_one_sample_in_each_stratum() {
     }
 }
 
+/// [`Grid`] of side `side` in the even columns and `2·side` in the odd ones: a pattern that takes
+/// four times the samples in some pixels.
+struct UnevenGrid {
+    side: u32,
+}
+
+impl UnevenGrid {
+    fn side_in(&self, pixel: UVec2) -> u32 {
+        if pixel.x.is_multiple_of(2) {
+            self.side
+        } else {
+            2 * self.side
+        }
+    }
+}
+
+impl PixelPattern for UnevenGrid {
+    fn samples_per_pixel(&self) -> u32 {
+        self.side * self.side
+    }
+
+    fn samples_in(&self, pixel: UVec2) -> u32 {
+        self.side_in(pixel).pow(2)
+    }
+
+    fn offset(&self, pixel: UVec2, index: u32, rng: &mut StreamRng) -> Vec2 {
+        Grid {
+            side: self.side_in(pixel),
+        }
+        .offset(pixel, index, rng)
+    }
+}
+
+#[test]
+fn a_pixel_with_more_samples_has_strata_and_nets_of_its_own_count() {
+    for dimensions in [Dimensions::Stratified, Dimensions::Sobol] {
+        let s = Sampler::new(UnevenGrid { side: 4 }, dimensions).expect("a square count");
+        for (pixel, side) in [(UVec2::new(2, 5), 4), (UVec2::new(3, 5), 8)] {
+            let mut rng = stream_rng(SEED, &[u64::from(pixel.x), u64::from(pixel.y)]);
+            let at_pixel = s.for_pixel(pixel, SEED);
+            assert_eq!(at_pixel.samples(), side * side);
+            let mut seen = vec![false; (side * side) as usize];
+            for index in 0..at_pixel.samples() {
+                let (_, mut stream) = at_pixel.start(index, &mut rng);
+                let cell = cell_2d(stream.next_2d(), side) as usize;
+                assert!(!seen[cell], "{dimensions} at {pixel}: stratum {cell} twice");
+                seen[cell] = true;
+            }
+        }
+    }
+}
+
 #[test]
 fn sobol_dimensions_are_nets_in_every_pixel() {
     let s = sampler(4, Dimensions::Sobol);

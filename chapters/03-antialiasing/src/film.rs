@@ -200,6 +200,50 @@ impl<F: Separable> FilteredFilm<F> {
     pub fn filter(&self) -> &F {
         &self.filter
     }
+
+    /// Adds a sample as [`Film::add_sample`] does, its weight `f` scaled by `scale`: the weight of a
+    /// sample from a pixel that took `1/scale` times the samples of the others, so that every
+    /// pixel's area still counts alike in the average (chapter 03's refinement).
+    pub fn add_scaled_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3, scale: f32) {
+        self.splat(tile, film, radiance.extend(1.0) * scale);
+    }
+
+    // ANCHOR: splat_taps
+    /// Adds `f·sample` to each pixel centre within the filter's radius of `film`, where
+    /// `sample = w·(L, 1)` carries the radiance and the weight `w` of one sample.
+    #[inline]
+    fn splat(&self, tile: &mut FilmTile, film: Vec2, sample: Vec4) {
+        // Pixel centres (i + 1/2, j + 1/2) within the radius r of p: i from ⌈p − 1/2 − r⌉ to
+        // ⌊p − 1/2 + r⌋, clipped to the tile's accumulator.
+        let r = self.filter.radius();
+        let lo = ceil_to_int(film - 0.5 - r).max(tile.rect.min.as_ivec2());
+        let hi = floor_to_int(film - 0.5 + r).min(tile.rect.max.as_ivec2() - 1);
+        if hi.cmplt(lo).any() {
+            return;
+        }
+        // The filter is separable: its factor along x for each column and along y for each row,
+        // the k-th of both from one call, then f = f₁(x)·f₁(y) per pixel.
+        let count = (hi - lo + 1).as_uvec2();
+        let mut weights = [Vec2::ZERO; MAX_TAPS];
+        for (k, w) in weights
+            .iter_mut()
+            .enumerate()
+            .take(count.max_element() as usize)
+        {
+            let centre = (lo + k as i32).as_vec2() + 0.5;
+            *w = self.filter.axis_weights(film - centre);
+        }
+        let width = tile.rect.size().x as usize;
+        let origin = lo - tile.rect.min.as_ivec2();
+        for (j, wy) in weights[..count.y as usize].iter().enumerate() {
+            let row = (origin.y as usize + j) * width + origin.x as usize;
+            let pixels = &mut tile.pixels[row..row + count.x as usize];
+            for (pixel, wx) in pixels.iter_mut().zip(&weights[..count.x as usize]) {
+                pixel.add(wx.x * wy.y, sample, self.signed);
+            }
+        }
+    }
+    // ANCHOR_END: splat_taps
 }
 
 impl<F: Separable> Film for FilteredFilm<F> {
@@ -223,36 +267,7 @@ impl<F: Separable> Film for FilteredFilm<F> {
 
     // ANCHOR: splat
     fn add_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3) {
-        // Pixel centres (i + 1/2, j + 1/2) within the radius r of p: i from ⌈p − 1/2 − r⌉ to
-        // ⌊p − 1/2 + r⌋, clipped to the tile's accumulator.
-        let r = self.filter.radius();
-        let lo = ceil_to_int(film - 0.5 - r).max(tile.rect.min.as_ivec2());
-        let hi = floor_to_int(film - 0.5 + r).min(tile.rect.max.as_ivec2() - 1);
-        if hi.cmplt(lo).any() {
-            return;
-        }
-        // The filter is separable: its factor along x for each column and along y for each row,
-        // the k-th of both from one call, then f = f₁(x)·f₁(y) per pixel.
-        let count = (hi - lo + 1).as_uvec2();
-        let mut weights = [Vec2::ZERO; MAX_TAPS];
-        for (k, w) in weights
-            .iter_mut()
-            .enumerate()
-            .take(count.max_element() as usize)
-        {
-            let centre = (lo + k as i32).as_vec2() + 0.5;
-            *w = self.filter.axis_weights(film - centre);
-        }
-        let width = tile.rect.size().x as usize;
-        let origin = lo - tile.rect.min.as_ivec2();
-        let sample = radiance.extend(1.0); // (L, 1): f·L and f in one product
-        for (j, wy) in weights[..count.y as usize].iter().enumerate() {
-            let row = (origin.y as usize + j) * width + origin.x as usize;
-            let pixels = &mut tile.pixels[row..row + count.x as usize];
-            for (pixel, wx) in pixels.iter_mut().zip(&weights[..count.x as usize]) {
-                pixel.add(wx.x * wy.y, sample, self.signed);
-            }
-        }
+        self.splat(tile, film, radiance.extend(1.0)); // (L, 1): f·L and f in one product
     }
     // ANCHOR_END: splat
 

@@ -6,7 +6,8 @@
 //! ([`pattern`]), and weights the samples into pixels with a reconstruction filter ([`filter`],
 //! [`film`]): `L = Σ f(ξ_i)·L(ξ_i) / Σ f(ξ_i)`. The rays come from the lecture's pinhole camera
 //! ([`pinhole`]); the test scenes are a textured plane ([`scene`]) whose exact box-filtered
-//! pixels follow from [`coverage`]; [`experiment`] measures error against samples per pixel.
+//! pixels follow from [`coverage`]; [`experiment`] measures error against samples per pixel;
+//! [`refine`] spends more samples in the pixels that two pilots find noisiest.
 //!
 //! References: R. L. Cook, "Stochastic Sampling in Computer Graphics", ACM Transactions on
 //! Graphics 5(1), 1986; D. P. Mitchell and A. N. Netravali, "Reconstruction Filters in Computer
@@ -24,6 +25,7 @@ pub mod filter;
 pub mod gallery;
 pub mod pattern;
 pub mod pinhole;
+pub mod refine;
 pub mod scene;
 pub mod scene_file;
 

@@ -18,7 +18,7 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
-use drt_common::render::{Film, Integrator, RenderSettings, render};
+use drt_common::render::{Film, Integrator, RenderSettings, RenderStats, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
@@ -33,6 +33,7 @@ use crate::film::FilteredFilm;
 use crate::filter::{AnyFilter, FilterName, Gaussian};
 use crate::pattern::PatternName;
 use crate::pinhole::Pinhole;
+use crate::refine::{self, Refined, RefinedFilm, SampleMap};
 use drt_common::render::Filter;
 
 /// The seed of a scene whose film names none and that is not given one.
@@ -63,7 +64,7 @@ pub struct CameraDescription {
 #[serde(
     deny_unknown_fields,
     expecting = "the [film] table: width, height, spp, pattern, filter and optional filter_sigma, \
-                 filter_radius and seed"
+                 filter_radius, seed and refine"
 )]
 pub struct FilmDescription {
     /// The width in pixels, at least 1 (at most `MAX_PIXELS` in all, see `drt_common::limits`).
@@ -84,13 +85,46 @@ pub struct FilmDescription {
     pub filter_radius: Option<f32>,
     /// The seed of the pixels' streams; [`DEFAULT_SEED`] when absent.
     pub seed: Option<u64>,
+    /// The most samples a pixel may take, as a multiple of `spp` (4, 16 or 64), spent where two
+    /// pilots find the image noisiest (see [`crate::refine`]); every pixel takes `spp` when absent.
+    pub refine: Option<u32>,
 }
+
+/// The multiples of `spp` that `refine` takes: powers of four, so that square counts stay square.
+pub const REFINE_FACTORS: [u32; 3] = [4, 16, 64];
 
 /// The widest filter radius a film takes, in pixels: every sample is splatted into
 /// `(2·radius)²` pixels.
 pub const MAX_FILTER_RADIUS: f32 = 8.0;
 
 impl FilmDescription {
+    /// `refine`, checked against the pattern and the limits on work at `spp` samples per pixel.
+    ///
+    /// # Errors
+    /// The message, for a factor not in [`REFINE_FACTORS`], a pattern that does not extend past
+    /// its count (the centre, the stratified grid), or a count beyond the limits when every
+    /// pixel takes the most.
+    pub fn refine(&self, resolution: UVec2, spp: u32) -> Result<Option<u32>, String> {
+        let Some(most) = self.refine else {
+            return Ok(None);
+        };
+        if !REFINE_FACTORS.contains(&most) {
+            return Err(format!(
+                "refine, the most samples a pixel may take as a multiple of spp, must be 4, 16 \
+                 or 64, not {most}"
+            ));
+        }
+        if matches!(self.pattern, PatternName::Center | PatternName::Stratified) {
+            return Err(format!(
+                "refine needs a pattern that extends past its count (uniform, halton or sobol), \
+                 not {}",
+                self.pattern
+            ));
+        }
+        check_samples(resolution, spp.saturating_mul(most)).map_err(|e| e.to_string())?;
+        Ok(Some(most))
+    }
+
     /// The film's filter: its name's default, or a Gaussian of the parameters given.
     ///
     /// # Errors
@@ -236,6 +270,8 @@ impl<D: BuildMaterial> SceneDescription<D> {
             .map_err(|e| film_error("spp", e.to_string()))?;
         film.filter()
             .map_err(|(key, message)| film_error(key, message))?;
+        film.refine(resolution, film.spp)
+            .map_err(|message| film_error("refine", message))?;
         pinhole(&self.camera, resolution).map_err(|e| DescriptionError {
             item: "camera".into(),
             path: vec!["camera".into()],
@@ -372,22 +408,72 @@ pub fn render_world<C: Camera, M, L>(
     check_resolution(resolution)?;
     check_samples(resolution, spp)?;
     let camera = camera(pinhole(&scene.camera, resolution)?)?;
-    let sampler = Sampler::new(scene.film.pattern.build(spp, seed)?, dimensions)?;
     let filter = scene
         .film
         .filter()
         .map_err(|(_, message)| anyhow::anyhow!(message))?;
-    let mut film = FilteredFilm::new(resolution, filter);
-    let mut settings = RenderSettings::new(seed);
-    if let Some(threads) = overrides.threads {
-        settings = settings.with_threads(threads);
-    }
-    let stats = render(&camera, &sampler, &mut film, world, &settings, progress)?;
+    let refine = scene
+        .film
+        .refine(resolution, spp)
+        .map_err(anyhow::Error::msg)?;
+    let settings = |seed| {
+        let settings = RenderSettings::new(seed);
+        match overrides.threads {
+            Some(threads) => settings.with_threads(threads),
+            None => settings,
+        }
+    };
+    let pattern = |spp, seed| scene.film.pattern.build(spp, seed);
+    let Some(most) = refine else {
+        let sampler = Sampler::new(pattern(spp, seed)?, dimensions)?;
+        let mut film = FilteredFilm::new(resolution, filter);
+        finished(render(
+            &camera,
+            &sampler,
+            &mut film,
+            world,
+            &settings(seed),
+            progress,
+        )?)?;
+        return Ok(film.image());
+    };
+    // ANCHOR: refined_render
+    let pilots = refine::pilot_seeds(seed).map(|pilot_seed| -> anyhow::Result<_> {
+        let sampler = Sampler::new(pattern(refine::pilot_spp(spp), pilot_seed)?, dimensions)?;
+        let mut film = FilteredFilm::new(resolution, filter);
+        finished(render(
+            &camera,
+            &sampler,
+            &mut film,
+            world,
+            &settings(pilot_seed),
+            progress,
+        )?)?;
+        Ok(film.image())
+    });
+    let [a, b] = pilots;
+    let map = SampleMap::from_pilots(&a?, &b?, refine::reach(&filter), most);
+    let sampler = Sampler::new(Refined::new(pattern(spp, seed)?, &map), dimensions)?;
+    let mut film = RefinedFilm::new(FilteredFilm::new(resolution, filter), &map);
+    finished(render(
+        &camera,
+        &sampler,
+        &mut film,
+        world,
+        &settings(seed),
+        progress,
+    )?)?;
+    Ok(film.image())
+    // ANCHOR_END: refined_render
+}
+
+/// `Ok` when the render dropped no sample for a non-finite radiance.
+fn finished(stats: RenderStats) -> anyhow::Result<()> {
     anyhow::ensure!(
         stats.non_finite == 0,
         "{} of {} samples had a non-finite radiance",
         stats.non_finite,
         stats.samples
     );
-    Ok(film.image())
+    Ok(())
 }

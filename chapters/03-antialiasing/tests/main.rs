@@ -9,6 +9,7 @@ mod filtered_reference;
 mod filters;
 mod patterns;
 mod pinhole;
+mod refine;
 mod scene_files;
 mod snapshots;
 mod supported_range;

@@ -297,3 +297,49 @@ fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
         "{e}"
     );
 }
+
+#[test]
+fn refine_takes_a_power_of_four_and_a_pattern_that_extends() {
+    let sobol = SCENE.replacen("\"stratified\"", "\"sobol\"", 1);
+    let with = |text: &str, keys: &str| text.replacen("spp = 4", &format!("spp = 4\n{keys}"), 1);
+    for most in [4, 16, 64] {
+        parse_scene(
+            Path::new("s.toml"),
+            &with(&sobol, &format!("refine = {most}")),
+        )
+        .unwrap_or_else(|e| panic!("refine = {most}: {e}"));
+    }
+    for (text, keys, says) in [
+        (&sobol, "refine = 8", "must be 4, 16 or 64, not 8"),
+        (&sobol, "refine = 0", "must be 4, 16 or 64, not 0"),
+        (&SCENE.to_string(), "refine = 16", "not stratified"),
+        (&sobol, "refine = -4", "expected u32"),
+    ] {
+        let e = parse_scene(Path::new("s.toml"), &with(text, keys))
+            .map(|_| ())
+            .expect_err(keys)
+            .to_string();
+        assert!(
+            e.starts_with("s.toml:5:") && e.contains(says),
+            "{keys}: {e}"
+        );
+    }
+}
+
+#[test]
+fn a_refined_render_is_the_same_on_one_and_two_threads_and_differs_from_a_plain_one() {
+    let path = scenes_folder().join("spheres.toml");
+    let text = std::fs::read_to_string(&path).expect("the scene reads");
+    let sobol = text.replacen("\"stratified\"", "\"sobol\"", 1);
+    let refined = sobol.replacen("seed = 7", "seed = 7\nrefine = 16", 1);
+    let plain = parse_scene(&path, &sobol).expect("the scene parses");
+    let refined = parse_scene(&path, &refined).expect("the scene parses");
+    let one = render(&refined, &tiny(Some(1)));
+    assert_eq!(one.bits(), render(&refined, &tiny(Some(2))).bits());
+    assert_ne!(one.bits(), render(&plain, &tiny(Some(1))).bits());
+    assert!(
+        one.pixels()
+            .iter()
+            .all(|p| p.is_finite() && p.min_element() >= 0.0)
+    );
+}

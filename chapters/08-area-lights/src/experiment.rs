@@ -1,11 +1,13 @@
 //! Speed against error on the Cornell box, the project's benchmark: the light's points drawn
 //! independently, stratified or by Sobol′, one per pixel sample or four per pixel sample with a
-//! quarter of the pixel samples, at equal shadow rays per pixel, against a converged reference.
+//! quarter of the pixel samples, at equal shadow rays per pixel, against a converged reference;
+//! and the best of them refined, with more samples where two pilots find the image noisiest.
 
 use std::path::Path;
 use std::time::Instant;
 
 use ch03_antialiasing::pattern::PatternName;
+use ch03_antialiasing::refine::{self, SampleMap};
 use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::experiment::Measurement;
@@ -34,12 +36,18 @@ pub struct Strategy {
     pub dimensions: Dimensions,
     /// Light samples per shading point.
     pub light_samples: u32,
+    /// The most samples a pixel may take, as a multiple of the count, where two pilots find the
+    /// image noisiest (chapter 03's refinement); `None` for the same count in every pixel.
+    pub refine: Option<u32>,
 }
 
+/// The refined strategy's most samples per pixel, as a multiple of the count.
+pub const REFINE: u32 = 16;
+
 impl Strategy {
-    /// The nine compared: stratified pixels under each way of drawing the light, one or four
-    /// light samples per pixel sample; then everything independent, and Halton or Sobol′ pixels
-    /// with Sobol′ light points.
+    /// The ten compared: stratified pixels under each way of drawing the light, one or four
+    /// light samples per pixel sample; then everything independent, Halton or Sobol′ pixels
+    /// with Sobol′ light points, and the last refined.
     #[must_use]
     pub fn all() -> Vec<Self> {
         let mut all = Vec::new();
@@ -53,30 +61,38 @@ impl Strategy {
                     pattern: PatternName::Stratified,
                     dimensions,
                     light_samples,
+                    refine: None,
                 });
             }
         }
-        for (pattern, dimensions) in [
-            (PatternName::Uniform, Dimensions::Independent),
-            (PatternName::Halton, Dimensions::Sobol),
-            (PatternName::Sobol, Dimensions::Sobol),
+        for (pattern, dimensions, refine) in [
+            (PatternName::Uniform, Dimensions::Independent, None),
+            (PatternName::Halton, Dimensions::Sobol, None),
+            (PatternName::Sobol, Dimensions::Sobol, None),
+            (PatternName::Sobol, Dimensions::Sobol, Some(REFINE)),
         ] {
             all.push(Self {
                 pattern,
                 dimensions,
                 light_samples: 1,
+                refine,
             });
         }
         all
     }
 
-    /// Its name in the report: the light's part, and the pixels' when they are not stratified.
+    /// Its name in the report: the light's part, the pixels' when they are not stratified, and
+    /// the refinement's most.
     #[must_use]
     pub fn name(self) -> String {
         let light = format!("{} × {}", self.light_samples, self.dimensions.name());
-        match self.pattern {
+        let sampled = match self.pattern {
             PatternName::Stratified => light,
             pattern => format!("{light} + {} pixels", pattern.name()),
+        };
+        match self.refine {
+            None => sampled,
+            Some(most) => format!("{sampled} refined to {most}×"),
         }
     }
 
@@ -98,6 +114,10 @@ impl Strategy {
                 "samples = 1 ",
                 &format!("samples = {} ", self.light_samples),
             );
+        let text = match self.refine {
+            None => text,
+            Some(most) => text.replace("\n[sampler]", &format!("refine = {most}\n\n[sampler]")),
+        };
         Ok(parse_scene(Path::new(CORNELL_SCENE_PATH), &text)?)
     }
 }
@@ -128,7 +148,10 @@ pub fn description(reference: &ReferenceInfo) -> String {
         "The Cornell box at its 256×256 pixels, direct lighting, at equal shadow rays per pixel \
          (n): one light sample per pixel sample at n samples per pixel, or four at n/4, the \
          light's points independent, stratified or Sobol′, the pixels' positions stratified; \
-         then everything independent, and Halton or Sobol′ pixels with Sobol′ light points. \
+         then everything independent, Halton or Sobol′ pixels with Sobol′ light points, and \
+         Sobol′ pixels refined: up to {REFINE} times the samples where two pilots of n/16 find the \
+         image noisiest (n counts the base samples; the pilots' and the refinement's are in the \
+         notes' samples per pixel). \
          RMSE against the shipped reference of 2 × {} samples per pixel of Sobol′, whose own \
          RMSE is about {:.1e}.",
         reference.half_spp, reference.own_rmse
@@ -145,6 +168,42 @@ pub struct Row {
     pub measurement: Measurement,
     /// RMSE over the pixels away from the visible light.
     pub rmse_away_from_light: f64,
+    /// The camera samples traced per pixel, a refined render's pilots included.
+    pub samples_per_pixel: f64,
+}
+
+/// The camera samples per pixel that a render of `scene` (drawn by `strategy`) at `spp` and
+/// `seed` traces: `spp`, or, refined, the two pilots' and `spp` times the mean factor of its map,
+/// made again here from the same pilots.
+///
+/// # Errors
+/// When a pilot's render fails.
+pub fn samples_per_pixel(
+    strategy: Strategy,
+    scene: &Scene08,
+    spp: u32,
+    seed: u64,
+) -> anyhow::Result<f64> {
+    let Some(most) = strategy.refine else {
+        return Ok(f64::from(spp));
+    };
+    let plain = Strategy {
+        refine: None,
+        ..strategy
+    }
+    .scene()?;
+    let pilot_spp = refine::pilot_spp(spp);
+    let [a, b] = refine::pilot_seeds(seed)
+        .map(|seed| render_scene(&plain, &overrides(pilot_spp, seed), &Progress::hidden()));
+    let filter = scene
+        .base
+        .base
+        .base
+        .film
+        .filter()
+        .map_err(|(_, m)| anyhow::anyhow!(m))?;
+    let map = SampleMap::from_pilots(&a?, &b?, refine::reach(&filter), most);
+    Ok(2.0 * f64::from(pilot_spp) + f64::from(spp) * map.mean_factor())
 }
 
 /// The radiance above which a reference pixel sees the light (the lit walls stay below 1).
@@ -241,6 +300,7 @@ pub fn measure(
                 },
                 rmse_away_from_light: (squared_error_where(&image, reference, &away) / away_pixels)
                     .sqrt(),
+                samples_per_pixel: samples_per_pixel(strategy, &scene, spp, seed)?,
             });
             progress.step();
         }
@@ -270,10 +330,10 @@ pub fn notes(plan: &Plan, rows: &[Row]) -> anyhow::Result<String> {
     );
     for row in rows.iter().filter(|r| r.measurement.n == u64::from(most)) {
         let m = &row.measurement;
-        let spp = most / row.strategy.light_samples;
-        let samples = f64::from(BOX_PIXELS * spp);
+        let spp = row.samples_per_pixel;
+        let samples = f64::from(BOX_PIXELS) * spp;
         text.push_str(&format!(
-            "| {} | {spp} | {:.3e} | {:.3e} | {:.3e} | {:.2} |\n",
+            "| {} | {spp:.1} | {:.3e} | {:.3e} | {:.3e} | {:.2} |\n",
             m.strategy,
             m.rmse,
             row.rmse_away_from_light,

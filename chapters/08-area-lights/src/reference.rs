@@ -59,6 +59,7 @@ pub fn strategy() -> Strategy {
         pattern: PatternName::Stratified,
         dimensions: Dimensions::Sobol,
         light_samples: 1,
+        refine: None,
     }
 }
 

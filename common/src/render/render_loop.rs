@@ -49,7 +49,7 @@ use crate::sampler::Sampler;
 /// What a render did.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderStats {
-    /// The camera rays traced: pixels rendered × samples per pixel, dropped samples included.
+    /// The camera rays traced: the samples of every pixel rendered, dropped samples included.
     pub samples: u64,
     /// The samples whose radiance was NaN or infinite: dropped, never added to the film. Any
     /// non-zero count is a bug in the integrator or the scene, which this number makes visible.
@@ -120,33 +120,42 @@ pub fn render<P: PixelPattern>(
             .map_err(|source| RenderError::ThreadPool { threads, source })?
             .install(render_all),
     };
-    let mut non_finite = 0;
-    for (tile, dropped) in rendered {
+    let (mut samples, mut non_finite) = (0, 0);
+    for (tile, counts) in rendered {
         film.merge(tile);
-        non_finite += dropped;
+        samples += counts.samples;
+        non_finite += counts.non_finite;
     }
     Ok(RenderStats {
-        samples: region.area() * u64::from(spp),
+        samples,
         non_finite,
         seconds: stopwatch.seconds(),
     })
 }
 
-/// The samples of the pixels of `rect`, row by row, in a fresh accumulator of `film`; with the
-/// number of samples dropped for non-finite radiance.
+/// What a tile counted: the samples it took, and those of them dropped for non-finite radiance.
+#[derive(Debug, Clone, Copy, Default)]
+struct TileCounts {
+    samples: u64,
+    non_finite: u64,
+}
+
+/// The samples of the pixels of `rect`, row by row, in a fresh accumulator of `film`; with
+/// what the tile counted.
 fn render_tile<C: Camera, P: PixelPattern, I: Integrator, F: Film>(
     scene: &Scene<'_, C, P, I>,
     film: &F,
     rect: PixelRect,
-) -> (F::Tile, u64) {
+) -> (F::Tile, TileCounts) {
     let mut tile = film.tile(rect);
-    let mut non_finite = 0;
-    let spp = scene.sampler.samples_per_pixel();
+    let mut counts = TileCounts::default();
     for y in rect.min.y..rect.max.y {
         for x in rect.min.x..rect.max.x {
             let pixel = UVec2::new(x, y);
             let mut rng = stream_rng(scene.seed, &[u64::from(x), u64::from(y)]);
             let pixel_sampler = scene.sampler.for_pixel(pixel, scene.seed);
+            let spp = pixel_sampler.samples();
+            counts.samples += u64::from(spp);
             for index in 0..spp {
                 let (offset, mut samples) = pixel_sampler.start(index, &mut rng);
                 let mut sample = CameraSample::at_film(pixel.as_vec2() + offset);
@@ -161,10 +170,10 @@ fn render_tile<C: Camera, P: PixelPattern, I: Integrator, F: Film>(
                 if radiance.is_finite() {
                     film.add_sample(&mut tile, sample.film, radiance);
                 } else {
-                    non_finite += 1;
+                    counts.non_finite += 1;
                 }
             }
         }
     }
-    (tile, non_finite)
+    (tile, counts)
 }

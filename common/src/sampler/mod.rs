@@ -99,8 +99,6 @@ pub enum SamplerError {
 pub struct Sampler<P> {
     pattern: P,
     dimensions: Dimensions,
-    /// The side `m` of the 2-D strata, `m² = spp` (1 when unused).
-    side: u32,
 }
 
 impl<P: PixelPattern> Sampler<P> {
@@ -124,7 +122,6 @@ impl<P: PixelPattern> Sampler<P> {
         Ok(Self {
             pattern,
             dimensions,
-            side: side.max(1),
         })
     }
 
@@ -132,11 +129,9 @@ impl<P: PixelPattern> Sampler<P> {
     /// needs no dimension but the pixel's.
     #[must_use]
     pub fn independent(pattern: P) -> Self {
-        let side = pattern.samples_per_pixel().isqrt().max(1);
         Self {
             pattern,
             dimensions: Dimensions::Independent,
-            side,
         }
     }
 
@@ -147,13 +142,17 @@ impl<P: PixelPattern> Sampler<P> {
     }
 
     /// The samples of `pixel` in a render of `seed`, which keys the shuffles and scrambles:
-    /// the per-pixel set-up, done once for all of the pixel's samples.
+    /// the per-pixel set-up, done once for all of the pixel's samples. The strata and shuffles
+    /// span the pixel's own count, [`PixelPattern::samples_in`].
     #[must_use]
     pub fn for_pixel(&self, pixel: UVec2, seed: u64) -> PixelSampler<'_, P> {
+        let spp = self.pattern.samples_in(pixel);
         PixelSampler {
             sampler: self,
             pixel,
             key: stream_key(seed, &[u64::from(pixel.x), u64::from(pixel.y)]),
+            spp,
+            side: spp.isqrt().max(1),
         }
     }
 }
@@ -164,9 +163,19 @@ pub struct PixelSampler<'s, P> {
     sampler: &'s Sampler<P>,
     pixel: UVec2,
     key: u64,
+    /// The pixel's samples.
+    spp: u32,
+    /// The side `m` of the 2-D strata, `m² = spp` (1 when unused).
+    side: u32,
 }
 
 impl<P: PixelPattern> PixelSampler<'_, P> {
+    /// How many samples the pixel takes.
+    #[must_use]
+    pub fn samples(&self) -> u32 {
+        self.spp
+    }
+
     /// Sample `index` of the pixel: its offset in the pixel, from the pattern, and the stream of
     /// its further dimensions. `rng` is the pixel's stream.
     pub fn start<'a>(&self, index: u32, rng: &'a mut StreamRng) -> (Vec2, SampleStream<'a>) {
@@ -175,8 +184,8 @@ impl<P: PixelPattern> PixelSampler<'_, P> {
         let stream = SampleStream {
             rng,
             dimensions: sampler.dimensions,
-            spp: sampler.samples_per_pixel(),
-            side: sampler.side,
+            spp: self.spp,
+            side: self.side,
             key: self.key,
             index,
             dimension: 1,

@@ -4,7 +4,7 @@ use drt_common::glam::Vec3;
 use drt_common::render::{Film, RenderSettings};
 
 use super::films::BoxFilm;
-use super::scenes::{CentrePattern, FilmPosition, UniformPattern, run};
+use super::scenes::{CentrePattern, FilmPosition, UnevenPattern, UniformPattern, run};
 
 #[test]
 fn every_pixel_gets_exactly_its_samples_when_tiles_do_not_divide_the_image() {
@@ -28,6 +28,26 @@ fn every_pixel_gets_exactly_its_samples_when_tiles_do_not_divide_the_image() {
                     "pixel ({x}, {y}), tile size {tile_size}"
                 );
             }
+        }
+    }
+}
+
+#[test]
+fn a_pixel_that_takes_more_samples_gets_them_all_and_they_are_counted() {
+    let mut film = BoxFilm::new(7, 5);
+    let stats = run(
+        &UnevenPattern { spp: 2 },
+        &mut film,
+        &FilmPosition,
+        &RenderSettings::new(3).with_tile_size(3),
+    )
+    .expect("valid settings");
+    // Four even columns of 2 samples, three odd ones of 8, five rows.
+    assert_eq!(stats.samples, 5 * (4 * 2 + 3 * 8));
+    for y in 0..5 {
+        for x in 0..7 {
+            let want = if x % 2 == 0 { 2 } else { 8 };
+            assert_eq!(film.count(x, y), want, "pixel ({x}, {y})");
         }
     }
 }

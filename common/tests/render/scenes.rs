@@ -42,6 +42,30 @@ impl PixelPattern for UniformPattern {
     }
 }
 
+/// Uniform offsets, `spp` of them in the pixels of even columns and four times as many in the
+/// others: a pattern that spends more on some pixels.
+pub struct UnevenPattern {
+    pub spp: u32,
+}
+
+impl PixelPattern for UnevenPattern {
+    fn samples_per_pixel(&self) -> u32 {
+        self.spp
+    }
+
+    fn samples_in(&self, pixel: UVec2) -> u32 {
+        if pixel.x.is_multiple_of(2) {
+            self.spp
+        } else {
+            4 * self.spp
+        }
+    }
+
+    fn offset(&self, _pixel: UVec2, _index: u32, rng: &mut StreamRng) -> Vec2 {
+        rng.unit_pair()
+    }
+}
+
 /// `spp` samples at the pixel centre.
 pub struct CentrePattern {
     pub spp: u32,

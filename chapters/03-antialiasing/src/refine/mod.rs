@@ -1,0 +1,51 @@
+//! Refinement: more samples where the pixels are noisiest, weighted so that the average stays
+//! the lecture's.
+//!
+//! A uniform count spends as much on a flat wall as on the edge of a light, yet the error of an
+//! image at a few hundred samples per pixel sits mostly on a few high-contrast edges: in the
+//! Cornell box, a few hundred pixels on the visible light's edge hold nine tenths of it. The
+//! refinement measures where the error is and spends samples there (adaptive supersampling in the
+//! tradition of Whitted 1980 and Mitchell 1987, with the error estimated from two pilots):
+//!
+//! 1. **Two pilots** of `spp/16` samples per pixel (at least 1), with seeds of their own, so their
+//!    noise is independent of each other and of the image. Half the squared difference of a
+//!    pixel's two values estimates its variance ([`SampleMap::from_pilots`]).
+//! 2. **The map:** each pixel takes the smallest power of four times `spp` that brings its
+//!    predicted variance, smoothed over the pixels its samples reach, down to the image's mean,
+//!    at most `refine` times `spp`. Powers of four keep a square count square.
+//! 3. **The render:** each pixel takes its count ([`Refined`]), and its samples are splatted with
+//!    their weight divided by its factor ([`RefinedFilm`]). Without that, a pixel with 16 times
+//!    the samples would pull its neighbours' averages toward its own value; with it, every part of
+//!    a filter's footprint counts in proportion to its area, as at a uniform count.
+//!
+//! The pilots are not part of the image: the map is decided by samples the image does not use,
+//! so, given the map, the image's estimate is the same weighted average as a uniform render's.
+
+mod film;
+mod map;
+mod pattern;
+
+use drt_common::render::Filter;
+
+pub use film::RefinedFilm;
+pub use map::SampleMap;
+pub use pattern::Refined;
+
+/// How far a pixel's variance is averaged for the map: the pixels a sample reaches through
+/// `filter`, `⌈radius⌉`.
+#[must_use]
+pub fn reach(filter: &impl Filter) -> u32 {
+    filter.radius().max_element().ceil() as u32
+}
+
+/// The pilots' samples per pixel: a sixteenth of the image's, at least 1.
+#[must_use]
+pub fn pilot_spp(spp: u32) -> u32 {
+    (spp / 16).max(1)
+}
+
+/// The pilots' seeds, distinct from the image's `seed` and from each other.
+#[must_use]
+pub fn pilot_seeds(seed: u64) -> [u64; 2] {
+    [1, 2].map(|pilot| drt_common::rng::stream_key(seed, &[u64::MAX, pilot]))
+}
