@@ -75,8 +75,8 @@ impl Film for SumFilm {
         }
     }
 
-    fn add_sample(&self, tile: &mut SumTile, film: Vec2, radiance: Vec3) {
-        let local = film.as_uvec2() - tile.rect.min;
+    fn add_sample(&self, tile: &mut SumTile, pixel: UVec2, _film: Vec2, radiance: Vec3) {
+        let local = pixel - tile.rect.min;
         tile.sums[(local.y * tile.rect.size().x + local.x) as usize] += radiance;
     }
 

@@ -201,7 +201,7 @@ impl<F: Separable> FilteredFilm<F> {
         &self.filter
     }
 
-    /// Adds a sample as [`Film::add_sample`] does, its weight `f` scaled by `scale`: the weight of a
+    /// Adds a sample at `film` as [`Film::add_sample`] does, its weight `f` scaled by `scale`: the weight of a
     /// sample from a pixel that took `1/scale` times the samples of the others, so that every
     /// pixel's area still counts alike in the average (chapter 03's refinement).
     pub fn add_scaled_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3, scale: f32) {
@@ -266,7 +266,7 @@ impl<F: Separable> Film for FilteredFilm<F> {
     }
 
     // ANCHOR: splat
-    fn add_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3) {
+    fn add_sample(&self, tile: &mut FilmTile, _pixel: UVec2, film: Vec2, radiance: Vec3) {
         self.splat(tile, film, radiance.extend(1.0)); // (L, 1): f·L and f in one product
     }
     // ANCHOR_END: splat

@@ -20,7 +20,7 @@ fn a_sample_reaches_every_pixel_centre_within_the_radius() {
     let mut film = FilteredFilm::new(resolution, Tent::new(Vec2::new(1.5, 1.0)));
     let mut tile = film.tile(whole(resolution));
     let p = Vec2::new(3.2, 2.7);
-    film.add_sample(&mut tile, p, Vec3::ONE);
+    film.add_sample(&mut tile, p.floor().as_uvec2(), p, Vec3::ONE);
     film.merge(tile);
     for y in 0..resolution.y {
         for x in 0..resolution.x {
@@ -56,7 +56,7 @@ fn tiles_with_margins_merge_into_the_same_sums_as_one_tile() {
     let mut one = FilteredFilm::new(resolution, filter);
     let mut tile = one.tile(whole(resolution));
     for &(p, l) in &samples {
-        one.add_sample(&mut tile, p, l);
+        one.add_sample(&mut tile, p.floor().as_uvec2(), p, l);
     }
     one.merge(tile);
 
@@ -76,7 +76,7 @@ fn tiles_with_margins_merge_into_the_same_sums_as_one_tile() {
         assert!(t.rect().min.cmple(rect.min).all() && t.rect().max.cmpge(rect.max).all());
         for &(p, l) in &samples {
             if rect.contains(p.floor().as_uvec2()) {
-                tiled.add_sample(&mut t, p, l);
+                tiled.add_sample(&mut t, p.floor().as_uvec2(), p, l);
             }
         }
         tiles.push(t);
@@ -102,7 +102,7 @@ fn the_box_filter_is_the_plain_average_of_a_pixels_samples() {
     let mut film = FilteredFilm::new(resolution, BoxFilter::default());
     let mut tile = film.tile(whole(resolution));
     for (p, l) in [(1.2, 0.2), (1.7, 0.6), (1.5, 1.0)] {
-        film.add_sample(&mut tile, Vec2::new(p, 1.4), Vec3::splat(l));
+        film.add_sample(&mut tile, UVec2::ONE, Vec2::new(p, 1.4), Vec3::splat(l));
     }
     film.merge(tile);
     let image = film.image();
@@ -158,10 +158,11 @@ fn negative_lobes_never_give_a_non_finite_pixel() {
     let copies = (w0 / -w1).round() as u32;
     let mut film = FilteredFilm::new(resolution, filter);
     let mut tile = film.tile(whole(resolution));
-    film.add_sample(&mut tile, centre, Vec3::ONE);
+    film.add_sample(&mut tile, UVec2::splat(4), centre, Vec3::ONE);
     for i in 0..copies {
         let side = if i % 2 == 0 { 1.5 } else { -1.5 };
-        film.add_sample(&mut tile, centre + Vec2::new(side, 0.0), Vec3::ZERO);
+        let p = centre + Vec2::new(side, 0.0);
+        film.add_sample(&mut tile, p.floor().as_uvec2(), p, Vec3::ZERO);
     }
     film.merge(tile);
     let sums = film.sums(4, 4);

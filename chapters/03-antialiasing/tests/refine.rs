@@ -49,7 +49,12 @@ fn splat_edge(film: &mut impl Film, pattern: &impl PixelPattern, edge: &HalfPlan
             for index in 0..pattern.samples_in(pixel) {
                 let p = pixel.as_vec2() + pattern.offset(pixel, index, &mut rng);
                 let inside = edge.contains(p.as_dvec2());
-                film.add_sample(&mut tile, p, Vec3::splat(f32::from(u8::from(inside))));
+                film.add_sample(
+                    &mut tile,
+                    pixel,
+                    p,
+                    Vec3::splat(f32::from(u8::from(inside))),
+                );
             }
         }
     }
@@ -144,8 +149,18 @@ fn a_sample_of_a_refined_pixel_weighs_one_over_its_factor() {
         min: UVec2::ZERO,
         max: UVec2::splat(SIZE),
     });
-    film.add_sample(&mut tile, Vec2::new(2.9, 2.5), Vec3::splat(1.0));
-    film.add_sample(&mut tile, Vec2::new(3.1, 2.5), Vec3::splat(3.0));
+    film.add_sample(
+        &mut tile,
+        UVec2::new(2, 2),
+        Vec2::new(2.9, 2.5),
+        Vec3::splat(1.0),
+    );
+    film.add_sample(
+        &mut tile,
+        UVec2::new(3, 2),
+        Vec2::new(3.1, 2.5),
+        Vec3::splat(3.0),
+    );
     film.merge(tile);
     let value = film.image().get(2, 2).x;
     let want = (0.6 / 16.0 + 0.4 * 3.0) / (0.6 / 16.0 + 0.4);

@@ -48,9 +48,10 @@ pub trait Film: Sync {
     /// A fresh accumulator for the samples taken in the pixels of `rect`.
     fn tile(&self, rect: PixelRect) -> Self::Tile;
 
-    /// Adds the radiance `radiance` of a sample at film position `film` (in pixels, see
-    /// [`crate::camera::CameraSample::film`]) to `tile`.
-    fn add_sample(&self, tile: &mut Self::Tile, film: Vec2, radiance: Vec3);
+    /// Adds the radiance `radiance` of a sample of `pixel` at film position `film` (in pixels,
+    /// see [`crate::camera::CameraSample::film`]) to `tile`. `pixel` is the pixel the sample was
+    /// drawn for: its film position can round onto the next pixel's edge, its pixel cannot.
+    fn add_sample(&self, tile: &mut Self::Tile, pixel: UVec2, film: Vec2, radiance: Vec3);
 
     /// Adds a finished tile to the film. Called once per tile, in the same order every run.
     fn merge(&mut self, tile: Self::Tile);

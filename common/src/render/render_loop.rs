@@ -168,7 +168,7 @@ fn render_tile<C: Camera, P: PixelPattern, I: Integrator, F: Film>(
                 let ray = scene.camera.generate_ray(&sample);
                 let radiance = scene.integrator.radiance(&ray, &mut samples);
                 if radiance.is_finite() {
-                    film.add_sample(&mut tile, sample.film, radiance);
+                    film.add_sample(&mut tile, pixel, sample.film, radiance);
                 } else {
                     counts.non_finite += 1;
                 }

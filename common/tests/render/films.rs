@@ -4,11 +4,6 @@ use drt_common::glam::{IVec2, UVec2, Vec2, Vec3};
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, PixelRect};
 
-/// The pixel a film point lies in.
-fn pixel_of(film: Vec2) -> UVec2 {
-    film.floor().as_uvec2()
-}
-
 /// Row-major index of `pixel` in `rect`.
 fn index_in(rect: PixelRect, pixel: UVec2) -> usize {
     let local = pixel - rect.min;
@@ -68,11 +63,10 @@ impl Film for BoxFilm {
         }
     }
 
-    fn add_sample(&self, tile: &mut BoxTile, film: Vec2, radiance: Vec3) {
-        let pixel = pixel_of(film);
+    fn add_sample(&self, tile: &mut BoxTile, pixel: UVec2, film: Vec2, radiance: Vec3) {
         assert!(
             tile.rect.contains(pixel),
-            "sample at {film} outside its tile {:?}",
+            "sample of {pixel} at {film} outside its tile {:?}",
             tile.rect
         );
         let i = index_in(tile.rect, pixel);
@@ -160,8 +154,8 @@ impl Film for SpreadFilm {
         }
     }
 
-    fn add_sample(&self, tile: &mut SpreadTile, film: Vec2, radiance: Vec3) {
-        let centre = pixel_of(film).as_ivec2();
+    fn add_sample(&self, tile: &mut SpreadTile, pixel: UVec2, _film: Vec2, radiance: Vec3) {
+        let centre = pixel.as_ivec2();
         for dy in -1..=1 {
             for dx in -1..=1 {
                 let pixel = centre + IVec2::new(dx, dy);

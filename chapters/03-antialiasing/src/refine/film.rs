@@ -35,9 +35,7 @@ impl<F: Separable> Film for RefinedFilm<'_, F> {
     }
 
     // ANCHOR: add_sample
-    fn add_sample(&self, tile: &mut FilmTile, film: Vec2, radiance: Vec3) {
-        // The sample's pixel: its film position is the pixel plus an offset in [0, 1)².
-        let pixel = film.max(Vec2::ZERO).as_uvec2();
+    fn add_sample(&self, tile: &mut FilmTile, pixel: UVec2, film: Vec2, radiance: Vec3) {
         let factor = self.map.factor(pixel);
         self.film
             .add_scaled_sample(tile, film, radiance, 1.0 / factor as f32);
