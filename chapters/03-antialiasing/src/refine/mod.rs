@@ -7,9 +7,9 @@
 //! refinement measures where the error is and spends samples there (adaptive supersampling in the
 //! tradition of Whitted 1980 and Mitchell 1987, with the error estimated from two pilots):
 //!
-//! 1. **Two pilots** of `spp/16` samples per pixel (at least 1), with seeds of their own, so their
-//!    noise is independent of each other and of the image. Half the squared difference of a
-//!    pixel's two values estimates its variance ([`SampleMap::from_pilots`]).
+//! 1. **Two pilots** of about `spp/16` samples per pixel ([`pilot_spp`]), with seeds of their
+//!    own, so their noise is independent of each other and of the image. Half the squared
+//!    difference of a pixel's two values estimates its variance ([`SampleMap::from_pilots`]).
 //! 2. **The map:** each pixel takes the smallest power of four times `spp` that brings its
 //!    predicted variance, smoothed over the pixels its samples reach, down to the image's mean,
 //!    at most `refine` times `spp`. Powers of four keep a square count square.
@@ -38,14 +38,35 @@ pub fn reach(filter: &impl Filter) -> u32 {
     filter.radius().max_element().ceil() as u32
 }
 
-/// The pilots' samples per pixel: a sixteenth of the image's, at least 1.
+/// The pilots' samples per pixel: `(⌊√spp⌋/4)²`, at least 1. That is a sixteenth of a square
+/// `spp` whose side divides by 4, and always a square, as stratified dimensions need.
 #[must_use]
 pub fn pilot_spp(spp: u32) -> u32 {
-    (spp / 16).max(1)
+    (spp.isqrt() / 4).max(1).pow(2)
 }
 
 /// The pilots' seeds, distinct from the image's `seed` and from each other.
 #[must_use]
 pub fn pilot_seeds(seed: u64) -> [u64; 2] {
     [1, 2].map(|pilot| drt_common::rng::stream_key(seed, &[u64::MAX, pilot]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pilot_spp;
+
+    #[test]
+    fn the_pilots_take_a_square_near_a_sixteenth() {
+        for (spp, pilot) in [
+            (1, 1),
+            (16, 1),
+            (36, 1),
+            (64, 4),
+            (100, 4),
+            (256, 16),
+            (200, 9),
+        ] {
+            assert_eq!(pilot_spp(spp), pilot, "{spp}");
+        }
+    }
 }
