@@ -371,8 +371,10 @@ pub fn notes(plan: &Plan, rows: &[Row]) -> anyhow::Result<String> {
     text.push_str(&format!(
         "\nWhat a feature costs where a scene does not use it: the capstone at 160×90 and 16 \
          samples per pixel with its features switched off one after another, through the \
-         earliest chapter that renders it and through chapter 08's renderer, best of seven \
-         renders on both cores, the two renderers in turns:\n\n{}",
+         earliest chapter that renders it and through chapter 08's renderer, best of eight \
+         renders on both cores, the two renderers in turns, each first in half of them. The \
+         first row renders the same scene through the same renderer twice: its ratio is the \
+         measurement's noise.\n\n{}",
         crate::feature_cost::feature_cost_table()?
     ));
     Ok(text)

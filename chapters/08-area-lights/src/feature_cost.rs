@@ -111,10 +111,11 @@ pub fn render_through(
 }
 
 /// How many times each variant is rendered through each renderer; the best time counts.
-const RENDERS: usize = 7;
+const RENDERS: usize = 8;
 
 /// The best seconds through `newest` and through `earliest`, rendered in turns so that a change
-/// of the machine's speed falls on both alike, and the two images.
+/// of the machine's speed falls on both alike, and the two images. Which goes first alternates
+/// from turn to turn: the render after another can be faster or slower for it.
 fn timed_in_turns(
     earliest: u32,
     text: &str,
@@ -122,8 +123,10 @@ fn timed_in_turns(
 ) -> anyhow::Result<[(f64, LinearImage); 2]> {
     let mut best = [f64::INFINITY; 2];
     let mut images = [None, None];
-    for _ in 0..RENDERS {
-        for (i, chapter) in [8, earliest].into_iter().enumerate() {
+    for turn in 0..RENDERS {
+        let order = if turn % 2 == 0 { [0, 1] } else { [1, 0] };
+        for i in order {
+            let chapter = [8, earliest][i];
             let start = Instant::now();
             let rendered = render_through(chapter, text, overrides)?;
             best[i] = best[i].min(start.elapsed().as_secs_f64());
