@@ -7,7 +7,7 @@ use ch03_antialiasing::experiment::filtered_reference::filtered_coverage;
 use ch03_antialiasing::film::FilteredFilm;
 use ch03_antialiasing::filter::FilterName;
 use ch03_antialiasing::pattern::Sobol;
-use ch03_antialiasing::refine::{Refined, RefinedFilm, SampleMap};
+use ch03_antialiasing::refine::{Refined, RefinedFilm, SampleMap, reach};
 use drt_common::output::LinearImage;
 use drt_common::render::{Film, PixelPattern, PixelRect};
 use drt_common::rng::stream_rng;
@@ -165,4 +165,31 @@ fn a_sample_of_a_refined_pixel_weighs_one_over_its_factor() {
     let value = film.image().get(2, 2).x;
     let want = (0.6 / 16.0 + 0.4 * 3.0) / (0.6 / 16.0 + 0.4);
     assert!((value - want).abs() < 1e-6, "{value} against {want}");
+}
+
+#[test]
+fn the_map_averages_as_far_as_a_sample_weighs() {
+    // One sample at either edge of pixel (10, 10), at its middle height: the farthest pixel of
+    // the row that it gives a weight is `reach` away, for every filter.
+    let (pixel, edge) = (UVec2::splat(10), 1e-3);
+    for name in FilterName::ALL {
+        let filter = name.build();
+        let mut farthest = 0;
+        for x in [10.0 + edge, 11.0 - edge] {
+            let mut film = FilteredFilm::new(UVec2::splat(SIZE), filter);
+            let mut tile = film.tile(PixelRect {
+                min: UVec2::ZERO,
+                max: UVec2::splat(SIZE),
+            });
+            film.add_sample(&mut tile, pixel, Vec2::new(x, 10.5), Vec3::ONE);
+            film.merge(tile);
+            let image = film.image();
+            for column in 0..SIZE {
+                if image.get(column, 10) != Vec3::ZERO {
+                    farthest = farthest.max(column.abs_diff(10));
+                }
+            }
+        }
+        assert_eq!(farthest, reach(&filter), "{name:?}");
+    }
 }

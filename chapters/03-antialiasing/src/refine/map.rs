@@ -80,12 +80,6 @@ impl SampleMap {
         let sum: u64 = self.factors.iter().map(|&f| u64::from(f)).sum();
         sum as f64 / self.factors.len().max(1) as f64
     }
-
-    /// The map's size in pixels.
-    #[must_use]
-    pub fn resolution(&self) -> UVec2 {
-        self.resolution
-    }
 }
 
 /// The mean of `values` over the square of pixels within `reach` of each, clipped to the image.
@@ -130,6 +124,21 @@ mod tests {
             SampleMap::from_pilots(&a, &a, 2, 16),
             SampleMap::uniform(UVec2::splat(8))
         );
+    }
+
+    #[test]
+    fn equally_noisy_pixels_refine_nothing_at_the_edges_as_in_the_middle() {
+        // Every variance is 1/2, exactly, so every window's mean is the image's: a window that
+        // counted its pixels wrongly, or the image's edge that clips it, would move it off.
+        let a = image(9, 7, |_, _| Vec3::ZERO);
+        let b = image(9, 7, |_, _| Vec3::ONE);
+        for reach in 0..4 {
+            assert_eq!(
+                SampleMap::from_pilots(&a, &b, reach, 16),
+                SampleMap::uniform(UVec2::new(9, 7)),
+                "reach {reach}"
+            );
+        }
     }
 
     #[test]

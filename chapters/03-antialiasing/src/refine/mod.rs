@@ -31,11 +31,13 @@ pub use film::RefinedFilm;
 pub use map::SampleMap;
 pub use pattern::Refined;
 
-/// How far a pixel's variance is averaged for the map: the pixels a sample reaches through
-/// `filter`, `⌈radius⌉`.
+/// How far a pixel's variance is averaged for the map: as far as a sample reaches through
+/// `filter`. A sample of pixel `p` weighs in pixel `p + k` when that pixel's centre lies within
+/// the radius `r` of it, which some point of `p` manages while `k − 1/2 < r`: the largest such `k`
+/// is `⌈r + 1/2⌉ − 1` (0 for the box, 1 for the tent and pbrt's Gaussian of radius 3/2).
 #[must_use]
 pub fn reach(filter: &impl Filter) -> u32 {
-    filter.radius().max_element().ceil() as u32
+    ((filter.radius().max_element() + 0.5).ceil() as u32).saturating_sub(1)
 }
 
 /// The pilots' samples per pixel: `(⌊√spp⌋/4)²`, at least 1. That is a sixteenth of a square
@@ -53,7 +55,19 @@ pub fn pilot_seeds(seed: u64) -> [u64; 2] {
 
 #[cfg(test)]
 mod tests {
-    use super::pilot_spp;
+    use super::{pilot_spp, reach};
+    use crate::filter::{FilterName, Gaussian};
+    use glam::Vec2;
+
+    #[test]
+    fn the_reach_of_each_filter() {
+        let reaches = FilterName::ALL.map(|name| reach(&name.build()));
+        // Box 1/2, tent 1, Gaussian 3/2, Mitchell 2, Lanczos 3.
+        assert_eq!(reaches, [0, 1, 1, 2, 3]);
+        // The Cornell box's Gaussian, radius 2; and a radius just past a half-integer.
+        assert_eq!(reach(&Gaussian::new(Vec2::splat(2.0), 0.5)), 2);
+        assert_eq!(reach(&Gaussian::new(Vec2::new(1.0, 1.51), 0.5)), 2);
+    }
 
     #[test]
     fn the_pilots_take_a_square_near_a_sixteenth() {

@@ -36,3 +36,25 @@ impl<P: PixelPattern> PixelPattern for Refined<'_, P> {
         self.pattern.offset(pixel, index, rng)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pattern::Sobol;
+    use drt_common::output::LinearImage;
+    use glam::Vec3;
+
+    #[test]
+    fn a_refined_pattern_keeps_its_base_count_and_multiplies_each_pixels() {
+        // Pilots that differ in pixel (1, 0) alone, of 20: it takes 16 times the samples.
+        let a = LinearImage::new(20, 1);
+        let mut b = LinearImage::new(20, 1);
+        b.set(1, 0, Vec3::ONE);
+        let map = SampleMap::from_pilots(&a, &b, 0, 16);
+        let refined = Refined::new(Sobol::new(4, 1), &map);
+        // The base count is what a stratified sampler checks for a square and the limits count.
+        assert_eq!(refined.samples_per_pixel(), 4);
+        let counts = [0, 1, 2].map(|x| refined.samples_in(UVec2::new(x, 0)));
+        assert_eq!(counts, [4, 64, 4]);
+    }
+}
