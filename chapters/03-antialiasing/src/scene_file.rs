@@ -477,3 +477,23 @@ fn finished(stats: RenderStats) -> anyhow::Result<()> {
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{RenderStats, finished};
+
+    #[test]
+    fn a_render_that_dropped_a_non_finite_sample_is_an_error_that_counts_them() {
+        let stats = |non_finite| RenderStats {
+            samples: 4096,
+            non_finite,
+            seconds: 0.5,
+        };
+        assert!(finished(stats(0)).is_ok());
+        let error = finished(stats(3)).expect_err("three dropped samples");
+        assert_eq!(
+            error.to_string(),
+            "3 of 4096 samples had a non-finite radiance"
+        );
+    }
+}

@@ -14,27 +14,45 @@ fn whole(resolution: UVec2) -> PixelRect {
     }
 }
 
+/// `film` after one sample at `p`.
+fn splatted_once(resolution: UVec2, p: Vec2) -> FilteredFilm<Tent> {
+    let mut film = FilteredFilm::new(resolution, Tent::new(Vec2::new(1.5, 1.0)));
+    let mut tile = film.tile(whole(resolution));
+    film.add_sample(&mut tile, p.floor().as_uvec2(), p, Vec3::ONE);
+    film.merge(tile);
+    film
+}
+
 #[test]
 fn a_sample_reaches_every_pixel_centre_within_the_radius() {
     let resolution = UVec2::new(8, 6);
-    let mut film = FilteredFilm::new(resolution, Tent::new(Vec2::new(1.5, 1.0)));
-    let mut tile = film.tile(whole(resolution));
-    let p = Vec2::new(3.2, 2.7);
-    film.add_sample(&mut tile, p.floor().as_uvec2(), p, Vec3::ONE);
-    film.merge(tile);
-    for y in 0..resolution.y {
-        for x in 0..resolution.x {
-            let offset = p - (UVec2::new(x, y).as_vec2() + 0.5);
-            let within = offset.x.abs() <= 1.5 && offset.y.abs() <= 1.0;
-            let weight = film.sums(x, y).weight;
-            let expected = film.filter().evaluate(offset);
-            assert_eq!(
-                weight,
-                if within { expected } else { 0.0 },
-                "pixel ({x}, {y})"
-            );
+    // Inside, and by the image's edges and corners, where the splat is clipped to the image: a
+    // clip one pixel too wide would spill into the next row's first pixel, or past the end.
+    let points = [
+        (3.2, 2.7),
+        (7.9, 2.7),
+        (0.05, 0.3),
+        (7.95, 5.95),
+        (4.5, 5.9),
+    ];
+    for p in points.map(|(x, y)| Vec2::new(x, y)) {
+        let film = splatted_once(resolution, p);
+        for y in 0..resolution.y {
+            for x in 0..resolution.x {
+                let offset = p - (UVec2::new(x, y).as_vec2() + 0.5);
+                let within = offset.x.abs() <= 1.5 && offset.y.abs() <= 1.0;
+                let weight = film.sums(x, y).weight;
+                let expected = film.filter().evaluate(offset);
+                assert_eq!(
+                    weight,
+                    if within { expected } else { 0.0 },
+                    "sample at {p}, pixel ({x}, {y})"
+                );
+            }
         }
     }
+    let p = Vec2::new(3.2, 2.7);
+    let film = splatted_once(resolution, p);
     // Columns 2, 3, 4 (centres 2.5, 3.5, 4.5 within 1.5 of 3.2) and rows 2, 3 (2.5, 3.5 within 1
     // of 2.7, 1.5 is not) have weight.
     assert!(film.sums(2, 2).weight > 0.0 && film.sums(4, 3).weight > 0.0);
