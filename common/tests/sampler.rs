@@ -168,6 +168,37 @@ fn sobol_dimensions_are_nets_in_every_pixel() {
     }
 }
 
+/// Each Sobol′ dimension of each pixel has a scramble of its own: the sorted values of a
+/// dimension, one per sixteenth of [0, 1) whatever the scramble, sit at different places within
+/// their sixteenths from dimension to dimension and from pixel to pixel. One scramble shared by
+/// all would give them all the same sorted values, and correlate every dimension with the next.
+#[test]
+fn sobol_dimensions_are_scrambled_apart() {
+    let s = sampler(4, Dimensions::Sobol);
+    let sorted = |mut values: Vec<f32>| {
+        values.sort_by(f32::total_cmp);
+        values
+    };
+    let mut seen: Vec<Vec<f32>> = Vec::new();
+    for pixel in [UVec2::ZERO, UVec2::new(5, 9)] {
+        let drawn = draw(&s, pixel, |st| (st.next_1d(), st.next_1d(), st.next_2d()));
+        let dimensions = [
+            drawn.iter().map(|(_, d)| d.0).collect(),
+            drawn.iter().map(|(_, d)| d.1).collect(),
+            drawn.iter().map(|(_, d)| d.2.x).collect(),
+            drawn.iter().map(|(_, d)| d.2.y).collect(),
+        ];
+        for (which, values) in dimensions.into_iter().enumerate() {
+            let values = sorted(values);
+            assert!(
+                !seen.contains(&values),
+                "pixel {pixel}, dimension {which}: the same values as another"
+            );
+            seen.push(values);
+        }
+    }
+}
+
 /// Over many pixels, the lens stratum that goes with pixel stratum `i` is uniform when the strata
 /// are shuffled, and always stratum `i` when they are not: the correlation Cook, Porter &
 /// Carpenter's shuffle removes.
@@ -317,7 +348,10 @@ fn stratified_dimensions_refuse_a_count_that_is_not_a_square() {
             Vec2::splat(0.5)
         }
     }
-    for dimensions in [Dimensions::Stratified, Dimensions::Correlated] {
+    for (dimensions, name) in [
+        (Dimensions::Stratified, "stratified"),
+        (Dimensions::Correlated, "correlated"),
+    ] {
         let e = Sampler::new(Eight, dimensions).unwrap_err();
         assert_eq!(
             e,
@@ -327,6 +361,14 @@ fn stratified_dimensions_refuse_a_count_that_is_not_a_square() {
                 below: 4,
                 above: 9
             }
+        );
+        // The message names the strategy as the command line spells it.
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "{name} samples need a square number of samples per pixel (1, 4, 9, 16, …) for \
+                 their 2-D strata, not 8; the nearest are 4 and 9"
+            )
         );
     }
     for dimensions in [Dimensions::Independent, Dimensions::Sobol] {
