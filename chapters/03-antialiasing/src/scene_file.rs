@@ -18,7 +18,7 @@ use drt_common::limits::{check_depth, check_resolution, check_samples};
 use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
-use drt_common::render::{Film, Integrator, RenderSettings, RenderStats, render};
+use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, RenderStats, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
 use drt_common::scene::{
@@ -416,55 +416,66 @@ pub fn render_world<C: Camera, M, L>(
         .film
         .refine(resolution, spp)
         .map_err(anyhow::Error::msg)?;
-    let settings = |seed| {
-        let settings = RenderSettings::new(seed);
-        match overrides.threads {
-            Some(threads) => settings.with_threads(threads),
-            None => settings,
-        }
+    let renders = Renders {
+        camera: &camera,
+        world,
+        threads: overrides.threads,
+        progress,
     };
     let pattern = |spp, seed| scene.film.pattern.build(spp, seed);
     let Some(most) = refine else {
         let sampler = Sampler::new(pattern(spp, seed)?, dimensions)?;
         let mut film = FilteredFilm::new(resolution, filter);
-        finished(render(
-            &camera,
-            &sampler,
-            &mut film,
-            world,
-            &settings(seed),
-            progress,
-        )?)?;
+        renders.run(&sampler, &mut film, seed)?;
         return Ok(film.image());
     };
     // ANCHOR: refined_render
     let pilots = refine::pilot_seeds(seed).map(|pilot_seed| -> anyhow::Result<_> {
         let sampler = Sampler::new(pattern(refine::pilot_spp(spp), pilot_seed)?, dimensions)?;
         let mut film = FilteredFilm::new(resolution, filter);
-        finished(render(
-            &camera,
-            &sampler,
-            &mut film,
-            world,
-            &settings(pilot_seed),
-            progress,
-        )?)?;
+        renders.run(&sampler, &mut film, pilot_seed)?;
         Ok(film.image())
     });
     let [a, b] = pilots;
     let map = SampleMap::from_pilots(&a?, &b?, refine::reach(&filter), most);
     let sampler = Sampler::new(Refined::new(pattern(spp, seed)?, &map), dimensions)?;
     let mut film = RefinedFilm::new(FilteredFilm::new(resolution, filter), &map);
-    finished(render(
-        &camera,
-        &sampler,
-        &mut film,
-        world,
-        &settings(seed),
-        progress,
-    )?)?;
+    renders.run(&sampler, &mut film, seed)?;
     Ok(film.image())
     // ANCHOR_END: refined_render
+}
+
+/// What the renders of one scene share: a plain render's one, a refined render's pilots and
+/// image.
+struct Renders<'a, C, I> {
+    camera: &'a C,
+    world: &'a I,
+    threads: Option<usize>,
+    progress: &'a Progress,
+}
+
+impl<C: Camera, I: Integrator> Renders<'_, C, I> {
+    /// One render into `film` with `seed`, an error if it dropped a sample (see [`finished`]).
+    fn run<P: PixelPattern>(
+        &self,
+        sampler: &Sampler<P>,
+        film: &mut impl Film,
+        seed: u64,
+    ) -> anyhow::Result<()> {
+        let mut settings = RenderSettings::new(seed);
+        if let Some(threads) = self.threads {
+            settings = settings.with_threads(threads);
+        }
+        let stats = render(
+            self.camera,
+            sampler,
+            film,
+            self.world,
+            &settings,
+            self.progress,
+        )?;
+        finished(stats)
+    }
 }
 
 /// `Ok` when the render dropped no sample for a non-finite radiance.

@@ -62,6 +62,19 @@ fn splat_edge(film: &mut impl Film, pattern: &impl PixelPattern, edge: &HalfPlan
     film.image()
 }
 
+/// The edge through the Gaussian, with `pattern`'s samples: at the uniform count, and refined
+/// by `map`.
+fn uniform_and_refined(map: &SampleMap, pattern: &Sobol, edge: &HalfPlane) -> [LinearImage; 2] {
+    let (resolution, filter) = (UVec2::splat(SIZE), FilterName::Gaussian.build());
+    let uniform = splat_edge(&mut FilteredFilm::new(resolution, filter), pattern, edge);
+    let refined = splat_edge(
+        &mut RefinedFilm::new(FilteredFilm::new(resolution, filter), map),
+        &Refined::new(pattern, map),
+        edge,
+    );
+    [uniform, refined]
+}
+
 /// The RMSE of `image` against the exact Gaussian-filtered edge.
 fn rmse(image: &LinearImage, edge: &HalfPlane) -> f64 {
     let filter = FilterName::Gaussian.build();
@@ -97,7 +110,6 @@ fn a_refined_edge_is_closer_to_the_exact_image_than_a_uniform_one() {
     // at full weight they would pull each neighbour toward their own pixel's value, an error of
     // several hundredths on the edge against the uniform image's thousandths.
     let map = sparse_map();
-    let filter = FilterName::Gaussian.build();
     let pattern = Sobol::new(64, 3);
     for degrees in [10.0, 37.0, 81.0] {
         // Through the dense pixel (12, 12), off its centre.
@@ -105,13 +117,7 @@ fn a_refined_edge_is_closer_to_the_exact_image_than_a_uniform_one() {
             DVec2::new(12.3, 12.6),
             DVec2::from_angle(f64::to_radians(degrees)),
         );
-        let resolution = UVec2::splat(SIZE);
-        let uniform = splat_edge(&mut FilteredFilm::new(resolution, filter), &pattern, &edge);
-        let refined = splat_edge(
-            &mut RefinedFilm::new(FilteredFilm::new(resolution, filter), &map),
-            &Refined::new(pattern, &map),
-            &edge,
-        );
+        let [uniform, refined] = uniform_and_refined(&map, &pattern, &edge);
         let (uniform, refined) = (rmse(&uniform, &edge), rmse(&refined, &edge));
         assert!(
             refined < uniform,
@@ -123,16 +129,9 @@ fn a_refined_edge_is_closer_to_the_exact_image_than_a_uniform_one() {
 #[test]
 fn a_uniform_map_changes_no_bit_of_the_image() {
     let map = SampleMap::uniform(UVec2::splat(SIZE));
-    let filter = FilterName::Gaussian.build();
     let pattern = Sobol::new(16, 5);
     let edge = HalfPlane::through(DVec2::new(9.1, 10.6), DVec2::from_angle(0.4));
-    let resolution = UVec2::splat(SIZE);
-    let plain = splat_edge(&mut FilteredFilm::new(resolution, filter), &pattern, &edge);
-    let refined = splat_edge(
-        &mut RefinedFilm::new(FilteredFilm::new(resolution, filter), &map),
-        &Refined::new(pattern, &map),
-        &edge,
-    );
+    let [plain, refined] = uniform_and_refined(&map, &pattern, &edge);
     assert_eq!(plain.bits(), refined.bits());
 }
 

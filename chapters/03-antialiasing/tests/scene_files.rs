@@ -195,6 +195,19 @@ fn refused(from: &str, to: &str) -> String {
     }
 }
 
+/// `text`, the test scene with `keys` added to its film, is refused at the film's line with a
+/// message that says `says`.
+fn assert_film_key_refused(text: &str, keys: &str, says: &str) {
+    let e = parse_scene(Path::new("s.toml"), text)
+        .map(|_| ())
+        .expect_err(keys)
+        .to_string();
+    assert!(
+        e.starts_with("s.toml:5:") && e.contains(says),
+        "{keys}: {e}"
+    );
+}
+
 #[test]
 fn the_test_scene_is_valid() {
     let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
@@ -282,14 +295,7 @@ fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
         ("filter_radius = -1.0", "filter_radius"),
         ("filter_radius = 9.0", "at most 8"),
     ] {
-        let e = parse_scene(Path::new("s.toml"), &with(keys))
-            .map(|_| ())
-            .expect_err(keys)
-            .to_string();
-        assert!(
-            e.starts_with("s.toml:5:") && e.contains(says),
-            "{keys}: {e}"
-        );
+        assert_film_key_refused(&with(keys), keys, says);
     }
     let e = refused("spp = 4", "spp = 4\nfilter_sigma = 0.5");
     assert!(
@@ -315,14 +321,7 @@ fn refine_takes_a_power_of_four_and_a_pattern_that_extends() {
         (&SCENE.to_string(), "refine = 16", "not stratified"),
         (&sobol, "refine = -4", "expected u32"),
     ] {
-        let e = parse_scene(Path::new("s.toml"), &with(text, keys))
-            .map(|_| ())
-            .expect_err(keys)
-            .to_string();
-        assert!(
-            e.starts_with("s.toml:5:") && e.contains(says),
-            "{keys}: {e}"
-        );
+        assert_film_key_refused(&with(text, keys), keys, says);
     }
 }
 
