@@ -2,6 +2,7 @@
 //! which is linked once instead of once per file.
 
 mod assignment;
+mod bit_identity;
 mod book;
 mod cli;
 mod jobs;
