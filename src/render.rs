@@ -9,7 +9,7 @@
 use drt_common::cli::{SceneRenderArgs, render_scene_file};
 
 /// The newest chapter's format.
-pub type NewestFormat = ch08_area_lights::scene_file::Format;
+pub type NewestFormat = ch08_area_lights::AreaLights;
 
 /// Renders the scene of `args` and writes its image.
 pub fn run(args: SceneRenderArgs) -> anyhow::Result<()> {

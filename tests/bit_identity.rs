@@ -7,10 +7,11 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::cli::{Progress, SceneFormat};
+use drt_common::cli::Progress;
 use drt_common::glam::UVec2;
 use drt_common::output::LinearImage;
 use drt_common::render::RenderOverrides;
+use drt_common::scene::SceneFormat;
 
 /// The size and samples per pixel of every render here: small, and a square (the stratified
 /// pattern's need) that divides into the strobed variant's four images.
@@ -52,21 +53,17 @@ fn scene(chapter: &str, name: &str) -> PathBuf {
 fn render_through(chapter: u32, path: &Path) -> LinearImage {
     fn with<F: SceneFormat>(path: &Path) -> LinearImage {
         let scene = F::load(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
-        F::render(&scene, &overrides(), &Progress::hidden())
+        scene
+            .render(&overrides(), &Progress::hidden())
             .unwrap_or_else(|e| panic!("{}: {e:#}", path.display()))
     }
     match chapter {
-        3 => {
-            let scene =
-                ch03_antialiasing::scene_file::load_scene(path).expect("a chapter 03 scene");
-            ch03_antialiasing::scene_file::render_scene(&scene, &overrides(), &Progress::hidden())
-                .expect("a chapter 03 render")
-        }
-        4 => with::<ch04_depth_of_field::scene_file::Format>(path),
-        5 => with::<ch05_motion_blur::scene_file::Format>(path),
-        6 => with::<ch06_refraction::scene_file::Format>(path),
-        7 => with::<ch07_fuzzy::scene_file::Format>(path),
-        8 => with::<ch08_area_lights::scene_file::Format>(path),
+        3 => with::<ch03_antialiasing::AntiAliasing>(path),
+        4 => with::<ch04_depth_of_field::DepthOfField>(path),
+        5 => with::<ch05_motion_blur::MotionBlur>(path),
+        6 => with::<ch06_refraction::Refraction>(path),
+        7 => with::<ch07_fuzzy::Fuzzy>(path),
+        8 => with::<ch08_area_lights::AreaLights>(path),
         _ => unreachable!("no chapter {chapter} reads scene files"),
     }
 }

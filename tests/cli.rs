@@ -189,3 +189,53 @@ fn the_depth_of_field_chapter_renders_its_scene_as_drt_render_does() {
     assert!(newest.status.success(), "{}", stderr(&newest));
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
 }
+
+#[test]
+fn every_scene_chapter_renders_a_scene_file_of_its_own_with_the_same_options() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let chapters = [
+        ("antialiasing", "03-antialiasing/scenes/spheres.toml"),
+        ("depth-of-field", "04-depth-of-field/scenes/focus.toml"),
+        ("motion-blur", "05-motion-blur/scenes/moving-spheres.toml"),
+        ("refraction", "06-refraction/scenes/glass.toml"),
+        ("fuzzy", "07-fuzzy/scenes/metals.toml"),
+        ("area-lights", "08-area-lights/scenes/cornell-box.toml"),
+    ];
+    for (chapter, scene) in chapters {
+        let scene = format!("{}/chapters/{scene}", env!("CARGO_MANIFEST_DIR"));
+        let out = dir.path().join(format!("{chapter}.png"));
+        let args = [
+            chapter, "render", &scene, "--spp", "1", "--seed", "3", "--width", "8", "--height",
+            "6", "--quiet", "--out",
+        ];
+        let run = drt(&[&args[..], &[out.to_str().unwrap()]].concat());
+        assert!(run.status.success(), "{chapter}: {}", stderr(&run));
+        assert!(out.is_file(), "{chapter} wrote no image");
+    }
+}
+
+#[test]
+fn chapter_03s_pictures_are_a_command_of_their_own_and_its_render_takes_a_file() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let out = dir.path().join("zone.png");
+    let run = drt(&[
+        "antialiasing",
+        "picture",
+        "--scene",
+        "zone-plate",
+        "--spp",
+        "1",
+        "--width",
+        "8",
+        "--height",
+        "8",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert!(out.is_file());
+    assert_clear_error(
+        &drt(&["antialiasing", "render", "--scene", "edge"]),
+        "--scene",
+    );
+}

@@ -2,10 +2,11 @@
 
 use std::path::Path;
 
+use ch04_depth_of_field::DepthOfField;
 use ch04_depth_of_field::gallery::FOCUS_SCENE;
-use ch04_depth_of_field::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
@@ -31,12 +32,15 @@ pub(crate) fn figure() -> Figure {
 }
 
 fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
-    let shipped = parse_scene(Path::new("focus.toml"), FOCUS_SCENE)?;
+    let shipped = DepthOfField::parse(Path::new("focus.toml"), FOCUS_SCENE)?;
     let mut scene = SceneText::new(FOCUS_SCENE, &[])?;
     scene.set(&["lens", "aperture"], number(values.number(0)))?;
     // The focal plane lies at the focal vector's length, along its direction.
-    let view = shipped.base.camera.focal.vec3().normalize();
+    let camera = shipped
+        .description
+        .required::<ch03_antialiasing::scene_file::CameraDescription>();
+    let view = camera.focal.vec3().normalize();
     scene.set(&["camera", "focal"], triple(view * values.number(1)))?;
-    let scene = parse_scene(Path::new("focus.toml"), &scene.text())?;
-    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
+    let scene = DepthOfField::parse(Path::new("focus.toml"), &scene.text())?;
+    scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -2,10 +2,11 @@
 
 use std::path::Path;
 
+use ch05_motion_blur::MotionBlur;
 use ch05_motion_blur::gallery::moving_scene_text_exposed;
-use ch05_motion_blur::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
@@ -49,6 +50,6 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         Some(images) => scene.set(&["shutter", "images"], images)?,
         None => scene.remove(&["shutter", "images"]),
     }
-    let scene = parse_scene(Path::new("moving-spheres.toml"), &scene.text())?;
-    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
+    let scene = MotionBlur::parse(Path::new("moving-spheres.toml"), &scene.text())?;
+    scene.render(&overrides(SPP, size), &Progress::hidden())
 }

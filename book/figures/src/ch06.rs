@@ -2,10 +2,11 @@
 
 use std::path::Path;
 
+use ch06_refraction::Refraction;
 use ch06_refraction::experiment::GLASS_SCENE;
-use ch06_refraction::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
@@ -52,6 +53,6 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     // The bubble is air inside that glass.
     scene.set(&["materials", "air_in_glass", "eta"], number(1.0 / eta))?;
     scene.set(&["tracing", "rays"], RAYS[values.option(1)])?;
-    let scene = parse_scene(Path::new("glass.toml"), &scene.text())?;
-    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
+    let scene = Refraction::parse(Path::new("glass.toml"), &scene.text())?;
+    scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -2,10 +2,11 @@
 
 use std::path::Path;
 
+use ch07_fuzzy::Fuzzy;
 use ch07_fuzzy::experiment::METALS_SCENE;
-use ch07_fuzzy::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::ch06::{CHECKER_DARK, CHECKER_LIGHT};
@@ -52,6 +53,6 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
             scene.remove(&key);
         }
     }
-    let scene = parse_scene(Path::new("metals.toml"), &scene.text())?;
-    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
+    let scene = Fuzzy::parse(Path::new("metals.toml"), &scene.text())?;
+    scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -2,10 +2,11 @@
 
 use std::path::Path;
 
+use ch08_area_lights::AreaLights;
 use ch08_area_lights::gallery::penumbra_scene_text;
-use ch08_area_lights::scene_file::{parse_scene, render_scene};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
@@ -39,6 +40,6 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     for light in scene.array_mut("lights") {
         light.insert("samples".into(), samples.into());
     }
-    let scene = parse_scene(Path::new("penumbra.toml"), &scene.text())?;
-    render_scene(&scene, &overrides(SPP, size), &Progress::hidden())
+    let scene = AreaLights::parse(Path::new("penumbra.toml"), &scene.text())?;
+    scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -9,7 +9,8 @@ use crate::experiment::throughput::{self, ThroughputPlan};
 use crate::experiment::{self, Plan};
 use crate::gallery;
 
-/// Chapter 03, anti-aliasing with pixel patterns and filters.
+/// Chapter 03, anti-aliasing with pixel patterns and filters: its jobs, and its scene format.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct AntiAliasing;
 
 impl Chapter for AntiAliasing {

@@ -1,10 +1,11 @@
-//! The chapter's command line: `render`, `figures` and `experiment`.
+//! The chapter's command line: `render` a scene file, `picture` (the edge or the zone plate, the
+//! chapter's analytic test scenes), and the `figures` and `experiment` every chapter has.
 
 use std::path::PathBuf;
 
 use anyhow::Context;
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, Progress};
+use clap::Subcommand;
+use drt_common::cli::{ChapterArgs, Progress};
 use drt_common::limits::{check_resolution, check_samples};
 use drt_common::output::LinearImage;
 use glam::UVec2;
@@ -15,23 +16,17 @@ use crate::gallery::render_scene;
 use crate::pattern::PatternName;
 use crate::scene::SceneName;
 
-/// Chapter 03: anti-aliasing with pixel patterns and filters.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch03-antialiasing",
-    about = "Anti-aliasing: pixel sample patterns and reconstruction filters"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs<Command>;
 
-/// The chapter's commands.
+/// What the program says it is.
+pub const ABOUT: &str = "Anti-aliasing: pixel sample patterns and reconstruction filters";
+
+/// The chapter's own command.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Render the edge or the zone plate seen by the pinhole camera into a PNG or EXR file.
-    Render {
+    Picture {
         /// What to render.
         #[arg(long, value_enum, default_value_t = SceneName::Edge)]
         scene: SceneName,
@@ -57,9 +52,6 @@ pub enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// The jobs every chapter has: `figures` and `experiment`.
-    #[command(flatten)]
-    Job(ChapterJob),
 }
 
 /// Runs the chapter's command line.
@@ -69,8 +61,13 @@ pub enum Command {
 /// sample count beyond the limits on work) or the output cannot be written; all checked before
 /// the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render {
+    args.run(&AntiAliasing, picture)
+}
+
+/// Renders one of the chapter's analytic pictures.
+fn picture(command: Command) -> anyhow::Result<()> {
+    match command {
+        Command::Picture {
             scene,
             pattern,
             filter,
@@ -94,6 +91,5 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             println!("wrote {}", out.display());
             Ok(())
         }
-        Command::Job(job) => job.run(&AntiAliasing),
     }
 }

@@ -30,4 +30,4 @@ pub mod scene;
 pub mod scene_file;
 
 pub use chapter::AntiAliasing;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, Command, run};

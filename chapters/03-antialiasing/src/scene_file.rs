@@ -3,32 +3,31 @@
 //! `[[lights]]`, `[background]`, rendered by the Whitted integrator (Whitted 1980) through the
 //! chapter's pattern, filter and film.
 //!
-//! Every table denies unknown keys. [`load_scene`] builds everything it can before the render
-//! (camera, pattern, shapes, meshes, materials, lights), so a bad file fails at once with its
-//! file, line and column, never half-way through an image.
+//! The chapter's format, [`AntiAliasing`] as a [`SceneFormat`], is the first: every later
+//! chapter's starts from its tables. Every table denies unknown keys; loading builds everything
+//! it can before the render (camera, pattern, shapes, meshes, materials, lights), so a bad file
+//! fails at once with its file, line and column, never half-way through an image.
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
 use drt_common::camera::Camera;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
-use drt_common::light::{Light, PointLight};
 use drt_common::limits::{check_depth, check_resolution, check_samples};
-use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
 use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, RenderStats, render};
 use drt_common::sampler::{Dimensions, Sampler};
-use drt_common::scene::describe::{Coordinates, Direction, light_list, material_map, shape_list};
+use drt_common::scene::describe::{Coordinates, Direction};
 use drt_common::scene::{
-    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    MaterialTable, SceneFileError, ShapeDescription, build_geometry, build_lights, by_name,
-    name_the_item, parse_toml,
+    BuildLight, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
+    MaterialTable, Scene, SceneDescription, SceneFormat, Table, Tables, build_geometry,
+    build_lights, by_name,
 };
 use glam::{UVec2, Vec2};
 use serde::Deserialize;
 
+use crate::AntiAliasing;
 use crate::film::FilteredFilm;
 use crate::filter::{AnyFilter, FilterName, Gaussian};
 use crate::pattern::PatternName;
@@ -181,45 +180,60 @@ pub struct IntegratorDescription {
     pub max_depth: u32,
 }
 
-/// A chapter 03 scene file, as written, its materials described by `D` (common's, or a later
-/// chapter's that adds kinds of its own).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    bound(deserialize = "D: Deserialize<'de>"),
-    deny_unknown_fields,
-    expecting = "a scene: [camera], [film] and optional [integrator], [materials.NAME], [[shapes]], [[lights]], [background]"
-)]
-pub struct SceneDescription<D = MaterialDescription> {
-    /// The camera.
-    pub camera: CameraDescription,
-    /// The film.
-    pub film: FilmDescription,
-    /// The integrator's settings; [`DEFAULT_MAX_DEPTH`] when absent.
-    pub integrator: Option<IntegratorDescription>,
-    /// The materials, by name.
-    #[serde(default, deserialize_with = "material_map")]
-    pub materials: BTreeMap<String, D>,
-    /// The shapes.
-    #[serde(default, deserialize_with = "shape_list")]
-    pub shapes: Vec<ShapeDescription>,
-    /// The lights.
-    #[serde(default, deserialize_with = "light_list")]
-    pub lights: Vec<LightDescription>,
-    /// The background; black when absent.
-    pub background: Option<BackgroundDescription>,
+impl Table for CameraDescription {
+    const NAME: &'static str = "camera";
+    const REQUIRED: bool = true;
 }
 
-/// A loaded scene: its camera and film as described, and the world of materials `M` built and
-/// ready to trace.
-#[derive(Debug, Clone)]
-pub struct Scene03<M = WhittedMaterial, L = PointLight> {
-    /// The camera.
-    pub camera: CameraDescription,
-    /// The film.
-    pub film: FilmDescription,
-    /// The shapes, materials, lights and background under the Whitted integrator.
-    pub world: Whitted<M, L>,
+impl Table for FilmDescription {
+    const NAME: &'static str = "film";
+    const REQUIRED: bool = true;
 }
+
+impl Table for IntegratorDescription {
+    const NAME: &'static str = "integrator";
+}
+
+/// The world a scene of format `F` builds: its materials and lights as `F` describes them.
+pub type WorldOf<F> = Whitted<
+    <<F as SceneFormat>::Material as BuildMaterial>::Material,
+    <<F as SceneFormat>::Light as BuildLight>::Light,
+>;
+
+// ANCHOR: format
+/// Chapter 03's scene files: `[camera]`, `[film]` and `[integrator]`, and the shared sections
+/// with common's materials and point lights, rendered by the Whitted integrator.
+impl SceneFormat for AntiAliasing {
+    type Tables = (CameraDescription, FilmDescription, IntegratorDescription);
+    type Material = MaterialDescription;
+    type Light = LightDescription;
+    type World = WorldOf<Self>;
+
+    fn build(
+        description: &SceneDescription<Self>,
+        file: &Path,
+    ) -> Result<Self::World, DescriptionError> {
+        check_view(&description.tables)?;
+        build_world(description, file)
+    }
+
+    fn render(
+        scene: &Scene<Self>,
+        overrides: &RenderOverrides,
+        progress: &Progress,
+    ) -> anyhow::Result<LinearImage> {
+        let tables = &scene.description.tables;
+        render_world(
+            tables,
+            overrides,
+            Dimensions::Independent,
+            Ok,
+            &scene.world,
+            progress,
+        )
+    }
+}
+// ANCHOR_END: format
 
 /// The error of the `film`'s key `key`.
 fn film_error(key: &'static str, message: String) -> DescriptionError {
@@ -245,184 +259,147 @@ pub fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Re
     )?)
 }
 
-impl<D: BuildMaterial> SceneDescription<D> {
-    /// Builds the scene; meshes are read from paths relative to `file`.
-    ///
-    /// # Errors
-    /// [`DescriptionError`] for an empty film or one beyond the limits on work, a pattern that
-    /// refuses the samples per pixel, a camera its constructor refuses, a depth beyond
-    /// `MAX_DEPTH`, or any item of the common sections that cannot be built.
-    pub fn build(self, file: &Path) -> Result<Scene03<D::Material>, DescriptionError> {
-        let film = &self.film;
-        for (key, value) in [("width", film.width), ("height", film.height)] {
-            if value == 0 {
-                return Err(film_error(
-                    key,
-                    format!("the {key} must be at least 1 pixel"),
-                ));
-            }
+/// Checks `[camera]`, `[film]` and `[integrator]` beyond what reading them checked.
+///
+/// # Errors
+/// [`DescriptionError`] for an empty film or one beyond the limits on work, a pattern that
+/// refuses the samples per pixel, a filter or refinement the film refuses, a camera its
+/// constructor refuses, or a depth beyond `MAX_DEPTH`.
+pub fn check_view(tables: &Tables) -> Result<(), DescriptionError> {
+    let film = tables.required::<FilmDescription>();
+    for (key, value) in [("width", film.width), ("height", film.height)] {
+        if value == 0 {
+            return Err(film_error(
+                key,
+                format!("the {key} must be at least 1 pixel"),
+            ));
         }
-        let resolution = UVec2::new(film.width, film.height);
-        check_resolution(resolution).map_err(|e| film_error("width", e.to_string()))?;
-        check_samples(resolution, film.spp).map_err(|e| film_error("spp", e.to_string()))?;
-        film.pattern
-            .build(film.spp, DEFAULT_SEED)
-            .map_err(|e| film_error("spp", e.to_string()))?;
-        film.filter()
-            .map_err(|(key, message)| film_error(key, message))?;
-        film.refine(resolution, film.spp)
-            .map_err(|message| film_error("refine", message))?;
-        pinhole(&self.camera, resolution).map_err(|e| DescriptionError {
-            item: "camera".into(),
-            path: vec!["camera".into()],
-            key: None,
-            message: e.to_string(),
-        })?;
-        let materials = MaterialTable::build(&self.materials)?;
-        let geometry = build_geometry(&self.shapes, &materials, file)?;
-        let background = match &self.background {
-            Some(b) => b.build()?,
-            None => drt_common::light::Background::BLACK,
-        };
-        let max_depth = self
-            .integrator
-            .as_ref()
-            .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth);
-        check_depth(max_depth).map_err(|e| DescriptionError {
-            item: "integrator".into(),
-            path: vec!["integrator".into()],
-            key: Some("max_depth"),
-            message: e.to_string(),
-        })?;
-        let lights = build_lights(&self.lights)?;
-        let world = Whitted::new(
-            geometry,
-            materials.into_materials(),
-            lights,
-            background,
-            max_depth,
-        )
-        .map_err(|e| DescriptionError {
-            item: "materials".into(),
-            path: vec!["materials".into()],
-            key: None,
-            message: e.to_string(),
-        })?;
-        Ok(Scene03 {
-            camera: self.camera,
-            film: self.film,
-            world,
-        })
     }
+    let resolution = film.resolution();
+    check_resolution(resolution).map_err(|e| film_error("width", e.to_string()))?;
+    check_samples(resolution, film.spp).map_err(|e| film_error("spp", e.to_string()))?;
+    film.pattern
+        .build(film.spp, DEFAULT_SEED)
+        .map_err(|e| film_error("spp", e.to_string()))?;
+    film.filter()
+        .map_err(|(key, message)| film_error(key, message))?;
+    film.refine(resolution, film.spp)
+        .map_err(|message| film_error("refine", message))?;
+    pinhole(tables.required(), resolution).map_err(|e| DescriptionError {
+        item: "camera".into(),
+        path: vec!["camera".into()],
+        key: None,
+        message: e.to_string(),
+    })?;
+    check_depth(max_depth(tables)).map_err(|e| DescriptionError {
+        item: "integrator".into(),
+        path: vec!["integrator".into()],
+        key: Some("max_depth"),
+        message: e.to_string(),
+    })?;
+    Ok(())
 }
 
-/// Parses and builds the scene in `text`, the contents of the scene file `file`.
+/// The mirror bounces a path may take: `[integrator] max_depth`, or [`DEFAULT_MAX_DEPTH`].
+#[must_use]
+pub fn max_depth(tables: &Tables) -> u32 {
+    tables
+        .get::<IntegratorDescription>()
+        .map_or(DEFAULT_MAX_DEPTH, |i| i.max_depth)
+}
+
+/// Builds the world of `description`: its materials, shapes (meshes read from paths relative to
+/// `file`), lights and background under the Whitted integrator.
 ///
 /// # Errors
-/// [`SceneFileError::Invalid`] at the file, line and column of a syntax error, an unknown key, a
-/// wrong type, or an item that cannot be built; within a shape, light or material, the message
-/// names it first (`shapes[2] (sphere): …`).
-pub fn parse_scene(file: &Path, text: &str) -> Result<Scene03, SceneFileError> {
-    let description: SceneDescription =
-        parse_toml(file, text).map_err(|e| name_the_item(e, text))?;
-    description.build(file).map_err(|e| e.locate(file, text))
+/// [`DescriptionError`] for any item of the shared sections that cannot be built.
+pub fn build_world<F: SceneFormat>(
+    description: &SceneDescription<F>,
+    file: &Path,
+) -> Result<WorldOf<F>, DescriptionError> {
+    let materials = MaterialTable::build(&description.materials)?;
+    let geometry = build_geometry(&description.shapes, &materials, file)?;
+    let background = match &description.background {
+        Some(b) => b.build()?,
+        None => drt_common::light::Background::BLACK,
+    };
+    let lights = build_lights(&description.lights, file)?;
+    Whitted::new(
+        geometry,
+        materials.into_materials(),
+        lights,
+        background,
+        max_depth(&description.tables),
+    )
+    .map_err(|e| DescriptionError {
+        item: "materials".into(),
+        path: vec!["materials".into()],
+        key: None,
+        message: e.to_string(),
+    })
 }
 
-/// Reads, parses and builds the scene file at `path`.
-///
-/// # Errors
-/// When the file cannot be read, or as [`parse_scene`].
-pub fn load_scene(path: &Path) -> anyhow::Result<Scene03> {
-    let text = drt_common::input::read_text(path).map_err(SceneFileError::from)?;
-    Ok(parse_scene(path, &text)?)
-}
-
-impl<M, L> Scene03<M, L> {
-    /// The same scene lit by `lights` instead (a later chapter's own).
+impl FilmDescription {
+    /// The film's size in pixels.
     #[must_use]
-    pub fn with_lights<K>(self, lights: Vec<K>) -> Scene03<M, K> {
-        Scene03 {
-            camera: self.camera,
-            film: self.film,
-            world: self.world.with_lights(lights),
-        }
+    pub fn resolution(&self) -> UVec2 {
+        UVec2::new(self.width, self.height)
     }
 
     /// The image size after `overrides`.
     #[must_use]
-    pub fn resolution(&self, overrides: &RenderOverrides) -> UVec2 {
-        overrides
-            .resolution
-            .unwrap_or(UVec2::new(self.film.width, self.film.height))
+    pub fn resolution_with(&self, overrides: &RenderOverrides) -> UVec2 {
+        overrides.resolution.unwrap_or(self.resolution())
+    }
+
+    /// The seed after `overrides`.
+    #[must_use]
+    pub fn seed_with(&self, overrides: &RenderOverrides) -> u64 {
+        overrides.seed.or(self.seed).unwrap_or(DEFAULT_SEED)
+    }
+
+    /// The samples per pixel after `overrides`.
+    #[must_use]
+    pub fn spp_with(&self, overrides: &RenderOverrides) -> u32 {
+        overrides.spp.unwrap_or(self.spp)
     }
 }
 
-/// Renders `scene` with `overrides`, stepping `progress` once per tile. The image is a function
-/// of the scene, the overrides' size, samples and seed alone, whatever the thread count.
+/// Renders `world` through the scene's film with `overrides`, through the camera that `camera`
+/// builds from the scene's pinhole (at the size rendered), drawing the dimensions after the
+/// pixel's with `dimensions`: how every chapter puts its camera in front of this chapter's film.
 ///
 /// # Errors
 /// When an override is refused, before anything is allocated: an empty image or one beyond the
 /// limits on work, 0 samples per pixel or more than the limits allow (or a non-square count for
-/// the stratified pattern), 0 threads.
-pub fn render_scene(
-    scene: &Scene03,
-    overrides: &RenderOverrides,
-    progress: &Progress,
-) -> anyhow::Result<LinearImage> {
-    render_through(scene, overrides, Dimensions::Independent, Ok, progress)
-}
-
-/// Renders `scene`'s world and film with `overrides` through the camera that `camera` builds
-/// from the scene's pinhole (at the overridden size), drawing the dimensions after the pixel's
-/// with `dimensions`: how later chapters put their cameras in front of this chapter's film.
-///
-/// # Errors
-/// As [`render_scene`], and when `camera` or the sampler refuses (stratified dimensions need a
-/// square count).
-pub fn render_through<C: Camera, M: Material, L: Light>(
-    scene: &Scene03<M, L>,
-    overrides: &RenderOverrides,
-    dimensions: Dimensions,
-    camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
-    progress: &Progress,
-) -> anyhow::Result<LinearImage> {
-    render_world(scene, overrides, dimensions, camera, &scene.world, progress)
-}
-
-/// As [`render_through`], with `world` in place of the scene's own: how later chapters render
-/// this chapter's film over a world of their own (shapes that move).
-///
-/// # Errors
-/// As [`render_through`].
-pub fn render_world<C: Camera, M, L>(
-    scene: &Scene03<M, L>,
+/// the stratified pattern), 0 threads; and when `camera` or the sampler refuses (stratified
+/// dimensions need a square count).
+pub fn render_world<C: Camera>(
+    tables: &Tables,
     overrides: &RenderOverrides,
     dimensions: Dimensions,
     camera: impl FnOnce(Pinhole) -> anyhow::Result<C>,
     world: &impl Integrator,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
-    let resolution = scene.resolution(overrides);
-    let seed = overrides.seed.or(scene.film.seed).unwrap_or(DEFAULT_SEED);
-    let spp = overrides.spp.unwrap_or(scene.film.spp);
+    let film = tables.required::<FilmDescription>();
+    let resolution = film.resolution_with(overrides);
+    let seed = film.seed_with(overrides);
+    let spp = film.spp_with(overrides);
     check_resolution(resolution)?;
     check_samples(resolution, spp)?;
-    let camera = camera(pinhole(&scene.camera, resolution)?)?;
-    let filter = scene
-        .film
+    let camera = camera(pinhole(tables.required(), resolution)?)?;
+    let filter = film
         .filter()
         .map_err(|(_, message)| anyhow::anyhow!(message))?;
-    let refine = scene
-        .film
-        .refine(resolution, spp)
-        .map_err(anyhow::Error::msg)?;
+    let refine = film.refine(resolution, spp).map_err(anyhow::Error::msg)?;
     let renders = Renders {
         camera: &camera,
         world,
         threads: overrides.threads,
         progress,
     };
-    let pattern = |spp, seed| scene.film.pattern.build(spp, seed);
+    let pattern = |spp, seed| film.pattern.build(spp, seed);
     let Some(most) = refine else {
         let sampler = Sampler::new(pattern(spp, seed)?, dimensions)?;
         let mut film = FilteredFilm::new(resolution, filter);

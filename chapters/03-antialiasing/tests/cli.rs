@@ -25,13 +25,13 @@ fn assert_clear_error(out: &Output, expected: &str) {
 }
 
 fn render_args<'a>(out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
-    let mut args = vec!["render", "--width", "12", "--height", "8", "--out", out];
+    let mut args = vec!["picture", "--width", "12", "--height", "8", "--out", out];
     args.extend_from_slice(extra);
     args
 }
 
 #[test]
-fn render_writes_png_and_exr_of_both_scenes() {
+fn picture_writes_png_and_exr_of_both_scenes() {
     let dir = tempfile::tempdir().unwrap();
     for (scene, file) in [("edge", "edge.png"), ("zone-plate", "zone.exr")] {
         let path = dir.path().join(file);
@@ -84,7 +84,7 @@ fn zero_sizes_are_clear_errors() {
     let path = dir.path().join("a.png");
     let path = path.to_str().unwrap();
     for flag in ["--width", "--height"] {
-        let out = run(&["render", flag, "0", "--out", path]);
+        let out = run(&["picture", flag, "0", "--out", path]);
         assert_clear_error(&out, flag);
     }
 }
@@ -113,9 +113,9 @@ fn unwritable_outputs_are_clear_errors() {
 
 #[test]
 fn unknown_names_are_clear_errors() {
-    let out = run(&["render", "--filter", "sinc", "--out", "a.png"]);
+    let out = run(&["picture", "--filter", "sinc", "--out", "a.png"]);
     assert_clear_error(&out, "sinc");
-    let out = run(&["render", "--pattern", "blue-noise", "--out", "a.png"]);
+    let out = run(&["picture", "--pattern", "blue-noise", "--out", "a.png"]);
     assert_clear_error(&out, "blue-noise");
 }
 

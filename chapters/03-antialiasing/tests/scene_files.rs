@@ -1,12 +1,13 @@
 //! The chapter's scene files: every shipped scene loads and renders to finite, non-negative
 //! pixels, identically on one and two threads; bad files are refused at their line and column.
 
+use ch03_antialiasing::AntiAliasing;
+use ch03_antialiasing::scene_file::{CameraDescription, FilmDescription};
+use drt_common::scene::{Scene, SceneFormat};
 use std::path::{Path, PathBuf};
 
 use ch03_antialiasing::pinhole::Pinhole;
-use ch03_antialiasing::scene_file::{
-    RenderOverrides, Scene03, load_scene, parse_scene, render_scene,
-};
+use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::render::Filter;
@@ -38,8 +39,10 @@ fn tiny(threads: Option<usize>) -> RenderOverrides {
     }
 }
 
-fn render(scene: &Scene03, overrides: &RenderOverrides) -> LinearImage {
-    render_scene(scene, overrides, &Progress::hidden()).expect("the scene renders")
+fn render(scene: &Scene<AntiAliasing>, overrides: &RenderOverrides) -> LinearImage {
+    scene
+        .render(overrides, &Progress::hidden())
+        .expect("the scene renders")
 }
 
 #[test]
@@ -54,7 +57,7 @@ fn the_chapter_ships_the_edge_spheres_and_mesh_scenes() {
 #[test]
 fn no_nan_or_inf_in_any_pixel_of_any_shipped_scene() {
     for path in shipped_scenes() {
-        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let scene = AntiAliasing::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let image = render(&scene, &tiny(None));
         for (i, p) in image.pixels().iter().enumerate() {
             assert!(
@@ -75,7 +78,7 @@ fn no_nan_or_inf_in_any_pixel_of_any_shipped_scene() {
 #[test]
 fn shipped_scenes_render_bit_identically_on_one_and_two_threads() {
     for path in shipped_scenes() {
-        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let scene = AntiAliasing::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let one = render(&scene, &tiny(Some(1)));
         let two = render(&scene, &tiny(Some(2)));
         let bits = |image: &LinearImage| -> Vec<[u32; 3]> {
@@ -91,7 +94,8 @@ fn shipped_scenes_render_bit_identically_on_one_and_two_threads() {
 
 #[test]
 fn the_mesh_scene_reads_its_obj_file_relative_to_the_scene() {
-    let scene = load_scene(&scenes_folder().join("mesh.toml")).expect("the mesh scene loads");
+    let scene =
+        AntiAliasing::load(&scenes_folder().join("mesh.toml")).expect("the mesh scene loads");
     assert_eq!(
         scene.world.geometry().primitives().len(),
         20,
@@ -114,16 +118,20 @@ fn film_point(camera: &Pinhole, q: Vec3) -> Vec2 {
 
 #[test]
 fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
-    let scene = load_scene(&scenes_folder().join("edge.toml")).expect("the edge scene loads");
+    let scene =
+        AntiAliasing::load(&scenes_folder().join("edge.toml")).expect("the edge scene loads");
     let overrides = tiny(None);
     let image = render(&scene, &overrides);
-    let c = &scene.camera;
+    let c = scene.description.required::<CameraDescription>();
     let camera = Pinhole::new(
         c.origin.vec3(),
         c.focal.vec3(),
         c.up.vec3(),
         c.fov,
-        scene.resolution(&overrides),
+        scene
+            .description
+            .required::<FilmDescription>()
+            .resolution_with(&overrides),
     )
     .expect("a valid camera");
     // The first shape is the white parallelogram; its side p0 → p1 is the edge.
@@ -157,7 +165,7 @@ fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
 
 #[test]
 fn spheres_at_16_by_12() {
-    let scene = load_scene(&scenes_folder().join("spheres.toml")).expect("the scene loads");
+    let scene = AntiAliasing::load(&scenes_folder().join("spheres.toml")).expect("the scene loads");
     insta::assert_snapshot!(render(&scene, &tiny(None)).block_means());
 }
 
@@ -189,7 +197,7 @@ fov = 40.0
 
 fn refused(from: &str, to: &str) -> String {
     assert!(SCENE.contains(from), "{from:?} is not in the scene");
-    match parse_scene(Path::new("s.toml"), &SCENE.replacen(from, to, 1)) {
+    match AntiAliasing::parse(Path::new("s.toml"), &SCENE.replacen(from, to, 1)) {
         Ok(_) => panic!("{from:?} → {to:?} was accepted"),
         Err(e) => e.to_string(),
     }
@@ -198,7 +206,7 @@ fn refused(from: &str, to: &str) -> String {
 /// `text`, the test scene with `keys` added to its film, is refused at the film's line with a
 /// message that says `says`.
 fn assert_film_key_refused(text: &str, keys: &str, says: &str) {
-    let e = parse_scene(Path::new("s.toml"), text)
+    let e = AntiAliasing::parse(Path::new("s.toml"), text)
         .map(|_| ())
         .expect_err(keys)
         .to_string();
@@ -210,7 +218,7 @@ fn assert_film_key_refused(text: &str, keys: &str, says: &str) {
 
 #[test]
 fn the_test_scene_is_valid() {
-    let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
+    let scene = AntiAliasing::parse(Path::new("s.toml"), SCENE).expect("the scene parses");
     assert_eq!(scene.world.max_depth(), 5);
     assert!(scene.world.lights().is_empty());
 }
@@ -251,14 +259,14 @@ fn a_non_square_stratified_count_is_refused_at_the_spp() {
 fn zero_samples_in_the_file_or_the_overrides_are_refused() {
     let e = refused("spp = 4", "spp = 0");
     assert!(e.starts_with("s.toml:4:7: film: "), "{e}");
-    let scene = parse_scene(Path::new("s.toml"), SCENE).expect("the scene parses");
+    let scene = AntiAliasing::parse(Path::new("s.toml"), SCENE).expect("the scene parses");
     for spp in [0, 2] {
         let overrides = RenderOverrides {
             spp: Some(spp),
             ..RenderOverrides::default()
         };
         assert!(
-            render_scene(&scene, &overrides, &Progress::hidden()).is_err(),
+            scene.render(&overrides, &Progress::hidden()).is_err(),
             "{spp}"
         );
     }
@@ -274,19 +282,27 @@ fn a_camera_looking_along_its_up_vector_is_refused() {
 fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
     let gaussian = SCENE.replacen("\"tent\"", "\"gaussian\"", 1);
     let with = |keys: &str| gaussian.replacen("spp = 4", &format!("spp = 4\n{keys}"), 1);
-    let scene = parse_scene(
+    let scene = AntiAliasing::parse(
         Path::new("s.toml"),
         &with("filter_sigma = 0.5\nfilter_radius = 2.0"),
     )
     .expect("a Gaussian of σ 0.5 and radius 2");
-    let filter = scene.film.filter().expect("a filter");
+    let filter = scene
+        .description
+        .required::<FilmDescription>()
+        .filter()
+        .expect("a filter");
     assert_eq!(filter.radius(), Vec2::splat(2.0));
     // The reference renderer's filter: exp(−x²/2σ²) − exp(−r²/2σ²) per axis, at the centre.
     let floor = (-2.0f32 * 2.0 / (2.0 * 0.25)).exp();
     assert!((filter.evaluate(Vec2::ZERO) - (1.0 - floor).powi(2)).abs() < 1e-6);
-    let plain = parse_scene(Path::new("s.toml"), &gaussian).expect("the default Gaussian");
+    let plain = AntiAliasing::parse(Path::new("s.toml"), &gaussian).expect("the default Gaussian");
     assert_eq!(
-        plain.film.filter().expect("a filter"),
+        plain
+            .description
+            .required::<FilmDescription>()
+            .filter()
+            .expect("a filter"),
         ch03_antialiasing::filter::FilterName::Gaussian.build()
     );
     for (keys, says) in [
@@ -309,7 +325,7 @@ fn refine_takes_a_power_of_four_and_a_pattern_that_extends() {
     let sobol = SCENE.replacen("\"stratified\"", "\"sobol\"", 1);
     let with = |text: &str, keys: &str| text.replacen("spp = 4", &format!("spp = 4\n{keys}"), 1);
     for most in [4, 16, 64] {
-        parse_scene(
+        AntiAliasing::parse(
             Path::new("s.toml"),
             &with(&sobol, &format!("refine = {most}")),
         )
@@ -331,8 +347,8 @@ fn a_refined_render_is_the_same_on_one_and_two_threads_and_differs_from_a_plain_
     let text = std::fs::read_to_string(&path).expect("the scene reads");
     let sobol = text.replacen("\"stratified\"", "\"sobol\"", 1);
     let refined = sobol.replacen("seed = 7", "seed = 7\nrefine = 16", 1);
-    let plain = parse_scene(&path, &sobol).expect("the scene parses");
-    let refined = parse_scene(&path, &refined).expect("the scene parses");
+    let plain = AntiAliasing::parse(&path, &sobol).expect("the scene parses");
+    let refined = AntiAliasing::parse(&path, &refined).expect("the scene parses");
     let one = render(&refined, &tiny(Some(1)));
     assert_eq!(one.bits(), render(&refined, &tiny(Some(2))).bits());
     assert_ne!(one.bits(), render(&plain, &tiny(Some(1))).bits());

@@ -2,9 +2,11 @@
 //! the farthest positions that `drt_common::limits` allows give the images that geometry alone
 //! predicts, and normals of any length give the image of the unit normal, bit for bit.
 
+use ch03_antialiasing::AntiAliasing;
+use drt_common::scene::SceneFormat;
 use std::path::Path;
 
-use ch03_antialiasing::scene_file::{RenderOverrides, parse_scene, render_scene};
+use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::limits::{MAX_COORDINATE, min_radius};
 use drt_common::output::LinearImage;
@@ -22,12 +24,15 @@ fn scene_text(origin: Vec3, shapes: &str) -> String {
 }
 
 fn render(text: &str) -> LinearImage {
-    let scene = parse_scene(Path::new("range.toml"), text).unwrap_or_else(|e| panic!("{e}"));
+    let scene =
+        AntiAliasing::parse(Path::new("range.toml"), text).unwrap_or_else(|e| panic!("{e}"));
     let overrides = RenderOverrides {
         threads: Some(1),
         ..RenderOverrides::default()
     };
-    render_scene(&scene, &overrides, &Progress::hidden()).expect("the scene renders")
+    scene
+        .render(&overrides, &Progress::hidden())
+        .expect("the scene renders")
 }
 
 fn sphere(centre: Vec3, radius: f32, material: &str) -> String {

@@ -9,6 +9,7 @@ use crate::experiment::{self, Plan};
 use crate::gallery;
 
 /// Chapter 04, depth of field with the thin lens.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct DepthOfField;
 
 impl Chapter for DepthOfField {

@@ -1,41 +1,20 @@
 //! The chapter's command line: `render` a scene file in the chapter's format, and the
 //! `figures` and `experiment` every chapter has.
 
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, SceneRenderArgs, render_scene_file};
+use drt_common::cli::ChapterArgs;
 
 use crate::DepthOfField;
-use crate::scene_file::Format;
 
-/// Chapter 04: depth of field with the thin lens.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch04-depth-of-field",
-    about = "Depth of field: the thin lens in front of the pinhole's film"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs;
 
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Render a scene file in chapter 04's format (chapter 03's with [lens] and [sampler]).
-    Render(SceneRenderArgs),
-    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
-    #[command(flatten)]
-    Job(ChapterJob),
-}
+/// What the program says it is.
+pub const ABOUT: &str = "Depth of field: the thin lens in front of the pinhole's film";
 
 /// Runs the chapter's command line.
 ///
 /// # Errors
 /// When the scene, an override or the output is refused, all before the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render(render) => render_scene_file::<Format>(render),
-        Command::Job(job) => job.run(&DepthOfField),
-    }
+    args.run(&DepthOfField, |none| match none {})
 }

@@ -17,7 +17,10 @@ use glam::UVec2;
 use rand_core::Rng;
 
 use crate::gallery::FOCUS_SCENE;
-use crate::scene_file::{Scene04, parse_scene, render_scene};
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::DepthOfField;
+use crate::scene_file::SamplerDescription;
 
 /// What the experiment measures.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -59,21 +62,27 @@ pub fn description(plan: &Plan) -> String {
 }
 
 /// The scene with its lens points drawn by `dimensions`.
-fn scene_with(dimensions: Dimensions) -> anyhow::Result<Scene04> {
-    let mut scene = parse_scene(std::path::Path::new("scenes/focus.toml"), FOCUS_SCENE)?;
-    scene.dimensions = dimensions;
-    Ok(scene)
+fn scene_with(dimensions: Dimensions) -> anyhow::Result<Scene<DepthOfField>> {
+    let file = std::path::Path::new("scenes/focus.toml");
+    let mut description = DepthOfField::parse_description(file, FOCUS_SCENE)?;
+    description.tables.set(SamplerDescription { dimensions });
+    Ok(Scene::build(description, file)?)
 }
 
 /// One render of `scene` at `spp` with `seed`.
-fn render(scene: &Scene04, plan: &Plan, spp: u32, seed: u64) -> anyhow::Result<LinearImage> {
+fn render(
+    scene: &Scene<DepthOfField>,
+    plan: &Plan,
+    spp: u32,
+    seed: u64,
+) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(spp),
         seed: Some(seed),
         resolution: Some(plan.size),
         threads: None,
     };
-    render_scene(scene, &overrides, &Progress::hidden())
+    scene.render(&overrides, &Progress::hidden())
 }
 
 /// The seed of render `repetition` of `dimensions` at `spp`.

@@ -17,14 +17,18 @@ use std::path::{Path, PathBuf};
 use ch03_antialiasing::gallery::{magnified_crop, side_by_side};
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::pinhole::Pinhole;
-use ch03_antialiasing::scene_file::{RenderOverrides, render_through};
+use ch03_antialiasing::scene_file::{
+    CameraDescription, FilmDescription, RenderOverrides, render_world,
+};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::sampler::Dimensions;
 use glam::{UVec2, Vec3};
 
 use crate::lens::LensSampler;
-use crate::scene_file::{Scene04, parse_scene};
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::DepthOfField;
 use crate::thin_lens::ThinLens;
 
 /// The file names of the figures, in the order they are written.
@@ -50,7 +54,7 @@ pub const FOCUS_SCENE: &str = include_str!("../scenes/focus.toml");
 /// When a render is refused or a file cannot be written.
 pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
-    let scene = parse_scene(Path::new("scenes/focus.toml"), FOCUS_SCENE)?;
+    let scene = DepthOfField::parse(Path::new("scenes/focus.toml"), FOCUS_SCENE)?;
     aperture_sweep(&scene)?.write(&paths[0])?;
     progress.step();
     focus_pull(&scene)?.write(&paths[1])?;
@@ -86,14 +90,15 @@ impl Panel {
 }
 
 /// `scene` rendered as `panel` says, at [`PANEL`] pixels.
-fn render_panel(scene: &Scene04, panel: Panel) -> anyhow::Result<LinearImage> {
+fn render_panel(scene: &Scene<DepthOfField>, panel: Panel) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(panel.spp),
         seed: Some(SEED),
         resolution: Some(PANEL),
         threads: None,
     };
-    let fov = scene.base.camera.fov;
+    let tables = &scene.description.tables;
+    let fov = tables.required::<CameraDescription>().fov;
     let lens = |pinhole: Pinhole| {
         let pinhole = match panel.focus {
             // The same view with the focal plane elsewhere: only the focal vector's length moves.
@@ -108,16 +113,17 @@ fn render_panel(scene: &Scene04, panel: Panel) -> anyhow::Result<LinearImage> {
         };
         Ok(ThinLens::new(pinhole, panel.aperture, panel.sampler)?)
     };
-    render_through(
-        &scene.base,
+    render_world(
+        tables,
         &overrides,
         panel.dimensions,
         lens,
+        &scene.world,
         &Progress::hidden(),
     )
 }
 
-fn aperture_sweep(scene: &Scene04) -> anyhow::Result<LinearImage> {
+fn aperture_sweep(scene: &Scene<DepthOfField>) -> anyhow::Result<LinearImage> {
     let apertures = [0.0, 0.04, 0.12, 0.36];
     let panels = apertures
         .map(|aperture| render_panel(scene, Panel::new(aperture, 64)))
@@ -127,9 +133,10 @@ fn aperture_sweep(scene: &Scene04) -> anyhow::Result<LinearImage> {
     Ok(side_by_side(&panels, &labels, 6))
 }
 
-fn focus_pull(scene: &Scene04) -> anyhow::Result<LinearImage> {
-    let origin = scene.base.camera.origin.vec3();
-    let axis = scene.base.camera.focal.vec3().normalize();
+fn focus_pull(scene: &Scene<DepthOfField>) -> anyhow::Result<LinearImage> {
+    let camera = scene.description.required::<CameraDescription>();
+    let origin = camera.origin.vec3();
+    let axis = camera.focal.vec3().normalize();
     // The depths of the nearest, the middle and the farthest sphere along the view axis.
     let depths = [
         Vec3::new(-1.5, 0.5, 3.5),
@@ -172,7 +179,7 @@ fn bokeh() -> anyhow::Result<LinearImage> {
          pattern = \"stratified\"\nfilter = \"box\"\n\n[materials.lamp]\ntype = \"emissive\"\n\
          radiance = [12.0, 11.0, 9.0]\n\n{shapes}"
     );
-    let scene = parse_scene(Path::new("bokeh.toml"), &text)?;
+    let scene = DepthOfField::parse(Path::new("bokeh.toml"), &text)?;
     let panels = [LensSampler::Naive, LensSampler::Concentric]
         .map(|sampler| {
             let panel = Panel {
@@ -190,8 +197,11 @@ fn bokeh() -> anyhow::Result<LinearImage> {
     ))
 }
 
-fn correlated_strata(scene: &Scene04) -> anyhow::Result<LinearImage> {
-    debug_assert_eq!(scene.base.film.pattern, PatternName::Stratified);
+fn correlated_strata(scene: &Scene<DepthOfField>) -> anyhow::Result<LinearImage> {
+    debug_assert_eq!(
+        scene.description.required::<FilmDescription>().pattern,
+        PatternName::Stratified
+    );
     // The blurred near spheres, magnified 3×: at 4 samples per pixel a 2 × 2 grid of pixel
     // strata meets a 2 × 2 grid of lens strata.
     let panels = [Dimensions::Correlated, Dimensions::Stratified]

@@ -24,4 +24,4 @@ pub mod scene_file;
 pub mod thin_lens;
 
 pub use chapter::DepthOfField;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, run};

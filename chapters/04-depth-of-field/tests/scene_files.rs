@@ -2,12 +2,14 @@
 //! bit-identically through this chapter's renderer; this chapter's scenes render to finite
 //! pixels (negative ones are the Mitchell filter's lobes); a bad lens or sampler is refused at its line and column.
 
+use ch04_depth_of_field::DepthOfField;
+use ch04_depth_of_field::scene_file::{dimensions, lens};
+use drt_common::scene::SceneFormat;
 use std::path::{Path, PathBuf};
 
-use ch03_antialiasing::scene_file as chapter03;
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::lens::LensSampler;
-use ch04_depth_of_field::scene_file::{load_scene, parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use drt_common::sampler::Dimensions;
 use glam::UVec2;
@@ -41,16 +43,16 @@ fn every_chapter_03_scene_renders_bit_identically_through_chapter_04() {
     let scenes = scenes_of("03-antialiasing");
     assert_eq!(scenes.len(), 3, "{scenes:?}");
     for path in scenes {
-        let old = chapter03::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let old = ch03_antialiasing::AntiAliasing::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let new = DepthOfField::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         assert_eq!(
-            new.aperture,
+            lens(&new.description.tables).0,
             0.0,
             "{}: no [lens], a closed lens",
             path.display()
         );
-        let old = chapter03::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
-        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        let old = old.render(&tiny(), &Progress::hidden()).expect("renders");
+        let new = new.render(&tiny(), &Progress::hidden()).expect("renders");
         let bits = |p: &[glam::Vec3]| {
             p.iter()
                 .map(|v| v.to_array().map(f32::to_bits))
@@ -65,9 +67,13 @@ fn the_chapter_scenes_render_to_finite_pixels_with_an_open_lens() {
     let scenes = scenes_of("04-depth-of-field");
     assert!(!scenes.is_empty());
     for path in scenes {
-        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        assert!(scene.aperture > 0.0, "{}", path.display());
-        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        let scene = DepthOfField::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(
+            lens(&scene.description.tables).0 > 0.0,
+            "{}",
+            path.display()
+        );
+        let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
         assert!(image.pixels().iter().all(|p| p.is_finite()));
     }
 }
@@ -83,24 +89,27 @@ fn with_tables(tables: &str) -> String {
 
 #[test]
 fn the_lens_and_sampler_tables_are_read_with_their_defaults() {
-    let scene = parse_scene(
+    let scene = DepthOfField::parse(
         Path::new("s.toml"),
         &with_tables("[lens]\naperture = 0.3\n\n"),
     )
     .expect("a valid scene");
-    assert_eq!(scene.aperture, 0.3);
-    assert_eq!(scene.lens_sampler, LensSampler::Concentric);
+    let tables = &scene.description.tables;
+    assert_eq!(lens(tables), (0.3, LensSampler::Concentric));
     assert_eq!(
-        scene.dimensions,
+        dimensions(tables),
         Dimensions::Stratified,
         "the stratified pattern's"
     );
     let text = with_tables(
         "[lens]\naperture = 0.3\nsampler = \"naive\"\n\n[sampler]\ndimensions = \"sobol\"\n\n",
     );
-    let scene = parse_scene(Path::new("s.toml"), &text).expect("a valid scene");
+    let scene = DepthOfField::parse(Path::new("s.toml"), &text).expect("a valid scene");
     assert_eq!(
-        (scene.lens_sampler, scene.dimensions),
+        (
+            lens(&scene.description.tables).1,
+            dimensions(&scene.description.tables)
+        ),
         (LensSampler::Naive, Dimensions::Sobol)
     );
 }
@@ -134,7 +143,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         ),
     ];
     for (tables, expected) in cases {
-        let e = parse_scene(Path::new("s.toml"), &with_tables(tables))
+        let e = DepthOfField::parse(Path::new("s.toml"), &with_tables(tables))
             .unwrap_err()
             .to_string();
         assert!(e.starts_with(expected), "{tables:?}: {e}");
@@ -143,7 +152,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         "spp = 4\npattern = \"stratified\"",
         "spp = 8\npattern = \"halton\"",
     );
-    let e = parse_scene(Path::new("s.toml"), &halton)
+    let e = DepthOfField::parse(Path::new("s.toml"), &halton)
         .unwrap_err()
         .to_string();
     assert!(

@@ -3,12 +3,15 @@
 //! every lens strategy. A change of the lens, its sampling or the scene format shows here; float
 //! noise between machines does not.
 
+use ch04_depth_of_field::DepthOfField;
+use ch04_depth_of_field::scene_file::{LensDescription, SamplerDescription};
+use drt_common::scene::SceneFormat;
 use std::fmt::Write;
 use std::path::Path;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::gallery::FOCUS_SCENE;
-use ch04_depth_of_field::scene_file::{parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use drt_common::sampler::Dimensions;
 use glam::UVec2;
@@ -22,16 +25,28 @@ fn the_focus_scene_closed_and_open_under_every_lens_strategy() {
         threads: Some(2),
     };
     let mut text = String::new();
-    let mut scene = parse_scene(Path::new("focus.toml"), FOCUS_SCENE).expect("the scene");
-    let open = scene.aperture;
-    scene.aperture = 0.0;
-    let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+    let mut scene = DepthOfField::parse(Path::new("focus.toml"), FOCUS_SCENE).expect("the scene");
+    // The tables a render reads, changed on the loaded scene: its world does not depend on them.
+    let tables = &mut scene.description.tables;
+    let open = tables.get::<LensDescription>().expect("a lens").clone();
+    tables.set(LensDescription {
+        aperture: 0.0,
+        ..open.clone()
+    });
+    let image = scene
+        .render(&overrides, &Progress::hidden())
+        .expect("renders");
     let _ = writeln!(text, "closed:");
     text.push_str(&image.block_means());
-    scene.aperture = open;
+    scene.description.tables.set(open);
     for dimensions in Dimensions::ALL {
-        scene.dimensions = dimensions;
-        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        scene
+            .description
+            .tables
+            .set(SamplerDescription { dimensions });
+        let image = scene
+            .render(&overrides, &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "{dimensions}:");
         text.push_str(&image.block_means());
     }

@@ -5,6 +5,7 @@
 //! - `index/swept` against `index/per-frame`: 4096 small spheres moving by 2 diameters, 2^16
 //!   rays traced through the swept tree at their own times, or through 8 frames' trees.
 
+use drt_common::scene::SceneFormat;
 use std::hint::black_box;
 use std::path::Path;
 use std::sync::Arc;
@@ -23,8 +24,8 @@ use drt_common::glam::UVec2;
 
 fn static_scene(c: &mut Criterion) {
     let file = Path::new("scenes/focus.toml");
-    let through04 = ch04_depth_of_field::scene_file::parse_scene(file, FOCUS_SCENE).expect("scene");
-    let through05 = ch05_motion_blur::scene_file::parse_scene(file, FOCUS_SCENE).expect("scene");
+    let through04 = ch04_depth_of_field::DepthOfField::parse(file, FOCUS_SCENE).expect("scene");
+    let through05 = ch05_motion_blur::MotionBlur::parse(file, FOCUS_SCENE).expect("scene");
     let overrides = RenderOverrides {
         spp: Some(16),
         seed: None,
@@ -36,18 +37,10 @@ fn static_scene(c: &mut Criterion) {
         .sample_size(20)
         .warm_up_time(Duration::from_millis(500));
     group.bench_function("ch04", |b| {
-        b.iter(|| {
-            ch04_depth_of_field::scene_file::render_scene(
-                &through04,
-                &overrides,
-                &Progress::hidden(),
-            )
-        });
+        b.iter(|| through04.render(&overrides, &Progress::hidden()));
     });
     group.bench_function("ch05", |b| {
-        b.iter(|| {
-            ch05_motion_blur::scene_file::render_scene(&through05, &overrides, &Progress::hidden())
-        });
+        b.iter(|| through05.render(&overrides, &Progress::hidden()));
     });
     group.finish();
 }

@@ -9,6 +9,7 @@ use crate::experiment::{self, Plan};
 use crate::gallery;
 
 /// Chapter 05, motion blur over the shutter interval.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct MotionBlur;
 
 impl Chapter for MotionBlur {

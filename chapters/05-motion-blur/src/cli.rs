@@ -1,41 +1,20 @@
 //! The chapter's command line: `render` a scene file in the chapter's format, and the
 //! `figures` and `experiment` every chapter has.
 
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, SceneRenderArgs, render_scene_file};
+use drt_common::cli::ChapterArgs;
 
 use crate::MotionBlur;
-use crate::scene_file::Format;
 
-/// Chapter 05: motion blur over the shutter interval.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch05-motion-blur",
-    about = "Motion blur: a time per ray, or strobed images superimposed"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs;
 
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Render a scene file in chapter 05's format (chapter 04's with [shutter] and [[moving]]).
-    Render(SceneRenderArgs),
-    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
-    #[command(flatten)]
-    Job(ChapterJob),
-}
+/// What the program says it is.
+pub const ABOUT: &str = "Motion blur: a time per ray, or strobed images superimposed";
 
 /// Runs the chapter's command line.
 ///
 /// # Errors
 /// When the scene, an override or the output is refused, all before the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render(render) => render_scene_file::<Format>(render),
-        Command::Job(job) => job.run(&MotionBlur),
-    }
+    args.run(&MotionBlur, |none| match none {})
 }

@@ -36,7 +36,11 @@ use rand_core::Rng;
 use crate::edge::moving_edge_pixel;
 use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
-use crate::scene_file::{Scene05, parse_scene, render_scene};
+use ch04_depth_of_field::DepthOfField;
+use ch04_depth_of_field::scene_file::SamplerDescription;
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::MotionBlur;
 use crate::shutter::Shutter;
 
 /// What the experiment measures.
@@ -102,7 +106,7 @@ const EDGE_CAMERA: (Vec3, Vec3, Vec3, f32) = (Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 
 ///
 /// # Errors
 /// When the scene is refused (which would be a bug here).
-pub fn edge_scene(plan: &Plan, images: Option<u32>) -> anyhow::Result<Scene05> {
+pub fn edge_scene(plan: &Plan, images: Option<u32>) -> anyhow::Result<Scene<MotionBlur>> {
     let (origin, focal, up, fov) = EDGE_CAMERA;
     let pinhole = Pinhole::new(origin, focal, up, fov, plan.size)?;
     // The focal length is 1, so the film maps onto z = −1 by the (affine) direction itself.
@@ -125,7 +129,7 @@ pub fn edge_scene(plan: &Plan, images: Option<u32>) -> anyhow::Result<Scene05> {
         end - start,
         start + 100.0,
     );
-    Ok(parse_scene(Path::new("edge.toml"), &text)?)
+    Ok(MotionBlur::parse(Path::new("edge.toml"), &text)?)
 }
 
 /// The exact image of the edge scene: every row the same.
@@ -190,9 +194,9 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
     for (index, &strategy) in (0u32..).zip(&strategies) {
         let (scene, images) = match strategy {
             Strategy::PerRay(dimensions) => {
-                let mut scene = edge_scene(plan, None)?;
-                scene.base.dimensions = dimensions;
-                (scene, None)
+                let mut description = edge_scene(plan, None)?.description;
+                description.tables.set(SamplerDescription { dimensions });
+                (Scene::build(description, Path::new("edge.toml"))?, None)
             }
             Strategy::Strobed(images) => (edge_scene(plan, Some(images))?, Some(images)),
         };
@@ -210,7 +214,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
                     threads: None,
                 };
                 let start = Instant::now();
-                let image = render_scene(&scene, &overrides, &Progress::hidden())?;
+                let image = scene.render(&overrides, &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
                 squared += squared_error(&image, &reference);
             }
@@ -404,8 +408,8 @@ pub fn index_table(costs: &[IndexCost]) -> String {
 pub fn measure_static_overhead() -> anyhow::Result<(f64, f64)> {
     use ch04_depth_of_field::gallery::FOCUS_SCENE;
     let file = Path::new("scenes/focus.toml");
-    let through04 = ch04_depth_of_field::scene_file::parse_scene(file, FOCUS_SCENE)?;
-    let through05 = parse_scene(file, FOCUS_SCENE)?;
+    let through04 = DepthOfField::parse(file, FOCUS_SCENE)?;
+    let through05 = MotionBlur::parse(file, FOCUS_SCENE)?;
     let overrides = RenderOverrides {
         spp: Some(16),
         seed: None,
@@ -415,10 +419,10 @@ pub fn measure_static_overhead() -> anyhow::Result<(f64, f64)> {
     let (mut best04, mut best05) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..5 {
         let start = Instant::now();
-        ch04_depth_of_field::scene_file::render_scene(&through04, &overrides, &Progress::hidden())?;
+        through04.render(&overrides, &Progress::hidden())?;
         best04 = best04.min(start.elapsed().as_secs_f64());
         let start = Instant::now();
-        render_scene(&through05, &overrides, &Progress::hidden())?;
+        through05.render(&overrides, &Progress::hidden())?;
         best05 = best05.min(start.elapsed().as_secs_f64());
     }
     Ok((best04, best05))

@@ -15,7 +15,9 @@ use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
-use crate::scene_file::{Scene05, parse_scene, render_scene};
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::MotionBlur;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 2] = ["per-ray-and-strobed.png", "shutter-sweep.png"];
@@ -33,14 +35,14 @@ const PANEL: UVec2 = UVec2::new(240, 160);
 ///
 /// # Errors
 /// When the edited scene is refused.
-pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene05> {
+pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene<MotionBlur>> {
     let original = "open = 0.0                     # t0\nclose = 1.0";
     anyhow::ensure!(
         MOVING_SCENE.contains(original),
         "the shipped scene's shutter has changed"
     );
     let text = MOVING_SCENE.replacen(original, shutter, 1);
-    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+    Ok(MotionBlur::parse(Path::new(MOVING_SCENE_PATH), &text)?)
 }
 
 /// The shipped scene as a shutter open for `fraction` of the motion's time sees it: every
@@ -48,9 +50,9 @@ pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene05> {
 ///
 /// # Errors
 /// When the edited scene is refused.
-pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene05> {
+pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene<MotionBlur>> {
     let text = moving_scene_text_exposed(fraction)?;
-    Ok(parse_scene(Path::new(MOVING_SCENE_PATH), &text)?)
+    Ok(MotionBlur::parse(Path::new(MOVING_SCENE_PATH), &text)?)
 }
 
 /// The scene file of [`moving_scene_exposed`].
@@ -79,14 +81,14 @@ pub fn moving_scene_text_exposed(fraction: f32) -> anyhow::Result<String> {
 }
 
 /// A panel of `scene` at `spp`.
-fn panel(scene: &Scene05, spp: u32) -> anyhow::Result<LinearImage> {
+fn panel(scene: &Scene<MotionBlur>, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(spp),
         seed: None,
         resolution: Some(PANEL),
         threads: None,
     };
-    render_scene(scene, &overrides, &Progress::hidden())
+    scene.render(&overrides, &Progress::hidden())
 }
 
 /// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.

@@ -22,10 +22,12 @@ pub mod experiment;
 pub mod gallery;
 pub mod geometry;
 pub mod moving;
+pub mod render;
 pub mod scene_file;
 pub mod shutter;
 pub mod strobe;
 pub mod tracer;
+pub mod world;
 
 pub use chapter::MotionBlur;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, run};

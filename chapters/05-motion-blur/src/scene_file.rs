@@ -8,44 +8,39 @@
 //! shapes all go into chapter 03's geometry and it renders as chapter 04 renders it — the same
 //! lens over the same world, no time drawn — bit for bit. A chapter 04 file has neither table.
 //!
-//! The description is generic over its materials' description `D`, and the render over how a
-//! world is traced ([`crate::tracer`]), so a later chapter reuses both with materials and
-//! tracing of its own.
+//! [`MotionBlur`] is the format. Its world ([`MotionWorld`]) and render ([`crate::render`]) are
+//! generic over the format's materials and lights and over how a world is traced
+//! ([`crate::tracer`]), so a later chapter reuses both with materials and tracing of its own.
 
-use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
 use ch03_antialiasing::scene_file::{
-    CameraDescription, DEFAULT_SEED, FilmDescription, IntegratorDescription, RenderOverrides,
-    render_world,
+    DEFAULT_SEED, FilmDescription, RenderOverrides, build_world, check_view,
 };
-use ch04_depth_of_field::scene_file::{
-    self as chapter04, LensDescription, SamplerDescription, Scene04,
-};
+use ch04_depth_of_field::DepthOfField;
+use ch04_depth_of_field::scene_file::{check_lens, dimensions};
 use drt_common::accel::{BvhLayout, GeometryBuilder};
-use drt_common::cli::{Progress, SceneFormat};
-use drt_common::integrator::Whitted;
-use drt_common::light::{Light, PointLight};
+use drt_common::cli::Progress;
 use drt_common::limits::check_coordinates;
-use drt_common::material::{Material, WhittedMaterial};
 use drt_common::output::LinearImage;
 use drt_common::sampler::Sampler;
-use drt_common::scene::describe::{Triple, array_of_tables, light_list, material_map, shape_list};
+use drt_common::scene::describe::{Triple, array_of_tables};
 use drt_common::scene::{
-    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    MaterialTable, SceneFileError, ShapeDescription, name_the_item, parse_toml,
+    BuildMaterial, DescriptionError, LightDescription, MaterialDescription, MaterialTable, Scene,
+    SceneDescription, SceneFormat, ShapeDescription, Table, Tables,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
-use serde::Deserialize;
+use serde::{Deserialize, Deserializer};
 
-use crate::camera::ShutterCamera;
+use crate::MotionBlur;
 use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
+use crate::render::render_motion;
 use crate::shutter::{Shutter, ShutterError};
-use crate::strobe::render_strobed;
-use crate::tracer::{Tracer, WhittedTracer};
+use crate::tracer::WhittedTracer;
+use crate::world::{MotionWorld, MotionWorldOf};
 
 /// The shutter as a scene file describes it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -75,80 +70,73 @@ pub struct MovingDescription {
     pub shape: ShapeDescription,
 }
 
-/// Reads the `[[moving]]` shapes of a scene file.
-fn moving_list<'de, D: serde::Deserializer<'de>>(
-    deserializer: D,
-) -> Result<Vec<MovingDescription>, D::Error> {
-    array_of_tables(deserializer, "moving")
-}
+/// The `[[moving]]` shapes of a scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovingShapes(pub Vec<MovingDescription>);
 
-/// A chapter 05 scene file, as written: chapter 04's tables, `[shutter]` and `[[moving]]`, its
-/// materials described by `D`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    bound(deserialize = "D: Deserialize<'de>"),
-    deny_unknown_fields,
-    expecting = "a scene: [camera], [film] and optional [lens], [shutter], [sampler], \
-                 [integrator], [materials.NAME], [[shapes]], [[moving]], [[lights]], [background]"
-)]
-pub struct SceneDescription<D = MaterialDescription> {
-    /// The pinhole camera the lens sits on.
-    pub camera: CameraDescription,
-    /// The lens; closed (the pinhole) when absent.
-    pub lens: Option<LensDescription>,
-    /// The shutter; an instant at time 0 when absent.
-    pub shutter: Option<ShutterDescription>,
-    /// The film.
-    pub film: FilmDescription,
-    /// The sampler; following the film's pattern when absent.
-    pub sampler: Option<SamplerDescription>,
-    /// The integrator's settings.
-    pub integrator: Option<IntegratorDescription>,
-    /// The materials, by name.
-    #[serde(default, deserialize_with = "material_map")]
-    pub materials: BTreeMap<String, D>,
-    /// The static shapes.
-    #[serde(default, deserialize_with = "shape_list")]
-    pub shapes: Vec<ShapeDescription>,
-    /// The shapes that move during the shutter.
-    #[serde(default, deserialize_with = "moving_list")]
-    pub moving: Vec<MovingDescription>,
-    /// The lights.
-    #[serde(default, deserialize_with = "light_list")]
-    pub lights: Vec<LightDescription>,
-    /// The background; black when absent.
-    pub background: Option<BackgroundDescription>,
-}
-
-/// The world of a scene whose shapes move: chapter 03's materials and lights over the static
-/// geometry and the moving shapes' swept tree.
-pub type MovingWorld<M = WhittedMaterial, L = PointLight> = Whitted<M, L, SweptGeometry>;
-
-/// A loaded scene: chapter 04's, its shutter, and the moving world when something moves.
-#[derive(Debug, Clone)]
-pub struct Scene05<M = WhittedMaterial, L = PointLight> {
-    /// The camera, lens, film and static world, as chapter 04 builds them.
-    pub base: Scene04<M, L>,
-    /// The shutter interval.
-    pub shutter: Shutter,
-    /// The number of strobed images, or `None` for a time per ray.
-    pub images: Option<u32>,
-    /// The world with its moving shapes, or `None` for a static scene.
-    pub motion: Option<MovingWorld<M, L>>,
-}
-
-impl<M, L> Scene05<M, L> {
-    /// The same scene lit by `lights` instead (a later chapter's own), in the static world and
-    /// the moving one alike.
-    #[must_use]
-    pub fn with_lights<K: Clone>(self, lights: Vec<K>) -> Scene05<M, K> {
-        Scene05 {
-            motion: self.motion.map(|world| world.with_lights(lights.clone())),
-            base: self.base.with_lights(lights),
-            shutter: self.shutter,
-            images: self.images,
-        }
+impl<'de> Deserialize<'de> for MovingShapes {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        array_of_tables(deserializer, "moving").map(Self)
     }
+}
+
+impl Table for ShutterDescription {
+    const NAME: &'static str = "shutter";
+}
+
+impl Table for MovingShapes {
+    const NAME: &'static str = "moving";
+}
+
+// ANCHOR: format
+/// Chapter 05's scene files: chapter 04's, with a `[shutter]` and `[[moving]]` shapes, rendered
+/// with a time per ray or strobed.
+impl SceneFormat for MotionBlur {
+    type Tables = (
+        <DepthOfField as SceneFormat>::Tables,
+        ShutterDescription,
+        MovingShapes,
+    );
+    type Material = MaterialDescription;
+    type Light = LightDescription;
+    type World = MotionWorldOf<Self>;
+
+    fn build(
+        description: &SceneDescription<Self>,
+        file: &Path,
+    ) -> Result<Self::World, DescriptionError> {
+        build_motion_world(description, file)
+    }
+
+    fn render(
+        scene: &Scene<Self>,
+        overrides: &RenderOverrides,
+        progress: &Progress,
+    ) -> anyhow::Result<LinearImage> {
+        render_motion(
+            &scene.description.tables,
+            &scene.world,
+            &WhittedTracer,
+            overrides,
+            progress,
+        )
+    }
+}
+// ANCHOR_END: format
+
+/// The shutter of a scene: `[shutter]`, or an instant at 0.
+///
+/// # Errors
+/// [`DescriptionError`] at the time at fault, for a time that is not finite or beyond
+/// `MAX_TIME`, or a shutter that closes before it opens.
+pub fn shutter(tables: &Tables) -> Result<Shutter, DescriptionError> {
+    build_shutter(tables.get())
+}
+
+/// The number of strobed images, or `None` for a time per ray.
+#[must_use]
+pub fn strobed_images(tables: &Tables) -> Option<u32> {
+    tables.get::<ShutterDescription>().and_then(|s| s.images)
 }
 
 /// The shutter of `description`, or an instant at 0.
@@ -167,7 +155,7 @@ fn build_shutter(description: Option<&ShutterDescription>) -> Result<Shutter, De
 }
 
 /// Checks that `images` strobed images can share `spp` samples per pixel.
-fn check_images(images: u32, spp: u32) -> Result<(), String> {
+pub(crate) fn check_images(images: u32, spp: u32) -> Result<(), String> {
     if images == 0 || !spp.is_multiple_of(images) {
         return Err(format!(
             "{images} strobed images cannot share {spp} samples per pixel: the images must be at \
@@ -177,17 +165,17 @@ fn check_images(images: u32, spp: u32) -> Result<(), String> {
     Ok(())
 }
 
-/// Checks that the pattern and the sampler of `base` accept the `spp/images` samples per pixel
+/// Checks that the pattern and the sampler of the scene accept the `spp/images` samples per pixel
 /// of each strobed image.
-fn check_image_samples<M, L>(base: &Scene04<M, L>, images: u32) -> Result<(), DescriptionError> {
-    let film = &base.base.film;
+fn check_image_samples(tables: &Tables, images: u32) -> Result<(), DescriptionError> {
+    let film = tables.required::<FilmDescription>();
     let per_image = film.spp / images;
     let seed = film.seed.unwrap_or(DEFAULT_SEED);
     let sampler = film
         .pattern
         .build(per_image, seed)
         .map_err(anyhow::Error::from)
-        .and_then(|pattern| Ok(Sampler::new(pattern, base.dimensions)?));
+        .and_then(|pattern| Ok(Sampler::new(pattern, dimensions(tables))?));
     sampler.map(|_| ()).map_err(|e| {
         let message =
             format!("each of the {images} strobed images takes {per_image} samples per pixel: {e}");
@@ -246,154 +234,64 @@ fn build_moving<M>(
     Ok(primitives)
 }
 
-impl<D: BuildMaterial> SceneDescription<D>
+/// Checks and builds the world of `description`: chapter 04's, its moving shapes over the
+/// shutter in a swept tree beside the static ones when anything moves; meshes are read from
+/// paths relative to `file`.
+///
+/// Only what moves pays for motion: a shape whose `translate` is zero, or any shape when the
+/// shutter opens and closes at once, is a static shape at its first keyframe.
+///
+/// # Errors
+/// [`DescriptionError`] for anything chapter 04 refuses, a shutter time that is not finite or
+/// beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that does not
+/// divide the samples per pixel, a moving plane, or a shape that moves out of the supported
+/// cube.
+pub fn build_motion_world<F: SceneFormat>(
+    description: &SceneDescription<F>,
+    file: &Path,
+) -> Result<MotionWorldOf<F>, DescriptionError>
 where
-    D::Material: Clone,
+    <F::Material as BuildMaterial>::Material: Clone,
+    <F::Light as drt_common::scene::BuildLight>::Light: Clone,
 {
-    /// Builds the scene; meshes are read from paths relative to `file`.
-    ///
-    /// # Errors
-    /// [`DescriptionError`] for anything chapter 04 refuses, a shutter time that is not finite
-    /// or beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that
-    /// does not divide the samples per pixel, a moving plane, or a shape that moves out of the
-    /// supported cube.
-    pub fn build(self, file: &Path) -> Result<Scene05<D::Material>, DescriptionError> {
-        let shutter = build_shutter(self.shutter.as_ref())?;
-        let images = self.shutter.as_ref().and_then(|s| s.images);
-        if let Some(images) = images {
-            check_images(images, self.film.spp)
-                .map_err(|message| DescriptionError::of_table_key("shutter", "images", message))?;
-        }
-        let materials = MaterialTable::build(&self.materials)?;
-        let mut shapes = self.shapes;
-        let mut moving = Vec::new();
-        for (index, description) in self.moving.into_iter().enumerate() {
-            let primitives = build_moving(index, &description, &materials, shutter, file)?;
-            // What does not move during the exposure is a static shape at its first keyframe.
-            if shutter.is_open() && description.translate.vec3() != Vec3::ZERO {
-                moving.extend(primitives);
-            } else {
-                shapes.push(description.shape);
-            }
-        }
-        let base = chapter04::SceneDescription {
-            camera: self.camera,
-            lens: self.lens,
-            film: self.film,
-            sampler: self.sampler,
-            integrator: self.integrator,
-            materials: self.materials,
-            shapes,
-            lights: self.lights,
-            background: self.background,
-        }
-        .build(file)?;
-        if let Some(images) = images {
-            check_image_samples(&base, images)?;
-        }
-        let motion = if moving.is_empty() {
-            None
+    let tables = &description.tables;
+    let shutter = shutter(tables)?;
+    let images = strobed_images(tables);
+    if let Some(images) = images {
+        check_images(images, tables.required::<FilmDescription>().spp)
+            .map_err(|message| DescriptionError::of_table_key("shutter", "images", message))?;
+    }
+    let materials = MaterialTable::build(&description.materials)?;
+    let mut still = description.clone();
+    let mut moving = Vec::new();
+    let described = tables.get::<MovingShapes>().map_or(&[][..], |m| &m.0);
+    for (index, shape) in described.iter().enumerate() {
+        let primitives = build_moving(index, shape, &materials, shutter, file)?;
+        // What does not move during the exposure is a static shape at its first keyframe.
+        if shutter.is_open() && shape.translate.vec3() != Vec3::ZERO {
+            moving.extend(primitives);
         } else {
-            let fixed = Arc::new(base.base.world.geometry().clone());
-            let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
-            let world = base.base.world.with_geometry(geometry);
-            Some(world.map_err(|e| DescriptionError {
-                item: "moving".into(),
-                path: vec!["moving".into()],
-                key: None,
-                message: e.to_string(),
-            })?)
-        };
-        Ok(Scene05 {
-            base,
-            shutter,
-            images,
-            motion,
-        })
+            still.shapes.push(shape.shape.clone());
+        }
     }
-}
-
-/// Parses and builds the scene in `text`, the contents of the scene file `file`.
-///
-/// # Errors
-/// [`SceneFileError::Invalid`] at the file, line and column of what is wrong, as chapter 04's.
-pub fn parse_scene(file: &Path, text: &str) -> Result<Scene05, SceneFileError> {
-    let description: SceneDescription =
-        parse_toml(file, text).map_err(|e| name_the_item(e, text))?;
-    description.build(file).map_err(|e| e.locate(file, text))
-}
-
-/// Reads, parses and builds the scene file at `path`.
-///
-/// # Errors
-/// When the file cannot be read, or as [`parse_scene`].
-pub fn load_scene(path: &Path) -> anyhow::Result<Scene05> {
-    let text = drt_common::input::read_text(path).map_err(SceneFileError::from)?;
-    Ok(parse_scene(path, &text)?)
-}
-
-/// Renders `scene` with `overrides`: a static scene as chapter 04 does, a moving one with a time
-/// per ray over the swept tree, or strobed, stepping `progress` once per tile.
-///
-/// # Errors
-/// As chapter 04's `render_scene`, and when the strobed images do not divide the overridden
-/// samples per pixel.
-pub fn render_scene(
-    scene: &Scene05,
-    overrides: &RenderOverrides,
-    progress: &Progress,
-) -> anyhow::Result<LinearImage> {
-    render_scene_with(scene, &WhittedTracer, overrides, progress)
-}
-
-/// As [`render_scene`], every world of the scene traced by `tracer`: how a later chapter renders
-/// this chapter's scenes its own way.
-///
-/// # Errors
-/// As [`render_scene`].
-pub fn render_scene_with<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
-    scene: &Scene05<M, L>,
-    tracer: &T,
-    overrides: &RenderOverrides,
-    progress: &Progress,
-) -> anyhow::Result<LinearImage> {
-    let (view, dimensions) = (&scene.base.base, scene.base.dimensions);
-    let Some(world) = &scene.motion else {
-        let lens = |pinhole| Ok(scene.base.thin_lens(pinhole)?);
-        let integrator = tracer.integrator(&view.world);
-        return render_world(view, overrides, dimensions, lens, &integrator, progress);
-    };
-    if let Some(images) = scene.images {
-        let spp = overrides.spp.unwrap_or(view.film.spp);
-        check_images(images, spp).map_err(anyhow::Error::msg)?;
-        return render_strobed(scene, world, tracer, images, overrides, progress);
+    check_view(tables)?;
+    let world = build_world(&still, file)?;
+    check_lens(tables)?;
+    if let Some(images) = images {
+        check_image_samples(tables, images)?;
     }
-    let camera = |pinhole| {
-        Ok(ShutterCamera::new(
-            scene.base.thin_lens(pinhole)?,
-            scene.shutter,
-        ))
-    };
-    let integrator = tracer.integrator(world);
-    render_world(view, overrides, dimensions, camera, &integrator, progress)
-}
-
-/// Chapter 05's scene-file format, for the shared `render` command.
-#[derive(Debug, Clone, Copy)]
-pub struct Format;
-
-impl SceneFormat for Format {
-    type Scene = Scene05;
-
-    fn load(path: &Path) -> anyhow::Result<Scene05> {
-        load_scene(path)
+    if moving.is_empty() {
+        return Ok(MotionWorld::Still(world));
     }
-
-    fn render(
-        scene: &Scene05,
-        overrides: &RenderOverrides,
-        progress: &Progress,
-    ) -> anyhow::Result<LinearImage> {
-        render_scene(scene, overrides, progress)
-    }
+    let fixed = Arc::new(world.geometry().clone());
+    let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
+    let moving = world
+        .with_geometry(geometry)
+        .map_err(|e| DescriptionError {
+            item: "moving".into(),
+            path: vec!["moving".into()],
+            key: None,
+            message: e.to_string(),
+        })?;
+    Ok(MotionWorld::Moving(moving))
 }

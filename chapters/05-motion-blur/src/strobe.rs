@@ -7,7 +7,8 @@
 //! average. The cost equals a render with a time per ray at `spp`, but the motion is sampled at
 //! `N` instants only: a moving edge becomes `N` copies of itself, whatever `spp` is.
 
-use ch03_antialiasing::scene_file::{DEFAULT_SEED, RenderOverrides, render_world};
+use ch03_antialiasing::scene_file::{FilmDescription, RenderOverrides, render_world};
+use ch04_depth_of_field::scene_file::{dimensions, thin_lens};
 use drt_common::accel::BvhLayout;
 use drt_common::cli::Progress;
 use drt_common::light::Light;
@@ -16,10 +17,12 @@ use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
 use rand_core::Rng;
 
+use drt_common::scene::Tables;
+
 use crate::camera::ShutterCamera;
-use crate::scene_file::{MovingWorld, Scene05};
 use crate::shutter::Shutter;
 use crate::tracer::Tracer;
+use crate::world::MovingWorld;
 
 /// The seed of image `image` of a strobed render of seed `seed`.
 fn image_seed(seed: u64, image: u32) -> u64 {
@@ -57,23 +60,25 @@ pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
 }
 // ANCHOR_END: superimpose
 
-/// Renders `scene`'s moving `world` as `images` strobed images superimposed, each traced by
-/// `tracer` with `spp/images` samples per pixel (which the caller has checked is whole).
+/// Renders the moving `world` of the scene whose tables are `tables` as `images` strobed images
+/// superimposed over `shutter`, each traced by `tracer` with `spp/images` samples per pixel
+/// (which the caller has checked is whole).
 ///
 /// # Errors
 /// As a render of chapter 04's.
 pub fn render_strobed<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
-    scene: &Scene05<M, L>,
+    tables: &Tables,
     world: &MovingWorld<M, L>,
+    shutter: Shutter,
     tracer: &T,
     images: u32,
     overrides: &RenderOverrides,
     progress: &Progress,
 ) -> anyhow::Result<LinearImage> {
-    let film = &scene.base.base.film;
-    let spp = overrides.spp.unwrap_or(film.spp);
-    let seed = overrides.seed.or(film.seed).unwrap_or(DEFAULT_SEED);
-    let resolution = scene.base.base.resolution(overrides);
+    let film = tables.required::<FilmDescription>();
+    let spp = film.spp_with(overrides);
+    let seed = film.seed_with(overrides);
+    let resolution = film.resolution_with(overrides);
     let mut sum = LinearImage::new(resolution.x, resolution.y);
     for image in 0..images {
         let frame_overrides = RenderOverrides {
@@ -82,16 +87,16 @@ pub fn render_strobed<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
             ..*overrides
         };
         // One index per frame: the moving shapes frozen at the image's instant.
-        let time = image_time(&scene.shutter, image, images);
+        let time = image_time(&shutter, image, images);
         let frame = world.with_geometry(world.geometry().frame_at(time, BvhLayout::default()))?;
         let camera = |pinhole| {
-            let lens = scene.base.thin_lens(pinhole)?;
+            let lens = thin_lens(tables, pinhole)?;
             Ok(ShutterCamera::new(lens, Shutter::instant(time)?))
         };
         let rendered = render_world(
-            &scene.base.base,
+            tables,
             &frame_overrides,
-            scene.base.dimensions,
+            dimensions(tables),
             camera,
             &tracer.integrator(&frame),
             progress,

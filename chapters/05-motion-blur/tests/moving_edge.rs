@@ -8,7 +8,9 @@
 //! around the coverage at its own instant. Each test is at significance 0.001.
 
 use ch03_antialiasing::pattern::PatternName;
+use ch03_antialiasing::scene_file::FilmDescription;
 use ch03_antialiasing::scene_file::RenderOverrides;
+use ch04_depth_of_field::scene_file::SamplerDescription;
 use ch05_motion_blur::edge::moving_edge_pixel;
 use ch05_motion_blur::experiment::{Plan, edge_reference, edge_scene};
 use drt_common::cli::Progress;
@@ -31,15 +33,23 @@ fn plan(width: u32, edge: (f64, f64)) -> Plan {
 /// The edge scene rendered with uniform pixel offsets and independent times.
 fn render(plan: &Plan, images: Option<u32>, seed: u64) -> LinearImage {
     let mut scene = edge_scene(plan, images).expect("the edge scene");
-    scene.base.base.film.pattern = PatternName::Uniform;
-    scene.base.dimensions = Dimensions::Independent;
+    let tables = &mut scene.description.tables;
+    let film = tables.required::<FilmDescription>().clone();
+    tables.set(FilmDescription {
+        pattern: PatternName::Uniform,
+        ..film
+    });
+    tables.set(SamplerDescription {
+        dimensions: Dimensions::Independent,
+    });
     let overrides = RenderOverrides {
         spp: Some(SPP),
         seed: Some(seed),
         resolution: None,
         threads: None,
     };
-    ch05_motion_blur::scene_file::render_scene(&scene, &overrides, &Progress::hidden())
+    scene
+        .render(&overrides, &Progress::hidden())
         .expect("renders")
 }
 

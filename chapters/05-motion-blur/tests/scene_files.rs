@@ -4,12 +4,14 @@
 //! move and render to finite pixels; bad shutters and moving shapes are refused at their line
 //! and column.
 
+use ch05_motion_blur::MotionBlur;
+use ch05_motion_blur::world::MotionWorld;
+use drt_common::scene::SceneFormat;
 use std::path::{Path, PathBuf};
 
-use ch03_antialiasing::scene_file::{self as chapter03, RenderOverrides};
-use ch04_depth_of_field::scene_file as chapter04;
+use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::gallery::MOVING_SCENE;
-use ch05_motion_blur::scene_file::{load_scene, parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
@@ -42,19 +44,24 @@ fn tiny() -> RenderOverrides {
 fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
     let mut walked = 0;
     for path in scenes_of("03-antialiasing") {
-        let old = chapter03::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        let old = chapter03::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
-        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        assert!(new.motion.is_none(), "{}: nothing moves", path.display());
-        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        let old = ch03_antialiasing::AntiAliasing::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let old = old.render(&tiny(), &Progress::hidden()).expect("renders");
+        let new = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(
+            matches!(new.world, MotionWorld::Still(_)),
+            "{}: nothing moves",
+            path.display()
+        );
+        let new = new.render(&tiny(), &Progress::hidden()).expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
-        let old = chapter04::load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        let old = chapter04::render_scene(&old, &tiny(), &Progress::hidden()).expect("renders");
-        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        let new = render_scene(&new, &tiny(), &Progress::hidden()).expect("renders");
+        let old =
+            ch04_depth_of_field::DepthOfField::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let old = old.render(&tiny(), &Progress::hidden()).expect("renders");
+        let new = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let new = new.render(&tiny(), &Progress::hidden()).expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
@@ -106,14 +113,17 @@ fn frozen_at_opening() -> String {
 }
 
 fn render_text(text: &str) -> LinearImage {
-    let scene = parse_scene(&shipped_path(), text).unwrap_or_else(|e| panic!("{e}"));
-    render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders")
+    let scene = MotionBlur::parse(&shipped_path(), text).unwrap_or_else(|e| panic!("{e}"));
+    scene.render(&tiny(), &Progress::hidden()).expect("renders")
 }
 
 #[test]
 fn a_closed_shutter_or_shapes_that_do_not_move_give_the_static_image_bit_for_bit() {
-    let frozen = chapter04::parse_scene(&shipped_path(), &frozen_at_opening()).expect("scene");
-    let frozen = chapter04::render_scene(&frozen, &tiny(), &Progress::hidden()).expect("renders");
+    let frozen = ch04_depth_of_field::DepthOfField::parse(&shipped_path(), &frozen_at_opening())
+        .expect("scene");
+    let frozen = frozen
+        .render(&tiny(), &Progress::hidden())
+        .expect("renders");
     let instant = shipped_with("close = 1.0", "close = 0.0");
     assert_eq!(render_text(&instant).bits(), frozen.bits(), "t0 = t1");
     let mut still = MOVING_SCENE.to_owned();
@@ -133,10 +143,12 @@ fn the_chapter_scenes_move_and_render_to_finite_pixels() {
     let scenes = scenes_of("05-motion-blur");
     assert!(!scenes.is_empty());
     for path in scenes {
-        let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        let world = scene.motion.as_ref().expect("something moves");
+        let scene = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        let MotionWorld::Moving(world) = &scene.world else {
+            panic!("{}: something moves", path.display());
+        };
         assert!(!world.geometry().shapes().is_empty());
-        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
         assert!(image.pixels().iter().all(|p| p.is_finite()));
         let strobed = render_text(&shipped_with("close = 1.0", "close = 1.0\nimages = 4"));
         assert!(strobed.pixels().iter().all(|p| p.is_finite()));
@@ -224,7 +236,7 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
     ];
     for (from, to, line, expected) in cases {
         let text = shipped_with(from, to);
-        let error = parse_scene(&path, &text).expect_err(to).to_string();
+        let error = MotionBlur::parse(&path, &text).expect_err(to).to_string();
         let at = format!("{}:{line}:", path.display());
         assert!(
             error.starts_with(&at) && error.contains(expected),
@@ -232,7 +244,7 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
         );
     }
     // Images that divide the file's samples but not the overridden ones are refused at render.
-    let scene = parse_scene(
+    let scene = MotionBlur::parse(
         &path,
         &shipped_with("close = 1.0", "close = 1.0\nimages = 4"),
     )
@@ -241,7 +253,8 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
         spp: Some(6),
         ..tiny()
     };
-    let error = render_scene(&scene, &overrides, &Progress::hidden())
+    let error = scene
+        .render(&overrides, &Progress::hidden())
         .expect_err("6 spp")
         .to_string();
     assert!(

@@ -7,19 +7,22 @@
 //! its unaffected value; secondary rays at time 0 would give all of the effect, rays at a time
 //! of their own none of its structure.
 
+use ch05_motion_blur::MotionBlur;
+use drt_common::scene::SceneFormat;
 use std::path::Path;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
-use ch05_motion_blur::scene_file::{parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 
 const FILM: &str = "[shutter]\nopen = 0.0\nclose = 1.0\n\n[film]\nwidth = 1\nheight = 1\nspp = 1024\n\
                     pattern = \"stratified\"\nfilter = \"box\"\n\n[sampler]\ndimensions = \"stratified\"\n\n";
 
 fn pixel(text: &str) -> f32 {
-    let scene = parse_scene(Path::new("pixel.toml"), text).unwrap_or_else(|e| panic!("{e}"));
-    let image =
-        render_scene(&scene, &RenderOverrides::default(), &Progress::hidden()).expect("renders");
+    let scene = MotionBlur::parse(Path::new("pixel.toml"), text).unwrap_or_else(|e| panic!("{e}"));
+    let image = scene
+        .render(&RenderOverrides::default(), &Progress::hidden())
+        .expect("renders");
     image.get(0, 0).x
 }
 

@@ -4,12 +4,12 @@
 //! shutter, the moving intersection, the index or the scene format shows here; float noise
 //! between machines does not.
 
+use ch04_depth_of_field::scene_file::SamplerDescription;
 use std::fmt::Write;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::experiment::{Plan, edge_scene};
 use ch05_motion_blur::gallery::moving_scene_with;
-use ch05_motion_blur::scene_file::render_scene;
 use drt_common::cli::Progress;
 use drt_common::sampler::Dimensions;
 use glam::UVec2;
@@ -28,13 +28,20 @@ fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
     let mut text = String::new();
     let mut scene = moving_scene_with("open = 0.0\nclose = 1.0").expect("the scene");
     for dimensions in Dimensions::ALL {
-        scene.base.dimensions = dimensions;
-        let image = render_scene(&scene, &overrides(16), &Progress::hidden()).expect("renders");
+        scene
+            .description
+            .tables
+            .set(SamplerDescription { dimensions });
+        let image = scene
+            .render(&overrides(16), &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "per ray, {dimensions}:");
         text.push_str(&image.block_means());
     }
     let strobed = moving_scene_with("open = 0.0\nclose = 1.0\nimages = 4").expect("the scene");
-    let image = render_scene(&strobed, &overrides(16), &Progress::hidden()).expect("renders");
+    let image = strobed
+        .render(&overrides(16), &Progress::hidden())
+        .expect("renders");
     let _ = writeln!(text, "strobed, 4 images:");
     text.push_str(&image.block_means());
     insta::assert_snapshot!(text);
@@ -56,7 +63,9 @@ fn the_moving_edge_per_ray_and_strobed() {
             resolution: None,
             threads: Some(2),
         };
-        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        let image = scene
+            .render(&overrides, &Progress::hidden())
+            .expect("renders");
         let row: Vec<String> = (0..32)
             .map(|x| format!("{:.3}", image.get(x, 0).x))
             .collect();

@@ -9,6 +9,7 @@ use crate::experiment::{self, Plan};
 use crate::gallery;
 
 /// Chapter 06, reflection and refraction.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Refraction;
 
 impl Chapter for Refraction {

@@ -1,41 +1,20 @@
 //! The chapter's command line: `render` a scene file in the chapter's format, and the
 //! `figures` and `experiment` every chapter has.
 
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, SceneRenderArgs, render_scene_file};
+use drt_common::cli::ChapterArgs;
 
 use crate::Refraction;
-use crate::scene_file::Format;
 
-/// Chapter 06: reflection and refraction, with a random choice of ray.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch06-refraction",
-    about = "Reflection and refraction: glass, and which ray to trace"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs;
 
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Render a scene file in chapter 06's format (chapter 05's with glass and [tracing]).
-    Render(SceneRenderArgs),
-    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
-    #[command(flatten)]
-    Job(ChapterJob),
-}
+/// What the program says it is.
+pub const ABOUT: &str = "Reflection and refraction: glass, and which ray to trace";
 
 /// Runs the chapter's command line.
 ///
 /// # Errors
 /// When the scene, an override or the output is refused, all before the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render(render) => render_scene_file::<Format>(render),
-        Command::Job(job) => job.run(&Refraction),
-    }
+    args.run(&Refraction, |none| match none {})
 }

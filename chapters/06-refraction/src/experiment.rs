@@ -19,7 +19,14 @@ use rand_core::Rng;
 use crate::counting::CountingGeometry;
 use crate::fresnel::{fresnel_exact, fresnel_schlick};
 use crate::integrator::GlassIntegrator;
-use crate::scene_file::{Rays, Scene06, parse_scene, render_scene};
+use ch03_antialiasing::scene_file::IntegratorDescription;
+use ch04_depth_of_field::scene_file::{dimensions, thin_lens};
+use ch05_motion_blur::world::MotionWorld;
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::Refraction;
+use crate::integrator::Termination;
+use crate::scene_file::{Rays, TracingDescription, glass_tracer};
 use crate::tracer::GlassTracer;
 
 /// The shipped glass scene.
@@ -74,20 +81,19 @@ pub const TREE_DEPTH: u32 = 8;
 ///
 /// # Errors
 /// When the scene is refused (a bug here).
-pub fn scene_with(rays: Rays) -> anyhow::Result<Scene06> {
-    let (rays_name, termination, depth) = match rays {
-        Rays::Both => ("both", "depth", TREE_DEPTH),
-        Rays::Half => ("half", "roulette", 64),
-        Rays::Fresnel => ("fresnel", "roulette", 64),
+pub fn scene_with(rays: Rays) -> anyhow::Result<Scene<Refraction>> {
+    let (termination, max_depth) = match rays {
+        Rays::Both => (Termination::Depth, TREE_DEPTH),
+        Rays::Half | Rays::Fresnel => (Termination::Roulette, 64),
     };
-    let text = GLASS_SCENE
-        .replace("rays = \"fresnel\"", &format!("rays = \"{rays_name}\""))
-        .replace(
-            "termination = \"roulette\"",
-            &format!("termination = \"{termination}\""),
-        )
-        .replace("max_depth = 64", &format!("max_depth = {depth}"));
-    Ok(parse_scene(Path::new(GLASS_SCENE_PATH), &text)?)
+    let file = Path::new(GLASS_SCENE_PATH);
+    let mut description = Refraction::parse_description(file, GLASS_SCENE)?;
+    description.tables.set(TracingDescription {
+        rays,
+        termination: Some(termination),
+    });
+    description.tables.set(IntegratorDescription { max_depth });
+    Ok(Scene::build(description, file)?)
 }
 
 fn overrides(plan: &Plan, spp: u32, seed: u64) -> RenderOverrides {
@@ -103,9 +109,15 @@ fn overrides(plan: &Plan, spp: u32, seed: u64) -> RenderOverrides {
 ///
 /// # Errors
 /// When the render is refused.
-pub fn rays_per_camera_ray(scene: &Scene06, plan: &Plan, spp: u32) -> anyhow::Result<f64> {
+pub fn rays_per_camera_ray(
+    scene: &Scene<Refraction>,
+    plan: &Plan,
+    spp: u32,
+) -> anyhow::Result<f64> {
     let rays = AtomicU64::new(0);
-    let world = &scene.base.base.base.world;
+    let MotionWorld::Still(world) = &scene.world else {
+        anyhow::bail!("the glass scene has no moving shapes");
+    };
     let counting = world.with_geometry(CountingGeometry {
         geometry: world.geometry(),
         rays: &rays,
@@ -113,16 +125,15 @@ pub fn rays_per_camera_ray(scene: &Scene06, plan: &Plan, spp: u32) -> anyhow::Re
     let GlassTracer {
         tracing,
         termination,
-    } = scene.tracer;
+    } = glass_tracer(&scene.description.tables);
     let integrator = GlassIntegrator::new(&counting, tracing, termination);
-    let lens = |pinhole| Ok(scene.base.base.thin_lens(pinhole)?);
-    let view = &scene.base.base.base;
-    let dimensions = scene.base.base.dimensions;
+    let tables = &scene.description.tables;
+    let lens = |pinhole| Ok(thin_lens(tables, pinhole)?);
     let overrides = overrides(plan, spp, plan.seed);
     render_world(
-        view,
+        tables,
         &overrides,
-        dimensions,
+        dimensions(tables),
         lens,
         &integrator,
         &Progress::hidden(),
@@ -141,8 +152,7 @@ pub type RayCounts = Vec<(Rays, f64)>;
 /// When a render is refused.
 pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurement>, RayCounts)> {
     let reference_scene = scene_with(Rays::Fresnel)?;
-    let reference = render_scene(
-        &reference_scene,
+    let reference = reference_scene.render(
         &overrides(plan, plan.reference_spp, plan.seed),
         &Progress::hidden(),
     )?;
@@ -159,7 +169,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurem
                 let seed =
                     stream_rng(plan.seed, &[rays as u64, u64::from(spp), repetition]).next_u64();
                 let start = Instant::now();
-                let image = render_scene(&scene, &overrides(plan, spp, seed), &Progress::hidden())?;
+                let image = scene.render(&overrides(plan, spp, seed), &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
                 squared += image.squared_error(&reference);
             }

@@ -19,7 +19,12 @@ use drt_common::output::LinearImage;
 use glam::UVec2;
 
 use crate::experiment::{GLASS_SCENE, GLASS_SCENE_PATH, scene_with};
-use crate::scene_file::{Rays, Scene06, parse_scene, render_scene};
+use ch03_antialiasing::scene_file::IntegratorDescription;
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::Refraction;
+use crate::integrator::Termination;
+use crate::scene_file::{Rays, TracingDescription};
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["glass.png", "strategies.png", "depth-cap.png"];
@@ -27,14 +32,14 @@ pub const FIGURES: [&str; 3] = ["glass.png", "strategies.png", "depth-cap.png"];
 /// The size of a panel.
 const PANEL: UVec2 = UVec2::new(240, 160);
 
-fn render(scene: &Scene06, spp: u32) -> anyhow::Result<LinearImage> {
+fn render(scene: &Scene<Refraction>, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(spp),
         seed: None,
         resolution: Some(PANEL),
         threads: None,
     };
-    render_scene(scene, &overrides, &Progress::hidden())
+    scene.render(&overrides, &Progress::hidden())
 }
 
 /// The largest square not above `n`, at least 1.
@@ -45,7 +50,7 @@ fn square_at_most(n: f64) -> u32 {
 
 /// The seconds per camera sample of `scene` at the panel's size: the best of two renders at 4
 /// samples per pixel, the least disturbed by whatever else the machine does.
-fn seconds_per_sample(scene: &Scene06) -> anyhow::Result<f64> {
+fn seconds_per_sample(scene: &Scene<Refraction>) -> anyhow::Result<f64> {
     let mut best = f64::INFINITY;
     for _ in 0..2 {
         let start = Instant::now();
@@ -61,7 +66,8 @@ fn seconds_per_sample(scene: &Scene06) -> anyhow::Result<f64> {
 /// When a render is refused or a file cannot be written.
 pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
-    let scene = parse_scene(Path::new(GLASS_SCENE_PATH), GLASS_SCENE)?;
+    let file = Path::new(GLASS_SCENE_PATH);
+    let scene = Refraction::parse(file, GLASS_SCENE)?;
     render(&scene, 64)?.write(&paths[0])?;
     progress.step();
     // Equal time: each strategy gets the samples per pixel its time per sample allows out of
@@ -83,10 +89,16 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     }
     side_by_side(&panels, &labels, 4).write(&paths[1])?;
     progress.step();
-    let capped = GLASS_SCENE
-        .replace("termination = \"roulette\"", "termination = \"depth\"")
-        .replace("max_depth = 64", "max_depth = 2");
-    let capped = parse_scene(Path::new(GLASS_SCENE_PATH), &capped)?;
+    let mut capped = scene.description.clone();
+    let rays = capped
+        .table::<TracingDescription>()
+        .map_or(Rays::default(), |t| t.rays);
+    capped.tables.set(TracingDescription {
+        rays,
+        termination: Some(Termination::Depth),
+    });
+    capped.tables.set(IntegratorDescription { max_depth: 2 });
+    let capped = Scene::build(capped, file)?;
     let panels = [render(&capped, 16)?, render(&scene, 16)?];
     side_by_side(&panels, &["depth cap 2", "Russian roulette"], 4).write(&paths[2])?;
     progress.step();

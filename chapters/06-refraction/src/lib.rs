@@ -36,4 +36,4 @@ pub mod surface;
 pub mod tracer;
 
 pub use chapter::Refraction;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, run};

@@ -28,6 +28,10 @@ pub enum Surface<T> {
 
 /// A material among which some surfaces are shaded and others only send rays on.
 pub trait PathMaterial: Material {
+    /// Whether the surface only sends paths on, as glass does: a scene with none is traced by
+    /// Whitted's integrator, and pays nothing for paths.
+    fn sends_paths_on(&self) -> bool;
+
     /// For a ray arriving along the unit `direction` at `hit` (unoriented), the one ray a single
     /// path follows, its branch chosen by `choice` from `samples`; `Onward(None)` ends the path
     /// there.
@@ -50,6 +54,10 @@ pub trait PathMaterial: Material {
 
 /// Glass sends on its reflected and refracted rays; chapter 03's materials are shaded.
 impl PathMaterial for GlassMaterial {
+    fn sends_paths_on(&self) -> bool {
+        matches!(self, Self::Dielectric(_))
+    }
+
     fn follow(
         &self,
         hit: &Hit,

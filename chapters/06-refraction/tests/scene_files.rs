@@ -2,11 +2,14 @@
 //! renders bit-identically through this chapter's renderer; the chapter's glass scene renders
 //! to finite pixels; bad glass and tracing are refused at their line and column.
 
+use ch06_refraction::Refraction;
+use ch06_refraction::scene_file::{glass_tracer, needs_paths};
+use drt_common::scene::SceneFormat;
 use std::path::{Path, PathBuf};
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch06_refraction::integrator::{Termination, Tracing};
-use ch06_refraction::scene_file::{load_scene, parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use glam::UVec2;
 
@@ -39,30 +42,31 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
     let hidden = Progress::hidden();
     let mut walked = 0;
     for path in scenes_of("03-antialiasing") {
-        let old = ch03_antialiasing::scene_file::load_scene(&path).expect("a chapter 03 scene");
-        let old =
-            ch03_antialiasing::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
-        let new = load_scene(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        assert!(!new.has_glass());
-        let new = render_scene(&new, &tiny(), &hidden).expect("renders");
+        let old = ch03_antialiasing::AntiAliasing::load(&path).expect("a chapter 03 scene");
+        let old = old.render(&tiny(), &hidden).expect("renders");
+        let new = Refraction::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
+        assert!(!needs_paths(new.world.materials()));
+        let new = new.render(&tiny(), &hidden).expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
-        let old = ch04_depth_of_field::scene_file::load_scene(&path).expect("a chapter 04 scene");
-        let old =
-            ch04_depth_of_field::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
-        let new =
-            render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
+        let old = ch04_depth_of_field::DepthOfField::load(&path).expect("a chapter 04 scene");
+        let old = old.render(&tiny(), &hidden).expect("renders");
+        let new = Refraction::load(&path)
+            .expect("loads")
+            .render(&tiny(), &hidden)
+            .expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
-        let old = ch05_motion_blur::scene_file::load_scene(&path).expect("a chapter 05 scene");
-        let old =
-            ch05_motion_blur::scene_file::render_scene(&old, &tiny(), &hidden).expect("renders");
-        let new =
-            render_scene(&load_scene(&path).expect("loads"), &tiny(), &hidden).expect("renders");
+        let old = ch05_motion_blur::MotionBlur::load(&path).expect("a chapter 05 scene");
+        let old = old.render(&tiny(), &hidden).expect("renders");
+        let new = Refraction::load(&path)
+            .expect("loads")
+            .render(&tiny(), &hidden)
+            .expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
@@ -82,26 +86,30 @@ fn shipped() -> String {
 
 #[test]
 fn the_glass_scene_is_traced_as_its_tracing_table_says_and_renders_finite_pixels() {
-    let scene = load_scene(&shipped_path()).unwrap_or_else(|e| panic!("{e:#}"));
-    assert!(scene.has_glass());
-    assert_eq!(scene.tracer.termination, Termination::Roulette);
+    let scene = Refraction::load(&shipped_path()).unwrap_or_else(|e| panic!("{e:#}"));
+    assert!(needs_paths(scene.world.materials()));
     assert_eq!(
-        scene.tracer.tracing,
+        glass_tracer(&scene.description.tables).termination,
+        Termination::Roulette
+    );
+    assert_eq!(
+        glass_tracer(&scene.description.tables).tracing,
         Tracing::Choose(ch06_refraction::choice::RayChoice::Fresnel)
     );
     for rays in ["both", "half", "fresnel"] {
         let text = shipped().replace("rays = \"fresnel\"", &format!("rays = \"{rays}\""));
-        let scene = parse_scene(&shipped_path(), &text).expect("a scene");
-        let image = render_scene(&scene, &tiny(), &Progress::hidden()).expect("renders");
+        let scene = Refraction::parse(&shipped_path(), &text).expect("a scene");
+        let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
         assert!(image.pixels().iter().all(|p| p.is_finite()), "{rays}");
     }
     // Without [tracing], the Fresnel choice with roulette.
     let start = shipped().find("[tracing]").expect("a tracing table");
     let end = start + shipped()[start..].find("\n\n").expect("its end");
     let text = format!("{}{}", &shipped()[..start], &shipped()[end + 2..]);
+    let without = Refraction::parse(&shipped_path(), &text).expect("a scene");
     assert_eq!(
-        parse_scene(&shipped_path(), &text).expect("a scene").tracer,
-        scene.tracer
+        glass_tracer(&without.description.tables),
+        glass_tracer(&scene.description.tables)
     );
 }
 
@@ -173,7 +181,7 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
     ];
     for (from, to, line, expected) in cases {
         assert!(text.contains(from), "{from:?}");
-        let error = parse_scene(&shipped_path(), &text.replacen(from, to, 1))
+        let error = Refraction::parse(&shipped_path(), &text.replacen(from, to, 1))
             .expect_err(to)
             .to_string();
         let at = format!("{}:{line}:", shipped_path().display());

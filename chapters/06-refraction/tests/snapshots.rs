@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch06_refraction::experiment::scene_with;
-use ch06_refraction::scene_file::{Rays, render_scene};
+use ch06_refraction::scene_file::Rays;
 use drt_common::cli::Progress;
 use glam::UVec2;
 
@@ -22,7 +22,9 @@ fn the_glass_scene_under_every_choice_of_ray() {
     let mut text = String::new();
     for rays in [Rays::Both, Rays::Half, Rays::Fresnel] {
         let scene = scene_with(rays).expect("the scene");
-        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        let image = scene
+            .render(&overrides, &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "{rays:?}:");
         text.push_str(&image.block_means());
     }

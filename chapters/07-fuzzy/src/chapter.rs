@@ -9,6 +9,7 @@ use crate::experiment::{self, Plan};
 use crate::gallery;
 
 /// Chapter 07, fuzzy reflection and refraction.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Fuzzy;
 
 impl Chapter for Fuzzy {

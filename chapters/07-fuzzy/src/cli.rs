@@ -1,41 +1,21 @@
 //! The chapter's command line: `render` a scene file in the chapter's format, and the
 //! `figures` and `experiment` every chapter has.
 
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, SceneRenderArgs, render_scene_file};
+use drt_common::cli::ChapterArgs;
 
 use crate::Fuzzy;
-use crate::scene_file::Format;
 
-/// Chapter 07: fuzzy reflection and refraction.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch07-fuzzy",
-    about = "Fuzzy reflection and refraction: the lecture's blur disc, and GGX beside it"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs;
 
-/// The chapter's commands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Render a scene file in chapter 07's format (chapter 06's with fuzzy surfaces).
-    Render(SceneRenderArgs),
-    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
-    #[command(flatten)]
-    Job(ChapterJob),
-}
+/// What the program says it is.
+pub const ABOUT: &str =
+    "Fuzzy reflection and refraction: the lecture's blur disc, and GGX beside it";
 
 /// Runs the chapter's command line.
 ///
 /// # Errors
 /// When the scene, an override or the output is refused, all before the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render(render) => render_scene_file::<Format>(render),
-        Command::Job(job) => job.run(&Fuzzy),
-    }
+    args.run(&Fuzzy, |none| match none {})
 }

@@ -18,7 +18,13 @@ use glam::UVec2;
 use rand_core::Rng;
 
 use crate::furnace::{Model, kept_by_ignoring, measured_energy};
-use crate::scene_file::{Scene07, parse_scene, render_scene};
+use anyhow::Context;
+use ch04_depth_of_field::scene_file::SamplerDescription;
+use drt_common::sampler::Dimensions;
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::Fuzzy;
+use crate::scene_file::TracingDescription;
 
 /// The shipped metal balls.
 pub const METALS_SCENE: &str = include_str!("../scenes/metals.toml");
@@ -78,22 +84,21 @@ impl Strategy {
     ///
     /// # Errors
     /// When the scene is refused (a bug here).
-    pub fn scene(self) -> anyhow::Result<Scene07> {
+    pub fn scene(self) -> anyhow::Result<Scene<Fuzzy>> {
         let dimensions = if self.stratified {
-            "stratified"
+            Dimensions::Stratified
         } else {
-            "independent"
+            Dimensions::Independent
         };
-        let text = METALS_SCENE
-            .replace(
-                "dimensions = \"stratified\"",
-                &format!("dimensions = \"{dimensions}\""),
-            )
-            .replace(
-                "perturbations = 1 ",
-                &format!("perturbations = {} ", self.perturbations),
-            );
-        Ok(parse_scene(Path::new(METALS_SCENE_PATH), &text)?)
+        let file = Path::new(METALS_SCENE_PATH);
+        let mut description = Fuzzy::parse_description(file, METALS_SCENE)?;
+        description.tables.set(SamplerDescription { dimensions });
+        let tracing = description.table::<TracingDescription>().cloned();
+        description.tables.set(TracingDescription {
+            perturbations: Some(self.perturbations),
+            ..tracing.context("the metals scene has a [tracing] table")?
+        });
+        Ok(Scene::build(description, file)?)
     }
 }
 
@@ -152,8 +157,7 @@ fn overrides(plan: &Plan, spp: u32, seed: u64) -> RenderOverrides {
 /// When a render is refused.
 pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measurement>> {
     let reference_strategy = Strategy::ALL[1];
-    let reference = render_scene(
-        &reference_strategy.scene()?,
+    let reference = reference_strategy.scene()?.render(
         &overrides(plan, plan.reference_spp, plan.seed),
         &Progress::hidden(),
     )?;
@@ -169,7 +173,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
                 let seed =
                     stream_rng(plan.seed, &[index as u64, u64::from(rays), repetition]).next_u64();
                 let start = Instant::now();
-                let image = render_scene(&scene, &overrides(plan, spp, seed), &Progress::hidden())?;
+                let image = scene.render(&overrides(plan, spp, seed), &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
                 squared += image.squared_error(&reference);
             }

@@ -20,7 +20,9 @@ use glam::UVec2;
 
 use crate::experiment::{FURNACE_DRAWS, FURNACE_FUZZ, METALS_SCENE, METALS_SCENE_PATH};
 use crate::furnace::{Model, kept_by_ignoring, measured_energy};
-use crate::scene_file::{Scene07, parse_scene, render_scene};
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::Fuzzy;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 5] = [
@@ -72,14 +74,14 @@ material = "ball"
 radiance = [1.0, 1.0, 1.0]
 "#;
 
-fn render(scene: &Scene07, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
+fn render(scene: &Scene<Fuzzy>, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(spp),
         seed: None,
         resolution: Some(size),
         threads: None,
     };
-    render_scene(scene, &overrides, &Progress::hidden())
+    scene.render(&overrides, &Progress::hidden())
 }
 
 /// The metal balls of the lecture's model turned into GGX metals of the matched roughness.
@@ -95,7 +97,7 @@ pub fn metals_as_ggx() -> String {
 ///
 /// # Errors
 /// When the scene is refused (a bug here).
-pub fn furnace_scene(model: Model) -> anyhow::Result<Scene07> {
+pub fn furnace_scene(model: Model) -> anyhow::Result<Scene<Fuzzy>> {
     let (material, wrong_side) = match model {
         Model::Ignore => ("mirror", "ignore"),
         Model::Resample => ("mirror", "resample"),
@@ -104,7 +106,7 @@ pub fn furnace_scene(model: Model) -> anyhow::Result<Scene07> {
     let text = FURNACE_SCENE
         .replace("MATERIAL", material)
         .replace("WRONG_SIDE", wrong_side);
-    Ok(parse_scene(Path::new("furnace.toml"), &text)?)
+    Ok(Fuzzy::parse(Path::new("furnace.toml"), &text)?)
 }
 
 /// Writes the energy plot to `path`.
@@ -147,14 +149,14 @@ fn write_energy_plot(path: &Path) -> anyhow::Result<()> {
 pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
     let wide = UVec2::new(480, 240);
-    let metals = parse_scene(Path::new(METALS_SCENE_PATH), METALS_SCENE)?;
+    let metals = Fuzzy::parse(Path::new(METALS_SCENE_PATH), METALS_SCENE)?;
     let lecture = render(&metals, wide, 64)?;
     lecture.write(&paths[0])?;
     progress.step();
-    let frosted = parse_scene(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE)?;
+    let frosted = Fuzzy::parse(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE)?;
     render(&frosted, wide, 64)?.write(&paths[1])?;
     progress.step();
-    let ggx = parse_scene(Path::new(METALS_SCENE_PATH), &metals_as_ggx())?;
+    let ggx = Fuzzy::parse(Path::new(METALS_SCENE_PATH), &metals_as_ggx())?;
     let panels = [lecture, render(&ggx, wide, 64)?];
     side_by_side(
         &panels,

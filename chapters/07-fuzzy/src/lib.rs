@@ -32,4 +32,4 @@ pub mod scene_file;
 pub mod tracer;
 
 pub use chapter::Fuzzy;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, run};

@@ -60,6 +60,13 @@ impl Material for FuzzyMaterial {
 }
 
 impl PathMaterial for FuzzyMaterial {
+    fn sends_paths_on(&self) -> bool {
+        match self {
+            Self::Smooth(m) => m.sends_paths_on(),
+            _ => true,
+        }
+    }
+
     fn follow(
         &self,
         hit: &Hit,

@@ -4,6 +4,10 @@
 //! fuzz, microfacet metals and tracing are refused at their line and column, by the library and
 //! by the program, which then writes nothing.
 
+use ch06_refraction::scene_file::{glass_tracer, needs_paths};
+use ch07_fuzzy::Fuzzy;
+use ch07_fuzzy::scene_file::build_tracer;
+use drt_common::scene::{Scene, SceneFormat};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -14,7 +18,7 @@ use ch06_refraction::integrator::{Termination, Tracing};
 use ch06_refraction::material::GlassMaterial;
 use ch07_fuzzy::fuzz::WrongSide;
 use ch07_fuzzy::material::FuzzyMaterial;
-use ch07_fuzzy::scene_file::{Scene07, load_scene, parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
@@ -62,12 +66,14 @@ fn tiny(threads: Option<usize>) -> RenderOverrides {
     }
 }
 
-fn render(scene: &Scene07) -> LinearImage {
-    render_scene(scene, &tiny(Some(2)), &Progress::hidden()).expect("renders")
+fn render(scene: &Scene<Fuzzy>) -> LinearImage {
+    scene
+        .render(&tiny(Some(2)), &Progress::hidden())
+        .expect("renders")
 }
 
-fn materials(scene: &Scene07) -> &[FuzzyMaterial] {
-    scene.base.base.base.world.materials()
+fn materials(scene: &Scene<Fuzzy>) -> &[FuzzyMaterial] {
+    scene.world.materials()
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -76,15 +82,30 @@ fn materials(scene: &Scene07) -> &[FuzzyMaterial] {
 #[test]
 fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
     for name in ["metals.toml", "frosted.toml"] {
-        let scene = load_scene(&shipped_path(name)).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-        assert!(scene.needs_paths(), "{name}");
-        assert_eq!(scene.tracer.perturbations, 1, "{name}");
+        let scene = Fuzzy::load(&shipped_path(name)).unwrap_or_else(|e| panic!("{name}: {e:#}"));
+        assert!(needs_paths(scene.world.materials()), "{name}");
         assert_eq!(
-            scene.tracer.glass.tracing,
+            build_tracer(scene.description.table())
+                .expect("a tracer")
+                .perturbations,
+            1,
+            "{name}"
+        );
+        assert_eq!(
+            build_tracer(scene.description.table())
+                .expect("a tracer")
+                .glass
+                .tracing,
             Tracing::Choose(RayChoice::Fresnel),
             "{name}"
         );
-        assert_eq!(scene.tracer.glass.termination, Termination::Roulette);
+        assert_eq!(
+            build_tracer(scene.description.table())
+                .expect("a tracer")
+                .glass
+                .termination,
+            Termination::Roulette
+        );
         let fuzzy = materials(&scene).iter().filter(|m| m.is_fuzzy()).count();
         assert_eq!(fuzzy, 3, "{name}: three of the four balls blur");
         for material in materials(&scene) {
@@ -95,8 +116,8 @@ fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
             }
         }
         let hidden = Progress::hidden();
-        let one = render_scene(&scene, &tiny(Some(1)), &hidden).expect("renders");
-        let two = render_scene(&scene, &tiny(Some(2)), &hidden).expect("renders");
+        let one = scene.render(&tiny(Some(1)), &hidden).expect("renders");
+        let two = scene.render(&tiny(Some(2)), &hidden).expect("renders");
         assert_eq!((one.width(), one.pixels().len()), (24, 24 * 12), "{name}");
         assert!(one.pixels().iter().all(|p| p.is_finite()), "{name}");
         assert!(one.pixels().iter().any(|p| p.max_element() > 0.0), "{name}");
@@ -118,28 +139,36 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
     for (from, to) in variants {
         assert!(frosted.contains(from), "{from}");
         let text = frosted.replacen(from, to, 1);
-        let scene = parse_scene(&shipped_path("frosted.toml"), &text).expect("a scene");
+        let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &text).expect("a scene");
         let image = render(&scene);
         assert!(image.pixels().iter().all(|p| p.is_finite()), "{to}");
     }
     let resample = frosted.replacen("wrong_side = \"ignore\"", "wrong_side = \"resample\"", 1);
-    let scene = parse_scene(&shipped_path("frosted.toml"), &resample).expect("a scene");
+    let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &resample).expect("a scene");
     for material in materials(&scene) {
         if let FuzzyMaterial::FuzzyGlass(m) = material {
             assert_eq!(m.wrong_side, WrongSide::Resample);
         }
     }
     let split = frosted.replacen("perturbations = 1 ", "perturbations = 4 ", 1);
-    let scene = parse_scene(&shipped_path("frosted.toml"), &split).expect("a scene");
-    assert_eq!(scene.tracer.perturbations, 4);
+    let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &split).expect("a scene");
+    assert_eq!(
+        build_tracer(scene.description.table())
+            .expect("a tracer")
+            .perturbations,
+        4
+    );
     // Without [tracing] at all: the Fresnel choice, roulette, the lecture's rule, no splitting.
     let metals = shipped("metals.toml");
     let start = metals.find("[tracing]").expect("a tracing table");
     let end = start + metals[start..].find("\n\n").expect("its end");
     let text = format!("{}{}", &metals[..start], &metals[end + 2..]);
-    let without = parse_scene(&shipped_path("metals.toml"), &text).expect("a scene");
-    let with = load_scene(&shipped_path("metals.toml")).expect("a scene");
-    assert_eq!(without.tracer, with.tracer);
+    let without = Fuzzy::parse(&shipped_path("metals.toml"), &text).expect("a scene");
+    let with = Fuzzy::load(&shipped_path("metals.toml")).expect("a scene");
+    assert_eq!(
+        build_tracer(without.description.table()).expect("a tracer"),
+        build_tracer(with.description.table()).expect("a tracer")
+    );
     assert_eq!(render(&without).bits(), render(&with).bits());
 }
 
@@ -151,48 +180,56 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
     let hidden = Progress::hidden();
     let overrides = tiny(Some(2));
     let ours = |path: &Path| {
-        let scene = load_scene(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+        let scene = Fuzzy::load(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
         assert!(
             !materials(&scene).iter().any(FuzzyMaterial::is_fuzzy),
             "{}",
             path.display()
         );
-        let image = render_scene(&scene, &overrides, &hidden).expect("renders");
+        let image = scene.render(&overrides, &hidden).expect("renders");
         (scene, image)
     };
     let mut walked = 0;
     for path in scenes_of("03-antialiasing") {
-        let old = ch03_antialiasing::scene_file::load_scene(&path).expect("a chapter 03 scene");
-        let old = ch03_antialiasing::scene_file::render_scene(&old, &overrides, &hidden)
-            .expect("renders");
+        let old = ch03_antialiasing::AntiAliasing::load(&path).expect("a chapter 03 scene");
+        let old = old.render(&overrides, &hidden).expect("renders");
         let (scene, new) = ours(&path);
-        assert!(!scene.needs_paths(), "{}", path.display());
+        assert!(!needs_paths(scene.world.materials()), "{}", path.display());
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
-        let old = ch04_depth_of_field::scene_file::load_scene(&path).expect("a chapter 04 scene");
-        let old = ch04_depth_of_field::scene_file::render_scene(&old, &overrides, &hidden)
-            .expect("renders");
+        let old = ch04_depth_of_field::DepthOfField::load(&path).expect("a chapter 04 scene");
+        let old = old.render(&overrides, &hidden).expect("renders");
         let (_, new) = ours(&path);
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
-        let old = ch05_motion_blur::scene_file::load_scene(&path).expect("a chapter 05 scene");
-        let old =
-            ch05_motion_blur::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
+        let old = ch05_motion_blur::MotionBlur::load(&path).expect("a chapter 05 scene");
+        let old = old.render(&overrides, &hidden).expect("renders");
         let (_, new) = ours(&path);
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
     for path in scenes_of("06-refraction") {
-        let old = ch06_refraction::scene_file::load_scene(&path).expect("a chapter 06 scene");
+        let old = ch06_refraction::Refraction::load(&path).expect("a chapter 06 scene");
         let (scene, new) = ours(&path);
-        assert_eq!(scene.needs_paths(), old.has_glass(), "{}", path.display());
-        assert_eq!(scene.tracer.glass, old.tracer, "{}", path.display());
-        let old =
-            ch06_refraction::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
+        assert_eq!(
+            needs_paths(scene.world.materials()),
+            needs_paths(old.world.materials()),
+            "{}",
+            path.display()
+        );
+        assert_eq!(
+            build_tracer(scene.description.table())
+                .expect("a tracer")
+                .glass,
+            glass_tracer(&old.description.tables),
+            "{}",
+            path.display()
+        );
+        let old = old.render(&overrides, &hidden).expect("renders");
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
@@ -214,18 +251,17 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
     let text = std::fs::read_to_string(&spheres).expect("the scene");
     let chrome = "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]";
     assert!(text.contains(chrome));
-    let old = ch03_antialiasing::scene_file::load_scene(&spheres).expect("a chapter 03 scene");
-    let old =
-        ch03_antialiasing::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
+    let old = ch03_antialiasing::AntiAliasing::load(&spheres).expect("a chapter 03 scene");
+    let old = old.render(&overrides, &hidden).expect("renders");
     for written in [
         format!("{chrome}\nfuzz = 0"),
         format!("{chrome}\nfuzz = 0.0"),
         format!("{chrome}\nfuzz = -0.0"),
         "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.0".to_owned(),
     ] {
-        let scene = parse_scene(&spheres, &text.replacen(chrome, &written, 1))
+        let scene = Fuzzy::parse(&spheres, &text.replacen(chrome, &written, 1))
             .unwrap_or_else(|e| panic!("{written}: {e:#}"));
-        assert!(!scene.needs_paths(), "{written}");
+        assert!(!needs_paths(scene.world.materials()), "{written}");
         let mirrors = materials(&scene)
             .iter()
             .filter(|m| {
@@ -236,18 +272,17 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
             })
             .count();
         assert_eq!(mirrors, 1, "{written}: chapter 03's mirror");
-        let new = render_scene(&scene, &overrides, &hidden).expect("renders");
+        let new = scene.render(&overrides, &hidden).expect("renders");
         assert_eq!(old.bits(), new.bits(), "{written}");
     }
     // Chapter 06's glass balls: traced as chapter 06 traces them, the same image.
     let glass = earlier("06-refraction", "glass.toml");
     let text = std::fs::read_to_string(&glass).expect("the scene");
-    let old = ch06_refraction::scene_file::load_scene(&glass).expect("a chapter 06 scene");
-    let old =
-        ch06_refraction::scene_file::render_scene(&old, &overrides, &hidden).expect("renders");
+    let old = ch06_refraction::Refraction::load(&glass).expect("a chapter 06 scene");
+    let old = old.render(&overrides, &hidden).expect("renders");
     assert_eq!(text.matches("type = \"dielectric\"").count(), 2);
     let text = text.replace("type = \"dielectric\"", "type = \"dielectric\"\nfuzz = 0");
-    let scene = parse_scene(&glass, &text).unwrap_or_else(|e| panic!("{e:#}"));
+    let scene = Fuzzy::parse(&glass, &text).unwrap_or_else(|e| panic!("{e:#}"));
     let smooth = materials(&scene)
         .iter()
         .filter(|m| matches!(m, FuzzyMaterial::Smooth(GlassMaterial::Dielectric(_))))
@@ -268,8 +303,8 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
         let text = shipped(name);
         assert!(text.contains(from), "{from}");
         let zero = text.replacen(from, &format!("fuzz = 0\n{from}"), 1);
-        let scene = parse_scene(&shipped_path(name), &zero).unwrap_or_else(|e| panic!("{e:#}"));
-        let original = load_scene(&shipped_path(name)).expect("a scene");
+        let scene = Fuzzy::parse(&shipped_path(name), &zero).unwrap_or_else(|e| panic!("{e:#}"));
+        let original = Fuzzy::load(&shipped_path(name)).expect("a scene");
         assert_eq!(
             materials(&scene),
             materials(&original),
@@ -511,7 +546,7 @@ fn bad_fuzz_microfacets_and_tracing_are_refused_at_their_line() {
         assert!(original.contains(bad.from), "{:?}", bad.from);
         let text = original.replacen(bad.from, bad.to, 1);
         let path = shipped_path(bad.scene);
-        let error = parse_scene(&path, &text).expect_err(bad.to).to_string();
+        let error = Fuzzy::parse(&path, &text).expect_err(bad.to).to_string();
         let line = line_of(&text, bad.at);
         assert_located(&error, &path, line, bad.says, bad.to);
     }
@@ -523,7 +558,7 @@ fn splitting_the_ray_tree_is_refused_with_the_reason() {
         .replacen("rays = \"fresnel\"", "rays = \"both\"", 1)
         .replacen("perturbations = 1 ", "perturbations = 4 ", 1);
     let path = shipped_path("frosted.toml");
-    let error = parse_scene(&path, &text).expect_err("refused").to_string();
+    let error = Fuzzy::parse(&path, &text).expect_err("refused").to_string();
     let expected = [
         "tracing",
         "the ray tree already traces every branch",
@@ -538,8 +573,14 @@ fn splitting_the_ray_tree_is_refused_with_the_reason() {
     );
     // One perturbation is no splitting, and the tree may have it.
     let text = shipped("frosted.toml").replacen("rays = \"fresnel\"", "rays = \"both\"", 1);
-    let scene = parse_scene(&path, &text).expect("a scene");
-    assert_eq!(scene.tracer.glass.tracing, Tracing::Both);
+    let scene = Fuzzy::parse(&path, &text).expect("a scene");
+    assert_eq!(
+        build_tracer(scene.description.table())
+            .expect("a tracer")
+            .glass
+            .tracing,
+        Tracing::Both
+    );
 }
 
 #[test]
@@ -551,7 +592,7 @@ fn a_dielectric_index_of_zero_is_refused_whether_fuzzy_or_not() {
         ("eta = 1.5\nfuzz = 0.05", "eta = 0.0\nfuzz = 0"),
         ("eta = 1.5\nfuzz = 0.05", "eta = 0.0"),
     ] {
-        let error = parse_scene(&path, &text.replacen(from, to, 1))
+        let error = Fuzzy::parse(&path, &text.replacen(from, to, 1))
             .expect_err(to)
             .to_string();
         let expected = ["the index of refraction must be finite and positive, not 0"];

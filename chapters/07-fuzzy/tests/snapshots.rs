@@ -3,6 +3,8 @@
 //! blur disc to four decimals. A change of the perturbation, the side test, the fuzzy materials,
 //! splitting or the scene format shows here; float noise between machines does not.
 
+use ch07_fuzzy::Fuzzy;
+use drt_common::scene::SceneFormat;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -11,7 +13,7 @@ use ch07_fuzzy::experiment::Strategy;
 use ch07_fuzzy::furnace::Model;
 use ch07_fuzzy::gallery::{FROSTED_SCENE, FROSTED_SCENE_PATH, furnace_scene};
 use ch07_fuzzy::perturbation::perturb;
-use ch07_fuzzy::scene_file::{parse_scene, render_scene};
+
 use drt_common::cli::Progress;
 use drt_common::rng::{UnitInterval, stream_rng};
 use glam::{UVec2, Vec3};
@@ -29,22 +31,25 @@ fn overrides() -> RenderOverrides {
 fn the_shipped_scenes_and_the_furnace_balls() {
     let mut text = String::new();
     for strategy in Strategy::ALL {
-        let image = render_scene(
-            &strategy.scene().expect("the metals"),
-            &overrides(),
-            &Progress::hidden(),
-        )
-        .expect("renders");
+        let image = strategy
+            .scene()
+            .expect("the metals")
+            .render(&overrides(), &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "metals, {}:", strategy.name());
         text.push_str(&image.block_means());
     }
-    let frosted = parse_scene(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE).expect("the glass");
-    let image = render_scene(&frosted, &overrides(), &Progress::hidden()).expect("renders");
+    let frosted = Fuzzy::parse(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE).expect("the glass");
+    let image = frosted
+        .render(&overrides(), &Progress::hidden())
+        .expect("renders");
     let _ = writeln!(text, "frosted:");
     text.push_str(&image.block_means());
     for model in Model::ALL {
         let scene = furnace_scene(model).expect("the furnace");
-        let image = render_scene(&scene, &overrides(), &Progress::hidden()).expect("renders");
+        let image = scene
+            .render(&overrides(), &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "furnace, {}:", model.name());
         text.push_str(&image.block_means());
     }

@@ -9,6 +9,7 @@ use crate::experiment::{self, Plan};
 use crate::{gallery, reference};
 
 /// Chapter 08, area lights and soft shadows.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct AreaLights;
 
 impl Chapter for AreaLights {

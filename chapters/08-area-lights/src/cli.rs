@@ -1,38 +1,26 @@
-//! The chapter's command line: `render` a scene file in the chapter's format, and the
-//! `figures` and `experiment` every chapter has.
+//! The chapter's command line: `render` a scene file in the chapter's format, `reference`, and
+//! the `figures` and `experiment` every chapter has.
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
-use drt_common::cli::{ChapterJob, Progress, SceneRenderArgs, ensure_folder, render_scene_file};
+use clap::Subcommand;
+use drt_common::cli::{ChapterArgs, Progress, ensure_folder};
 
 use crate::AreaLights;
 use crate::reference;
-use crate::scene_file::Format;
 
-/// Chapter 08: area lights and soft shadows.
-#[derive(Debug, Parser)]
-#[command(
-    name = "ch08-area-lights",
-    about = "Area lights and soft shadows: the light's area sampled, the Cornell box"
-)]
-pub struct Args {
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
+/// The chapter's command line.
+pub type Args = ChapterArgs<Command>;
 
-/// The chapter's commands.
+/// What the program says it is.
+pub const ABOUT: &str = "Area lights and soft shadows: the light's area sampled, the Cornell box";
+
+/// The chapter's own command.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Render a scene file in chapter 08's format (chapter 07's with area lights).
-    Render(SceneRenderArgs),
     /// Render the Cornell box's converged reference again, which the experiment measures
     /// against, and write it with how it was made.
     Reference(ReferenceArgs),
-    /// The chapter's figures and speed-against-error experiment, as every chapter has them.
-    #[command(flatten)]
-    Job(ChapterJob),
 }
 
 /// Where and how finely to render the reference.
@@ -55,8 +43,12 @@ pub struct ReferenceArgs {
 /// # Errors
 /// When the scene, an override or the output is refused, all before the render.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    match args.command {
-        Command::Render(render) => render_scene_file::<Format>(render),
+    args.run(&AreaLights, reference)
+}
+
+/// Renders the reference again.
+fn reference(command: Command) -> anyhow::Result<()> {
+    match command {
         Command::Reference(args) => {
             // Refuse a count the pattern cannot take before any folder is made.
             reference::strategy().pattern.build(args.spp, 0)?;
@@ -73,6 +65,5 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             );
             Ok(())
         }
-        Command::Job(job) => job.run(&AreaLights),
     }
 }

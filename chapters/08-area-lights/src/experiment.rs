@@ -17,7 +17,12 @@ use drt_common::sampler::Dimensions;
 use rand_core::Rng;
 
 use crate::reference::ReferenceInfo;
-use crate::scene_file::{Scene08, SceneDescription, parse_scene, render_scene};
+use ch03_antialiasing::scene_file::FilmDescription;
+use ch04_depth_of_field::scene_file::SamplerDescription;
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::AreaLights;
+use crate::light_description::SceneLightDescription;
 use crate::shadow_rays::{RawObvhs, parallelograms, renderer_occluded, shadow_rays, throughput};
 
 /// The shipped Cornell box.
@@ -100,25 +105,24 @@ impl Strategy {
     ///
     /// # Errors
     /// When the scene is refused (a bug here).
-    pub fn scene(self) -> anyhow::Result<Scene08> {
-        let text = CORNELL_SCENE
-            .replace(
-                "pattern = \"stratified\"",
-                &format!("pattern = \"{}\"", self.pattern.name()),
-            )
-            .replace(
-                "dimensions = \"stratified\"",
-                &format!("dimensions = \"{}\"", self.dimensions.name()),
-            )
-            .replace(
-                "samples = 1 ",
-                &format!("samples = {} ", self.light_samples),
-            );
-        let text = match self.refine {
-            None => text,
-            Some(most) => text.replace("\n[sampler]", &format!("refine = {most}\n\n[sampler]")),
-        };
-        Ok(parse_scene(Path::new(CORNELL_SCENE_PATH), &text)?)
+    pub fn scene(self) -> anyhow::Result<Scene<AreaLights>> {
+        let file = Path::new(CORNELL_SCENE_PATH);
+        let mut description = AreaLights::parse_description(file, CORNELL_SCENE)?;
+        let film = description.required::<FilmDescription>().clone();
+        description.tables.set(FilmDescription {
+            pattern: self.pattern,
+            refine: self.refine,
+            ..film
+        });
+        description.tables.set(SamplerDescription {
+            dimensions: self.dimensions,
+        });
+        for light in &mut description.lights {
+            if let SceneLightDescription::Area { samples, .. } = light {
+                *samples = self.light_samples;
+            }
+        }
+        Ok(Scene::build(description, file)?)
     }
 }
 
@@ -180,7 +184,7 @@ pub struct Row {
 /// When a pilot's render fails.
 pub fn samples_per_pixel(
     strategy: Strategy,
-    scene: &Scene08,
+    scene: &Scene<AreaLights>,
     spp: u32,
     seed: u64,
 ) -> anyhow::Result<f64> {
@@ -194,12 +198,10 @@ pub fn samples_per_pixel(
     .scene()?;
     let pilot_spp = refine::pilot_spp(spp);
     let [a, b] = refine::pilot_seeds(seed)
-        .map(|seed| render_scene(&plain, &overrides(pilot_spp, seed), &Progress::hidden()));
+        .map(|seed| plain.render(&overrides(pilot_spp, seed), &Progress::hidden()));
     let filter = scene
-        .base
-        .base
-        .base
-        .film
+        .description
+        .required::<FilmDescription>()
         .filter()
         .map_err(|(_, m)| anyhow::anyhow!(m))?;
     let map = SampleMap::from_pilots(&a?, &b?, refine::reach(&filter), most);
@@ -279,7 +281,7 @@ pub fn measure(
             // positions are the same, so the rows differ by how the light is sampled alone.
             let seed = stream_rng(plan.seed, &[u64::from(spp)]).next_u64();
             let start = Instant::now();
-            let image = render_scene(&scene, &overrides(spp, seed), &Progress::hidden())?;
+            let image = scene.render(&overrides(spp, seed), &Progress::hidden())?;
             let seconds = start.elapsed().as_secs_f64();
             anyhow::ensure!(
                 (image.width(), image.height()) == (reference.width(), reference.height()),
@@ -348,11 +350,9 @@ pub fn notes(plan: &Plan, rows: &[Row]) -> anyhow::Result<String> {
          (efficiency about 16,000), 0.00096 in 1.7 s with its best low-discrepancy sampler \
          (about 650,000).\n",
     );
-    let description: SceneDescription =
-        drt_common::scene::parse_toml(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
-    let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
+    let scene = AreaLights::parse(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
     let rays = shadow_rays(&scene, SHADOW_RAYS, 0.95, plan.seed).unwrap_or_default();
-    let raw = RawObvhs::new(&parallelograms(&description));
+    let raw = RawObvhs::new(&parallelograms(&scene.description));
     let (ours, ours_blocked) = throughput(&rays, renderer_occluded(&scene));
     let (theirs, theirs_blocked) = throughput(&rays, |r| raw.occluded(r));
     text.push_str(&format!(

@@ -6,11 +6,18 @@
 use std::path::Path;
 use std::time::Instant;
 
+use ch03_antialiasing::AntiAliasing;
 use ch03_antialiasing::scene_file::RenderOverrides;
+use ch04_depth_of_field::DepthOfField;
+use ch05_motion_blur::MotionBlur;
+use ch06_refraction::Refraction;
+use ch07_fuzzy::Fuzzy;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
+use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
+use crate::AreaLights;
 use crate::gallery::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// The capstone's text with `from` cut out (it must occur).
@@ -80,33 +87,20 @@ pub fn render_through(
     text: &str,
     overrides: &RenderOverrides,
 ) -> anyhow::Result<LinearImage> {
-    let path = Path::new(CAPSTONE_SCENE_PATH);
-    let hidden = Progress::hidden();
+    fn through<F: SceneFormat>(
+        text: &str,
+        overrides: &RenderOverrides,
+    ) -> anyhow::Result<LinearImage> {
+        let scene = F::parse(Path::new(CAPSTONE_SCENE_PATH), text)?;
+        scene.render(overrides, &Progress::hidden())
+    }
     match chapter {
-        3 => {
-            let scene = ch03_antialiasing::scene_file::parse_scene(path, text)?;
-            ch03_antialiasing::scene_file::render_scene(&scene, overrides, &hidden)
-        }
-        4 => {
-            let scene = ch04_depth_of_field::scene_file::parse_scene(path, text)?;
-            ch04_depth_of_field::scene_file::render_scene(&scene, overrides, &hidden)
-        }
-        5 => {
-            let scene = ch05_motion_blur::scene_file::parse_scene(path, text)?;
-            ch05_motion_blur::scene_file::render_scene(&scene, overrides, &hidden)
-        }
-        6 => {
-            let scene = ch06_refraction::scene_file::parse_scene(path, text)?;
-            ch06_refraction::scene_file::render_scene(&scene, overrides, &hidden)
-        }
-        7 => {
-            let scene = ch07_fuzzy::scene_file::parse_scene(path, text)?;
-            ch07_fuzzy::scene_file::render_scene(&scene, overrides, &hidden)
-        }
-        _ => {
-            let scene = crate::scene_file::parse_scene(path, text)?;
-            crate::scene_file::render_scene(&scene, overrides, &hidden)
-        }
+        3 => through::<AntiAliasing>(text, overrides),
+        4 => through::<DepthOfField>(text, overrides),
+        5 => through::<MotionBlur>(text, overrides),
+        6 => through::<Refraction>(text, overrides),
+        7 => through::<Fuzzy>(text, overrides),
+        _ => through::<AreaLights>(text, overrides),
     }
 }
 

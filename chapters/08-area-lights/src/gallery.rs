@@ -15,7 +15,9 @@ use drt_common::output::LinearImage;
 use glam::UVec2;
 
 use crate::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
-use crate::scene_file::{Scene08, parse_scene, render_scene};
+use drt_common::scene::{Scene, SceneFormat};
+
+use crate::AreaLights;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["cornell-box.png", "penumbrae.png", "capstone.png"];
@@ -79,8 +81,8 @@ radiance = [RADIANCE, RADIANCE, RADIANCE]
 ///
 /// # Errors
 /// When the scene is refused (a bug here).
-pub fn penumbra_scene(side: f32) -> anyhow::Result<Scene08> {
-    Ok(parse_scene(
+pub fn penumbra_scene(side: f32) -> anyhow::Result<Scene<AreaLights>> {
+    Ok(AreaLights::parse(
         Path::new("penumbra.toml"),
         &penumbra_scene_text(side),
     )?)
@@ -94,14 +96,14 @@ pub fn penumbra_scene_text(side: f32) -> String {
         .replace("RADIANCE", &format!("{:.4}", 10.0 / (side * side)))
 }
 
-fn render(scene: &Scene08, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
+fn render(scene: &Scene<AreaLights>, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
         spp: Some(spp),
         seed: None,
         resolution: Some(size),
         threads: None,
     };
-    render_scene(scene, &overrides, &Progress::hidden())
+    scene.render(&overrides, &Progress::hidden())
 }
 
 /// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
@@ -110,7 +112,7 @@ fn render(scene: &Scene08, size: UVec2, spp: u32) -> anyhow::Result<LinearImage>
 /// When a render is refused or a file cannot be written.
 pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
-    let cornell = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
+    let cornell = AreaLights::parse(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE)?;
     render(&cornell, UVec2::splat(256), 64)?.write(&paths[0])?;
     progress.step();
     let size = UVec2::new(240, 180);
@@ -118,7 +120,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let large = render(&penumbra_scene(2.0)?, size, 64)?;
     side_by_side(&[small, large], &["light side 0.2", "light side 2"], 4).write(&paths[1])?;
     progress.step();
-    let capstone = parse_scene(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
+    let capstone = AreaLights::parse(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
     render(&capstone, UVec2::new(480, 270), 64)?.write(&paths[2])?;
     progress.step();
     Ok(paths)

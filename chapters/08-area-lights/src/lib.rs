@@ -31,4 +31,4 @@ pub mod scene_light;
 pub mod shadow_rays;
 
 pub use chapter::AreaLights;
-pub use cli::{Args, Command, run};
+pub use cli::{ABOUT, Args, Command, run};

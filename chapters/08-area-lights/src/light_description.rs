@@ -10,7 +10,7 @@ use drt_common::light::PointLight;
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
 use drt_common::scene::describe::{Colour, Coordinates, Direction, Radius};
 use drt_common::scene::{
-    DescriptionError, LightDescription, ShapeDescription, optional_by_name, relative_to,
+    BuildLight, LightDescription, ShapeDescription, optional_by_name, relative_to,
 };
 use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle, TriangleMesh};
 use serde::Deserialize;
@@ -273,26 +273,25 @@ impl SceneLightDescription {
             },
         }
     }
+}
 
-    /// The light, the `index`-th of the file's; meshes are read relative to `scene_file`.
-    ///
-    /// # Errors
-    /// [`DescriptionError`] naming the light (`lights[i] (disc)`) when its shape or its
-    /// constructor refuses.
-    pub fn build(&self, index: usize, scene_file: &Path) -> Result<SceneLight, DescriptionError> {
-        let error = |message: String, key: Option<&'static str>| DescriptionError {
-            item: format!("lights[{index}] ({})", self.kind()),
-            path: vec!["lights".into(), index.to_string()],
-            key,
-            message,
-        };
+impl BuildLight for SceneLightDescription {
+    type Light = SceneLight;
+
+    fn kind(&self) -> &'static str {
+        SceneLightDescription::kind(self)
+    }
+
+    /// The light; refused for an area light whose shape has no area, a negative radiance or a
+    /// mesh without triangles.
+    fn build(&self, scene_file: &Path) -> Result<SceneLight, (String, Option<&'static str>)> {
         match self {
             Self::Point(LightDescription::Point {
                 position,
                 intensity,
             }) => PointLight::new(position.vec3(), intensity.vec3())
                 .map(SceneLight::Point)
-                .map_err(|e| error(e.to_string(), None)),
+                .map_err(|e| (e.to_string(), None)),
             Self::Area {
                 shape,
                 radiance,
@@ -300,10 +299,10 @@ impl SceneLightDescription {
                 samples,
                 sampling,
             } => {
-                let shape = shape.build(scene_file).map_err(|(m, k)| error(m, k))?;
+                let shape = shape.build(scene_file)?;
                 AreaLight::new(shape, radiance.vec3(), *two_sided, *samples, *sampling)
                     .map(SceneLight::Area)
-                    .map_err(|e| error(e.to_string(), None))
+                    .map_err(|e| (e.to_string(), None))
             }
         }
     }

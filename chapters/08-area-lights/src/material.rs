@@ -52,6 +52,13 @@ impl Material for LitMaterial {
 
 /// An area light's surface is shaded: it emits, and the path ends there.
 impl PathMaterial for LitMaterial {
+    fn sends_paths_on(&self) -> bool {
+        match self {
+            Self::Fuzzy(m) => m.sends_paths_on(),
+            Self::Emitter(_) => false,
+        }
+    }
+
     fn follow(
         &self,
         hit: &Hit,

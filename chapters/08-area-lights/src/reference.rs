@@ -17,7 +17,6 @@ use drt_common::sampler::Dimensions;
 use serde::{Deserialize, Serialize};
 
 use crate::experiment::Strategy;
-use crate::scene_file::render_scene;
 
 /// Samples per pixel of each half (a square, for the stratified pattern).
 pub const HALF_SPP: u32 = 8100;
@@ -76,7 +75,7 @@ pub fn render(half_spp: u32, progress: &Progress) -> anyhow::Result<Reference> {
             resolution: None,
             threads: None,
         };
-        render_scene(&scene, &overrides, progress)
+        scene.render(&overrides, progress)
     });
     let [a, b] = halves;
     let (a, b) = (a?, b?);

@@ -5,7 +5,7 @@
 
 use std::time::{Duration, Instant};
 
-use drt_common::accel::{build_params, obvhs_ray};
+use drt_common::accel::{RayQueries, build_params, obvhs_ray};
 use drt_common::geometry::{Ray, SHADOW_EPSILON};
 use drt_common::rng::{UnitInterval, stream_rng};
 use glam::Vec3;
@@ -15,25 +15,21 @@ use obvhs::triangle::Triangle as ObvhsTriangle;
 use drt_common::scene::ShapeDescription;
 
 use crate::light_description::{AreaShapeDescription, SceneLightDescription};
-use crate::scene_file::{Scene08, SceneDescription};
+use ch05_motion_blur::world::MotionWorld;
+use drt_common::scene::{Scene, SceneDescription};
+
+use crate::AreaLights;
 use crate::scene_light::SceneLight;
 
 /// `n` shadow rays of `scene`'s first area light: from points uniform in the box `[−r, r]³`
 /// toward points uniform on the light, stopping short of it as the renderer's shadow rays do.
 /// `None` when the scene has no area light.
 #[must_use]
-pub fn shadow_rays(scene: &Scene08, n: usize, r: f32, seed: u64) -> Option<Vec<Ray>> {
-    let light = scene
-        .base
-        .base
-        .base
-        .world
-        .lights()
-        .iter()
-        .find_map(|l| match l {
-            SceneLight::Area(area) => Some(area),
-            SceneLight::Point(_) => None,
-        })?;
+pub fn shadow_rays(scene: &Scene<AreaLights>, n: usize, r: f32, seed: u64) -> Option<Vec<Ray>> {
+    let light = scene.world.lights().iter().find_map(|l| match l {
+        SceneLight::Area(area) => Some(area),
+        SceneLight::Point(_) => None,
+    })?;
     let mut rng = stream_rng(seed, &[0]);
     let rays = (0..n)
         .map(|_| {
@@ -97,7 +93,7 @@ impl RawObvhs {
 /// The corners of every parallelogram of the scene `description`, its shapes and its area
 /// lights (its other shapes are left out: the Cornell box has none).
 #[must_use]
-pub fn parallelograms(description: &SceneDescription) -> Vec<[Vec3; 3]> {
+pub fn parallelograms(description: &SceneDescription<AreaLights>) -> Vec<[Vec3; 3]> {
     let shapes = description.shapes.iter().filter_map(|s| match s {
         ShapeDescription::Parallelogram { p0, p1, p2, .. } => {
             Some([p0.vec3(), p1.vec3(), p2.vec3()])
@@ -128,6 +124,9 @@ pub fn throughput(rays: &[Ray], occluded: impl Fn(&Ray) -> bool) -> (f64, usize)
 }
 
 /// The renderer's own occlusion test of `scene`.
-pub fn renderer_occluded(scene: &Scene08) -> impl Fn(&Ray) -> bool + '_ {
-    |ray| scene.base.base.base.world.geometry().occluded(ray)
+pub fn renderer_occluded(scene: &Scene<AreaLights>) -> impl Fn(&Ray) -> bool + '_ {
+    move |ray| match &scene.world {
+        MotionWorld::Still(world) => world.geometry().occluded(ray),
+        MotionWorld::Moving(world) => world.geometry().occluded(ray),
+    }
 }

@@ -6,7 +6,6 @@
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch08_area_lights::experiment::away_from_light;
 use ch08_area_lights::reference::{self, HALF_SPP, SEEDS};
-use ch08_area_lights::scene_file::render_scene;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 
@@ -36,7 +35,9 @@ fn fresh(seed: u64) -> LinearImage {
         resolution: None,
         threads: None,
     };
-    render_scene(&scene, &overrides, &Progress::hidden()).expect("a render")
+    scene
+        .render(&overrides, &Progress::hidden())
+        .expect("a render")
 }
 
 #[test]

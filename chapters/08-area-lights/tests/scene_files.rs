@@ -2,11 +2,17 @@
 //! chapter's shipped scene renders bit for bit as there, and bad area lights are refused at their
 //! line.
 
+use ch04_depth_of_field::scene_file::lens;
+use ch05_motion_blur::scene_file::shutter;
+use ch05_motion_blur::world::MotionWorld;
+use ch06_refraction::scene_file::needs_paths;
+use ch08_area_lights::AreaLights;
+use drt_common::scene::SceneFormat;
 use std::path::{Path, PathBuf};
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch08_area_lights::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
-use ch08_area_lights::scene_file::{load_scene, parse_scene, render_scene};
+
 use ch08_area_lights::scene_light::SceneLight;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
@@ -37,12 +43,9 @@ fn tiny(threads: Option<usize>) -> RenderOverrides {
 }
 
 fn ours(path: &Path) -> LinearImage {
-    let scene = load_scene(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
+    let scene = AreaLights::load(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
     assert!(
         scene
-            .base
-            .base
-            .base
             .world
             .lights()
             .iter()
@@ -50,7 +53,9 @@ fn ours(path: &Path) -> LinearImage {
         "{}: an earlier scene has point lights only",
         path.display()
     );
-    render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders")
+    scene
+        .render(&tiny(Some(2)), &Progress::hidden())
+        .expect("renders")
 }
 
 #[test]
@@ -62,28 +67,28 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
         walked += 1;
     };
     for path in scenes_of("03-antialiasing") {
-        let old = ch03_antialiasing::scene_file::load_scene(&path).expect("a chapter 03 scene");
-        let old = ch03_antialiasing::scene_file::render_scene(&old, &overrides, &hidden);
+        let old = ch03_antialiasing::AntiAliasing::load(&path).expect("a chapter 03 scene");
+        let old = old.render(&overrides, &hidden);
         check(&path, old.expect("renders"));
     }
     for path in scenes_of("04-depth-of-field") {
-        let old = ch04_depth_of_field::scene_file::load_scene(&path).expect("a chapter 04 scene");
-        let old = ch04_depth_of_field::scene_file::render_scene(&old, &overrides, &hidden);
+        let old = ch04_depth_of_field::DepthOfField::load(&path).expect("a chapter 04 scene");
+        let old = old.render(&overrides, &hidden);
         check(&path, old.expect("renders"));
     }
     for path in scenes_of("05-motion-blur") {
-        let old = ch05_motion_blur::scene_file::load_scene(&path).expect("a chapter 05 scene");
-        let old = ch05_motion_blur::scene_file::render_scene(&old, &overrides, &hidden);
+        let old = ch05_motion_blur::MotionBlur::load(&path).expect("a chapter 05 scene");
+        let old = old.render(&overrides, &hidden);
         check(&path, old.expect("renders"));
     }
     for path in scenes_of("06-refraction") {
-        let old = ch06_refraction::scene_file::load_scene(&path).expect("a chapter 06 scene");
-        let old = ch06_refraction::scene_file::render_scene(&old, &overrides, &hidden);
+        let old = ch06_refraction::Refraction::load(&path).expect("a chapter 06 scene");
+        let old = old.render(&overrides, &hidden);
         check(&path, old.expect("renders"));
     }
     for path in scenes_of("07-fuzzy") {
-        let old = ch07_fuzzy::scene_file::load_scene(&path).expect("a chapter 07 scene");
-        let old = ch07_fuzzy::scene_file::render_scene(&old, &overrides, &hidden);
+        let old = ch07_fuzzy::Fuzzy::load(&path).expect("a chapter 07 scene");
+        let old = old.render(&overrides, &hidden);
         check(&path, old.expect("renders"));
     }
     assert_eq!(
@@ -94,9 +99,13 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
 
 #[test]
 fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light() {
-    let scene = parse_scene(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE).expect("the box");
-    let one = render_scene(&scene, &tiny(Some(1)), &Progress::hidden()).expect("renders");
-    let two = render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders");
+    let scene = AreaLights::parse(Path::new(CORNELL_SCENE_PATH), CORNELL_SCENE).expect("the box");
+    let one = scene
+        .render(&tiny(Some(1)), &Progress::hidden())
+        .expect("renders");
+    let two = scene
+        .render(&tiny(Some(2)), &Progress::hidden())
+        .expect("renders");
     assert_eq!(one.bits(), two.bits());
     assert!(one.pixels().iter().all(|p| p.is_finite()));
     // The light, seen from below, is brighter than anything it lights (its radiance is 18.4 in
@@ -107,7 +116,7 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
         spp: Some(16),
         ..tiny(Some(2))
     };
-    let image = render_scene(&scene, &square, &Progress::hidden()).expect("renders");
+    let image = scene.render(&square, &Progress::hidden()).expect("renders");
     let red = |y: usize| image.pixels()[y * 32..(y + 1) * 32].iter().map(|p| p.x);
     let top = (0..8).flat_map(red).fold(0.0, f32::max);
     let below = (8..32).flat_map(red).fold(0.0, f32::max);
@@ -117,15 +126,19 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
 #[test]
 fn the_capstone_uses_every_chapter_and_renders_finite() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/capstone.toml");
-    let scene = load_scene(&path).expect("the capstone");
-    let base = &scene.base;
-    assert!(base.base.aperture > 0.0, "depth of field");
+    let scene = AreaLights::load(&path).expect("the capstone");
+    let tables = &scene.description.tables;
+    assert!(lens(tables).0 > 0.0, "depth of field");
+    let shutter = shutter(tables).expect("a shutter");
     assert!(
-        base.motion.is_some() && base.shutter.close() > base.shutter.open(),
+        matches!(scene.world, MotionWorld::Moving(_)) && shutter.close() > shutter.open(),
         "motion blur"
     );
-    assert!(scene.needs_paths(), "glass and fuzzy surfaces");
-    let world = &base.base.base.world;
+    assert!(
+        needs_paths(scene.world.materials()),
+        "glass and fuzzy surfaces"
+    );
+    let world = &scene.world;
     assert!(
         world
             .lights()
@@ -138,7 +151,9 @@ fn the_capstone_uses_every_chapter_and_renders_finite() {
         m.is_fuzzy()
     });
     assert_eq!(fuzzy.count(), 2, "a brushed metal and a frosted glass");
-    let image = render_scene(&scene, &tiny(Some(2)), &Progress::hidden()).expect("renders");
+    let image = scene
+        .render(&tiny(Some(2)), &Progress::hidden())
+        .expect("renders");
     // Finite (Mitchell–Netravali's negative lobes may take a pixel a little below 0).
     assert!(image.pixels().iter().all(|p| p.is_finite()));
 }
@@ -181,7 +196,7 @@ fn bad_area_lights_are_refused_at_their_line() {
     ];
     for (from, to, says) in cases {
         let text = edited(&from, &to);
-        let error = parse_scene(Path::new("cornell-box.toml"), &text)
+        let error = AreaLights::parse(Path::new("cornell-box.toml"), &text)
             .expect_err("refused")
             .to_string();
         assert!(error.contains(says), "{to}: {error}");
@@ -199,7 +214,9 @@ fn a_mesh_light_without_triangles_is_refused() {
         "type = \"mesh\"\npath = \"empty.obj\"",
     );
     let file = dir.path().join("cornell-box.toml");
-    let error = parse_scene(&file, &text).expect_err("refused").to_string();
+    let error = AreaLights::parse(&file, &text)
+        .expect_err("refused")
+        .to_string();
     assert!(
         error.contains("at least one triangle") || error.contains("no faces"),
         "{error}"
@@ -236,8 +253,11 @@ two_sided = {two_sided}
         )
     };
     for (two_sided, seen) in [(false, 0.0), (true, 2.0)] {
-        let scene = parse_scene(Path::new("behind.toml"), &scene(two_sided)).expect("a scene");
-        let image = render_scene(&scene, &tiny(Some(1)), &Progress::hidden()).expect("renders");
+        let scene =
+            AreaLights::parse(Path::new("behind.toml"), &scene(two_sided)).expect("a scene");
+        let image = scene
+            .render(&tiny(Some(1)), &Progress::hidden())
+            .expect("renders");
         let centre = image.pixels()[8 * 24 + 12];
         assert_eq!(centre, glam::Vec3::splat(seen), "two-sided {two_sided}");
     }

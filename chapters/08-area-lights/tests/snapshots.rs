@@ -8,7 +8,6 @@ use std::fmt::Write;
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch08_area_lights::experiment::Strategy;
 use ch08_area_lights::gallery::penumbra_scene;
-use ch08_area_lights::scene_file::render_scene;
 use drt_common::cli::Progress;
 use glam::UVec2;
 
@@ -23,13 +22,17 @@ fn the_cornell_box_and_the_penumbrae() {
     let mut text = String::new();
     for strategy in Strategy::all() {
         let scene = strategy.scene().expect("the box");
-        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        let image = scene
+            .render(&overrides, &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "cornell box, {}:", strategy.name());
         text.push_str(&image.block_means());
     }
     for side in [0.2, 2.0] {
         let scene = penumbra_scene(side).expect("the ball");
-        let image = render_scene(&scene, &overrides, &Progress::hidden()).expect("renders");
+        let image = scene
+            .render(&overrides, &Progress::hidden())
+            .expect("renders");
         let _ = writeln!(text, "penumbra, light of side {side}:");
         text.push_str(&image.block_means());
     }

@@ -2,15 +2,17 @@
 //! messages and exit codes, the commands every chapter has besides its own, and the `render`
 //! command of the chapters that read scene files.
 
+mod chapter_args;
 mod jobs;
 mod progress;
 mod scene_render;
 
 use std::path::Path;
 
+pub use chapter_args::{ChapterArgs, ChapterCommand, NoCommands};
 pub use jobs::ChapterJob;
 pub use progress::Progress;
-pub use scene_render::{SceneFormat, SceneRenderArgs, render_scene_file};
+pub use scene_render::{SceneRenderArgs, render_scene_file};
 
 /// Creates `dir` (and its parents) if needed, with an error that names it.
 ///

@@ -11,28 +11,7 @@ use glam::UVec2;
 use super::{Progress, ensure_folder};
 use crate::output::LinearImage;
 use crate::render::RenderOverrides;
-
-/// A chapter's scene-file format: how its files load and render.
-pub trait SceneFormat {
-    /// A loaded scene, ready to render.
-    type Scene;
-
-    /// Reads, parses and builds the scene file at `path`.
-    ///
-    /// # Errors
-    /// When the file cannot be read or is refused, with its line and column.
-    fn load(path: &Path) -> anyhow::Result<Self::Scene>;
-
-    /// Renders `scene` with `overrides`, stepping `progress` once per tile.
-    ///
-    /// # Errors
-    /// When an override is refused.
-    fn render(
-        scene: &Self::Scene,
-        overrides: &RenderOverrides,
-        progress: &Progress,
-    ) -> anyhow::Result<LinearImage>;
-}
+use crate::scene::SceneFormat;
 
 /// Render a scene file into an image.
 #[derive(Debug, clap::Args)]
@@ -92,7 +71,8 @@ pub fn render_scene_file<F: SceneFormat>(args: SceneRenderArgs) -> anyhow::Resul
         threads: None,
     };
     let progress = Progress::new(0, "render", args.quiet);
-    let image = F::render(&scene, &overrides, &progress)
+    let image = scene
+        .render(&overrides, &progress)
         .with_context(|| format!("cannot render {}", args.scene.display()))?;
     progress.finish();
     image

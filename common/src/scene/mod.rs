@@ -7,9 +7,12 @@
 
 pub mod describe;
 mod file;
+pub mod format;
 
 pub use describe::{
-    BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    MaterialTable, ShapeDescription, build_geometry, build_lights, name_the_item,
+    BackgroundDescription, BuildLight, BuildMaterial, DescriptionError, LightDescription,
+    MaterialDescription, MaterialTable, ShapeDescription, build_geometry, build_lights,
+    name_the_item,
 };
 pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};
+pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};

@@ -1,5 +1,7 @@
 //! Lights (`[[lights]] type = "point"`) and the background (`[background] radiance = …`).
 
+use std::path::Path;
+
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind};
@@ -56,27 +58,65 @@ impl From<LightFields> for LightDescription {
     }
 }
 
-/// Builds every light of `descriptions`, in order.
+/// A light as a scene file describes it: its `type` for messages, and what it builds.
+pub trait BuildLight {
+    /// The light it builds.
+    type Light;
+
+    /// The `type` as the file writes it.
+    fn kind(&self) -> &'static str;
+
+    /// The light; paths it names (a mesh) are relative to `scene_file`.
+    ///
+    /// # Errors
+    /// The constructor's refusal as a message without the item's name, and the key at fault if
+    /// one is.
+    fn build(&self, scene_file: &Path) -> Result<Self::Light, (String, Option<&'static str>)>;
+}
+
+impl BuildLight for LightDescription {
+    type Light = PointLight;
+
+    fn kind(&self) -> &'static str {
+        match self {
+            Self::Point { .. } => LightKind::Point.name(),
+        }
+    }
+
+    fn build(&self, _scene_file: &Path) -> Result<PointLight, (String, Option<&'static str>)> {
+        match *self {
+            Self::Point {
+                position,
+                intensity,
+            } => PointLight::new(position.vec3(), intensity.vec3())
+                .map_err(|e| (e.to_string(), None)),
+        }
+    }
+}
+
+/// Builds every light of `descriptions`, in order; paths are relative to `scene_file`.
 ///
 /// # Errors
 /// [`DescriptionError`] naming the first light (`lights[i] (point)`) its constructor refuses.
-pub fn build_lights(
-    descriptions: &[LightDescription],
-) -> Result<Vec<PointLight>, DescriptionError> {
+pub fn build_lights<D: BuildLight>(
+    descriptions: &[D],
+    scene_file: &Path,
+) -> Result<Vec<D::Light>, DescriptionError> {
     descriptions
         .iter()
         .enumerate()
-        .map(|(i, description)| match *description {
-            LightDescription::Point {
-                position,
-                intensity,
-            } => PointLight::new(position.vec3(), intensity.vec3()).map_err(|e| {
-                DescriptionError::new(
-                    format!("lights[{i}] (point)"),
+        .map(|(i, description)| {
+            description.build(scene_file).map_err(|(message, key)| {
+                let error = DescriptionError::new(
+                    format!("lights[{i}] ({})", description.kind()),
                     vec!["lights".into(), i.to_string()],
-                    e.to_string(),
-                )
-            }),
+                    message,
+                );
+                match key {
+                    Some(key) => error.at_key(key),
+                    None => error,
+                }
+            })
         })
         .collect()
 }
@@ -131,7 +171,7 @@ mod tests {
             "{LIGHT}intensity = [1, 2, 3]\n{LIGHT}intensity = [4, 4, 4]\n"
         ))
         .expect("valid lights");
-        let lights = build_lights(&scene.lights).expect("valid lights");
+        let lights = build_lights(&scene.lights, Path::new("s.toml")).expect("valid lights");
         let intensities: Vec<_> = lights.iter().map(PointLight::intensity).collect();
         assert_eq!(
             intensities,

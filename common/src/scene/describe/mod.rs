@@ -25,7 +25,7 @@ mod shape;
 mod value;
 
 pub use error::{DescriptionError, name_the_item};
-pub use light::{BackgroundDescription, LightDescription, build_lights};
+pub use light::{BackgroundDescription, BuildLight, LightDescription, build_lights};
 pub use material::{
     BuildMaterial, MaterialDescription, MaterialFields, MaterialKind, MaterialTable,
 };

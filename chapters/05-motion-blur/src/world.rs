@@ -1,0 +1,48 @@
+//! What a render of a chapter 05 scene traces: chapter 03's world when nothing moves, or its
+//! static shapes beside the moving shapes' swept tree.
+
+use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
+use drt_common::material::WhittedMaterial;
+use drt_common::scene::{BuildLight, BuildMaterial, SceneFormat};
+
+use crate::geometry::SweptGeometry;
+
+/// The world of a scene whose shapes move: the materials and lights over the static geometry
+/// and the moving shapes' swept tree.
+pub type MovingWorld<M = WhittedMaterial, L = PointLight> = Whitted<M, L, SweptGeometry>;
+
+/// A scene's world, built once: a static scene keeps chapter 03's, and pays nothing for motion.
+#[derive(Debug, Clone)]
+pub enum MotionWorld<M = WhittedMaterial, L = PointLight> {
+    /// Nothing moves while the shutter is open.
+    Still(Whitted<M, L>),
+    /// Some shapes move.
+    Moving(MovingWorld<M, L>),
+}
+
+/// The world of a scene of format `F`.
+pub type MotionWorldOf<F> = MotionWorld<
+    <<F as SceneFormat>::Material as BuildMaterial>::Material,
+    <<F as SceneFormat>::Light as BuildLight>::Light,
+>;
+
+impl<M, L> MotionWorld<M, L> {
+    /// The materials, by the index the shapes refer to them by.
+    #[must_use]
+    pub fn materials(&self) -> &[M] {
+        match self {
+            Self::Still(world) => world.materials(),
+            Self::Moving(world) => world.materials(),
+        }
+    }
+
+    /// The lights.
+    #[must_use]
+    pub fn lights(&self) -> &[L] {
+        match self {
+            Self::Still(world) => world.lights(),
+            Self::Moving(world) => world.lights(),
+        }
+    }
+}

@@ -1,0 +1,155 @@
+//! The tables a chapter adds to the scene format (`[lens]`, `[shutter]`, `[[moving]]`, …), and
+//! the set of them a loaded description holds, found by their type.
+
+use std::any::Any;
+use std::collections::BTreeMap;
+use std::fmt;
+
+use serde::de::{DeserializeOwned, MapAccess};
+
+/// A top-level table of a scene file that a chapter adds: its name as the file writes it, and
+/// whether every file of the chapter must have it.
+pub trait Table: DeserializeOwned + Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
+    /// The name as the file writes it: `lens` for `[lens]`, `moving` for `[[moving]]`.
+    const NAME: &'static str;
+    /// Whether a file without it is refused (`[camera]`, `[film]`).
+    const REQUIRED: bool = false;
+}
+
+/// The tables a format reads: one [`Table`], or a tuple of lists (an earlier chapter's and the
+/// ones a chapter adds), so that a chapter names only what it adds.
+pub trait TableList {
+    /// Every table's name, with whether it is required, in the order they are listed.
+    fn names(names: &mut Vec<(&'static str, bool)>);
+
+    /// Reads the value of the top-level key `key` into `tables` when it names one of these
+    /// tables; `false` when it names none.
+    ///
+    /// # Errors
+    /// The table's own error, at its line and column.
+    fn read<'de, A: MapAccess<'de>>(
+        key: &str,
+        map: &mut A,
+        tables: &mut Tables,
+    ) -> Result<bool, A::Error>;
+}
+
+impl<T: Table> TableList for T {
+    fn names(names: &mut Vec<(&'static str, bool)>) {
+        names.push((T::NAME, T::REQUIRED));
+    }
+
+    fn read<'de, A: MapAccess<'de>>(
+        key: &str,
+        map: &mut A,
+        tables: &mut Tables,
+    ) -> Result<bool, A::Error> {
+        if key != T::NAME {
+            return Ok(false);
+        }
+        tables.set(map.next_value::<T>()?);
+        Ok(true)
+    }
+}
+
+/// Lists of tables joined: `(Earlier, Added)`, `(Earlier, A, B)`.
+macro_rules! table_tuple {
+    ($($list:ident),+) => {
+        impl<$($list: TableList),+> TableList for ($($list,)+) {
+            fn names(names: &mut Vec<(&'static str, bool)>) {
+                $($list::names(names);)+
+            }
+
+            fn read<'de, A: MapAccess<'de>>(
+                key: &str,
+                map: &mut A,
+                tables: &mut Tables,
+            ) -> Result<bool, A::Error> {
+                Ok($($list::read(key, map, tables)? ||)+ false)
+            }
+        }
+    };
+}
+
+table_tuple!(L1, L2);
+table_tuple!(L1, L2, L3);
+table_tuple!(L1, L2, L3, L4);
+
+/// A table's value behind the set's type erasure: cloned and compared as itself.
+trait AnyTable: fmt::Debug + Send + Sync {
+    fn as_any(&self) -> &dyn Any;
+    fn clone_box(&self) -> Box<dyn AnyTable>;
+    fn equals(&self, other: &dyn AnyTable) -> bool;
+}
+
+impl<T: Table> AnyTable for T {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+
+    fn clone_box(&self) -> Box<dyn AnyTable> {
+        Box::new(self.clone())
+    }
+
+    fn equals(&self, other: &dyn AnyTable) -> bool {
+        other.as_any().downcast_ref::<T>() == Some(self)
+    }
+}
+
+/// The tables a scene file gave, each found by its type: `tables.get::<LensDescription>()`.
+///
+/// Whatever chapter added a table, every later one reads it the same way, with no chain of the
+/// chapters in between.
+#[derive(Debug, Default)]
+pub struct Tables(BTreeMap<&'static str, Box<dyn AnyTable>>);
+
+impl Tables {
+    /// The table `T`, if the file gave it.
+    #[must_use]
+    pub fn get<T: Table>(&self) -> Option<&T> {
+        self.0.get(T::NAME)?.as_any().downcast_ref()
+    }
+
+    /// The required table `T`, which every parsed description has.
+    ///
+    /// # Panics
+    /// When `T` is not required and the file did not give it: a mistake of the caller's, not of
+    /// the file's.
+    #[must_use]
+    pub fn required<T: Table>(&self) -> &T {
+        assert!(T::REQUIRED, "[{}] is an optional table", T::NAME);
+        self.get()
+            .unwrap_or_else(|| panic!("a parsed scene has its [{}]", T::NAME))
+    }
+
+    /// Sets the table `T`, replacing what the file gave: how a variant of a scene is made.
+    pub fn set<T: Table>(&mut self, table: T) {
+        self.0.insert(T::NAME, Box::new(table));
+    }
+
+    /// Removes the table `T`, if it is there: the variant without it.
+    pub fn remove<T: Table>(&mut self) {
+        self.0.remove(T::NAME);
+    }
+
+    /// Whether the table named `name` is there.
+    pub(super) fn has(&self, name: &str) -> bool {
+        self.0.contains_key(name)
+    }
+}
+
+impl Clone for Tables {
+    fn clone(&self) -> Self {
+        Self(self.0.iter().map(|(k, v)| (*k, v.clone_box())).collect())
+    }
+}
+
+impl PartialEq for Tables {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.len() == other.0.len()
+            && self
+                .0
+                .iter()
+                .all(|(k, v)| other.0.get(k).is_some_and(|w| v.equals(w.as_ref())))
+    }
+}
