@@ -1,7 +1,8 @@
 //! Chapter 04 — depth of field: the integral over the lens, estimated.
 //!
 //! A pinhole camera sees everything sharp. A real lens gathers light over its aperture, and only
-//! what lies on the focal plane comes to a point; the rest spreads over a circle of confusion.
+//! what lies on the focal plane comes to a point; the rest spreads over a disc that grows with the
+//! lens radius `r`, which the lecture calls the radius of the circle of confusion.
 //! The lecture builds the thin lens on the pinhole ([`thin_lens`]): each ray starts at a random
 //! point of the aperture, drawn with one of chapter 02's disc samplers ([`lens`]), and aims at
 //! the point of the focal plane that the pinhole's ray of the same film point reaches. The lens

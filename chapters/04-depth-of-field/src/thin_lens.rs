@@ -1,13 +1,15 @@
-//! The lecture's thin lens, built on chapter 03's pinhole: the pinhole's parameters plus the
-//! aperture radius `r`.
+//! The lecture's thin lens, built on chapter 03's pinhole: the pinhole's parameters plus `r`, the
+//! radius of the circle of confusion, as the lecture calls the lens disc around `o` (the scene
+//! file's `aperture`).
 //!
 //! For the film point of a camera sample, the pinhole gives `h = o + d`, which lies on the focal
 //! plane at distance `|f|` from `o`. The lens sample `(ξ1, ξ2)` becomes a point `(ζ1, ζ2)` of
 //! the unit disc (chapter 02's samplers), the ray starts at
 //! `o' = o + ζ1·r·s_x/|s_x| + ζ2·r·s_y/|s_y|` and aims at `h`: `d' = h − o'`. Every ray of one
 //! film point meets the focal plane at the same `h`, so what lies on it is sharp; a point at depth
-//! `s` spreads over a disc of diameter `2r·|s − s_f|/s` on the focal plane (the circle of
-//! confusion), which grows with the aperture.
+//! `s` spreads over a disc of diameter `2r·|s − s_f|/s` on the focal plane (the blur disc that
+//! photography calls the circle of confusion): the lens disc scaled by `|s − s_f|/s`, growing
+//! with `r` and with the point's distance from the focal plane.
 
 use ch03_antialiasing::pinhole::Pinhole;
 use drt_common::camera::{Camera, CameraDimensions, CameraSample};
