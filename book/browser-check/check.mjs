@@ -2,8 +2,9 @@
 // server, as a reader opens it.
 //
 // It fails when a page logs a console error or loads a file that is missing, an image did not
-// load, TeX was left unrendered, an internal link leads to no page or no anchor, or an
-// interactive figure does not draw, or does not draw again, differently, when a control changes.
+// load, TeX was left unrendered, an internal link leads to no page or no anchor, a code block
+// scrolls sideways or wraps a line of up to 100 columns, or an interactive figure does not draw,
+// or does not draw again, differently, when a control changes.
 // A screenshot of every page and a table of each figure's times are written to the output folder.
 //
 // node check.mjs BOOK_DIR OUT_DIR   (Chromium from $CHROMIUM, else /usr/bin/chromium)
@@ -63,6 +64,7 @@ const failures = [];
 const fail = (page, what) => failures.push({ page, what });
 const links = [];
 const figureTimes = [];
+const listingCounts = [];
 await mkdir(join(outDir, "screenshots"), { recursive: true });
 
 const pages = (await readdir(bookDir)).filter((name) => name.endsWith(".html")).sort();
@@ -94,6 +96,65 @@ async function checkPage(name) {
     return found;
   });
   for (const tex of rawTex) fail(name, `raw TeX: ${tex}`);
+
+  // Code at the width a reader sees: no block scrolls sideways, and a line of up to rustfmt's
+  // 100 columns (the width the sources are formatted to) fits the block's width unwrapped, so
+  // the listings fit by their size, not by wrapping every line. A line is measured as laid
+  // out with wrapping switched off, through a range over its text.
+  const listings = await page.evaluate(async (columns) => {
+    await document.fonts.ready;
+    const lineWidths = (block) => {
+      const saved = block.style.whiteSpace;
+      block.style.whiteSpace = "pre";
+      const lines = [];
+      const walker = document.createTreeWalker(block, NodeFilter.SHOW_TEXT);
+      let range = document.createRange();
+      range.setStart(block, 0);
+      const close = (node, offset) => {
+        range.setEnd(node, offset);
+        const text = range.toString();
+        lines.push({ text, columns: Array.from(text).length, width: range.getBoundingClientRect().width });
+        range = document.createRange();
+      };
+      let last = block;
+      for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+        for (let at = node.data.indexOf("\n"); at >= 0; at = node.data.indexOf("\n", at + 1)) {
+          close(node, at);
+          range.setStart(node, at + 1);
+        }
+        last = node;
+      }
+      close(last, last === block ? 0 : last.data.length);
+      block.style.whiteSpace = saved;
+      return lines;
+    };
+    const found = { blocks: 0, overflowing: 0, problems: [] };
+    for (const block of document.querySelectorAll("pre, code")) {
+      // Inline code wraps with its sentence and has no width of its own.
+      if (getComputedStyle(block).display === "inline") continue;
+      found.blocks += 1;
+      // A listing is a pre's code; a pre is measured through it.
+      const inner = block.tagName === "PRE" ? block.querySelector(":scope > code") : null;
+      const text = inner ?? block;
+      const style = getComputedStyle(text);
+      const room = text.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+      const shown = (line) => `${line.columns} columns in ${Math.round(room)} px: ${line.text.trim().slice(0, 80)}`;
+      if (block.scrollWidth > block.clientWidth + 1) {
+        found.overflowing += 1;
+        const lines = lineWidths(text);
+        const first = lines.find((line) => line.width > room + 1) ??
+          lines.reduce((a, b) => (b.width > a.width ? b : a));
+        found.problems.push(`a code block scrolls sideways (${block.scrollWidth} px of content in ` +
+          `${block.clientWidth} px), first at ${shown(first)}`);
+      } else if (!inner) {
+        const wrapped = lineWidths(text).find((line) => line.columns <= columns && line.width > room + 1);
+        if (wrapped) found.problems.push(`a line of code wraps: ${shown(wrapped)}`);
+      }
+    }
+    return found;
+  }, 100);
+  listingCounts.push({ page: name, blocks: listings.blocks, overflowing: listings.overflowing });
+  for (const problem of listings.problems) fail(name, problem);
 
   const hrefs = await page.$$eval("a[href]", (anchors) => anchors.map((a) => a.href));
   for (const href of hrefs) {
@@ -198,7 +259,11 @@ server.close();
 const table = ["| figure | change | first image (ms) | full size (ms) |", "|---|---|---:|---:|",
   ...figureTimes.map((t) => `| ${t.figure} | ${t.change} | ${t.first} | ${t.refined} |`)].join("\n");
 await writeFile(join(outDir, "figure-times.md"), table + "\n");
-console.log(`${pages.length} pages, ${links.length} internal links, ${new Set(figureTimes.map((t) => t.figure)).size} interactive figures`);
+const blocks = listingCounts.reduce((sum, c) => sum + c.blocks, 0);
+const overflowing = listingCounts.reduce((sum, c) => sum + c.overflowing, 0);
+console.log(`${pages.length} pages, ${links.length} internal links, ` +
+  `${new Set(figureTimes.map((t) => t.figure)).size} interactive figures, ` +
+  `${blocks} code blocks, ${overflowing} of them scrolling sideways`);
 console.log(table);
 if (failures.length > 0) {
   console.error(`\n${failures.length} problems:\n` + failures.map((f) => `  ${f.page}: ${f.what}`).join("\n"));
