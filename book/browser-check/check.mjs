@@ -4,7 +4,8 @@
 // It fails when a page logs a console error or loads a file that is missing, an image did not
 // load, TeX was left unrendered, an internal link leads to no page or no anchor, a code block
 // scrolls sideways or wraps a line of up to 100 columns, or an interactive figure does not draw,
-// or does not draw again, differently, when a control changes.
+// does not draw again, differently, when a control changes, draws a render that a newer change
+// superseded, or holds the page's main thread while it renders.
 // A screenshot of every page and a table of each figure's times are written to the output folder.
 //
 // node check.mjs BOOK_DIR OUT_DIR   (Chromium from $CHROMIUM, else /usr/bin/chromium)
@@ -164,21 +165,61 @@ async function checkPage(name) {
     if (url.origin === origin && name !== "404.html") links.push({ from: name, url });
   }
 
-  // Each interactive figure (print.html repeats the chapters' and is not driven again).
+  // Each interactive figure (print.html repeats the chapters' and is not driven again): it
+  // draws, draws again when a control changes, and the page stays responsive meanwhile. From
+  // the change until the figure is refined, the browser's long-task entries give the longest
+  // task the main thread ran, which must stay under MAX_TASK_MS: 200 ms is the Web's bound for
+  // an interaction to be answered "good" (Interaction to Next Paint), and a level rendered on
+  // the main thread is one task of its whole render, seconds at full size. A timer set every
+  // 10 ms notes how late it runs too, for the table: that wait also counts the time the page's
+  // threads wait for the machine's cores, which four pages and their renders on two cores
+  // (and whatever else runs there) stretch past 200 ms now and then, so it is not asserted.
+  const MAX_TASK_MS = 200;
   const holders = name === "print.html" ? [] : await page.$$(".drt-figure");
   for (const holder of holders) {
     const id = await holder.getAttribute("data-figure");
-    const refined = async () => {
-      await holder.evaluate((h) => new Promise((resolve, reject) => {
-        const start = performance.now();
-        const poll = () => {
-          if (h.dataset.state === "refined") resolve();
-          else if (["error", "unavailable", "unknown"].includes(h.dataset.state)) reject(new Error(h.textContent));
-          else if (performance.now() - start > 120000) reject(new Error("not refined in 120 s"));
-          else setTimeout(poll, 20);
+    // Sets a control (to `next`, else to another of its values) as a reader would, with the
+    // main thread's watch started first; returns the value shown and the one it replaced.
+    const change = (input, next) => holder.evaluate((h, { input, next }) => {
+      if (!h.mainThreadWatch?.running) {
+        const watch = { running: true, last: performance.now(), longest: 0, longestTask: 0 };
+        watch.tasks = new PerformanceObserver((list) => {
+          for (const task of list.getEntries()) watch.longestTask = Math.max(watch.longestTask, task.duration);
+        });
+        watch.tasks.observe({ type: "longtask" });
+        const tick = () => {
+          if (!watch.running) return;
+          const now = performance.now();
+          watch.longest = Math.max(watch.longest, now - watch.last);
+          watch.last = now;
+          setTimeout(tick, 10);
         };
-        poll();
-      }));
+        setTimeout(tick, 10);
+        h.mainThreadWatch = watch;
+      }
+      const select = input.tagName === "SELECT";
+      const previous = select ? input.selectedIndex : input.value;
+      if (select) {
+        input.selectedIndex = next ?? (input.selectedIndex + 1) % input.options.length;
+      } else {
+        input.value = next ?? (Number(input.value) === Number(input.max) ? input.min : input.max);
+      }
+      input.dispatchEvent(new Event("input"));
+      return { shown: select ? input.options[input.selectedIndex].text : input.value, previous };
+    }, { input, next });
+    // Waits until the figure's state is one of `states`, failing on a state of failure.
+    const reached = (states) => holder.evaluate((h, states) => new Promise((resolve, reject) => {
+      const start = performance.now();
+      const poll = () => {
+        if (states.includes(h.dataset.state)) resolve();
+        else if (["error", "unavailable", "unknown"].includes(h.dataset.state)) reject(new Error(h.textContent));
+        else if (performance.now() - start > 120000) reject(new Error(`not ${states.join(" or ")} in 120 s`));
+        else setTimeout(poll, 20);
+      };
+      poll();
+    }), states);
+    const refined = async () => {
+      await reached(["refined"]);
       return holder.evaluate((h) => {
         const canvas = h.querySelector("canvas");
         const data = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
@@ -188,27 +229,49 @@ async function checkPage(name) {
           hash = Math.imul(hash ^ data[i], 16777619) >>> 0;
           if (i % 4 !== 3 && data[i] > 0) lit += 1;
         }
-        return { hash, lit, first: Number(h.dataset.firstMs), refinedMs: Number(h.dataset.refinedMs) };
+        let gap = null;
+        let task = null;
+        const watch = h.mainThreadWatch;
+        if (watch?.running) {
+          watch.running = false;
+          gap = Math.round(Math.max(watch.longest, performance.now() - watch.last));
+          for (const entry of watch.tasks.takeRecords()) watch.longestTask = Math.max(watch.longestTask, entry.duration);
+          watch.tasks.disconnect();
+          task = Math.round(watch.longestTask);
+        }
+        return { hash, lit, gap, task, first: Number(h.dataset.firstMs), refinedMs: Number(h.dataset.refinedMs) };
       });
+    };
+    const record = (change, result) => {
+      figureTimes.push({ page: name, figure: id, change, first: result.first, refined: result.refinedMs, gap: result.gap, task: result.task });
+      if (result.task !== null && result.task >= MAX_TASK_MS) {
+        fail(name, `${id}: a task held the main thread for ${result.task} ms during the render after ${change}`);
+      }
     };
     try {
       const initial = await refined();
       if (initial.lit === 0) fail(name, `${id} drew a black canvas`);
-      figureTimes.push({ page: name, figure: id, change: "opening values", first: initial.first, refined: initial.refinedMs });
+      record("opening values", initial);
       const controls = await holder.$$(".drt-figure-controls select, .drt-figure-controls input");
+      let last = initial;
       for (const [index, control] of controls.entries()) {
-        const changed = await control.evaluate((input) => {
-          if (input.tagName === "SELECT") {
-            input.selectedIndex = (input.selectedIndex + 1) % input.options.length;
-          } else {
-            input.value = Number(input.value) === Number(input.max) ? input.min : input.max;
-          }
-          input.dispatchEvent(new Event("input"));
-          return input.tagName === "SELECT" ? input.options[input.selectedIndex].text : input.value;
-        });
-        const after = await refined();
-        figureTimes.push({ page: name, figure: id, change: `control ${index + 1} → ${changed}`, first: after.first, refined: after.refinedMs });
-        if (after.hash === initial.hash) fail(name, `${id}: control ${index + 1} changed nothing on the canvas`);
+        const { shown } = await change(control);
+        last = await refined();
+        record(`control ${index + 1} → ${shown}`, last);
+        if (last.hash === initial.hash) fail(name, `${id}: control ${index + 1} changed nothing on the canvas`);
+      }
+      // A change made while a render runs supersedes it: the first control is moved, and moved
+      // back once the moved value's first image is shown, while its finer levels are still to
+      // come; what is drawn in the end is the picture of the values restored, as before.
+      if (controls.length > 0) {
+        const { previous } = await change(controls[0]);
+        await reached(["refining", "refined"]);
+        const { shown } = await change(controls[0], previous);
+        const back = await refined();
+        record(`control 1 → ${shown}, during a render`, back);
+        if (back.hash !== last.hash) {
+          fail(name, `${id}: control 1 moved back during a render did not restore the picture (a stale render drawn?)`);
+        }
       }
     } catch (error) {
       fail(name, `${id} did not draw: ${error.message}`);
@@ -222,7 +285,7 @@ async function checkPage(name) {
   await page.close();
 }
 
-// A page spends most of its time waiting (for its load, a figure's next frame, a screenshot), so
+// A page spends most of its time waiting (for its load, a figure's render, a screenshot), so
 // several are checked at once, each by one worker taking the next page in line. What they report
 // is put back in the pages' order afterwards.
 const queue = [...pages];
@@ -256,8 +319,11 @@ for (const { from, url } of links) {
 await browser.close();
 server.close();
 
-const table = ["| figure | change | first image (ms) | full size (ms) |", "|---|---|---:|---:|",
-  ...figureTimes.map((t) => `| ${t.figure} | ${t.change} | ${t.first} | ${t.refined} |`)].join("\n");
+// The main thread's longest task counts only those of 50 ms or more (the browser's long tasks).
+const table = ["| figure | change | first image (ms) | full size (ms) | longest main-thread task (ms) | longest timer wait (ms) |",
+  "|---|---|---:|---:|---:|---:|",
+  ...figureTimes.map((t) => `| ${t.figure} | ${t.change} | ${t.first} | ${t.refined} | ` +
+    `${t.task === null ? "–" : t.task < 50 ? "< 50" : t.task} | ${t.gap ?? "–"} |`)].join("\n");
 await writeFile(join(outDir, "figure-times.md"), table + "\n");
 const blocks = listingCounts.reduce((sum, c) => sum + c.blocks, 0);
 const overflowing = listingCounts.reduce((sum, c) => sum + c.overflowing, 0);

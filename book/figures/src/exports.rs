@@ -1,10 +1,11 @@
 //! The module's interface to the page: plain functions of numbers, found by their names.
 //!
-//! The page writes a figure's control values with `drt_set_value`, asks for a level with
-//! `drt_render`, and reads the picture (or the error's message) from the module's memory at
-//! the pointer and length the other functions return. Numbers alone cross the boundary, so the
-//! page needs no generated glue. The state lives in one thread-local: a page runs the module on
-//! one thread.
+//! The page (a figure's Web Worker, `book/src/interactive/figures-worker.js`) writes a figure's
+//! control values with `drt_set_value`, asks for a level with `drt_render`, and reads the
+//! picture (or the error's message) from the module's memory at the pointer and length the
+//! other functions return. Numbers alone cross the boundary, so the page needs no generated
+//! glue. The state lives in one thread-local: each worker runs its own instance of the module,
+//! on one thread.
 #![allow(unsafe_code)] // `no_mangle` alone: the page calls these by name.
 
 use std::cell::RefCell;

@@ -2,9 +2,10 @@
 //! (`wasm32-unknown-unknown`), drawing into a canvas on the chapter's page.
 //!
 //! A figure is a sample set or a scene of its chapter and a few controls (the generator, the
-//! sampler and n, the aperture and the focus, η, g, …). The page asks for the picture at
-//! increasing levels: level 0 at a quarter of the size, at once; each further level at twice the
-//! size of the one before, one frame each, the last at the full size. Every level of a scene is
+//! sampler and n, the aperture and the focus, η, g, …). The page asks its figure's Web Worker,
+//! which runs the module off the page's main thread, for the picture at increasing levels:
+//! level 0 at a quarter of the size, at once; each further level at twice the size of the one
+//! before, once that one is drawn, the last at the full size. Every level of a scene is
 //! the chapter's own render of it at that size, so the last one is exactly the image the chapter
 //! makes of it. A sample set is drawn whole at once (one level).
 //!
