@@ -33,9 +33,50 @@ pub fn moving_edge_pixel(x: u32, start: f64, end: f64) -> f64 {
 }
 // ANCHOR_END: closed_form
 
+/// `H(a) = ∫_{−∞}^{a} clamp(v, 0, 1)² dv`.
+fn clamp_square_integral(a: f64) -> f64 {
+    if a <= 0.0 {
+        0.0
+    } else if a < 1.0 {
+        a * a * a / 3.0
+    } else {
+        a - 2.0 / 3.0
+    }
+}
+
+/// The variance of the fraction of pixel column `x` that the edge of [`moving_edge_pixel`]
+/// covers at one instant drawn uniformly from the shutter: `∫₀¹ c(s)² ds − (∫₀¹ c(s) ds)²`, the
+/// spread that one strobed image's random instant adds to the pixel (whose mean is
+/// [`moving_edge_pixel`]).
+#[must_use]
+pub fn moving_edge_pixel_variance(x: u32, start: f64, end: f64) -> f64 {
+    let right = f64::from(x) + 1.0;
+    let mean = moving_edge_pixel(x, start, end);
+    let square = if start == end {
+        mean * mean
+    } else {
+        (clamp_square_integral(right - start) - clamp_square_integral(right - end)) / (end - start)
+    };
+    (square - mean * mean).max(0.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The variance over a fine grid of times of the coverage at each (exact for a still edge).
+    fn variance_numerically(x: u32, start: f64, end: f64) -> f64 {
+        let n = 100_000;
+        let (mut sum, mut squares) = (0.0, 0.0);
+        for i in 0..n {
+            let edge = start + (end - start) * (f64::from(i) + 0.5) / f64::from(n);
+            let coverage = moving_edge_pixel(x, edge, edge);
+            sum += coverage;
+            squares += coverage * coverage;
+        }
+        let mean = sum / f64::from(n);
+        squares / f64::from(n) - mean * mean
+    }
 
     /// The same average by the midpoint rule over a fine grid of times and film points.
     fn numerically(x: u32, start: f64, end: f64) -> f64 {
@@ -70,6 +111,37 @@ mod tests {
                 "{x}, {start} → {end}: {exact} against {grid}"
             );
         }
+    }
+
+    #[test]
+    fn the_variance_over_the_shutter_is_the_grids() {
+        // A grid of n times errs by about 1/n on each moment: 1e-4 at n = 10⁵, with room.
+        for (x, start, end) in [
+            (3, 2.0, 6.0),
+            (4, 2.0, 6.0),
+            (5, 6.0, 2.0),
+            (2, 2.3, 2.8),
+            (7, 2.0, 6.0),
+            (1, 2.0, 6.0),
+            (10, 0.0, 100.0),
+            (3, 3.25, 3.25),
+        ] {
+            let exact = moving_edge_pixel_variance(x, start, end);
+            let grid = variance_numerically(x, start, end);
+            assert!(
+                (exact - grid).abs() < 1e-4,
+                "{x}, {start} → {end}: {exact} against {grid}"
+            );
+        }
+        // The pixel the edge leaves first (white a quarter of the time, rising): E[c²] = 1/12.
+        let leaving = moving_edge_pixel_variance(2, 2.0, 6.0);
+        assert!(
+            (leaving - (1.0 / 12.0 - 1.0 / 64.0)).abs() < 1e-12,
+            "{leaving}"
+        );
+        // A still edge has no spread, nor a pixel the edge never reaches.
+        assert_eq!(moving_edge_pixel_variance(3, 3.25, 3.25), 0.0);
+        assert!(moving_edge_pixel_variance(9, 2.0, 6.0) < 1e-12);
     }
 
     #[test]

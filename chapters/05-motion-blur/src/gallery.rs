@@ -2,7 +2,9 @@
 //!
 //! - `per-ray-and-strobed.png`: the shipped `moving-spheres.toml` scene at 16 samples per pixel,
 //!   left to right with a time per ray (smooth trails), 4 strobed images of 4 samples and 16
-//!   strobed images of 1 sample (the trails break into copies, fewer the fewer images).
+//!   strobed images of 1 sample, each image at its own random instant (the trails break into
+//!   copies, fewer the fewer images, unevenly spaced), and the midpoint variant's 4 images at the
+//!   middles of the shutter's quarters (4 evenly spaced copies).
 //! - `shutter-sweep.png`: the same scene with a time per ray as the shutter stays open for 0
 //!   (an instant: everything sharp), ¼, ½ and all of the motion's time: the same speeds, so
 //!   each shape moves a quarter, half or all of its way while the shutter is open.
@@ -99,12 +101,18 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
         "open = 0.0\nclose = 1.0",
         "open = 0.0\nclose = 1.0\nimages = 4",
         "open = 0.0\nclose = 1.0\nimages = 16",
+        "open = 0.0\nclose = 1.0\nimages = 4\ninstants = \"midpoint\"",
     ];
     let panels = strategies
         .iter()
         .map(|shutter| panel(&moving_scene_with(shutter)?, 16))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let labels = ["a time per ray", "4 strobed images", "16 strobed images"];
+    let labels = [
+        "a time per ray",
+        "4 strobed images",
+        "16 strobed images",
+        "4 at the midpoints",
+    ];
     side_by_side(&panels, &labels, 4).write(&paths[0])?;
     progress.step();
     let fractions = [0.0, 0.25, 0.5, 1.0];

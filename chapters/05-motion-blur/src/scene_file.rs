@@ -1,7 +1,7 @@
 //! Chapter 05's scene files: chapter 04's, plus an optional `[shutter]` (when it opens and
-//! closes, and whether the image is strobed) and `[[moving]]` shapes, each a shape of chapter
-//! 03's kinds (`[moving.shape]`) with the `translate` that takes it from its keyframe at `t0`
-//! (the shape as written) to its keyframe at `t1`.
+//! closes, whether the image is strobed, and at which instants) and `[[moving]]` shapes, each a
+//! shape of chapter 03's kinds (`[moving.shape]`) with the `translate` that takes it from its
+//! keyframe at `t0` (the shape as written) to its keyframe at `t1`.
 //!
 //! Only what moves pays for motion. A scene with no `[[moving]]` shape, a shutter that opens and
 //! closes at once, or shapes that do not move (`translate = [0, 0, 0]`) is a static scene: its
@@ -34,7 +34,7 @@ use drt_common::sampler::Sampler;
 use drt_common::scene::describe::{Triple, array_of_tables, light_list, material_map, shape_list};
 use drt_common::scene::{
     BackgroundDescription, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    MaterialTable, SceneFileError, ShapeDescription, name_the_item, parse_toml,
+    MaterialTable, SceneFileError, ShapeDescription, name_the_item, optional_by_name, parse_toml,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
@@ -44,14 +44,14 @@ use crate::camera::ShutterCamera;
 use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
 use crate::shutter::{Shutter, ShutterError};
-use crate::strobe::render_strobed;
+use crate::strobe::{StrobeInstants, render_strobed};
 use crate::tracer::{Tracer, WhittedTracer};
 
 /// The shutter as a scene file describes it.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
     deny_unknown_fields,
-    expecting = "the [shutter] table: open, close and an optional images"
+    expecting = "the [shutter] table: open, close and an optional images and instants"
 )]
 pub struct ShutterDescription {
     /// When the shutter opens, `t0`.
@@ -60,6 +60,10 @@ pub struct ShutterDescription {
     pub close: f32,
     /// Strobed: this many images, each at one instant, superimposed; a time per ray when absent.
     pub images: Option<u32>,
+    /// How the strobed images' instants are chosen, by name; the lecture's random instants when
+    /// absent.
+    #[serde(default, deserialize_with = "optional_by_name")]
+    pub instants: Option<StrobeInstants>,
 }
 
 /// A moving shape as a scene file describes it.
@@ -133,6 +137,8 @@ pub struct Scene05<M = WhittedMaterial, L = PointLight> {
     pub shutter: Shutter,
     /// The number of strobed images, or `None` for a time per ray.
     pub images: Option<u32>,
+    /// How the strobed images' instants are chosen.
+    pub instants: StrobeInstants,
     /// The world with its moving shapes, or `None` for a static scene.
     pub motion: Option<MovingWorld<M, L>>,
 }
@@ -147,6 +153,7 @@ impl<M, L> Scene05<M, L> {
             base: self.base.with_lights(lights),
             shutter: self.shutter,
             images: self.images,
+            instants: self.instants,
         }
     }
 }
@@ -255,14 +262,23 @@ where
     /// # Errors
     /// [`DescriptionError`] for anything chapter 04 refuses, a shutter time that is not finite
     /// or beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that
-    /// does not divide the samples per pixel, a moving plane, or a shape that moves out of the
-    /// supported cube.
+    /// does not divide the samples per pixel, instants without images, a moving plane, or a
+    /// shape that moves out of the supported cube.
     pub fn build(self, file: &Path) -> Result<Scene05<D::Material>, DescriptionError> {
         let shutter = build_shutter(self.shutter.as_ref())?;
         let images = self.shutter.as_ref().and_then(|s| s.images);
         if let Some(images) = images {
             check_images(images, self.film.spp)
                 .map_err(|message| DescriptionError::of_table_key("shutter", "images", message))?;
+        }
+        let instants = self.shutter.as_ref().and_then(|s| s.instants);
+        if instants.is_some() && images.is_none() {
+            let message = "instants only apply to strobed images: add images, or remove instants";
+            return Err(DescriptionError::of_table_key(
+                "shutter",
+                "instants",
+                message.into(),
+            ));
         }
         let materials = MaterialTable::build(&self.materials)?;
         let mut shapes = self.shapes;
@@ -308,6 +324,7 @@ where
             base,
             shutter,
             images,
+            instants: instants.unwrap_or_default(),
             motion,
         })
     }

@@ -6,3 +6,4 @@ mod moving_edge;
 mod scene_files;
 mod secondary_rays;
 mod snapshots;
+mod strobed_instants;

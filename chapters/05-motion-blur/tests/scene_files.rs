@@ -10,6 +10,7 @@ use ch03_antialiasing::scene_file::{self as chapter03, RenderOverrides};
 use ch04_depth_of_field::scene_file as chapter04;
 use ch05_motion_blur::gallery::MOVING_SCENE;
 use ch05_motion_blur::scene_file::{load_scene, parse_scene, render_scene};
+use ch05_motion_blur::strobe::StrobeInstants;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
@@ -144,6 +145,33 @@ fn the_chapter_scenes_move_and_render_to_finite_pixels() {
 }
 
 #[test]
+fn the_shutter_names_the_strobed_instants_the_lecture_s_random_ones_by_default() {
+    let path = shipped_path();
+    let instants_of = |shutter: &str| {
+        let text = shipped_with("close = 1.0", &format!("close = 1.0\n{shutter}"));
+        parse_scene(&path, &text)
+            .unwrap_or_else(|e| panic!("{e}"))
+            .instants
+    };
+    assert_eq!(instants_of("images = 4"), StrobeInstants::Random);
+    for instants in StrobeInstants::ALL {
+        let named = format!("images = 4\ninstants = \"{}\"", instants.name());
+        assert_eq!(instants_of(&named), instants);
+    }
+    assert_eq!(
+        parse_scene(&path, MOVING_SCENE).expect("scene").instants,
+        StrobeInstants::Random,
+        "a time per ray keeps the default"
+    );
+    let strobed = |named: &str| {
+        let shutter = format!("close = 1.0\nimages = 4{named}");
+        render_text(&shipped_with("close = 1.0", &shutter)).bits()
+    };
+    assert_eq!(strobed(""), strobed("\ninstants = \"random\""));
+    assert_ne!(strobed(""), strobed("\ninstants = \"midpoint\""));
+}
+
+#[test]
 fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
     let path = shipped_path();
     let shutter_line = 1 + MOVING_SCENE
@@ -190,6 +218,18 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
             "close = 1.0\nimages = 2",
             shutter_line + 3,
             "each of the 2 strobed images takes 32 samples per pixel",
+        ),
+        (
+            "close = 1.0",
+            "close = 1.0\nimages = 4\ninstants = \"jittered\"",
+            shutter_line + 4,
+            "unknown name `jittered`, expected one of `random`, `midpoint`",
+        ),
+        (
+            "close = 1.0",
+            "close = 1.0\ninstants = \"midpoint\"",
+            shutter_line + 3,
+            "instants only apply to strobed images: add images, or remove instants",
         ),
         (
             "close = 1.0",

@@ -1,7 +1,8 @@
 //! Small renders of the shipped moving scene at fixed seeds as quantised text: the mean colour of
 //! each 4 × 4 block of a 16 × 12 image to three decimals, with a time per ray under every time
-//! strategy and strobed with 4 images; and the moving edge's pixels, one row of 32. A change of the
-//! shutter, the moving intersection, the index or the scene format shows here; float noise
+//! strategy and strobed with 4 images, at the lecture's random instants and at the midpoints; and
+//! the moving edge's pixels, one row of 32, the same ways. A change of the shutter, the strobed
+//! instants, the moving intersection, the index or the scene format shows here; float noise
 //! between machines does not.
 
 use std::fmt::Write;
@@ -10,6 +11,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::experiment::{Plan, edge_scene};
 use ch05_motion_blur::gallery::moving_scene_with;
 use ch05_motion_blur::scene_file::render_scene;
+use ch05_motion_blur::strobe::StrobeInstants;
 use drt_common::cli::Progress;
 use drt_common::sampler::Dimensions;
 use glam::UVec2;
@@ -37,6 +39,11 @@ fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
     let image = render_scene(&strobed, &overrides(16), &Progress::hidden()).expect("renders");
     let _ = writeln!(text, "strobed, 4 images:");
     text.push_str(&image.block_means());
+    let midpoints = "open = 0.0\nclose = 1.0\nimages = 4\ninstants = \"midpoint\"";
+    let strobed = moving_scene_with(midpoints).expect("the scene");
+    let image = render_scene(&strobed, &overrides(16), &Progress::hidden()).expect("renders");
+    let _ = writeln!(text, "strobed, 4 images at the midpoints:");
+    text.push_str(&image.block_means());
     insta::assert_snapshot!(text);
 }
 
@@ -48,8 +55,14 @@ fn the_moving_edge_per_ray_and_strobed() {
         ..Plan::default()
     };
     let mut text = String::new();
-    for images in [None, Some(4)] {
-        let scene = edge_scene(&plan, images).expect("the edge scene");
+    let ways = [
+        (None, StrobeInstants::Random),
+        (Some(4), StrobeInstants::Random),
+        (Some(4), StrobeInstants::Midpoint),
+    ];
+    for (images, instants) in ways {
+        let mut scene = edge_scene(&plan, images).expect("the edge scene");
+        scene.instants = instants;
         let overrides = RenderOverrides {
             spp: Some(64),
             seed: Some(4),
@@ -60,7 +73,11 @@ fn the_moving_edge_per_ray_and_strobed() {
         let row: Vec<String> = (0..32)
             .map(|x| format!("{:.3}", image.get(x, 0).x))
             .collect();
-        let _ = writeln!(text, "{images:?}: {}", row.join(" "));
+        let way = match (images, instants) {
+            (Some(_), StrobeInstants::Midpoint) => format!("{images:?} at the midpoints"),
+            _ => format!("{images:?}"),
+        };
+        let _ = writeln!(text, "{way}: {}", row.join(" "));
     }
     insta::assert_snapshot!(text);
 }
