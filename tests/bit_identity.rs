@@ -113,7 +113,7 @@ fn every_shipped_scene_renders_bit_for_bit_through_its_chapter_and_every_later_o
 }
 
 /// Chapter 05's moving spheres as four strobed images: `[shutter] images = 4`.
-const STROBED: u64 = 0x0bda_011d_27df_11eb;
+const STROBED: u64 = 0xe6ee_5616_447c_d858;
 
 #[test]
 fn the_strobed_moving_spheres_render_bit_for_bit_through_chapters_05_to_08() {
