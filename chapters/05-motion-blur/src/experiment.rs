@@ -4,8 +4,11 @@
 //! **The moving edge.** A white emitter whose left edge crosses the film at a known speed, in
 //! front of black, rendered with box-filtered pixels and stratified pixel offsets: with a time
 //! per ray (stratified too, shuffled per pixel), or strobed as `N` images of `spp/N` samples at
-//! `N` instants. Its exact pixel values are [`moving_edge_pixel`]; the error of a render is the
-//! RMSE over its pixels, pooled over repetitions with different seeds.
+//! `N` instants, the lecture's random ones or the midpoints of the shutter's `N`ths. Its exact
+//! pixel values are [`moving_edge_pixel`]; the error of a render is the RMSE over its pixels,
+//! pooled over repetitions with different seeds. The notes add the error of the mean of several
+//! independent renders, which falls for an unbiased strategy and stops at the bias of a biased
+//! one.
 //!
 //! **The index.** Small spheres scattered in a unit cube, each moving by a multiple of its
 //! diameter in a random direction: one tree over their swept boxes traced by rays at random
@@ -33,11 +36,12 @@ use drt_common::shapes::{Primitive, Sphere};
 use glam::{UVec2, Vec2, Vec3};
 use rand_core::Rng;
 
-use crate::edge::moving_edge_pixel;
+use crate::edge::{moving_edge_pixel, moving_edge_pixel_variance};
 use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
 use crate::scene_file::{Scene05, parse_scene, render_scene};
 use crate::shutter::Shutter;
+use crate::strobe::{StrobeInstants, superimpose};
 
 /// What the experiment measures.
 #[derive(Debug, Clone, PartialEq)]
@@ -54,14 +58,19 @@ pub struct Plan {
     pub spps: Vec<u32>,
     /// The strobed image counts.
     pub images: Vec<u32>,
+    /// The samples per pixel of the renders whose mean the notes measure.
+    pub averaged_spp: u32,
+    /// How many independent renders the notes average, ascending, each dividing the largest.
+    pub averaged_renders: Vec<u32>,
     /// The motions of the index measurement, in diameters of its spheres.
     pub motions: Vec<f32>,
 }
 
 impl Default for Plan {
-    /// An edge crossing 13.3 of 32 pixels (so that no image's instant puts it on a pixel's
+    /// An edge crossing 13.3 of 32 pixels (so that no midpoint instant puts it on a pixel's
     /// centre, where the strobed sum happens to be exact), 4 renders at 4 to 1024 samples per
-    /// pixel, strobed with 4, 16 and 64 images; the index at motions of 0 to 16 diameters.
+    /// pixel, strobed with 4, 16 and 64 images; the means of 1 to 64 renders at 64 samples per
+    /// pixel; the index at motions of 0 to 16 diameters.
     fn default() -> Self {
         Self {
             seed: 7,
@@ -70,6 +79,8 @@ impl Default for Plan {
             edge: (8.0, 21.3),
             spps: vec![4, 16, 64, 256, 1024],
             images: vec![4, 16, 64],
+            averaged_spp: 64,
+            averaged_renders: vec![1, 4, 16, 64],
             motions: vec![0.0, 0.5, 1.0, 2.0, 4.0, 16.0],
         }
     }
@@ -81,8 +92,9 @@ pub fn description(plan: &Plan) -> String {
     format!(
         "A white edge crossing {} of {} pixels during the shutter, box-filtered, stratified pixel \
          offsets: a time per ray (stratified, or Sobol′) against {} strobed images of spp/N \
-         samples each; RMSE over the pixels against the exact time-averaged values, {} renders \
-         per row.",
+         samples each, at the lecture's random instants (strobed-random) or at the midpoints of \
+         the shutter's Nths (strobed-midpoint); RMSE over the pixels against the exact \
+         time-averaged values, {} renders per row.",
         plan.edge.1 - plan.edge.0,
         plan.size.x,
         plan.images
@@ -160,8 +172,8 @@ fn render_seed(plan: &Plan, strategy: u32, spp: u32, repetition: u64) -> u64 {
 enum Strategy {
     /// A time per ray, drawn by `Dimensions`.
     PerRay(Dimensions),
-    /// This many strobed images.
-    Strobed(u32),
+    /// This many strobed images, at these instants.
+    Strobed(u32, StrobeInstants),
 }
 
 impl Strategy {
@@ -169,48 +181,80 @@ impl Strategy {
         match self {
             Self::PerRay(Dimensions::Stratified) => "per-ray".to_owned(),
             Self::PerRay(dimensions) => format!("per-ray-{dimensions}"),
-            Self::Strobed(images) => format!("strobed-{images}"),
+            Self::Strobed(images, instants) => format!("strobed-{}-{images}", instants.name()),
         }
+    }
+
+    /// The strobed image count, or `None` for a time per ray.
+    fn images(self) -> Option<u32> {
+        match self {
+            Self::PerRay(_) => None,
+            Self::Strobed(images, _) => Some(images),
+        }
+    }
+
+    /// The edge scene of `plan` rendered this way.
+    fn scene(self, plan: &Plan) -> anyhow::Result<Scene05> {
+        let mut scene = edge_scene(plan, self.images())?;
+        match self {
+            Self::PerRay(dimensions) => scene.base.dimensions = dimensions,
+            Self::Strobed(_, instants) => scene.instants = instants,
+        }
+        Ok(scene)
     }
 }
 
-/// Measures a time per ray (stratified and Sobol′) and every strobed image count at every spp of
-/// `plan` on the moving edge, stepping `progress` once per row.
+/// Renders `scene`, the edge scene of strategy number `index`, at `spp` with the seed of its
+/// render `repetition`.
+fn render_edge(
+    scene: &Scene05,
+    plan: &Plan,
+    (index, spp, repetition): (u32, u32, u64),
+) -> anyhow::Result<LinearImage> {
+    let overrides = RenderOverrides {
+        spp: Some(spp),
+        seed: Some(render_seed(plan, index, spp, repetition)),
+        resolution: None,
+        threads: None,
+    };
+    render_scene(scene, &overrides, &Progress::hidden())
+}
+
+/// The strategies of `plan`: a time per ray (stratified and Sobol′), then every strobed image
+/// count at random instants, then at the midpoints.
+fn strategies(plan: &Plan) -> Vec<Strategy> {
+    let per_ray = [Dimensions::Stratified, Dimensions::Sobol].map(Strategy::PerRay);
+    let strobed = StrobeInstants::ALL.into_iter().flat_map(|instants| {
+        plan.images
+            .iter()
+            .map(move |&images| Strategy::Strobed(images, instants))
+    });
+    per_ray.into_iter().chain(strobed).collect()
+}
+
+/// Measures a time per ray (stratified and Sobol′) and every strobed image count, at random
+/// instants and at the midpoints, at every spp of `plan` on the moving edge, stepping `progress`
+/// once per row.
 ///
 /// # Errors
 /// When a render is refused.
 pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measurement>> {
     let reference = edge_reference(plan);
     let pixels = f64::from(plan.size.x * plan.size.y);
-    let per_ray = [Dimensions::Stratified, Dimensions::Sobol].map(Strategy::PerRay);
-    let strobed = plan.images.iter().copied().map(Strategy::Strobed);
-    let strategies: Vec<Strategy> = per_ray.into_iter().chain(strobed).collect();
+    let strategies = strategies(plan);
     progress.extend((strategies.len() * plan.spps.len()) as u64);
     let mut rows = Vec::new();
     for (index, &strategy) in (0u32..).zip(&strategies) {
-        let (scene, images) = match strategy {
-            Strategy::PerRay(dimensions) => {
-                let mut scene = edge_scene(plan, None)?;
-                scene.base.dimensions = dimensions;
-                (scene, None)
-            }
-            Strategy::Strobed(images) => (edge_scene(plan, Some(images))?, Some(images)),
-        };
+        let scene = strategy.scene(plan)?;
         for &spp in &plan.spps {
-            if images.is_some_and(|n| n > spp) {
+            if strategy.images().is_some_and(|n| n > spp) {
                 progress.step();
                 continue;
             }
             let (mut squared, mut seconds) = (0.0, 0.0);
             for repetition in 0..plan.repetitions {
-                let overrides = RenderOverrides {
-                    spp: Some(spp),
-                    seed: Some(render_seed(plan, index, spp, repetition)),
-                    resolution: None,
-                    threads: None,
-                };
                 let start = Instant::now();
-                let image = render_scene(&scene, &overrides, &Progress::hidden())?;
+                let image = render_edge(&scene, plan, (index, spp, repetition))?;
                 seconds += start.elapsed().as_secs_f64();
                 squared += squared_error(&image, &reference);
             }
@@ -227,11 +271,11 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<Vec<Measureme
     Ok(rows)
 }
 
-/// The error that `images` strobed images keep however many samples they take: the RMSE over the
-/// pixels of their expected value (the mean of the edge's coverage at their instants) against the
-/// exact time average.
+/// The error that `images` strobed images at the midpoints keep however many samples they take and
+/// however many renders are averaged: the RMSE over the pixels of their expected value (the mean
+/// of the edge's coverage at their instants) against the exact time average, their bias.
 #[must_use]
-pub fn strobed_floor(plan: &Plan, images: u32) -> f64 {
+pub fn midpoint_floor(plan: &Plan, images: u32) -> f64 {
     let (start, end) = plan.edge;
     let squared: f64 = (0..plan.size.x)
         .map(|x| {
@@ -244,6 +288,95 @@ pub fn strobed_floor(plan: &Plan, images: u32) -> f64 {
         })
         .sum();
     (squared / f64::from(plan.size.x)).sqrt()
+}
+
+/// The error that one render of `images` strobed images at random instants tends to as its
+/// samples grow: no bias, but the spread of the mean of the edge's coverage at `images`
+/// independent uniform instants, `√(mean over pixels of Var/N)`. The mean of `R` renders divides
+/// it by `√R`.
+#[must_use]
+pub fn random_spread(plan: &Plan, images: u32) -> f64 {
+    let (start, end) = plan.edge;
+    let variance: f64 = (0..plan.size.x)
+        .map(|x| moving_edge_pixel_variance(x, start, end))
+        .sum();
+    (variance / f64::from(plan.size.x * images)).sqrt()
+}
+
+/// The RMSE against the exact edge of the mean of `R` independent renders of every strategy at
+/// `plan.averaged_spp`, for every `R` of `plan.averaged_renders`: one row per strategy that can
+/// share that count, stepping `progress` once per strategy. The largest `R` renders are made
+/// once; for each `R` their squared error is pooled over the means of their disjoint groups of
+/// `R`.
+///
+/// # Errors
+/// When a render is refused, or a count of renders does not divide the largest.
+pub fn measure_averages(
+    plan: &Plan,
+    progress: &Progress,
+) -> anyhow::Result<Vec<(String, Vec<f64>)>> {
+    let reference = edge_reference(plan);
+    let pixels = f64::from(plan.size.x * plan.size.y);
+    let spp = plan.averaged_spp;
+    let most = plan.averaged_renders.iter().copied().max().unwrap_or(0);
+    anyhow::ensure!(
+        plan.averaged_renders
+            .iter()
+            .all(|&r| r > 0 && most.is_multiple_of(r)),
+        "every count of renders averaged must divide the largest, {most}"
+    );
+    let strategies = strategies(plan);
+    progress.extend(strategies.len() as u64);
+    let mut rows = Vec::new();
+    for (index, &strategy) in (0u32..).zip(&strategies) {
+        if strategy.images().is_some_and(|n| n > spp) {
+            progress.step();
+            continue;
+        }
+        let scene = strategy.scene(plan)?;
+        let renders = (0..most)
+            .map(|repetition| render_edge(&scene, plan, (index, spp, u64::from(repetition))))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        let errors = plan.averaged_renders.iter().map(|&count| {
+            let groups = renders.chunks(count as usize);
+            let squared: f64 = groups
+                .map(|group| {
+                    // The mean of renders is their superimposition, as a strobed render's of its
+                    // images.
+                    let mut mean = LinearImage::new(plan.size.x, plan.size.y);
+                    for image in group {
+                        superimpose(&mut mean, image, count);
+                    }
+                    squared_error(&mean, &reference)
+                })
+                .sum();
+            (squared / (f64::from(most / count) * pixels)).sqrt()
+        });
+        rows.push((strategy.name(), errors.collect()));
+        progress.step();
+    }
+    Ok(rows)
+}
+
+/// The means' errors as a Markdown table, a column per count of renders.
+#[must_use]
+pub fn averages_table(plan: &Plan, rows: &[(String, Vec<f64>)]) -> String {
+    let counts: Vec<String> = plan
+        .averaged_renders
+        .iter()
+        .map(|r| format!(" {r} |"))
+        .collect();
+    let mut table = format!(
+        "| strategy, {} spp: RMSE of the mean of renders |{}\n|---|{}\n",
+        plan.averaged_spp,
+        counts.concat(),
+        "---:|".repeat(counts.len())
+    );
+    for (name, errors) in rows {
+        let cells: Vec<String> = errors.iter().map(|e| format!(" {e:.2e} |")).collect();
+        let _ = writeln!(table, "| {name} |{}", cells.concat());
+    }
+    table
 }
 
 /// The spheres of the index measurement.
@@ -424,25 +557,36 @@ pub fn measure_static_overhead() -> anyhow::Result<(f64, f64)> {
     Ok((best04, best05))
 }
 
-/// The notes of the report: the index table and the static scene's overhead.
+/// The notes of the report: the floors of strobing, the means of renders, the index table and
+/// the static scene's overhead.
 ///
 /// # Errors
 /// When a render is refused.
 pub fn notes(plan: &Plan, progress: &Progress) -> anyhow::Result<String> {
-    let floors: Vec<String> = plan
-        .images
-        .iter()
-        .map(|&n| format!("{:.2e} for {n} images", strobed_floor(plan, n)))
-        .collect();
+    let each = |floor: fn(&Plan, u32) -> f64| -> String {
+        let floors: Vec<String> = plan
+            .images
+            .iter()
+            .map(|&n| format!("{:.2e} for {n} images", floor(plan, n)))
+            .collect();
+        floors.join(", ")
+    };
+    let averages = measure_averages(plan, progress)?;
     let costs = measure_index(plan, progress);
     let (seconds04, seconds05) = measure_static_overhead()?;
     Ok(format!(
-        "The floor of strobing, the RMSE of its expected image: {}.\n\n\
+        "The floor of strobing as the samples grow. At the midpoints, a bias, the RMSE of the \
+         expected image, which no number of renders lowers: {}. At random instants, no bias: one \
+         render's RMSE tends to the spread of its instants, {}, and the mean of R renders to \
+         that over √R.\n\n\
+         The mean of independent renders:\n\n{}\n\
          The index, {INDEX_SPHERES} spheres of radius {INDEX_RADIUS} in a unit cube, \
          {INDEX_RAYS} rays:\n\n{}\n\
          A static scene (chapter 04's focus scene, 96 × 64, 16 spp): {:.1} ms through chapter \
          04's renderer, {:.1} ms through chapter 05's, a ratio of {:.3}.\n",
-        floors.join(", "),
+        each(midpoint_floor),
+        each(random_spread),
+        averages_table(plan, &averages),
         index_table(&costs),
         seconds04 * 1e3,
         seconds05 * 1e3,
