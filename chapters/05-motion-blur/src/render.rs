@@ -10,7 +10,7 @@ use drt_common::output::LinearImage;
 use drt_common::scene::Tables;
 
 use crate::camera::ShutterCamera;
-use crate::scene_file::{check_images, shutter, strobed_images};
+use crate::scene_file::{check_images, shutter, strobe_instants, strobed_images};
 use crate::strobe::render_strobed;
 use crate::tracer::Tracer;
 use crate::world::MotionWorld;
@@ -38,7 +38,8 @@ pub fn render_motion<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
     if let Some(images) = strobed_images(tables) {
         let spp = tables.required::<FilmDescription>().spp_with(overrides);
         check_images(images, spp).map_err(anyhow::Error::msg)?;
-        return render_strobed(tables, world, shutter, tracer, images, overrides, progress);
+        let timing = (shutter, strobe_instants(tables));
+        return render_strobed(tables, world, timing, tracer, images, overrides, progress);
     }
     let camera = |pinhole| Ok(ShutterCamera::new(thin_lens(tables, pinhole)?, shutter));
     let integrator = tracer.integrator(world);

@@ -1,7 +1,7 @@
 //! Chapter 05's scene files: chapter 04's, plus an optional `[shutter]` (when it opens and
-//! closes, and whether the image is strobed) and `[[moving]]` shapes, each a shape of chapter
-//! 03's kinds (`[moving.shape]`) with the `translate` that takes it from its keyframe at `t0`
-//! (the shape as written) to its keyframe at `t1`.
+//! closes, whether the image is strobed, and at which instants) and `[[moving]]` shapes, each a
+//! shape of chapter 03's kinds (`[moving.shape]`) with the `translate` that takes it from its
+//! keyframe at `t0` (the shape as written) to its keyframe at `t1`.
 //!
 //! Only what moves pays for motion. A scene with no `[[moving]]` shape, a shutter that opens and
 //! closes at once, or shapes that do not move (`translate = [0, 0, 0]`) is a static scene: its
@@ -28,7 +28,7 @@ use drt_common::sampler::Sampler;
 use drt_common::scene::describe::{Triple, array_of_tables};
 use drt_common::scene::{
     BuildMaterial, DescriptionError, LightDescription, MaterialDescription, MaterialTable, Scene,
-    SceneDescription, SceneFormat, ShapeDescription, Table, Tables,
+    SceneDescription, SceneFormat, ShapeDescription, Table, Tables, optional_by_name,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
@@ -39,6 +39,7 @@ use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
 use crate::render::render_motion;
 use crate::shutter::{Shutter, ShutterError};
+use crate::strobe::StrobeInstants;
 use crate::tracer::WhittedTracer;
 use crate::world::{MotionWorld, MotionWorldOf};
 
@@ -46,7 +47,7 @@ use crate::world::{MotionWorld, MotionWorldOf};
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(
     deny_unknown_fields,
-    expecting = "the [shutter] table: open, close and an optional images"
+    expecting = "the [shutter] table: open, close and an optional images and instants"
 )]
 pub struct ShutterDescription {
     /// When the shutter opens, `t0`.
@@ -55,6 +56,10 @@ pub struct ShutterDescription {
     pub close: f32,
     /// Strobed: this many images, each at one instant, superimposed; a time per ray when absent.
     pub images: Option<u32>,
+    /// How the strobed images' instants are chosen, by name; the lecture's random instants when
+    /// absent.
+    #[serde(default, deserialize_with = "optional_by_name")]
+    pub instants: Option<StrobeInstants>,
 }
 
 /// A moving shape as a scene file describes it.
@@ -137,6 +142,15 @@ pub fn shutter(tables: &Tables) -> Result<Shutter, DescriptionError> {
 #[must_use]
 pub fn strobed_images(tables: &Tables) -> Option<u32> {
     tables.get::<ShutterDescription>().and_then(|s| s.images)
+}
+
+/// How the strobed images' instants are chosen: `[shutter] instants`, or the lecture's way.
+#[must_use]
+pub fn strobe_instants(tables: &Tables) -> StrobeInstants {
+    tables
+        .get::<ShutterDescription>()
+        .and_then(|s| s.instants)
+        .unwrap_or_default()
 }
 
 /// The shutter of `description`, or an instant at 0.
@@ -244,8 +258,8 @@ fn build_moving<M>(
 /// # Errors
 /// [`DescriptionError`] for anything chapter 04 refuses, a shutter time that is not finite or
 /// beyond `MAX_TIME`, a shutter that closes before it opens, a strobed image count that does not
-/// divide the samples per pixel, a moving plane, or a shape that moves out of the supported
-/// cube.
+/// divide the samples per pixel, instants without images, a moving plane, or a shape that moves
+/// out of the supported cube.
 pub fn build_motion_world<F: SceneFormat>(
     description: &SceneDescription<F>,
     file: &Path,
@@ -260,6 +274,15 @@ where
     if let Some(images) = images {
         check_images(images, tables.required::<FilmDescription>().spp)
             .map_err(|message| DescriptionError::of_table_key("shutter", "images", message))?;
+    }
+    let instants = tables.get::<ShutterDescription>().and_then(|s| s.instants);
+    if instants.is_some() && images.is_none() {
+        let message = "instants only apply to strobed images: add images, or remove instants";
+        return Err(DescriptionError::of_table_key(
+            "shutter",
+            "instants",
+            message.into(),
+        ));
     }
     let materials = MaterialTable::build(&description.materials)?;
     let mut still = description.clone();
