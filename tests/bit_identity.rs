@@ -151,8 +151,7 @@ fn chapter_03s_built_in_pictures_render_bit_for_bit() {
         .build(SPP, 1)
         .expect("a square count");
     let got = SceneName::ALL.map(|picture| {
-        let image = ch03_antialiasing::gallery::render_scene(
-            picture,
+        let image = picture.render(
             SIZE,
             &pattern,
             FilterName::Box.build(),

@@ -1,7 +1,6 @@
 //! Chapter 03: the zone plate through any pixel pattern and filter, at any samples per pixel.
 
 use ch03_antialiasing::filter::FilterName;
-use ch03_antialiasing::gallery::render_scene;
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::scene::SceneName;
 use drt_common::cli::Progress;
@@ -36,12 +35,5 @@ pub(crate) fn figure() -> Figure {
 fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     let pattern = PatternName::ALL[values.option(0)].build(SPP[values.option(2)], SEED)?;
     let filter = FilterName::ALL[values.option(1)].build();
-    render_scene(
-        SceneName::ZonePlate,
-        size,
-        &pattern,
-        filter,
-        SEED,
-        &Progress::hidden(),
-    )
+    SceneName::ZonePlate.render(size, &pattern, filter, SEED, &Progress::hidden())
 }

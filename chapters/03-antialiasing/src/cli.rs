@@ -12,7 +12,6 @@ use glam::UVec2;
 
 use crate::AntiAliasing;
 use crate::filter::FilterName;
-use crate::gallery::render_scene;
 use crate::pattern::PatternName;
 use crate::scene::SceneName;
 
@@ -83,7 +82,7 @@ fn picture(command: Command) -> anyhow::Result<()> {
             LinearImage::check_output(&out)?;
             let pattern = pattern.build(spp, seed)?;
             let progress = Progress::new(0, "render", false);
-            let image = render_scene(scene, resolution, &pattern, filter.build(), seed, &progress)?;
+            let image = scene.render(resolution, &pattern, filter.build(), seed, &progress)?;
             progress.finish();
             image
                 .write(&out)

@@ -26,7 +26,6 @@ use rand_core::Rng;
 
 use crate::coverage::{pixel_coverage, square_coverage};
 use crate::filter::{AnyFilter, BoxFilter, FilterName};
-use crate::gallery::render_scene;
 use crate::pattern::PatternName;
 use crate::scene::{SceneName, edge_half_plane};
 
@@ -146,14 +145,7 @@ pub fn filtered_edge_mse(
     reference: &[f64],
 ) -> anyhow::Result<f64> {
     let pattern = pattern.build(spp, seed)?;
-    let image = render_scene(
-        SceneName::Edge,
-        resolution,
-        &pattern,
-        filter,
-        seed,
-        &Progress::hidden(),
-    )?;
+    let image = SceneName::Edge.render(resolution, &pattern, filter, seed, &Progress::hidden())?;
     let squared: f64 = image
         .pixels()
         .iter()

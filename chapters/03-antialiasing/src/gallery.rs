@@ -14,14 +14,12 @@ use std::path::{Path, PathBuf};
 
 use drt_common::cli::Progress;
 use drt_common::output::{GLYPH_SIZE, LinearImage, ScatterPlot, text_width};
-use drt_common::render::{Film, Filter, RenderSettings, render};
-use drt_common::sampler::Sampler;
+use drt_common::render::Filter;
 use glam::{UVec2, Vec2, Vec3};
 
 use crate::experiment::edge_reference;
-use crate::film::FilteredFilm;
 use crate::filter::{AnyFilter, BoxFilter, FilterName};
-use crate::pattern::{AnyPattern, PatternName};
+use crate::pattern::PatternName;
 use crate::scene::SceneName;
 
 /// The file names of the figures, in the order they are written.
@@ -53,26 +51,6 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     filter_profiles().write_svg(&paths[2])?;
     progress.step();
     Ok(paths)
-}
-
-/// Renders `scene` at `resolution` with `pattern` and `filter`, stepping `progress` per tile.
-///
-/// # Errors
-/// When the image is empty or the render loop refuses the settings.
-pub fn render_scene(
-    scene: SceneName,
-    resolution: UVec2,
-    pattern: &AnyPattern,
-    filter: AnyFilter,
-    seed: u64,
-    progress: &Progress,
-) -> anyhow::Result<LinearImage> {
-    let (camera, plane) = scene.build(resolution)?;
-    let mut film = FilteredFilm::new(resolution, filter);
-    let settings = RenderSettings::new(seed);
-    let sampler = Sampler::independent(pattern);
-    render(&camera, &sampler, &mut film, &plane, &settings, progress)?;
-    Ok(film.image())
 }
 
 /// The `size × size` crop of `image` at `min`, each pixel repeated `scale × scale` times.
@@ -143,7 +121,7 @@ fn edge_patterns() -> anyhow::Result<LinearImage> {
         labels.push(pattern.to_string());
         let pattern = pattern.build(4, SEED)?;
         let filter = AnyFilter::Box(BoxFilter::default());
-        let image = render_scene(
+        let image = SceneName::render(
             SceneName::Edge,
             resolution,
             &pattern,
@@ -161,7 +139,7 @@ fn zone_plate_filters() -> anyhow::Result<LinearImage> {
     let resolution = UVec2::splat(SIZE);
     let whole = |image: &LinearImage| magnified_crop(image, UVec2::ZERO, SIZE, 2);
     let centre = PatternName::Center.build(1, SEED)?;
-    let aliased = render_scene(
+    let aliased = SceneName::render(
         SceneName::ZonePlate,
         resolution,
         &centre,
@@ -174,7 +152,7 @@ fn zone_plate_filters() -> anyhow::Result<LinearImage> {
     let stratified = PatternName::Stratified.build(16, SEED)?;
     for filter in FilterName::ALL {
         labels.push(format!("{filter}, 16 spp"));
-        let image = render_scene(
+        let image = SceneName::render(
             SceneName::ZonePlate,
             resolution,
             &stratified,

@@ -14,7 +14,15 @@ use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
 use glam::{DMat2, DVec2, UVec2, Vec2, Vec3};
 
+use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
+use drt_common::render::{Film, RenderSettings, render};
+use drt_common::sampler::Sampler;
+
 use crate::coverage::HalfPlane;
+use crate::film::FilteredFilm;
+use crate::filter::AnyFilter;
+use crate::pattern::AnyPattern;
 use crate::pinhole::{CameraError, Pinhole};
 
 /// The horizontal field of view of the chapter's camera, in degrees.
@@ -102,6 +110,27 @@ impl SceneName {
                 k: zone_plate_rate(resolution),
             },
         }
+    }
+
+    /// The scene rendered at `resolution` with `pattern` and `filter`, stepping `progress` per
+    /// tile.
+    ///
+    /// # Errors
+    /// When the image is empty or the render loop refuses the settings.
+    pub fn render(
+        self,
+        resolution: UVec2,
+        pattern: &AnyPattern,
+        filter: AnyFilter,
+        seed: u64,
+        progress: &Progress,
+    ) -> anyhow::Result<LinearImage> {
+        let (camera, plane) = self.build(resolution)?;
+        let mut film = FilteredFilm::new(resolution, filter);
+        let settings = RenderSettings::new(seed);
+        let sampler = Sampler::independent(pattern);
+        render(&camera, &sampler, &mut film, &plane, &settings, progress)?;
+        Ok(film.image())
     }
 
     /// The chapter's camera and the scene's plane for an image of `resolution` pixels.

@@ -5,7 +5,6 @@
 use std::fmt::Write;
 
 use ch03_antialiasing::filter::{AnyFilter, BoxFilter, FilterName};
-use ch03_antialiasing::gallery::render_scene;
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::scene::SceneName;
 use drt_common::cli::Progress;
@@ -33,15 +32,15 @@ fn zone_plate_at_4_spp_under_every_filter() {
     let pattern = PatternName::Stratified.build(4, 3).unwrap();
     let mut text = String::new();
     for filter in FilterName::ALL {
-        let image = render_scene(
-            SceneName::ZonePlate,
-            UVec2::splat(16),
-            &pattern,
-            filter.build(),
-            3,
-            &Progress::hidden(),
-        )
-        .unwrap();
+        let image = SceneName::ZonePlate
+            .render(
+                UVec2::splat(16),
+                &pattern,
+                filter.build(),
+                3,
+                &Progress::hidden(),
+            )
+            .unwrap();
         let _ = writeln!(text, "{filter}:");
         text.push_str(&block_means(&image));
     }
@@ -54,15 +53,9 @@ fn edge_at_4_spp_with_every_pattern() {
     for pattern in PatternName::ALL {
         let built = pattern.build(4, 3).unwrap();
         let filter = AnyFilter::Box(BoxFilter::default());
-        let image = render_scene(
-            SceneName::Edge,
-            UVec2::splat(16),
-            &built,
-            filter,
-            3,
-            &Progress::hidden(),
-        )
-        .unwrap();
+        let image = SceneName::Edge
+            .render(UVec2::splat(16), &built, filter, 3, &Progress::hidden())
+            .unwrap();
         let _ = writeln!(text, "{pattern}:");
         text.push_str(&block_means(&image));
     }

@@ -26,6 +26,7 @@ pub mod render;
 pub mod scene_file;
 pub mod shutter;
 pub mod strobe;
+pub mod tables;
 pub mod tracer;
 pub mod world;
 

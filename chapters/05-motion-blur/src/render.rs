@@ -10,8 +10,8 @@ use drt_common::output::LinearImage;
 use drt_common::scene::Tables;
 
 use crate::camera::ShutterCamera;
-use crate::scene_file::{check_images, shutter, strobe_instants, strobed_images};
 use crate::strobe::render_strobed;
+use crate::tables::{check_images, shutter, strobe_instants, strobed_images};
 use crate::tracer::Tracer;
 use crate::world::MotionWorld;
 

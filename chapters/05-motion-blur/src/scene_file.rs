@@ -25,73 +25,25 @@ use drt_common::cli::Progress;
 use drt_common::limits::check_coordinates;
 use drt_common::output::LinearImage;
 use drt_common::sampler::Sampler;
-use drt_common::scene::describe::{Triple, array_of_tables};
 use drt_common::scene::{
     BuildMaterial, DescriptionError, LightDescription, MaterialDescription, MaterialTable, Scene,
-    SceneDescription, SceneFormat, ShapeDescription, Table, Tables, optional_by_name,
+    SceneDescription, SceneFormat, Tables,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
-use serde::{Deserialize, Deserializer};
 
 use crate::MotionBlur;
 use crate::geometry::SweptGeometry;
 use crate::moving::MovingPrimitive;
 use crate::render::render_motion;
-use crate::shutter::{Shutter, ShutterError};
-use crate::strobe::StrobeInstants;
+use crate::shutter::Shutter;
 use crate::tracer::WhittedTracer;
 use crate::world::{MotionWorld, MotionWorldOf};
 
-/// The shutter as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [shutter] table: open, close and an optional images and instants"
-)]
-pub struct ShutterDescription {
-    /// When the shutter opens, `t0`.
-    pub open: f32,
-    /// When it closes, `t1 ≥ t0`.
-    pub close: f32,
-    /// Strobed: this many images, each at one instant, superimposed; a time per ray when absent.
-    pub images: Option<u32>,
-    /// How the strobed images' instants are chosen, by name; the lecture's random instants when
-    /// absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
-    pub instants: Option<StrobeInstants>,
-}
-
-/// A moving shape as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a moving shape: translate and its shape, written [[moving]] and [moving.shape]"
-)]
-pub struct MovingDescription {
-    /// How far the shape moves from the shutter's opening to its closing.
-    pub translate: Triple,
-    /// The shape at its keyframe when the shutter opens.
-    pub shape: ShapeDescription,
-}
-
-/// The `[[moving]]` shapes of a scene file.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MovingShapes(pub Vec<MovingDescription>);
-
-impl<'de> Deserialize<'de> for MovingShapes {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        array_of_tables(deserializer, "moving").map(Self)
-    }
-}
-
-impl Table for ShutterDescription {
-    const NAME: &'static str = "shutter";
-}
-
-impl Table for MovingShapes {
-    const NAME: &'static str = "moving";
-}
+pub use crate::tables::{
+    MovingDescription, MovingShapes, ShutterDescription, check_images, shutter, strobe_instants,
+    strobed_images,
+};
 
 // ANCHOR: format
 /// Chapter 05's scene files: chapter 04's, with a `[shutter]` and `[[moving]]` shapes, rendered
@@ -128,56 +80,6 @@ impl SceneFormat for MotionBlur {
     }
 }
 // ANCHOR_END: format
-
-/// The shutter of a scene: `[shutter]`, or an instant at 0.
-///
-/// # Errors
-/// [`DescriptionError`] at the time at fault, for a time that is not finite or beyond
-/// `MAX_TIME`, or a shutter that closes before it opens.
-pub fn shutter(tables: &Tables) -> Result<Shutter, DescriptionError> {
-    build_shutter(tables.get())
-}
-
-/// The number of strobed images, or `None` for a time per ray.
-#[must_use]
-pub fn strobed_images(tables: &Tables) -> Option<u32> {
-    tables.get::<ShutterDescription>().and_then(|s| s.images)
-}
-
-/// How the strobed images' instants are chosen: `[shutter] instants`, or the lecture's way.
-#[must_use]
-pub fn strobe_instants(tables: &Tables) -> StrobeInstants {
-    tables
-        .get::<ShutterDescription>()
-        .and_then(|s| s.instants)
-        .unwrap_or_default()
-}
-
-/// The shutter of `description`, or an instant at 0.
-fn build_shutter(description: Option<&ShutterDescription>) -> Result<Shutter, DescriptionError> {
-    let Some(s) = description else {
-        return Shutter::instant(0.0)
-            .map_err(|e| DescriptionError::of_table_key("shutter", "open", e.to_string()));
-    };
-    Shutter::new(s.open, s.close).map_err(|e| {
-        let key = match e {
-            ShutterError::Time(_) if Shutter::instant(s.open).is_err() => "open",
-            _ => "close",
-        };
-        DescriptionError::of_table_key("shutter", key, e.to_string())
-    })
-}
-
-/// Checks that `images` strobed images can share `spp` samples per pixel.
-pub(crate) fn check_images(images: u32, spp: u32) -> Result<(), String> {
-    if images == 0 || !spp.is_multiple_of(images) {
-        return Err(format!(
-            "{images} strobed images cannot share {spp} samples per pixel: the images must be at \
-             least 1 and divide the samples per pixel"
-        ));
-    }
-    Ok(())
-}
 
 /// Checks that the pattern and the sampler of the scene accept the `spp/images` samples per pixel
 /// of each strobed image.

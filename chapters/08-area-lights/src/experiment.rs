@@ -6,125 +6,22 @@
 use std::path::Path;
 use std::time::Instant;
 
-use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::refine::{self, SampleMap};
 use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::experiment::Measurement;
 use drt_common::output::LinearImage;
 use drt_common::rng::stream_rng;
-use drt_common::sampler::Dimensions;
 use rand_core::Rng;
 
 use crate::reference::ReferenceInfo;
 use ch03_antialiasing::scene_file::FilmDescription;
-use ch04_depth_of_field::scene_file::SamplerDescription;
 use drt_common::scene::{Scene, SceneFormat};
 
 use crate::AreaLights;
-use crate::light_description::SceneLightDescription;
+pub use crate::scenes::{CORNELL_SCENE, CORNELL_SCENE_PATH};
 use crate::shadow_rays::{RawObvhs, parallelograms, renderer_occluded, shadow_rays, throughput};
-
-/// The shipped Cornell box.
-pub const CORNELL_SCENE: &str = include_str!("../scenes/cornell-box.toml");
-
-/// Where it lies.
-pub const CORNELL_SCENE_PATH: &str =
-    concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/cornell-box.toml");
-
-/// A way to draw the pixels' positions and the light's points.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Strategy {
-    /// How the pixels' positions are drawn.
-    pub pattern: PatternName,
-    /// How the dimensions after the pixel's are drawn.
-    pub dimensions: Dimensions,
-    /// Light samples per shading point.
-    pub light_samples: u32,
-    /// The most samples a pixel may take, as a multiple of the count, where two pilots find the
-    /// image noisiest (chapter 03's refinement); `None` for the same count in every pixel.
-    pub refine: Option<u32>,
-}
-
-/// The refined strategy's most samples per pixel, as a multiple of the count.
-pub const REFINE: u32 = 16;
-
-impl Strategy {
-    /// The ten compared: stratified pixels under each way of drawing the light, one or four
-    /// light samples per pixel sample; then everything independent, Halton or Sobol′ pixels
-    /// with Sobol′ light points, and the last refined.
-    #[must_use]
-    pub fn all() -> Vec<Self> {
-        let mut all = Vec::new();
-        for light_samples in [1, 4] {
-            for dimensions in [
-                Dimensions::Independent,
-                Dimensions::Stratified,
-                Dimensions::Sobol,
-            ] {
-                all.push(Self {
-                    pattern: PatternName::Stratified,
-                    dimensions,
-                    light_samples,
-                    refine: None,
-                });
-            }
-        }
-        for (pattern, dimensions, refine) in [
-            (PatternName::Uniform, Dimensions::Independent, None),
-            (PatternName::Halton, Dimensions::Sobol, None),
-            (PatternName::Sobol, Dimensions::Sobol, None),
-            (PatternName::Sobol, Dimensions::Sobol, Some(REFINE)),
-        ] {
-            all.push(Self {
-                pattern,
-                dimensions,
-                light_samples: 1,
-                refine,
-            });
-        }
-        all
-    }
-
-    /// Its name in the report: the light's part, the pixels' when they are not stratified, and
-    /// the refinement's most.
-    #[must_use]
-    pub fn name(self) -> String {
-        let light = format!("{} × {}", self.light_samples, self.dimensions.name());
-        let sampled = match self.pattern {
-            PatternName::Stratified => light,
-            pattern => format!("{light} + {} pixels", pattern.name()),
-        };
-        match self.refine {
-            None => sampled,
-            Some(most) => format!("{sampled} refined to {most}×"),
-        }
-    }
-
-    /// The Cornell box drawn this way.
-    ///
-    /// # Errors
-    /// When the scene is refused (a bug here).
-    pub fn scene(self) -> anyhow::Result<Scene<AreaLights>> {
-        let file = Path::new(CORNELL_SCENE_PATH);
-        let mut description = AreaLights::parse_description(file, CORNELL_SCENE)?;
-        let film = description.required::<FilmDescription>().clone();
-        description.tables.set(FilmDescription {
-            pattern: self.pattern,
-            refine: self.refine,
-            ..film
-        });
-        description.tables.set(SamplerDescription {
-            dimensions: self.dimensions,
-        });
-        for light in &mut description.lights {
-            if let SceneLightDescription::Area { samples, .. } = light {
-                *samples = self.light_samples;
-            }
-        }
-        Ok(Scene::build(description, file)?)
-    }
-}
+pub use crate::strategy::{REFINE, Strategy};
 
 /// What the experiment measures.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -18,7 +18,7 @@ use drt_common::scene::SceneFormat;
 use glam::UVec2;
 
 use crate::AreaLights;
-use crate::gallery::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
+use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// The capstone's text with `from` cut out (it must occur).
 fn without(text: &str, from: &str) -> String {

@@ -14,19 +14,14 @@ use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
-use crate::experiment::{CORNELL_SCENE, CORNELL_SCENE_PATH};
+use crate::scenes::{CORNELL_SCENE, CORNELL_SCENE_PATH};
 use drt_common::scene::{Scene, SceneFormat};
 
 use crate::AreaLights;
+pub use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["cornell-box.png", "penumbrae.png", "capstone.png"];
-
-/// The shipped scene of the whole lecture.
-pub const CAPSTONE_SCENE: &str = include_str!("../scenes/capstone.toml");
-
-/// Where it lies.
-pub const CAPSTONE_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/capstone.toml");
 
 /// A ball over a floor under a square light of half-side `HALF` and radiance `RADIANCE` at
 /// height 3 (both replaced).

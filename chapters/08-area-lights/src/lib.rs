@@ -28,7 +28,9 @@ pub mod material_description;
 pub mod reference;
 pub mod scene_file;
 pub mod scene_light;
+pub mod scenes;
 pub mod shadow_rays;
+pub mod strategy;
 
 pub use chapter::AreaLights;
 pub use cli::{ABOUT, Args, Command, run};

@@ -16,7 +16,7 @@ use drt_common::output::{LinearImage, write_text};
 use drt_common::sampler::Dimensions;
 use serde::{Deserialize, Serialize};
 
-use crate::experiment::Strategy;
+use crate::strategy::Strategy;
 
 /// Samples per pixel of each half (a square, for the stratified pattern).
 pub const HALF_SPP: u32 = 8100;
