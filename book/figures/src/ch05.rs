@@ -3,10 +3,10 @@
 use std::path::Path;
 
 use ch05_motion_blur::MotionBlur;
-use ch05_motion_blur::gallery::moving_scene_text_exposed;
+use ch05_motion_blur::gallery::{MOVING_SCENE, expose, open_shutter};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
+use drt_common::scene::{Scene, SceneFormat};
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
@@ -16,7 +16,7 @@ use crate::scene_text::{SceneText, overrides};
 const SPP: u32 = 16;
 
 /// The menu of how a pixel's samples get their times: `None` is a time per ray.
-const TIMES: [(&str, Option<i64>); 3] = [
+const TIMES: [(&str, Option<u32>); 3] = [
     ("a time per ray", None),
     ("4 strobed images", Some(4)),
     ("16 strobed images", Some(16)),
@@ -43,13 +43,14 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         "meshes/octahedron.obj",
         include_str!("../../../chapters/05-motion-blur/scenes/meshes/octahedron.obj"),
     )];
-    // The same speeds through a shorter shutter, edited as chapter 05's shutter sweep is.
-    let exposed = moving_scene_text_exposed(values.number(0))?;
-    let mut scene = SceneText::new(&exposed, &meshes)?;
-    match TIMES[values.option(1)].1 {
-        Some(images) => scene.set(&["shutter", "images"], images)?,
-        None => scene.remove(&["shutter", "images"]),
-    }
-    let scene = MotionBlur::parse(Path::new("moving-spheres.toml"), &scene.text())?;
+    let file = Path::new("moving-spheres.toml");
+    let text = SceneText::new(MOVING_SCENE, &meshes)?.text();
+    let mut description = MotionBlur::parse_description(file, &text)?;
+    // The same speeds through a shorter shutter, as chapter 05's shutter sweep has them.
+    expose(&mut description, values.number(0));
+    description
+        .tables
+        .set(open_shutter(TIMES[values.option(1)].1, None));
+    let scene = Scene::build(description, file)?;
     scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -2,15 +2,15 @@
 
 use std::path::Path;
 
-use ch08_area_lights::AreaLights;
-use ch08_area_lights::gallery::penumbra_scene_text;
+use ch08_area_lights::gallery::{penumbra_description, with_light_side};
+use ch08_area_lights::light_description::SceneLightDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
+use drt_common::scene::Scene;
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, overrides};
+use crate::scene_text::overrides;
 
 /// The light samples per shading point of the menu.
 const LIGHT_SAMPLES: [u32; 3] = [1, 4, 16];
@@ -35,11 +35,13 @@ pub(crate) fn figure() -> Figure {
 }
 
 fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
-    let mut scene = SceneText::new(&penumbra_scene_text(values.number(0)), &[])?;
-    let samples = i64::from(LIGHT_SAMPLES[values.option(1)]);
-    for light in scene.array_mut("lights") {
-        light.insert("samples".into(), samples.into());
+    let mut description = penumbra_description()?;
+    with_light_side(&mut description, values.number(0))?;
+    for light in &mut description.lights {
+        if let SceneLightDescription::Area { samples, .. } = light {
+            *samples = LIGHT_SAMPLES[values.option(1)];
+        }
     }
-    let scene = AreaLights::parse(Path::new("penumbra.toml"), &scene.text())?;
+    let scene = Scene::build(description, Path::new("penumbra.toml"))?;
     scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -81,16 +81,6 @@ impl SceneText {
         table.remove(*key);
     }
 
-    /// The tables of the array `name` (`shapes`, `moving`, `lights`), to edit each.
-    pub fn array_mut(&mut self, name: &str) -> impl Iterator<Item = &mut Table> {
-        self.0
-            .get_mut(name)
-            .and_then(Value::as_array_mut)
-            .into_iter()
-            .flatten()
-            .filter_map(Value::as_table_mut)
-    }
-
     /// The scene file as text again.
     #[must_use]
     pub fn text(&self) -> String {
@@ -160,13 +150,20 @@ mod tests {
 
     const OBJ: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
 
+    /// The tables of the array `name` of the scene's text.
+    fn array(scene: &SceneText, name: &str) -> Vec<Table> {
+        let table: Table = scene.text().parse().expect("the text is TOML");
+        let items = table[name].as_array().expect("an array").iter();
+        items.filter_map(|v| v.as_table().cloned()).collect()
+    }
+
     #[test]
     fn a_mesh_becomes_its_triangles_with_its_other_keys() {
         let text = "[[shapes]]\ntype = \"mesh\"\npath = \"m.obj\"\nmaterial = \"a\"\n\n\
                     [[shapes]]\ntype = \"sphere\"\ncentre = [0.0, 0.0, 0.0]\nradius = 1.0\n\
                     material = \"b\"\n";
-        let mut scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
-        let shapes: Vec<_> = scene.array_mut("shapes").map(|t| t.clone()).collect();
+        let scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let shapes = array(&scene, "shapes");
         assert_eq!(shapes.len(), 3);
         assert_eq!(shapes[0]["type"].as_str(), Some("triangle"));
         assert_eq!(shapes[1]["material"].as_str(), Some("a"));
@@ -179,8 +176,8 @@ mod tests {
     fn a_moving_mesh_becomes_moving_triangles_with_its_motion() {
         let text = "[[moving]]\ntranslate = [0.0, 1.0, 0.0]\n[moving.shape]\ntype = \"mesh\"\n\
                     path = \"m.obj\"\nmaterial = \"a\"\n";
-        let mut scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
-        let moving: Vec<_> = scene.array_mut("moving").map(|t| t.clone()).collect();
+        let scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let moving = array(&scene, "moving");
         assert_eq!(moving.len(), 2);
         for entry in &moving {
             assert_eq!(entry["translate"], triple(glam::Vec3::Y));

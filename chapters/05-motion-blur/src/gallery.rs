@@ -17,9 +17,12 @@ use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use glam::UVec2;
 
-use drt_common::scene::{Scene, SceneFormat};
+use drt_common::scene::describe::Triple;
+use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::MotionBlur;
+use crate::strobe::StrobeInstants;
+use crate::tables::{MovingShapes, ShutterDescription};
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 2] = ["per-ray-and-strobed.png", "shutter-sweep.png"];
@@ -33,53 +36,60 @@ const MOVING_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/mov
 /// The size of a panel.
 const PANEL: UVec2 = UVec2::new(240, 160);
 
-/// The shipped scene with its `[shutter]` lines replaced by `shutter`.
+/// The shipped scene as written.
 ///
 /// # Errors
-/// When the edited scene is refused.
-pub fn moving_scene_with(shutter: &str) -> anyhow::Result<Scene<MotionBlur>> {
-    let original = "open = 0.0                     # t0\nclose = 1.0";
-    anyhow::ensure!(
-        MOVING_SCENE.contains(original),
-        "the shipped scene's shutter has changed"
-    );
-    let text = MOVING_SCENE.replacen(original, shutter, 1);
-    Ok(MotionBlur::parse(Path::new(MOVING_SCENE_PATH), &text)?)
+/// When the shipped scene is refused (a bug here).
+pub fn moving_description() -> anyhow::Result<SceneDescription<MotionBlur>> {
+    Ok(MotionBlur::parse_description(
+        Path::new(MOVING_SCENE_PATH),
+        MOVING_SCENE,
+    )?)
 }
 
-/// The shipped scene as a shutter open for `fraction` of the motion's time sees it: every
-/// `translate` scaled by `fraction` (0 is an instant: nothing moves).
+/// The shipped scene behind the shutter `shutter`.
 ///
 /// # Errors
-/// When the edited scene is refused.
-pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene<MotionBlur>> {
-    let text = moving_scene_text_exposed(fraction)?;
-    Ok(MotionBlur::parse(Path::new(MOVING_SCENE_PATH), &text)?)
+/// When the shutter is refused.
+pub fn moving_scene_with(shutter: ShutterDescription) -> anyhow::Result<Scene<MotionBlur>> {
+    let mut description = moving_description()?;
+    description.tables.set(shutter);
+    Ok(Scene::build(description, Path::new(MOVING_SCENE_PATH))?)
 }
 
-/// The scene file of [`moving_scene_exposed`].
-///
-/// # Errors
-/// When a `translate` of the shipped scene is not three numbers.
-pub fn moving_scene_text_exposed(fraction: f32) -> anyhow::Result<String> {
-    let mut text = String::new();
-    for line in MOVING_SCENE.lines() {
-        match line.strip_prefix("translate = [") {
-            Some(rest) => {
-                let vector = rest.split(']').next().unwrap_or_default();
-                let scaled: Vec<String> = vector
-                    .split(',')
-                    .map(|x| Ok(format!("{:?}", fraction * x.trim().parse::<f32>()?)))
-                    .collect::<anyhow::Result<_>>()?;
-                text.push_str(&format!("translate = [{}]\n", scaled.join(", ")));
-            }
-            None => {
-                text.push_str(line);
-                text.push('\n');
-            }
-        }
+/// A shutter open from 0 to 1, strobed with `images` images at `instants` when given.
+#[must_use]
+pub fn open_shutter(images: Option<u32>, instants: Option<StrobeInstants>) -> ShutterDescription {
+    ShutterDescription {
+        open: 0.0,
+        close: 1.0,
+        images,
+        instants,
     }
-    Ok(text)
+}
+
+/// `description` as a shutter open for `fraction` of the motion's time sees it: every
+/// `translate` scaled by `fraction` (0 is an instant: nothing moves).
+pub fn expose(description: &mut SceneDescription<MotionBlur>, fraction: f32) {
+    let Some(moving) = description.table::<MovingShapes>() else {
+        return;
+    };
+    let mut moving = moving.clone();
+    for shape in &mut moving.0 {
+        shape.translate = Triple(shape.translate.0.map(|x| fraction * x));
+    }
+    description.tables.set(moving);
+}
+
+/// The shipped scene as a shutter open for `fraction` of the motion's time sees it (see
+/// [`expose`]).
+///
+/// # Errors
+/// When the exposed scene is refused.
+pub fn moving_scene_exposed(fraction: f32) -> anyhow::Result<Scene<MotionBlur>> {
+    let mut description = moving_description()?;
+    expose(&mut description, fraction);
+    Ok(Scene::build(description, Path::new(MOVING_SCENE_PATH))?)
 }
 
 /// A panel of `scene` at `spp`.
@@ -100,13 +110,13 @@ fn panel(scene: &Scene<MotionBlur>, spp: u32) -> anyhow::Result<LinearImage> {
 pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<PathBuf>> {
     let paths: Vec<PathBuf> = FIGURES.iter().map(|name| dir.join(name)).collect();
     let strategies = [
-        "open = 0.0\nclose = 1.0",
-        "open = 0.0\nclose = 1.0\nimages = 4",
-        "open = 0.0\nclose = 1.0\nimages = 16",
-        "open = 0.0\nclose = 1.0\nimages = 4\ninstants = \"midpoint\"",
+        open_shutter(None, None),
+        open_shutter(Some(4), None),
+        open_shutter(Some(16), None),
+        open_shutter(Some(4), Some(StrobeInstants::Midpoint)),
     ];
     let panels = strategies
-        .iter()
+        .into_iter()
         .map(|shutter| panel(&moving_scene_with(shutter)?, 16))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let labels = [

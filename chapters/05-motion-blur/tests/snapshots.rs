@@ -11,7 +11,7 @@ use std::fmt::Write;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::experiment::{Plan, edge_scene};
-use ch05_motion_blur::gallery::moving_scene_with;
+use ch05_motion_blur::gallery::{moving_scene_with, open_shutter};
 use ch05_motion_blur::strobe::StrobeInstants;
 use drt_common::cli::Progress;
 use drt_common::sampler::Dimensions;
@@ -29,7 +29,7 @@ fn overrides(spp: u32) -> RenderOverrides {
 #[test]
 fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
     let mut text = String::new();
-    let mut scene = moving_scene_with("open = 0.0\nclose = 1.0").expect("the scene");
+    let mut scene = moving_scene_with(open_shutter(None, None)).expect("the scene");
     for dimensions in Dimensions::ALL {
         scene
             .description
@@ -41,13 +41,13 @@ fn the_moving_scene_per_ray_under_every_time_strategy_and_strobed() {
         let _ = writeln!(text, "per ray, {dimensions}:");
         text.push_str(&image.block_means());
     }
-    let strobed = moving_scene_with("open = 0.0\nclose = 1.0\nimages = 4").expect("the scene");
+    let strobed = moving_scene_with(open_shutter(Some(4), None)).expect("the scene");
     let image = strobed
         .render(&overrides(16), &Progress::hidden())
         .expect("renders");
     let _ = writeln!(text, "strobed, 4 images:");
     text.push_str(&image.block_means());
-    let midpoints = "open = 0.0\nclose = 1.0\nimages = 4\ninstants = \"midpoint\"";
+    let midpoints = open_shutter(Some(4), Some(StrobeInstants::Midpoint));
     let strobed = moving_scene_with(midpoints).expect("the scene");
     let image = strobed
         .render(&overrides(16), &Progress::hidden())

@@ -20,9 +20,13 @@ use glam::UVec2;
 
 use crate::experiment::{FURNACE_DRAWS, FURNACE_FUZZ, METALS_SCENE, METALS_SCENE_PATH};
 use crate::furnace::{Model, kept_by_ignoring, measured_energy};
-use drt_common::scene::{Scene, SceneFormat};
+use anyhow::Context;
+use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::Fuzzy;
+use crate::fuzz::WrongSide;
+use crate::material_description::FuzzyMaterialDescription;
+use crate::scene_file::TracingDescription;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 5] = [
@@ -39,8 +43,8 @@ pub const FROSTED_SCENE: &str = include_str!("../scenes/frosted.toml");
 /// Where they lie.
 pub const FROSTED_SCENE_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/frosted.toml");
 
-/// A ball of reflectance 1 and fuzz 0.5 in a furnace of radiance 1; `MATERIAL` and `WRONG_SIDE`
-/// are replaced.
+/// A ball of reflectance 1 and fuzz 0.5 in a furnace of radiance 1: the lecture's fuzzy mirror,
+/// its rays on the wrong side ignored.
 const FURNACE_SCENE: &str = r#"
 [camera]
 origin = [0.0, 0.0, 4.0]
@@ -57,10 +61,10 @@ filter = "box"
 seed = 5
 
 [tracing]
-wrong_side = "WRONG_SIDE"
+wrong_side = "ignore"
 
 [materials.ball]
-type = "MATERIAL"
+type = "mirror"
 reflectance = [1.0, 1.0, 1.0]
 fuzz = 0.5
 
@@ -84,13 +88,29 @@ fn render(scene: &Scene<Fuzzy>, size: UVec2, spp: u32) -> anyhow::Result<LinearI
     scene.render(&overrides, &Progress::hidden())
 }
 
+/// `description` with its fuzzy mirrors turned into GGX metals of the matched roughness.
+pub fn as_ggx<F: SceneFormat<Material = FuzzyMaterialDescription>>(
+    description: &mut SceneDescription<F>,
+) {
+    for material in description.materials.values_mut() {
+        if let FuzzyMaterialDescription::FuzzyMirror {
+            reflectance, fuzz, ..
+        } = *material
+        {
+            *material = FuzzyMaterialDescription::Microfacet { reflectance, fuzz };
+        }
+    }
+}
+
 /// The metal balls of the lecture's model turned into GGX metals of the matched roughness.
-#[must_use]
-pub fn metals_as_ggx() -> String {
-    METALS_SCENE.replace(
-        "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz",
-        "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz",
-    )
+///
+/// # Errors
+/// When the scene is refused (a bug here).
+pub fn metals_as_ggx() -> anyhow::Result<Scene<Fuzzy>> {
+    let file = Path::new(METALS_SCENE_PATH);
+    let mut description = Fuzzy::parse_description(file, METALS_SCENE)?;
+    as_ggx(&mut description);
+    Ok(Scene::build(description, file)?)
 }
 
 /// The furnace ball of `model`.
@@ -98,15 +118,20 @@ pub fn metals_as_ggx() -> String {
 /// # Errors
 /// When the scene is refused (a bug here).
 pub fn furnace_scene(model: Model) -> anyhow::Result<Scene<Fuzzy>> {
-    let (material, wrong_side) = match model {
-        Model::Ignore => ("mirror", "ignore"),
-        Model::Resample => ("mirror", "resample"),
-        Model::Ggx => ("microfacet", "ignore"),
-    };
-    let text = FURNACE_SCENE
-        .replace("MATERIAL", material)
-        .replace("WRONG_SIDE", wrong_side);
-    Ok(Fuzzy::parse(Path::new("furnace.toml"), &text)?)
+    let file = Path::new("furnace.toml");
+    let mut description = Fuzzy::parse_description(file, FURNACE_SCENE)?;
+    match model {
+        Model::Ignore => {}
+        Model::Resample => {
+            let tracing = description.table::<TracingDescription>().cloned();
+            description.tables.set(TracingDescription {
+                wrong_side: Some(WrongSide::Resample),
+                ..tracing.context("the furnace has a [tracing] table")?
+            });
+        }
+        Model::Ggx => as_ggx(&mut description),
+    }
+    Ok(Scene::build(description, file)?)
 }
 
 /// Writes the energy plot to `path`.
@@ -156,7 +181,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let frosted = Fuzzy::parse(Path::new(FROSTED_SCENE_PATH), FROSTED_SCENE)?;
     render(&frosted, wide, 64)?.write(&paths[1])?;
     progress.step();
-    let ggx = Fuzzy::parse(Path::new(METALS_SCENE_PATH), &metals_as_ggx())?;
+    let ggx = metals_as_ggx()?;
     let panels = [lecture, render(&ggx, wide, 64)?];
     side_by_side(
         &panels,

@@ -12,19 +12,20 @@ use ch03_antialiasing::gallery::side_by_side;
 use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use glam::UVec2;
+use glam::{UVec2, Vec3};
 
 use crate::scenes::{CORNELL_SCENE, CORNELL_SCENE_PATH};
-use drt_common::scene::{Scene, SceneFormat};
+use drt_common::scene::describe::{Colour, Coordinates};
+use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::AreaLights;
+use crate::light_description::{AreaShapeDescription, SceneLightDescription};
 pub use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["cornell-box.png", "penumbrae.png", "capstone.png"];
 
-/// A ball over a floor under a square light of half-side `HALF` and radiance `RADIANCE` at
-/// height 3 (both replaced).
+/// A ball over a floor under a square light of side 1 and radiance 10 at height 3.
 const PENUMBRA_SCENE: &str = r#"
 [camera]
 origin = [0.0, 2.0, 5.0]
@@ -65,10 +66,10 @@ material = "ball"
 
 [[lights]]
 type = "parallelogram"
-p0 = [-HALF, 3.0, -HALF]
-p1 = [HALF, 3.0, -HALF]
-p2 = [-HALF, 3.0, HALF]
-radiance = [RADIANCE, RADIANCE, RADIANCE]
+p0 = [-0.5, 3.0, -0.5]
+p1 = [0.5, 3.0, -0.5]
+p2 = [-0.5, 3.0, 0.5]
+radiance = [10.0, 10.0, 10.0]
 "#;
 
 /// The penumbra scene under a square light of side `side` and the power of a side-1 light of
@@ -77,18 +78,50 @@ radiance = [RADIANCE, RADIANCE, RADIANCE]
 /// # Errors
 /// When the scene is refused (a bug here).
 pub fn penumbra_scene(side: f32) -> anyhow::Result<Scene<AreaLights>> {
-    Ok(AreaLights::parse(
+    let file = Path::new("penumbra.toml");
+    let mut description = AreaLights::parse_description(file, PENUMBRA_SCENE)?;
+    with_light_side(&mut description, side)?;
+    Ok(Scene::build(description, file)?)
+}
+
+/// The penumbra scene's description as written: a square light of side 1.
+///
+/// # Errors
+/// When the scene is refused (a bug here).
+pub fn penumbra_description() -> anyhow::Result<SceneDescription<AreaLights>> {
+    Ok(AreaLights::parse_description(
         Path::new("penumbra.toml"),
-        &penumbra_scene_text(side),
+        PENUMBRA_SCENE,
     )?)
 }
 
-/// The scene file of [`penumbra_scene`].
-#[must_use]
-pub fn penumbra_scene_text(side: f32) -> String {
-    PENUMBRA_SCENE
-        .replace("HALF", &format!("{:.4}", side / 2.0))
-        .replace("RADIANCE", &format!("{:.4}", 10.0 / (side * side)))
+/// `description`'s square lights at height 3 resized to side `side` about their centre, their
+/// radiance scaled to keep their power.
+///
+/// # Errors
+/// When a corner or the radiance is out of range.
+pub fn with_light_side(
+    description: &mut SceneDescription<AreaLights>,
+    side: f32,
+) -> anyhow::Result<()> {
+    let half = side / 2.0;
+    for light in &mut description.lights {
+        if let SceneLightDescription::Area {
+            shape: AreaShapeDescription::Parallelogram(corners),
+            radiance,
+            ..
+        } = light
+        {
+            let corner = |x, z| Coordinates::new(Vec3::new(x, 3.0, z)).map_err(anyhow::Error::msg);
+            *corners = [
+                corner(-half, -half)?,
+                corner(half, -half)?,
+                corner(-half, half)?,
+            ];
+            *radiance = Colour::grey(10.0 / (side * side)).map_err(anyhow::Error::msg)?;
+        }
+    }
+    Ok(())
 }
 
 fn render(scene: &Scene<AreaLights>, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
