@@ -157,14 +157,17 @@ fn a_wrong_type_names_what_was_expected() {
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:21:10: shapes[0] (sphere)", "expected a radius"],
+        &[
+            "scene.toml:21:10: shapes[0].radius (sphere)",
+            "expected a radius",
+        ],
     );
     let dir = scene_with("intensity = [5.0, 5.0, 5.0]", "intensity = \"bright\"");
     assert_refused(
         dir.path(),
         &[],
         &[
-            "scene.toml:27:13: lights[0] (point)",
+            "scene.toml:27:13: lights[0].intensity (point)",
             "expected three numbers",
         ],
     );
@@ -173,17 +176,21 @@ fn a_wrong_type_names_what_was_expected() {
 #[test]
 fn zero_or_negative_sizes_are_errors() {
     let dir = scene_with("width = 8", "width = 0");
-    assert_refused(dir.path(), &[], &["scene.toml:8:9:", "film: the width"]);
+    assert_refused(
+        dir.path(),
+        &[],
+        &["scene.toml:8:9:", "film.width: the width"],
+    );
     let dir = scene_with("height = 6", "height = -6");
     assert_refused(dir.path(), &[], &["scene.toml:9:10:"]);
     let dir = scene_with("radius = 1.0", "radius = 0.0");
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:21:10:", "shapes[0] (sphere)", "radius"],
+        &["scene.toml:21:10:", "shapes[0].radius (sphere)"],
     );
     let dir = scene_with("radius = 1.0", "radius = -1.0");
-    assert_refused(dir.path(), &[], &["shapes[0] (sphere)", "radius"]);
+    assert_refused(dir.path(), &[], &["shapes[0].radius (sphere)"]);
 }
 
 #[test]
@@ -202,7 +209,7 @@ fn an_unknown_material_name_is_an_error_at_the_shape() {
         &[],
         &[
             "scene.toml:22:12:",
-            "shapes[0] (sphere)",
+            "shapes[0].material (sphere)",
             "\"whte\"",
             "white",
         ],
@@ -231,7 +238,7 @@ fn a_missing_obj_file_is_an_error_naming_the_resolved_path() {
     assert_refused(
         dir.path(),
         &[],
-        &["scene.toml:20:8:", "shapes[0] (mesh)", resolved],
+        &["scene.toml:20:8:", "shapes[0].path (mesh)", resolved],
     );
 }
 
@@ -249,7 +256,7 @@ fn a_malformed_obj_file_is_an_error_naming_its_line() {
     assert_refused(
         dir.path(),
         &[],
-        &["shapes[0] (mesh)", "broken.obj:3:", "`one`"],
+        &["shapes[0].path (mesh)", "broken.obj:3:", "`one`"],
     );
 }
 
@@ -284,21 +291,42 @@ fn a_missing_scene_file_is_an_error_naming_it() {
 #[test]
 fn out_of_range_and_malformed_values_are_refused_where_written() {
     let sphere = "type = \"sphere\"\ncentre = [0.0, 0.0, -3.0]\nradius = 1.0";
-    let cases: [(&str, &str, &[&str]); 14] = [
+    let cases: [(&str, &str, &[&str]); 17] = [
         (
             "origin = [0.0, 0.0, 0.0]",
             "origin = [0.0, 1.0, 4.0, 5.0]",
-            &["scene.toml:2:10: camera: invalid length 4, expected three numbers"],
+            &["scene.toml:2:10: camera.origin: invalid length 4, expected three numbers"],
         ),
         (
             "origin = [0.0, 0.0, 0.0]",
             "origin = [0.0, 1.0, 4.0, \"x\"]",
-            &["scene.toml:2:10: camera: invalid length 4"],
+            &["scene.toml:2:10: camera.origin: invalid length 4"],
+        ),
+        (
+            "origin = [0.0, 0.0, 0.0]",
+            "origin = [nan, 0.0, 0.0]",
+            &["scene.toml:2:10: camera.origin: the number NaN is not a finite 32-bit float"],
+        ),
+        (
+            "fov = 40.0",
+            "fov = \"wide\"",
+            &["scene.toml:5:7: camera.fov: invalid type: string \"wide\""],
+        ),
+        (
+            "intensity = [5.0, 5.0, 5.0]",
+            "intensity = [5.0, 1e999, 5.0]",
+            &[
+                "scene.toml:27:",
+                "lights[0].intensity (point):",
+                "overflowed",
+            ],
         ),
         (
             "focal = [0.0, 0.0, -1.0]",
             "focal = [0.0, 0.0, -1e20]",
-            &["scene.toml:3:9: camera: the coordinate -1e20 lies outside the supported range"],
+            &[
+                "scene.toml:3:9: camera.focal: the coordinate -1e20 lies outside the supported range",
+            ],
         ),
         (
             "radius = 1.0",
@@ -311,22 +339,22 @@ fn out_of_range_and_malformed_values_are_refused_where_written() {
         (
             "centre = [0.0, 0.0, -3.0]\nradius = 1.0",
             "centre = [3e38, 0.0, 0.0]\nradius = 3e38",
-            &["scene.toml:20:10: shapes[0] (sphere): the coordinate 3e38 lies outside"],
+            &["scene.toml:20:10: shapes[0].centre (sphere): the coordinate 3e38 lies outside"],
         ),
         (
             sphere,
             "type = \"triangle\"\np0 = [-1e20, 0, -3]\np1 = [1e20, 0, -3]\np2 = [0, 1e20, -3]",
-            &["scene.toml:20:6: shapes[0] (triangle): the coordinate -1e20"],
+            &["scene.toml:20:6: shapes[0].p0 (triangle): the coordinate -1e20"],
         ),
         (
             "radius = 1.0",
             "radius = 1e-5",
-            &["scene.toml:21:10: shapes[0] (sphere): the radius 1e-5 is too small"],
+            &["scene.toml:21:10: shapes[0].radius (sphere): the radius 1e-5 is too small"],
         ),
         (
             "intensity = [5.0, 5.0, 5.0]",
             "intensity = [3e38, 5.0, 5.0]",
-            &["scene.toml:27:13: lights[0] (point): the colour [3e38, 5, 5] exceeds"],
+            &["scene.toml:27:13: lights[0].intensity (point): the colour [3e38, 5, 5] exceeds"],
         ),
         (
             "width = 8",
@@ -337,7 +365,7 @@ fn out_of_range_and_malformed_values_are_refused_where_written() {
             "type = \"sphere\"",
             "type = true",
             &[
-                "scene.toml:19:8: shapes[0]: invalid type: boolean `true`, expected the shape `type`",
+                "scene.toml:19:8: shapes[0].type: invalid type: boolean `true`, expected the shape `type`",
                 "`parallelogram`",
             ],
         ),
@@ -358,14 +386,14 @@ fn out_of_range_and_malformed_values_are_refused_where_written() {
             "width = 8\nheight = 6",
             "width = 100000\nheight = 100000",
             &[
-                "scene.toml:8:9: film: an image of 100000 × 100000 pixels is too large",
+                "scene.toml:8:9: film.width: an image of 100000 × 100000 pixels is too large",
                 "447.0 GiB",
             ],
         ),
         (
             "[[lights]]",
             "[integrator]\nmax_depth = 4294967295\n\n[[lights]]",
-            &["scene.toml:25:13: integrator: a depth of 4294967295 bounces is too deep"],
+            &["scene.toml:25:13: integrator.max_depth: a depth of 4294967295 bounces is too deep"],
         ),
     ];
     for (from, to, expected) in cases {
@@ -442,7 +470,11 @@ fn bytes_that_are_not_utf8_are_reported_at_their_line() {
         "type = \"mesh\"\npath = \"m.obj\"",
     );
     std::fs::write(dir.path().join("m.obj"), b"v 0 0 0\n# \xff\n").expect("written");
-    assert_refused(dir.path(), &[], &["shapes[0] (mesh)", "m.obj:2:3:", "0xff"]);
+    assert_refused(
+        dir.path(),
+        &[],
+        &["shapes[0].path (mesh)", "m.obj:2:3:", "0xff"],
+    );
 }
 
 /// OBJ records that index what the file does not have, or give a zero normal, are refused at
@@ -466,7 +498,7 @@ fn obj_indices_and_normals_are_checked_at_their_line() {
         ),
     ] {
         std::fs::write(dir.path().join("m.obj"), format!("{corners}{records}")).expect("written");
-        assert_refused(dir.path(), &[], &["shapes[0] (mesh)", expected]);
+        assert_refused(dir.path(), &[], &["shapes[0].path (mesh)", expected]);
     }
 }
 

@@ -237,12 +237,7 @@ impl SceneFormat for AntiAliasing {
 
 /// The error of the `film`'s key `key`.
 fn film_error(key: &'static str, message: String) -> DescriptionError {
-    DescriptionError {
-        item: "film".into(),
-        path: vec!["film".into()],
-        key: Some(key),
-        message,
-    }
+    DescriptionError::of_table_key("film", key, message)
 }
 
 /// The camera of `description` for an image of `resolution`.
@@ -285,18 +280,10 @@ pub fn check_view(tables: &Tables) -> Result<(), DescriptionError> {
         .map_err(|(key, message)| film_error(key, message))?;
     film.refine(resolution, film.spp)
         .map_err(|message| film_error("refine", message))?;
-    pinhole(tables.required(), resolution).map_err(|e| DescriptionError {
-        item: "camera".into(),
-        path: vec!["camera".into()],
-        key: None,
-        message: e.to_string(),
-    })?;
-    check_depth(max_depth(tables)).map_err(|e| DescriptionError {
-        item: "integrator".into(),
-        path: vec!["integrator".into()],
-        key: Some("max_depth"),
-        message: e.to_string(),
-    })?;
+    pinhole(tables.required(), resolution)
+        .map_err(|e| DescriptionError::of_table("camera", e.to_string()))?;
+    check_depth(max_depth(tables))
+        .map_err(|e| DescriptionError::of_table_key("integrator", "max_depth", e.to_string()))?;
     Ok(())
 }
 
@@ -331,12 +318,7 @@ pub fn build_world<F: SceneFormat>(
         background,
         max_depth(&description.tables),
     )
-    .map_err(|e| DescriptionError {
-        item: "materials".into(),
-        path: vec!["materials".into()],
-        key: None,
-        message: e.to_string(),
-    })
+    .map_err(|e| DescriptionError::of_table("materials", e.to_string()))
 }
 
 impl FilmDescription {

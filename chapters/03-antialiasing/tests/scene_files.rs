@@ -230,7 +230,7 @@ fn unknown_names_of_patterns_filters_and_materials_are_refused_where_written() {
     assert!(e.contains("`mitchell`"), "{e}");
     let e = refused("material = \"white\"", "material = \"snow\"");
     assert!(
-        e.starts_with("s.toml:15:12: shapes[0] (sphere): unknown material"),
+        e.starts_with("s.toml:15:12: shapes[0].material (sphere): unknown material"),
         "{e}"
     );
 }
@@ -252,13 +252,13 @@ fn unknown_keys_are_refused_in_every_table() {
 #[test]
 fn a_non_square_stratified_count_is_refused_at_the_spp() {
     let e = refused("spp = 4", "spp = 5");
-    assert!(e.starts_with("s.toml:4:7: film: stratified"), "{e}");
+    assert!(e.starts_with("s.toml:4:7: film.spp: stratified"), "{e}");
 }
 
 #[test]
 fn zero_samples_in_the_file_or_the_overrides_are_refused() {
     let e = refused("spp = 4", "spp = 0");
-    assert!(e.starts_with("s.toml:4:7: film: "), "{e}");
+    assert!(e.starts_with("s.toml:4:7: film.spp: "), "{e}");
     let scene = AntiAliasing::parse(Path::new("s.toml"), SCENE).expect("the scene parses");
     for spp in [0, 2] {
         let overrides = RenderOverrides {

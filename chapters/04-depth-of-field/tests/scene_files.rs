@@ -119,19 +119,19 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
     let cases = [
         (
             "[lens]\naperture = -0.1\n\n",
-            "s.toml:8:12: lens: the aperture radius must be finite and at least 0",
+            "s.toml:8:12: lens.aperture: the aperture radius must be finite and at least 0",
         ),
         (
             "[lens]\naperture = nan\n\n",
-            "s.toml:8:12: lens: the aperture radius must be finite",
+            "s.toml:8:12: lens.aperture: the aperture radius must be finite",
         ),
         (
             "[lens]\naperture = 2e6\n\n",
-            "s.toml:8:12: lens: the aperture radius 2e6 lies outside",
+            "s.toml:8:12: lens.aperture: the aperture radius 2e6 lies outside",
         ),
         (
             "[lens]\naperture = 0.1\nsampler = \"square\"\n\n",
-            "s.toml:9:11: lens: unknown name `square`",
+            "s.toml:9:11: lens.sampler: unknown name `square`",
         ),
         (
             "[lens]\naperture = 0.1\nradius = 2\n\n",
@@ -139,7 +139,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         ),
         (
             "[sampler]\ndimensions = \"random\"\n\n",
-            "s.toml:8:14: sampler: unknown name `random`",
+            "s.toml:8:14: sampler.dimensions: unknown name `random`",
         ),
     ];
     for (tables, expected) in cases {
@@ -156,7 +156,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.starts_with("s.toml:8:14: sampler: stratified samples need a square number"),
+        e.starts_with("s.toml:8:14: sampler.dimensions: stratified samples need a square number"),
         "{e}"
     );
 }

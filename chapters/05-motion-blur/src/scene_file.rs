@@ -26,8 +26,8 @@ use drt_common::limits::check_coordinates;
 use drt_common::output::LinearImage;
 use drt_common::sampler::Sampler;
 use drt_common::scene::{
-    BuildMaterial, DescriptionError, LightDescription, MaterialDescription, MaterialTable, Scene,
-    SceneDescription, SceneFormat, Tables,
+    BuildMaterial, DescriptionError, KeyPath, LightDescription, MaterialDescription, MaterialTable,
+    Scene, SceneDescription, SceneFormat, Tables,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
@@ -107,27 +107,17 @@ fn build_moving<M>(
     shutter: Shutter,
     file: &Path,
 ) -> Result<Vec<(MovingPrimitive, u32)>, DescriptionError> {
-    let item = format!("moving[{index}] ({})", moving.shape.kind());
-    let path: Vec<String> = vec!["moving".into(), index.to_string()];
-    let shape_path = [path.clone(), vec!["shape".into()]].concat();
+    let path = KeyPath::item("moving", index);
     let mut builder = GeometryBuilder::new();
     let shape = &moving.shape;
-    shape.build_into(
-        &mut builder,
-        materials,
-        file,
-        item.clone(),
-        shape_path.clone(),
-    )?;
+    shape.build_into(&mut builder, materials, file, path.clone().key("shape"))?;
     if builder.planes_len() > 0 {
-        return Err(DescriptionError {
-            item,
-            path: shape_path,
-            key: Some("type"),
-            message: "a plane is unbounded and cannot move: a keyframe needs a sphere, triangle, \
-                      parallelogram, disc or mesh"
-                .into(),
-        });
+        let message = "a plane is unbounded and cannot move: a keyframe needs a sphere, triangle, \
+                       parallelogram, disc or mesh";
+        let shape_path = path.key("shape");
+        return Err(
+            DescriptionError::new(shape_path, Some(shape.kind()), message.into()).at_key("type"),
+        );
     }
     let motion = moving.translate.vec3();
     let primitives: Vec<_> = builder
@@ -138,12 +128,7 @@ fn build_moving<M>(
         let swept = primitive.bounds();
         for corner in [swept.min, swept.max] {
             check_coordinates("a point the shape moves through, at", corner).map_err(|e| {
-                DescriptionError {
-                    item: item.clone(),
-                    path: path.clone(),
-                    key: Some("translate"),
-                    message: e.to_string(),
-                }
+                DescriptionError::new(path.clone(), None, e.to_string()).at_key("translate")
             })?;
         }
     }
@@ -212,11 +197,6 @@ where
     let geometry = SweptGeometry::new(fixed, moving, BvhLayout::default());
     let moving = world
         .with_geometry(geometry)
-        .map_err(|e| DescriptionError {
-            item: "moving".into(),
-            path: vec!["moving".into()],
-            key: None,
-            message: e.to_string(),
-        })?;
+        .map_err(|e| DescriptionError::of_table("moving", e.to_string()))?;
     Ok(MotionWorld::Moving(moving))
 }

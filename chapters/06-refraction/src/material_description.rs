@@ -104,12 +104,12 @@ impl BuildMaterial for GlassMaterialDescription {
     }
 
     /// The material; glass is refused for an index that is not finite and positive.
-    fn build(&self) -> Result<GlassMaterial, String> {
+    fn build(&self) -> Result<GlassMaterial, (String, Option<&'static str>)> {
         match *self {
             Self::Whitted(ref description) => description.build().map(GlassMaterial::Whitted),
             Self::Dielectric { eta, fresnel } => Dielectric::new(eta, fresnel)
                 .map(GlassMaterial::Dielectric)
-                .map_err(|e| e.to_string()),
+                .map_err(|e| (e.to_string(), Some("eta"))),
         }
     }
 }

@@ -127,19 +127,19 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
         (
             "eta = 1.5 ",
             "eta = 0.0 ",
-            eta - 2,
+            eta,
             "the index of refraction must be finite and positive, not 0",
         ),
         (
             "eta = 1.5 ",
             "eta = -1.5",
-            eta - 2,
+            eta,
             "the index of refraction must be finite and positive, not -1.5",
         ),
         (
             "eta = 1.5 ",
             "eta = nan ",
-            eta - 2,
+            eta,
             "the index of refraction must be finite and positive, not NaN",
         ),
         (
@@ -157,7 +157,7 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
         (
             "albedo = [0.7, 0.7, 0.7]",
             "albedo = [1.7, 0.7, 0.7]",
-            line_of("[materials.floor]"),
+            line_of("albedo = [0.7, 0.7, 0.7]"),
             "must not exceed 1",
         ),
         (

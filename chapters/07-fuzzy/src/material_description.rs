@@ -200,7 +200,8 @@ impl BuildMaterial for FuzzyMaterialDescription {
 
     /// The material; refused for a fuzz that is negative or not finite, a reflectance outside
     /// `[0, 1]`, and glass whose index is not finite and positive.
-    fn build(&self) -> Result<FuzzyMaterial, String> {
+    fn build(&self) -> Result<FuzzyMaterial, (String, Option<&'static str>)> {
+        let fuzz_of = |fuzz| Fuzz::new(fuzz).map_err(|e| (e.to_string(), Some("fuzz")));
         let built = match *self {
             Self::Smooth(ref description) => description.build()?.into(),
             Self::FuzzyMirror {
@@ -209,7 +210,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
                 wrong_side,
             } => FuzzyMaterial::FuzzyMirror(FuzzyMirror {
                 mirror: mirror_of("mirror", reflectance)?,
-                fuzz: Fuzz::new(fuzz).map_err(|e| e.to_string())?,
+                fuzz: fuzz_of(fuzz)?,
                 wrong_side,
             }),
             Self::FuzzyGlass {
@@ -218,13 +219,13 @@ impl BuildMaterial for FuzzyMaterialDescription {
                 fuzz,
                 wrong_side,
             } => FuzzyMaterial::FuzzyGlass(FuzzyGlass {
-                glass: Dielectric::new(eta, fresnel).map_err(|e| e.to_string())?,
-                fuzz: Fuzz::new(fuzz).map_err(|e| e.to_string())?,
+                glass: Dielectric::new(eta, fresnel).map_err(|e| (e.to_string(), Some("eta")))?,
+                fuzz: fuzz_of(fuzz)?,
                 wrong_side,
             }),
             Self::Microfacet { reflectance, fuzz } => {
                 let mirror = mirror_of("microfacet", reflectance)?;
-                let g = Fuzz::new(fuzz).map_err(|e| e.to_string())?.g();
+                let g = fuzz_of(fuzz)?.g();
                 match Ggx::matched_to_disc(g) {
                     Some(ggx) => FuzzyMaterial::RoughMetal(RoughMetal { mirror, ggx }),
                     None => FuzzyMaterial::Smooth(mirror_material(mirror)),
@@ -236,7 +237,10 @@ impl BuildMaterial for FuzzyMaterialDescription {
 }
 
 /// The mirror of `reflectance`, refused in the words of a material of type `kind`.
-fn mirror_of(kind: &'static str, reflectance: Colour) -> Result<Mirror, String> {
+fn mirror_of(
+    kind: &'static str,
+    reflectance: Colour,
+) -> Result<Mirror, (String, Option<&'static str>)> {
     Mirror::new(reflectance.vec3()).map_err(|e| {
         let renamed = match e {
             MaterialError::NotNonNegative { what, value, .. } => MaterialError::NotNonNegative {
@@ -250,7 +254,7 @@ fn mirror_of(kind: &'static str, reflectance: Colour) -> Result<Mirror, String> 
                 value,
             },
         };
-        renamed.to_string()
+        (renamed.to_string(), Some("reflectance"))
     })
 }
 

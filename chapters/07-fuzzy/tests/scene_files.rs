@@ -362,7 +362,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "fuzz = 0.1 ",
         to: "fuzz = -0.1",
-        at: "[materials.satin]",
+        at: "fuzz = -0.1",
         says: &[
             "materials.satin",
             "the fuzz g must be finite, non-negative and at most 1000, not -0.1",
@@ -372,7 +372,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "fuzz = 0.1 ",
         to: "fuzz = nan ",
-        at: "[materials.satin]",
+        at: "fuzz = nan ",
         says: &[
             "materials.satin",
             "the fuzz g must be finite, non-negative and at most 1000, not NaN",
@@ -382,7 +382,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "fuzz = 0.1 ",
         to: "fuzz = inf ",
-        at: "[materials.satin]",
+        at: "fuzz = inf ",
         says: &[
             "materials.satin",
             "the fuzz g must be finite, non-negative and at most 1000, not inf",
@@ -392,7 +392,7 @@ const BAD: &[Bad] = &[
         scene: "frosted.toml",
         from: "fuzz = 0.05 ",
         to: "fuzz = -0.1 ",
-        at: "[materials.misted]",
+        at: "fuzz = -0.1 ",
         says: &[
             "materials.misted",
             "the fuzz g must be finite, non-negative and at most 1000, not -0.1",
@@ -402,7 +402,7 @@ const BAD: &[Bad] = &[
         scene: "frosted.toml",
         from: "fuzz = 0.05 ",
         to: "fuzz = nan  ",
-        at: "[materials.misted]",
+        at: "fuzz = nan  ",
         says: &["materials.misted", "not NaN"],
     },
     Bad {
@@ -447,7 +447,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "type = \"microfacet\"\nreflectance = [1.2, 0.5, 0.5]\nfuzz = 0.6",
-        at: "[materials.rough]",
+        at: "reflectance = [1.2, 0.5, 0.5]",
         says: &[
             "materials.rough",
             "microfacet: reflectance",
@@ -468,7 +468,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = -0.6",
-        at: "[materials.rough]",
+        at: "fuzz = -0.6",
         says: &["materials.rough", "not -0.6"],
     },
     Bad {
@@ -482,7 +482,7 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "reflectance = [0.9, 0.9, 0.9]\nfuzz = 0.1",
         to: "reflectance = [1.2, 0.9, 0.9]\nfuzz = 0.1",
-        at: "[materials.satin]",
+        at: "reflectance = [1.2, 0.9, 0.9]",
         says: &["materials.satin", "reflectance", "must not exceed 1"],
     },
     Bad {
@@ -517,7 +517,7 @@ const BAD: &[Bad] = &[
         scene: "frosted.toml",
         from: "eta = 1.5\nfuzz = 0.05",
         to: "eta = 0.0\nfuzz = 0.1",
-        at: "[materials.misted]",
+        at: "eta = 0.0",
         says: &[
             "materials.misted",
             "the index of refraction must be finite and positive, not 0",
@@ -592,11 +592,13 @@ fn a_dielectric_index_of_zero_is_refused_whether_fuzzy_or_not() {
         ("eta = 1.5\nfuzz = 0.05", "eta = 0.0\nfuzz = 0"),
         ("eta = 1.5\nfuzz = 0.05", "eta = 0.0"),
     ] {
-        let error = Fuzzy::parse(&path, &text.replacen(from, to, 1))
-            .expect_err(to)
-            .to_string();
-        let expected = ["the index of refraction must be finite and positive, not 0"];
-        let line = line_of(&text, "[materials.misted]");
+        let bad = text.replacen(from, to, 1);
+        let error = Fuzzy::parse(&path, &bad).expect_err(to).to_string();
+        let expected = [
+            "materials.misted.eta",
+            "the index of refraction must be finite and positive, not 0",
+        ];
+        let line = line_of(&bad, "eta = 0.0");
         assert_located(&error, &path, line, &expected, to);
     }
     // The chapter's own dielectrics are chapter 06's: the same refusal.

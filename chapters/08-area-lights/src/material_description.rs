@@ -35,7 +35,7 @@ impl BuildMaterial for LitMaterialDescription {
     }
 
     /// The material, refused as chapter 07 refuses it.
-    fn build(&self) -> Result<LitMaterial, String> {
+    fn build(&self) -> Result<LitMaterial, (String, Option<&'static str>)> {
         match self {
             Self::File(description) => description.build().map(LitMaterial::Fuzzy),
             Self::Emitter(emitter) => Ok(LitMaterial::Emitter(*emitter)),

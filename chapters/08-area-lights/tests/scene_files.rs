@@ -221,7 +221,7 @@ fn a_mesh_light_without_triangles_is_refused() {
         error.contains("at least one triangle") || error.contains("no faces"),
         "{error}"
     );
-    assert!(error.contains("lights[0] (mesh)"), "{error}");
+    assert!(error.contains("lights[0].path (mesh)"), "{error}");
 }
 
 #[test]

@@ -67,22 +67,36 @@ pub(crate) fn line_and_column(text: &str, offset: usize) -> (usize, usize) {
 /// # Errors
 /// [`SceneFileError::Invalid`] with the line and column of the offending text.
 pub fn parse_toml<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, SceneFileError> {
-    toml::from_str(text).map_err(|e| {
-        let (line, column) = e.span().map_or((1, 1), |s| line_and_column(text, s.start));
-        let mut message = e.message().trim().to_owned();
-        // toml says only "duplicate key": name it, as the text at the error's span.
-        if message == "duplicate key"
-            && let Some(key) = e.span().and_then(|s| text.get(s)).map(str::trim)
-        {
-            message = format!("duplicate key `{key}`: a key or table may be given only once");
-        }
-        SceneFileError::Invalid {
-            path: path.to_path_buf(),
-            line,
-            column,
-            message,
-        }
-    })
+    toml::from_str(text).map_err(|e| invalid(path, text, &e, None))
+}
+
+/// `error`, met while reading `text` (the contents of `path`), at the line and column where its
+/// span starts, its message after `heading` (`film.width`) when there is one.
+pub(crate) fn invalid(
+    path: &Path,
+    text: &str,
+    error: &toml::de::Error,
+    heading: Option<String>,
+) -> SceneFileError {
+    let (line, column) = error
+        .span()
+        .map_or((1, 1), |s| line_and_column(text, s.start));
+    let mut message = error.message().trim().to_owned();
+    // toml says only "duplicate key": name it, as the text at the error's span.
+    if message == "duplicate key"
+        && let Some(key) = error.span().and_then(|s| text.get(s)).map(str::trim)
+    {
+        message = format!("duplicate key `{key}`: a key or table may be given only once");
+    }
+    if let Some(heading) = heading {
+        message = format!("{heading}: {message}");
+    }
+    SceneFileError::Invalid {
+        path: path.to_path_buf(),
+        line,
+        column,
+        message,
+    }
 }
 
 /// Reads and parses the scene file at `path` as a `T`.

@@ -10,9 +10,9 @@ mod file;
 pub mod format;
 
 pub use describe::{
-    BackgroundDescription, BuildLight, BuildMaterial, DescriptionError, LightDescription,
+    BackgroundDescription, BuildLight, BuildMaterial, DescriptionError, KeyPath, LightDescription,
     MaterialDescription, MaterialTable, ShapeDescription, build_geometry, build_lights,
-    name_the_item,
+    parse_scene_toml,
 };
 pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};
 pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};

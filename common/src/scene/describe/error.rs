@@ -1,56 +1,158 @@
-//! Why a scene's description could not be built, and where in its file.
+//! Why a scene's description could not be built, and where in its file: every error names the
+//! key at fault by its path through the file's tables (`lights[2].radius`), with the type of the
+//! item it lies in (`(disc)`), so that reading and building report in one format:
+//!
+//! `scene.toml:12:3: lights[2].radius (disc): …`, `scene.toml:9:7: film.width: …`.
 
+use std::fmt;
+use std::ops::Range;
 use std::path::Path;
 
+use serde::de::DeserializeOwned;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use crate::scene::SceneFileError;
-use crate::scene::file::line_and_column;
+use crate::scene::file::{invalid, line_and_column};
 
-/// A described item could not be built: which item, which of its keys if one is to blame, and
-/// why.
+/// One step of a path through a scene file's tables: a key, or an index into a list of tables.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Step {
+    /// A key of a table: `film`, `radius`, the name of a material.
+    Key(String),
+    /// An item of a list of tables (`[[shapes]]`), from 0.
+    Index(usize),
+}
+
+/// Where a value lies in a scene file's tables, as messages name it: `film.width`,
+/// `lights[2].radius`, `materials.glass.eta`, `moving[1].shape.radius`.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct KeyPath(Vec<Step>);
+
+impl KeyPath {
+    /// The top-level table or list `name`: `film`, `shapes`.
+    #[must_use]
+    pub fn table(name: &str) -> Self {
+        Self(vec![Step::Key(name.to_owned())])
+    }
+
+    /// Item `index` of the top-level list `section`: `shapes[2]`.
+    #[must_use]
+    pub fn item(section: &str, index: usize) -> Self {
+        Self::table(section).index(index)
+    }
+
+    /// The same path, then the key `key`.
+    #[must_use]
+    pub fn key(mut self, key: &str) -> Self {
+        self.0.push(Step::Key(key.to_owned()));
+        self
+    }
+
+    /// The same path, then item `index` of the list it names.
+    #[must_use]
+    pub fn index(mut self, index: usize) -> Self {
+        self.0.push(Step::Index(index));
+        self
+    }
+
+    /// The steps, from the top-level table.
+    #[must_use]
+    pub fn steps(&self) -> &[Step] {
+        &self.0
+    }
+}
+
+impl fmt::Display for KeyPath {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, step) in self.0.iter().enumerate() {
+            match step {
+                Step::Index(index) => write!(f, "[{index}]")?,
+                Step::Key(key) => {
+                    if i > 0 {
+                        f.write_str(".")?;
+                    }
+                    // A key that TOML could not write bare is quoted, as the file quotes it.
+                    let bare = !key.is_empty()
+                        && key
+                            .chars()
+                            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+                    if bare {
+                        f.write_str(key)?;
+                    } else {
+                        write!(f, "{key:?}")?;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What an error names before its message: the path, then the item's type in parentheses
+/// (`lights[2].radius (disc)`, `film.width`).
+fn heading(path: &KeyPath, kind: Option<&str>) -> String {
+    match kind {
+        Some(kind) => format!("{path} ({kind})"),
+        None => path.to_string(),
+    }
+}
+
+/// A described item could not be built: which item or table, which of its keys if one is to
+/// blame, and why. Shown as `lights[2].radius (disc): …` (the item's path, the key, the item's
+/// type) or `film.width: …`.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{item}: {message}")]
+#[error("{}: {message}", heading(&self.place(), *kind))]
 pub struct DescriptionError {
-    /// The item as the file names it: `shapes[2] (sphere)`, `materials.red`, `lights[0] (point)`.
-    pub item: String,
-    /// The path of the item in the file's tables: `["shapes", "2"]`, `["materials", "red"]`.
-    pub path: Vec<String>,
-    /// The key of the item that is at fault (`material`, `path`), if one is.
+    /// The item or table in the file's tables: `shapes[2]`, `materials.red`, `film`.
+    pub path: KeyPath,
+    /// The item's type, if it has one: `sphere`, `lambertian`.
+    pub kind: Option<&'static str>,
+    /// The key of the item that is at fault (`material`, `radius`), if one is.
     pub key: Option<&'static str>,
     /// What is wrong.
     pub message: String,
 }
 
 impl DescriptionError {
-    /// The error of the key `key` of the top-level table `table` (`[shutter] close`).
+    /// The error of the item at `path`, of type `kind` if it has one.
     #[must_use]
-    pub fn of_table_key(table: &str, key: &'static str, message: String) -> Self {
+    pub fn new(path: KeyPath, kind: Option<&'static str>, message: String) -> Self {
         Self {
-            item: table.into(),
-            path: vec![table.into()],
-            key: Some(key),
-            message,
-        }
-    }
-
-    /// The error for item `item`, found at `path` in the file's tables.
-    pub(super) fn new(item: String, path: Vec<String>, message: String) -> Self {
-        Self {
-            item,
             path,
+            kind,
             key: None,
             message,
         }
     }
 
+    /// The error of the top-level table `table` as a whole (`camera`).
+    #[must_use]
+    pub fn of_table(table: &str, message: String) -> Self {
+        Self::new(KeyPath::table(table), None, message)
+    }
+
+    /// The error of the key `key` of the top-level table `table` (`[shutter] close`).
+    #[must_use]
+    pub fn of_table_key(table: &str, key: &'static str, message: String) -> Self {
+        Self::new(KeyPath::table(table), None, message).at_key(key)
+    }
+
     /// The same error, blamed on the item's key `key`.
     #[must_use]
-    pub(super) fn at_key(self, key: &'static str) -> Self {
+    pub fn at_key(self, key: &'static str) -> Self {
         Self {
             key: Some(key),
             ..self
+        }
+    }
+
+    /// The path of what is at fault: the item's, then the key's if one is to blame.
+    #[must_use]
+    pub fn place(&self) -> KeyPath {
+        match self.key {
+            Some(key) => self.path.clone().key(key),
+            None => self.path.clone(),
         }
     }
 
@@ -59,7 +161,7 @@ impl DescriptionError {
     /// item (it was built from another text).
     #[must_use]
     pub fn locate(&self, file: &Path, text: &str) -> SceneFileError {
-        let offset = span_start(text, &self.path, self.key).unwrap_or(0);
+        let offset = span_start(text, &self.place()).unwrap_or(0);
         let (line, column) = line_and_column(text, offset);
         SceneFileError::Invalid {
             path: file.to_path_buf(),
@@ -70,109 +172,106 @@ impl DescriptionError {
     }
 }
 
-/// `error` with the item it lies in named first (`shapes[2] (sphere): …`), for the errors serde
-/// finds while reading the file (a wrong type, an unknown key), which know their line but not
-/// the item. Other errors, and errors outside the items, are returned as they are.
-#[must_use]
-pub fn name_the_item(error: SceneFileError, text: &str) -> SceneFileError {
-    let SceneFileError::Invalid {
-        path,
-        line,
-        column,
-        message,
-    } = error
-    else {
-        return error;
-    };
-    let message = match item_at(text, offset_of(text, line, column)) {
-        Some(item) => format!("{item}: {message}"),
-        None => message,
-    };
-    SceneFileError::Invalid {
-        path,
-        line,
-        column,
-        message,
-    }
+/// Parses `text`, the contents of the scene file `file`, as a `T`. An error that serde finds
+/// inside a table (a wrong type, a number out of range, an unknown key) is prefixed with the
+/// path of the key whose value holds it and the type of its item, as a [`DescriptionError`] is:
+/// `lights[0].p0 (parallelogram): …`, `camera.fov: …`; for a key the table does not know, with
+/// the table's path (`film: unknown field `heigth`…`). Syntax errors and errors of the whole
+/// file are left as they are.
+///
+/// # Errors
+/// [`SceneFileError::Invalid`] at the line and column of the offending text.
+pub fn parse_scene_toml<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, SceneFileError> {
+    toml::from_str(text).map_err(|e| {
+        let named = e.span().and_then(|span| key_at(text, span));
+        let heading = named.map(|(path, kind)| heading(&path, kind.as_deref()));
+        invalid(file, text, &e, heading)
+    })
 }
 
-/// The name of the shape, light or material whose text holds byte `offset`, with its `type`, or
-/// of the section (`camera`, `film`) that holds it.
-fn item_at(text: &str, offset: usize) -> Option<String> {
+/// The path of the innermost key of `text` whose value holds the start of `span`, with the type
+/// of the innermost table on the path that has one. A list of tables is entered item by item
+/// (`moving[1].shape.radius`); a list of numbers is not (`p0`, for any of its numbers). A span in
+/// a key itself gives the table that holds it. `None` for the whole file, outside every table,
+/// or for a text that does not parse.
+fn key_at(text: &str, span: Range<usize>) -> Option<(KeyPath, Option<String>)> {
     let root = DeTable::parse(text).ok()?;
-    let named = |item: &DeValue<'_>, name: String| match item
+    if span == root.span() {
+        return None;
+    }
+    let (path, kind) = find_in_table(root.get_ref(), &KeyPath::default(), None, span.start)?;
+    (!path.steps().is_empty()).then(|| (path, kind.map(str::to_owned)))
+}
+
+/// A path found, and the type of its innermost table that has one.
+type Found<'a> = (KeyPath, Option<&'a str>);
+
+/// The innermost key of `table` (at `path`, in an item of type `kind`) whose value holds byte
+/// `offset`.
+fn find_in_table<'a>(
+    table: &'a DeTable<'_>,
+    path: &KeyPath,
+    kind: Option<&'a str>,
+    offset: usize,
+) -> Option<Found<'a>> {
+    let kind = table
         .get("type")
         .and_then(|t| t.get_ref().as_str())
-    {
-        Some(kind) => format!("{name} ({kind})"),
-        None => name,
-    };
-    // A table's span is its header; its text reaches to the end of its last value.
-    let holds = |item: &Spanned<DeValue<'_>>| {
-        let values = item.get_ref().as_table().into_iter().flatten();
-        let end = values
-            .map(|(_, v)| v.span().end)
-            .fold(item.span().end, usize::max);
-        (item.span().start..end).contains(&offset)
-    };
-    for section in ["shapes", "lights"] {
-        let items = root
-            .get_ref()
-            .get(section)
-            .and_then(|v| v.get_ref().as_array());
-        for (i, item) in items.into_iter().flatten().enumerate() {
-            if holds(item) {
-                return Some(named(item.get_ref(), format!("{section}[{i}]")));
+        .or(kind);
+    for (key, value) in table {
+        if key.span().contains(&offset) {
+            return Some((path.clone(), kind));
+        }
+        let here = path.clone().key(key.get_ref());
+        if let Some(found) = find_in_value(value, &here, kind, offset) {
+            return Some(found);
+        }
+    }
+    None
+}
+
+/// The innermost key at or inside `value` (at `path`) that holds byte `offset`.
+fn find_in_value<'a>(
+    value: &'a Spanned<DeValue<'_>>,
+    path: &KeyPath,
+    kind: Option<&'a str>,
+    offset: usize,
+) -> Option<Found<'a>> {
+    let mut kind = kind;
+    match value.get_ref() {
+        DeValue::Table(table) => {
+            if let Some(found) = find_in_table(table, path, kind, offset) {
+                return Some(found);
+            }
+            kind = table
+                .get("type")
+                .and_then(|t| t.get_ref().as_str())
+                .or(kind);
+        }
+        DeValue::Array(items) if items.iter().any(|item| item.get_ref().is_table()) => {
+            for (i, item) in items.iter().enumerate() {
+                if let Some(found) = find_in_value(item, &path.clone().index(i), kind, offset) {
+                    return Some(found);
+                }
             }
         }
+        _ => {}
     }
-    let materials = root
-        .get_ref()
-        .get("materials")
-        .and_then(|v| v.get_ref().as_table());
-    for (name, item) in materials.into_iter().flatten() {
-        if holds(item) {
-            return Some(named(
-                item.get_ref(),
-                format!("materials.{}", name.get_ref()),
-            ));
-        }
-    }
-    // Any other section (`camera`, `film`, …) is one table, named as it is.
-    let sections = root.get_ref().iter();
-    sections
-        .filter(|(name, _)| !["shapes", "lights", "materials"].contains(&name.get_ref().as_ref()))
-        .find(|(_, item)| holds(item))
-        .map(|(name, _)| name.get_ref().to_string())
+    // A table's span is its header, a list of tables' its first header, a value's its text.
+    value.span().contains(&offset).then(|| (path.clone(), kind))
 }
 
-/// The byte offset of `line` and `column` (both from 1, the column in characters) in `text`.
-fn offset_of(text: &str, line: usize, column: usize) -> usize {
-    let line_start: usize = text
-        .split_inclusive('\n')
-        .take(line.saturating_sub(1))
-        .map(str::len)
-        .sum();
-    let rest = text.get(line_start..).unwrap_or("");
-    line_start
-        + rest
-            .char_indices()
-            .nth(column.saturating_sub(1))
-            .map_or(rest.len(), |(i, _)| i)
-}
-
-/// The byte offset where the value at `path` (then `key`) starts in the TOML `text`.
-fn span_start(text: &str, path: &[String], key: Option<&str>) -> Option<usize> {
+/// The byte offset where the value at `path` starts in the TOML `text`.
+fn span_start(text: &str, path: &KeyPath) -> Option<usize> {
     let root = DeTable::parse(text).ok()?;
     let mut span = root.span();
     let mut value: Option<&DeValue<'_>> = None;
-    for segment in path.iter().map(String::as_str).chain(key) {
-        let next = match value {
-            None => root.get_ref().get(segment)?,
-            Some(v) => match segment.parse::<usize>() {
-                Ok(index) if matches!(v, DeValue::Array(_)) => v.get(index)?,
-                _ => v.get(segment)?,
-            },
+    for step in path.steps() {
+        let next = match (value, step) {
+            (None, Step::Key(key)) => root.get_ref().get(key.as_str())?,
+            (Some(v), Step::Key(key)) => v.get(key.as_str())?,
+            (Some(v), Step::Index(index)) => v.get(*index)?,
+            (None, Step::Index(_)) => return None,
         };
         span = next.span();
         value = Some(next.get_ref());
@@ -182,60 +281,149 @@ fn span_start(text: &str, path: &[String], key: Option<&str>) -> Option<usize> {
 
 #[cfg(test)]
 mod tests {
+    use serde::Deserialize;
+
     use super::*;
 
     const TEXT: &str = "[film]\nwidth = 1\n\n[materials.red]\ntype = \"lambertian\"\n\n[[shapes]]\nradius = 1\n\n\
                         [[shapes]]\ntype = \"sphere\"\nmaterial = \"blue\"\n";
 
-    fn error(path: &[&str], key: Option<&'static str>) -> DescriptionError {
-        let e = DescriptionError::new(
-            "item".into(),
-            path.iter().map(|s| (*s).to_owned()).collect(),
-            "broken".into(),
-        );
+    fn error(path: KeyPath, key: Option<&'static str>) -> DescriptionError {
+        let e = DescriptionError::new(path, Some("sphere"), "broken".into());
         match key {
             Some(k) => e.at_key(k),
             None => e,
         }
     }
 
-    #[test]
-    fn serde_errors_inside_an_item_are_prefixed_with_its_name() {
-        let at = |line, column| {
-            let e = SceneFileError::Invalid {
-                path: "s.toml".into(),
-                line,
-                column,
-                message: "wrong".into(),
-            };
-            name_the_item(e, TEXT).to_string()
-        };
-        assert_eq!(at(12, 12), "s.toml:12:12: shapes[1] (sphere): wrong");
-        assert_eq!(at(8, 1), "s.toml:8:1: shapes[0]: wrong");
-        assert_eq!(at(5, 3), "s.toml:5:3: materials.red (lambertian): wrong");
-        assert_eq!(at(2, 1), "s.toml:2:1: film: wrong");
-        assert_eq!(at(3, 1), "s.toml:3:1: wrong");
+    /// The heading of the key whose value holds the text at `line` and `column` of `text`.
+    fn named_at(text: &str, line: usize, column: usize) -> Option<String> {
+        let start: usize = text
+            .split_inclusive('\n')
+            .take(line - 1)
+            .map(str::len)
+            .sum::<usize>()
+            + column
+            - 1;
+        key_at(text, start..start + 1).map(|(path, kind)| heading(&path, kind.as_deref()))
     }
 
     #[test]
-    fn offsets_and_lines_round_trip() {
-        for offset in 0..TEXT.len() {
-            let (line, column) = line_and_column(TEXT, offset);
-            assert_eq!(offset_of(TEXT, line, column), offset);
-        }
+    fn a_value_is_named_by_its_key_path_and_its_item_type() {
+        let at = |line, column| named_at(TEXT, line, column);
+        assert_eq!(at(12, 12).as_deref(), Some("shapes[1].material (sphere)"));
+        assert_eq!(at(11, 8).as_deref(), Some("shapes[1].type (sphere)"));
+        assert_eq!(at(8, 10).as_deref(), Some("shapes[0].radius"));
+        assert_eq!(at(7, 1).as_deref(), Some("shapes[0]"));
+        assert_eq!(at(10, 1).as_deref(), Some("shapes[1] (sphere)"));
+        assert_eq!(at(5, 8).as_deref(), Some("materials.red.type (lambertian)"));
+        assert_eq!(at(4, 1).as_deref(), Some("materials.red (lambertian)"));
+        assert_eq!(at(2, 9).as_deref(), Some("film.width"));
+        assert_eq!(at(1, 1).as_deref(), Some("film"));
+        assert_eq!(at(3, 1), None, "between the tables");
+    }
+
+    #[test]
+    fn a_key_itself_names_the_table_that_holds_it() {
+        assert_eq!(named_at(TEXT, 2, 1).as_deref(), Some("film"));
+        assert_eq!(named_at(TEXT, 8, 1).as_deref(), Some("shapes[0]"));
+    }
+
+    #[test]
+    fn nested_tables_and_inline_lists_are_entered_and_lists_of_numbers_are_not() {
+        let text = "[[moving]]\ntranslate = [1, 0, 0]\n[moving.shape]\ntype = \"sphere\"\nradius = 1\n\n\
+                    [[moving]]\ntranslate = [0, 1e999, 0]\n[moving.shape]\ntype = \"disc\"\nradius = 2\n\n\
+                    [lists]\nitems = [{ type = \"a\", n = 1 }, { n = 2 }]\n\"two words\" = 1\n";
+        let at = |line, column| named_at(text, line, column);
+        assert_eq!(
+            at(5, 10).as_deref(),
+            Some("moving[0].shape.radius (sphere)")
+        );
+        assert_eq!(at(11, 10).as_deref(), Some("moving[1].shape.radius (disc)"));
+        assert_eq!(at(9, 1).as_deref(), Some("moving[1].shape (disc)"));
+        assert_eq!(at(8, 18).as_deref(), Some("moving[1].translate"));
+        assert_eq!(at(14, 28).as_deref(), Some("lists.items[0].n (a)"));
+        assert_eq!(at(14, 23).as_deref(), Some("lists.items[0] (a)"));
+        assert_eq!(at(14, 39).as_deref(), Some("lists.items[1].n"));
+        assert_eq!(at(15, 15).as_deref(), Some("lists.\"two words\""));
+    }
+
+    #[derive(Debug, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    #[expect(dead_code, reason = "read only to be refused")]
+    struct Film {
+        width: u32,
+        height: u32,
+    }
+
+    #[derive(Debug, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    #[expect(dead_code, reason = "read only to be refused")]
+    struct Scene {
+        film: Film,
+    }
+
+    #[test]
+    fn errors_of_the_whole_file_and_syntax_errors_name_no_key() {
+        let parse = |text: &str| {
+            parse_scene_toml::<Scene>(Path::new("s.toml"), text)
+                .unwrap_err()
+                .to_string()
+        };
+        assert_eq!(
+            parse("[film]\nwidth = 1\nheight = 2\n[lens]\n"),
+            "s.toml:4:2: unknown field `lens`, expected `film`"
+        );
+        assert_eq!(
+            parse("[film]\nwidth = 1\n"),
+            "s.toml:1:1: film: missing field `height`"
+        );
+        assert_eq!(
+            parse("[camera]\n"),
+            "s.toml:1:2: unknown field `camera`, expected `film`"
+        );
+        assert_eq!(parse("# no film\n"), "s.toml:1:1: missing field `film`");
+        assert_eq!(
+            parse("[film]\nwidth = 1\nheigth = 2\n"),
+            "s.toml:3:1: film: unknown field `heigth`, expected `width` or `height`"
+        );
+        assert_eq!(
+            parse("[film]\nwidth = -1\nheight = 2\n"),
+            "s.toml:2:9: film.width: invalid value: integer `-1`, expected u32"
+        );
+        assert!(parse("[film\n").starts_with("s.toml:1:6: "));
+    }
+
+    #[test]
+    fn a_description_error_names_its_item_key_and_type() {
+        let e = error(KeyPath::item("shapes", 1), Some("material"));
+        assert_eq!(e.to_string(), "shapes[1].material (sphere): broken");
+        let e = DescriptionError::of_table_key("film", "width", "too wide".into());
+        assert_eq!(e.to_string(), "film.width: too wide");
+        let e = DescriptionError::new(
+            KeyPath::table("materials").key("my glass"),
+            None,
+            "x".into(),
+        );
+        assert_eq!(e.to_string(), "materials.\"my glass\": x");
     }
 
     #[test]
     fn a_key_of_the_second_shape_is_found_at_its_line_and_column() {
-        let e = error(&["shapes", "1"], Some("material")).locate(Path::new("s.toml"), TEXT);
-        assert_eq!(e.to_string(), "s.toml:12:12: item: broken");
+        let e =
+            error(KeyPath::item("shapes", 1), Some("material")).locate(Path::new("s.toml"), TEXT);
+        assert_eq!(
+            e.to_string(),
+            "s.toml:12:12: shapes[1].material (sphere): broken"
+        );
     }
 
     #[test]
     fn a_named_table_is_found_and_a_missing_item_falls_back_to_the_start() {
-        let e = error(&["materials", "red"], None).locate(Path::new("s.toml"), TEXT);
+        let red = KeyPath::table("materials").key("red");
+        let e = error(red, None).locate(Path::new("s.toml"), TEXT);
         assert!(e.to_string().starts_with("s.toml:4:"), "{e}");
-        let e = error(&["shapes", "7"], None).locate(Path::new("s.toml"), TEXT);
-        assert!(e.to_string().starts_with("s.toml:1:1: "), "{e}");
+        let e = error(KeyPath::item("shapes", 7), None).locate(Path::new("s.toml"), TEXT);
+        assert_eq!(e.to_string(), "s.toml:1:1: shapes[7] (sphere): broken");
     }
 }

@@ -5,7 +5,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind};
-use super::{Colour, Coordinates, DescriptionError};
+use super::{Colour, Coordinates, DescriptionError, KeyPath};
 use crate::light::{Background, PointLight};
 
 /// A light as a scene file describes it, tagged by `type`.
@@ -97,7 +97,8 @@ impl BuildLight for LightDescription {
 /// Builds every light of `descriptions`, in order; paths are relative to `scene_file`.
 ///
 /// # Errors
-/// [`DescriptionError`] naming the first light (`lights[i] (point)`) its constructor refuses.
+/// [`DescriptionError`] naming the first light (`lights[i] (point)`, and the key at fault if one
+/// is) its constructor refuses.
 pub fn build_lights<D: BuildLight>(
     descriptions: &[D],
     scene_file: &Path,
@@ -108,8 +109,8 @@ pub fn build_lights<D: BuildLight>(
         .map(|(i, description)| {
             description.build(scene_file).map_err(|(message, key)| {
                 let error = DescriptionError::new(
-                    format!("lights[{i}] ({})", description.kind()),
-                    vec!["lights".into(), i.to_string()],
+                    KeyPath::item("lights", i),
+                    Some(description.kind()),
                     message,
                 );
                 match key {
@@ -136,14 +137,8 @@ impl BackgroundDescription {
     /// # Errors
     /// [`DescriptionError`] for a negative or non-finite radiance.
     pub fn build(&self) -> Result<Background, DescriptionError> {
-        Background::constant(self.radiance.vec3()).map_err(|e| {
-            DescriptionError::new(
-                "background".into(),
-                vec!["background".into()],
-                e.to_string(),
-            )
-            .at_key("radiance")
-        })
+        Background::constant(self.radiance.vec3())
+            .map_err(|e| DescriptionError::of_table_key("background", "radiance", e.to_string()))
     }
 }
 

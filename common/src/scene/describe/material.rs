@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind, only, required};
-use super::{Colour, DescriptionError};
+use super::{Colour, DescriptionError, KeyPath};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
 /// A material as a scene file describes it, tagged by `type`.
@@ -110,8 +110,9 @@ pub trait BuildMaterial {
     /// The material.
     ///
     /// # Errors
-    /// The constructor's refusal as a message without the item's name.
-    fn build(&self) -> Result<Self::Material, String>;
+    /// The constructor's refusal as a message without the item's name, and the key at fault if
+    /// one is.
+    fn build(&self) -> Result<Self::Material, (String, Option<&'static str>)>;
 }
 
 impl BuildMaterial for MaterialDescription {
@@ -127,13 +128,20 @@ impl BuildMaterial for MaterialDescription {
     }
 
     /// The material; refused for a reflectance outside `[0, 1]` or a negative radiance.
-    fn build(&self) -> Result<WhittedMaterial, String> {
-        let built = match *self {
-            Self::Lambertian { albedo } => Lambertian::new(albedo.vec3()).map(Into::into),
-            Self::Mirror { reflectance } => Mirror::new(reflectance.vec3()).map(Into::into),
-            Self::Emissive { radiance } => Emissive::new(radiance.vec3()).map(Into::into),
+    fn build(&self) -> Result<WhittedMaterial, (String, Option<&'static str>)> {
+        let (built, key) = match *self {
+            Self::Lambertian { albedo } => {
+                (Lambertian::new(albedo.vec3()).map(Into::into), "albedo")
+            }
+            Self::Mirror { reflectance } => (
+                Mirror::new(reflectance.vec3()).map(Into::into),
+                "reflectance",
+            ),
+            Self::Emissive { radiance } => {
+                (Emissive::new(radiance.vec3()).map(Into::into), "radiance")
+            }
         };
-        built.map_err(|e| e.to_string())
+        built.map_err(|e| (e.to_string(), Some(key)))
     }
 }
 
@@ -151,8 +159,8 @@ impl<M> MaterialTable<M> {
     /// Builds every material of `descriptions`.
     ///
     /// # Errors
-    /// [`DescriptionError`] naming the first material (`materials.NAME`) that its constructor
-    /// refuses.
+    /// [`DescriptionError`] naming the first material (`materials.NAME (type)`, and the key at
+    /// fault if one is) that its constructor refuses.
     pub fn build<D: BuildMaterial<Material = M>>(
         descriptions: &BTreeMap<String, D>,
     ) -> Result<Self, DescriptionError> {
@@ -161,12 +169,13 @@ impl<M> MaterialTable<M> {
             names: Vec::new(),
         };
         for (name, description) in descriptions {
-            let material = description.build().map_err(|message| {
-                DescriptionError::new(
-                    format!("materials.{name} ({})", description.kind()),
-                    vec!["materials".into(), name.clone()],
-                    message,
-                )
+            let material = description.build().map_err(|(message, key)| {
+                let path = KeyPath::table("materials").key(name);
+                let error = DescriptionError::new(path, Some(description.kind()), message);
+                match key {
+                    Some(key) => error.at_key(key),
+                    None => error,
+                }
             })?;
             table.materials.push(material);
             table.names.push(name.clone());
@@ -239,9 +248,11 @@ mod tests {
         )])
         .unwrap_err();
         assert!(
-            e.to_string().starts_with("materials.hot (lambertian): "),
+            e.to_string()
+                .starts_with("materials.hot.albedo (lambertian): "),
             "{e}"
         );
-        assert_eq!(e.path, ["materials", "hot"]);
+        assert_eq!(e.path, KeyPath::table("materials").key("hot"));
+        assert_eq!(e.key, Some("albedo"));
     }
 }

@@ -6,8 +6,10 @@
 //! each with `#[serde(deny_unknown_fields)]`. Building checks what serde cannot: every
 //! constructor's refusal (a zero radius, collinear corners, an albedo above 1) and every
 //! reference (an unknown material, a missing or malformed OBJ file) becomes a
-//! [`DescriptionError`] that names the item, e.g. `shapes[2] (sphere): …`, and that
-//! [`DescriptionError::locate`] places at a line and column of the file.
+//! [`DescriptionError`] that names the item and the key at fault, e.g.
+//! `shapes[2].radius (sphere): …`, and that [`DescriptionError::locate`] places at a line and
+//! column of the file. Errors found while reading name the key the same way
+//! ([`parse_scene_toml`]).
 //!
 //! Every number is checked against the supported range of [`crate::limits`] as it is read (see
 //! the `value` module) or, where the check needs the whole item (a shape's bounding box), as it
@@ -24,7 +26,7 @@ mod sections;
 mod shape;
 mod value;
 
-pub use error::{DescriptionError, name_the_item};
+pub use error::{DescriptionError, KeyPath, Step, parse_scene_toml};
 pub use light::{BackgroundDescription, BuildLight, LightDescription, build_lights};
 pub use material::{
     BuildMaterial, MaterialDescription, MaterialFields, MaterialKind, MaterialTable,

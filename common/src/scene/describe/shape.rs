@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind, only, required};
-use super::{Coordinates, DescriptionError, Direction, MaterialTable, Radius};
+use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
 use crate::scene::relative_to;
@@ -301,7 +301,8 @@ impl ShapeDescription {
 /// from paths relative to `scene_file`.
 ///
 /// # Errors
-/// [`DescriptionError`] naming the first shape (`shapes[i] (type)`) whose material is not in
+/// [`DescriptionError`] naming the first shape (`shapes[i] (type)`, and the key at fault if one
+/// is) whose material is not in
 /// `materials`, whose constructor refuses it, or whose mesh cannot be read.
 pub fn build_geometry<M>(
     shapes: &[ShapeDescription],
@@ -310,9 +311,12 @@ pub fn build_geometry<M>(
 ) -> Result<Geometry, DescriptionError> {
     let mut builder = GeometryBuilder::new();
     for (i, shape) in shapes.iter().enumerate() {
-        let item = format!("shapes[{i}] ({})", shape.kind());
-        let path = vec!["shapes".into(), i.to_string()];
-        shape.build_into(&mut builder, materials, scene_file, item, path)?;
+        shape.build_into(
+            &mut builder,
+            materials,
+            scene_file,
+            KeyPath::item("shapes", i),
+        )?;
     }
     Ok(builder.build())
 }
@@ -320,7 +324,8 @@ pub fn build_geometry<M>(
 impl ShapeDescription {
     /// Adds the shape to `builder` with its material's index in `materials`; a mesh is read from
     /// its path relative to `scene_file`. A chapter whose scene files hold shapes in a section
-    /// of its own builds them with this, its errors naming `item` at the table of `path`.
+    /// of its own builds them with this, its errors naming the table at `path` and the shape's
+    /// type.
     ///
     /// # Errors
     /// [`DescriptionError`] when the material is not in `materials`, the constructor refuses the
@@ -330,10 +335,10 @@ impl ShapeDescription {
         builder: &mut GeometryBuilder,
         materials: &MaterialTable<M>,
         scene_file: &Path,
-        item: String,
-        path: Vec<String>,
+        path: KeyPath,
     ) -> Result<(), DescriptionError> {
-        let error = |message: String| DescriptionError::new(item.clone(), path.clone(), message);
+        let error =
+            |message: String| DescriptionError::new(path.clone(), Some(self.kind()), message);
         let Some(material) = materials.index(self.material()) else {
             let known = match materials.names() {
                 [] => "the scene defines no [materials]".to_owned(),
@@ -437,7 +442,11 @@ mod tests {
         let far = at(5e5, 0.0, 0.0);
         let shapes = [sphere(1e-4, "white"), sphere_at(far, 49.0, "white")];
         let e = build_geometry(&shapes, &materials(), Path::new("s.toml")).unwrap_err();
-        assert!(e.to_string().starts_with("shapes[1] (sphere): "), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("shapes[1].radius (sphere): the radius 49 "),
+            "{e}"
+        );
         assert!(e.to_string().contains("at least 50 ("), "{e}");
         assert_eq!(e.key, Some("radius"));
         let shapes = [sphere_at(far, 50.0, "white")];
@@ -452,7 +461,11 @@ mod tests {
             Path::new("s.toml"),
         )
         .unwrap_err();
-        assert!(e.to_string().starts_with("shapes[0] (sphere): "), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("shapes[0] (sphere): a point of the shape at "),
+            "{e}"
+        );
         assert!(e.to_string().contains("outside the supported range"), "{e}");
         assert_eq!(e.key, None);
     }
@@ -489,7 +502,7 @@ mod tests {
             build_geometry(&[sphere(1.0, "whte")], &materials(), Path::new("s.toml")).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "shapes[0] (sphere): unknown material \"whte\"; the scene defines white"
+            "shapes[0].material (sphere): unknown material \"whte\"; the scene defines white"
         );
         assert_eq!(e.key, Some("material"));
     }

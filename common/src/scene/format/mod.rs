@@ -43,8 +43,8 @@ use serde::de::DeserializeOwned;
 pub use description::SceneDescription;
 pub use table::{Table, TableList, Tables};
 
-use super::describe::{BuildLight, BuildMaterial, DescriptionError, name_the_item};
-use super::{SceneFileError, parse_toml};
+use super::SceneFileError;
+use super::describe::{BuildLight, BuildMaterial, DescriptionError, parse_scene_toml};
 use crate::cli::Progress;
 use crate::output::LinearImage;
 use crate::render::RenderOverrides;
@@ -87,13 +87,13 @@ pub trait SceneFormat: Sized + 'static {
     ///
     /// # Errors
     /// [`SceneFileError::Invalid`] at the line and column of a syntax error, an unknown key or
-    /// table, a wrong type or a value out of range; within an item, the message names it first
-    /// (`shapes[2] (sphere): …`).
+    /// table, a wrong type or a value out of range; within a table, the message names the key's
+    /// path and its item's type first (`shapes[2].radius (sphere): …`).
     fn parse_description(
         file: &Path,
         text: &str,
     ) -> Result<SceneDescription<Self>, SceneFileError> {
-        parse_toml(file, text).map_err(|e| name_the_item(e, text))
+        parse_scene_toml(file, text)
     }
 
     /// Parses and builds the scene file `file`, whose contents are `text`.
