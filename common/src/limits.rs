@@ -11,10 +11,11 @@
 //!   squares and cross products of the intersection tests then stay below about 1e13, far from
 //!   f32's overflow at 3.4e38 (a sphere of radius 1e20 squares to infinity and vanishes, and box
 //!   areas that overflow break the BVH builder's cost model).
-//! - A radius is at least `MIN_RELATIVE_SIZE` times the larger of 1 and the largest coordinate
-//!   of its centre, that is at least about 840 float spacings of where it lies: the offset that
-//!   keeps a ray from hitting its own surface again moves 256 spacings, and a sphere smaller
-//!   than the spacing of its own coordinates has no well-defined surface points or normals.
+//! - A radius, an area light's side and a camera's focal length are at least
+//!   `MIN_RELATIVE_SIZE` times the larger of 1 and the largest coordinate of where they lie,
+//!   that is at least about 840 float spacings there: the offset that keeps a ray from hitting
+//!   its own surface again moves 256 spacings, and a sphere smaller than the spacing of its own
+//!   coordinates has no well-defined surface points or normals.
 //! - A triangle's or parallelogram's edge cross product must have a normal f32 square (area
 //!   above about 1e-19), so that its normal can be computed at all.
 //! - Directions (normals, up-vectors) may have any non-zero length: they are normalised as they
@@ -74,19 +75,21 @@ pub enum LimitError {
         /// Its value.
         value: f32,
     },
-    /// A radius too small for where it lies.
+    /// A size (a radius, a light's side, a focal length) too small for where it lies.
     #[error(
-        "the radius {} is too small for a shape whose centre lies {} from the origin (largest \
-         coordinate): it must be at least {} ({MIN_RELATIVE_SIZE:e} × max(1, that coordinate)) so \
-         that the ray offsets cannot jump across it",
-        number(*radius), number(*position), number(*minimum)
+        "the {what} {} is too small for where it lies, {} from the origin (largest coordinate): \
+         it must be at least {} ({MIN_RELATIVE_SIZE:e} × max(1, that coordinate)) so that the ray \
+         offsets cannot jump across it",
+        number(*size), number(*position), number(*minimum)
     )]
     TooSmall {
-        /// The radius given.
-        radius: f32,
-        /// The largest coordinate magnitude of the shape's centre.
+        /// What the size is: `radius`, `side`, `focal length`.
+        what: &'static str,
+        /// The size given.
+        size: f32,
+        /// The largest coordinate magnitude of where it lies.
         position: f32,
-        /// The smallest radius allowed there.
+        /// The smallest size allowed there.
         minimum: f32,
     },
     /// A radiance or intensity above the maximum.
@@ -182,7 +185,8 @@ pub fn check_coordinates(what: &'static str, value: Vec3) -> Result<(), LimitErr
     }
 }
 
-/// The smallest radius supported for a shape centred at `centre`.
+/// The smallest radius supported for a shape centred at `centre`, and the smallest size of
+/// anything that lies at `centre`: [`MIN_RELATIVE_SIZE`] × max(1, its largest coordinate).
 #[must_use]
 pub fn min_radius(centre: Vec3) -> f32 {
     MIN_RELATIVE_SIZE * centre.abs().max_element().max(1.0)
@@ -193,13 +197,23 @@ pub fn min_radius(centre: Vec3) -> f32 {
 /// # Errors
 /// [`LimitError::TooSmall`].
 pub fn check_radius(centre: Vec3, radius: f32) -> Result<(), LimitError> {
-    let minimum = min_radius(centre);
-    if radius >= minimum {
+    check_size("radius", centre, radius)
+}
+
+/// `Ok` when `size`, the `what` of something at `at` (a light's side, a camera's focal length),
+/// is at least [`min_radius`] of `at`; NaN is refused.
+///
+/// # Errors
+/// [`LimitError::TooSmall`].
+pub fn check_size(what: &'static str, at: Vec3, size: f32) -> Result<(), LimitError> {
+    let minimum = min_radius(at);
+    if size >= minimum {
         Ok(())
     } else {
         Err(LimitError::TooSmall {
-            radius,
-            position: centre.abs().max_element(),
+            what,
+            size,
+            position: at.abs().max_element(),
             minimum,
         })
     }

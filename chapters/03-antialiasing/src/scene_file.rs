@@ -13,7 +13,7 @@ use std::path::Path;
 use drt_common::camera::Camera;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
-use drt_common::limits::{check_depth, check_resolution, check_samples};
+use drt_common::limits::{MIN_RELATIVE_SIZE, check_depth, check_resolution, check_samples, number};
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
 use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, RenderStats, render};
@@ -259,7 +259,8 @@ pub fn pinhole(description: &CameraDescription, resolution: UVec2) -> anyhow::Re
 /// # Errors
 /// [`DescriptionError`] for an empty film or one beyond the limits on work, a pattern that
 /// refuses the samples per pixel, a filter or refinement the film refuses, a camera its
-/// constructor refuses, or a depth beyond `MAX_DEPTH`.
+/// constructor refuses or whose focal length is below `MIN_RELATIVE_SIZE`, or a depth beyond
+/// `MAX_DEPTH`.
 pub fn check_view(tables: &Tables) -> Result<(), DescriptionError> {
     let film = tables.required::<FilmDescription>();
     for (key, value) in [("width", film.width), ("height", film.height)] {
@@ -280,11 +281,30 @@ pub fn check_view(tables: &Tables) -> Result<(), DescriptionError> {
         .map_err(|(key, message)| film_error(key, message))?;
     film.refine(resolution, film.spp)
         .map_err(|message| film_error("refine", message))?;
-    pinhole(tables.required(), resolution)
-        .map_err(|e| DescriptionError::of_table("camera", e.to_string()))?;
+    let camera: &CameraDescription = tables.required();
+    pinhole(camera, resolution).map_err(|e| DescriptionError::of_table("camera", e.to_string()))?;
+    check_focal_length(camera)?;
     check_depth(max_depth(tables))
         .map_err(|e| DescriptionError::of_table_key("integrator", "max_depth", e.to_string()))?;
     Ok(())
+}
+
+/// Checks that the camera's focal length is at least [`MIN_RELATIVE_SIZE`]: a pinhole's rays
+/// do not depend on where it stands, and its screen axes then stay far above f32's denormals.
+///
+/// # Errors
+/// [`DescriptionError`] at `camera.focal` for a shorter focal vector.
+pub fn check_focal_length(camera: &CameraDescription) -> Result<(), DescriptionError> {
+    let length = camera.focal.vec3().length();
+    if length >= MIN_RELATIVE_SIZE {
+        return Ok(());
+    }
+    let message = format!(
+        "the focal length {} is too small: it must be at least {MIN_RELATIVE_SIZE:e}, so that \
+         the screen's axes stay far from f32's denormals",
+        number(length)
+    );
+    Err(DescriptionError::of_table_key("camera", "focal", message))
 }
 
 /// The mirror bounces a path may take: `[integrator] max_depth`, or [`DEFAULT_MAX_DEPTH`].

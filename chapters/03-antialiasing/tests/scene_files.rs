@@ -250,6 +250,23 @@ fn unknown_keys_are_refused_in_every_table() {
 }
 
 #[test]
+fn a_focal_length_below_the_supported_range_is_refused_at_the_focal_vector() {
+    let e = refused("focal = [0.0, 0.0, -1.0]", "focal = [0.0, 0.0, -1e-22]");
+    // (Its length, through a denormal square, is not quite 1e-22.)
+    assert!(
+        e.starts_with("s.toml:20:9: camera.focal: the focal length "),
+        "{e}"
+    );
+    assert!(e.contains("is too small: it must be at least 1e-4"), "{e}");
+    let shortest = "focal = [0.0, 0.0, -0.0001]";
+    let scene = SCENE.replacen("focal = [0.0, 0.0, -1.0]", shortest, 1);
+    assert!(
+        AntiAliasing::parse(Path::new("s.toml"), &scene).is_ok(),
+        "{shortest}"
+    );
+}
+
+#[test]
 fn a_non_square_stratified_count_is_refused_at_the_spp() {
     let e = refused("spp = 4", "spp = 5");
     assert!(e.starts_with("s.toml:4:7: film.spp: stratified"), "{e}");

@@ -13,11 +13,11 @@ use ch03_antialiasing::AntiAliasing;
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::pinhole::Pinhole;
 use ch03_antialiasing::scene_file::{
-    DEFAULT_SEED, FilmDescription, RenderOverrides, WorldOf, build_world, check_view, pinhole,
-    render_world,
+    CameraDescription, DEFAULT_SEED, FilmDescription, RenderOverrides, WorldOf, build_world,
+    check_view, pinhole, render_world,
 };
 use drt_common::cli::Progress;
-use drt_common::limits::MAX_COORDINATE;
+use drt_common::limits::{MAX_COORDINATE, check_size};
 use drt_common::output::LinearImage;
 use drt_common::render::Integrator;
 use drt_common::sampler::{Dimensions, Sampler};
@@ -136,8 +136,9 @@ pub fn default_dimensions(pattern: PatternName) -> Dimensions {
 /// Checks `[lens]` and `[sampler]` against the camera and film.
 ///
 /// # Errors
-/// [`DescriptionError`] for a negative, non-finite or too large aperture, or stratified
-/// dimensions with a count that is not a square.
+/// [`DescriptionError`] for a negative, non-finite or too large aperture, an open lens whose
+/// focal length is below `min_radius` of the camera's origin, or stratified dimensions with a
+/// count that is not a square.
 pub fn check_lens(tables: &Tables) -> Result<(), DescriptionError> {
     let (aperture, lens_sampler) = lens(tables);
     if aperture > MAX_COORDINATE {
@@ -147,8 +148,16 @@ pub fn check_lens(tables: &Tables) -> Result<(), DescriptionError> {
         );
         return Err(DescriptionError::of_table_key("lens", "aperture", message));
     }
+    let camera: &CameraDescription = tables.required();
+    if aperture > 0.0 {
+        // The lens focuses on the plane at the focal length from the camera: it must lie well
+        // beyond the ray offsets where the camera stands.
+        let length = camera.focal.vec3().length();
+        check_size("focal length", camera.origin.vec3(), length)
+            .map_err(|e| DescriptionError::of_table_key("camera", "focal", e.to_string()))?;
+    }
     let film = tables.required::<FilmDescription>();
-    let pinhole = pinhole(tables.required(), film.resolution())
+    let pinhole = pinhole(camera, film.resolution())
         .map_err(|e| DescriptionError::of_table_key("camera", "origin", e.to_string()))?;
     ThinLens::new(pinhole, aperture, lens_sampler)
         .map_err(|e| DescriptionError::of_table_key("lens", "aperture", e.to_string()))?;

@@ -114,6 +114,26 @@ fn the_lens_and_sampler_tables_are_read_with_their_defaults() {
     );
 }
 
+/// An open lens focuses at the focal length from the camera: far from the origin, a focal
+/// length inside the ray offsets there is refused at `camera.focal`; a pinhole there may have it.
+#[test]
+fn an_open_lens_needs_a_focal_length_beyond_the_ray_offsets_where_it_stands() {
+    let far = |lens: &str| {
+        with_tables(lens).replacen("origin = [0.0, 0.0, 0.0]", "origin = [9e5, 0.0, 0.0]", 1)
+    };
+    let e = DepthOfField::parse(Path::new("s.toml"), &far("[lens]\naperture = 0.1\n\n"))
+        .unwrap_err()
+        .to_string();
+    let expected = "s.toml:3:9: camera.focal: the focal length 1 is too small for where it lies, \
+                    900000 from the origin";
+    assert!(e.starts_with(expected), "{e}");
+    assert!(e.contains("at least 90 ("), "{e}");
+    for pinhole in ["", "[lens]\naperture = 0.0\n\n"] {
+        let scene = DepthOfField::parse(Path::new("s.toml"), &far(pinhole));
+        assert!(scene.is_ok(), "{pinhole:?}: {:?}", scene.err());
+    }
+}
+
 #[test]
 fn a_bad_lens_or_sampler_is_refused_at_its_line() {
     let cases = [

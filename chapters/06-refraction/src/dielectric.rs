@@ -2,6 +2,7 @@
 //! refracts the rest.
 
 use drt_common::geometry::Hit;
+use drt_common::limits::number;
 use drt_common::material::reflect;
 use glam::Vec3;
 
@@ -20,9 +21,19 @@ pub enum FresnelModel {
     Schlick,
 }
 
+/// The largest index of refraction, and the inverse of the smallest: every transparent medium
+/// has an index between 1 and about 4 (germanium, in the infrared), so the ratio of two lies
+/// within [1/4, 4]; [1/10, 10] holds them all, and keeps `η²`, `1/η²` and the Fresnel terms far
+/// from f32's denormals and overflow.
+pub const MAX_ETA: f32 = 10.0;
+
 /// Why a dielectric cannot be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("the index of refraction must be finite and positive, not {eta}")]
+#[error(
+    "the index of refraction must be finite and within [{}, {MAX_ETA}], not {}",
+    1.0 / MAX_ETA,
+    number(*eta)
+)]
 pub struct IndexError {
     /// The index given.
     pub eta: f32,
@@ -51,9 +62,9 @@ impl Dielectric {
     /// Glass of index `eta` whose reflectance follows `fresnel`.
     ///
     /// # Errors
-    /// [`IndexError`] for an index that is not finite and positive.
+    /// [`IndexError`] for an index outside `[1/MAX_ETA, MAX_ETA]` (NaN among them).
     pub fn new(eta: f32, fresnel: FresnelModel) -> Result<Self, IndexError> {
-        if !(eta > 0.0 && eta.is_finite()) {
+        if !(1.0 / MAX_ETA..=MAX_ETA).contains(&eta) {
             return Err(IndexError { eta });
         }
         Ok(Self { eta, fresnel })

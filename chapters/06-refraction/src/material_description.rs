@@ -103,7 +103,7 @@ impl BuildMaterial for GlassMaterialDescription {
         }
     }
 
-    /// The material; glass is refused for an index that is not finite and positive.
+    /// The material; glass is refused for an index outside `[1/MAX_ETA, MAX_ETA]`.
     fn build(&self) -> Result<GlassMaterial, (String, Option<&'static str>)> {
         match *self {
             Self::Whitted(ref description) => description.build().map(GlassMaterial::Whitted),

@@ -1,7 +1,7 @@
 //! The dielectric's split of a ray: hard cases and the weights of the chosen ray.
 
 use ch06_refraction::choice::RayChoice;
-use ch06_refraction::dielectric::{Dielectric, FresnelModel};
+use ch06_refraction::dielectric::{Dielectric, FresnelModel, MAX_ETA};
 use drt_common::geometry::Hit;
 use glam::{Vec2, Vec3};
 
@@ -28,14 +28,24 @@ fn arriving(cos_i: f32, up: bool) -> Vec3 {
 }
 
 #[test]
-fn bad_indices_are_refused() {
-    for eta in [0.0, -1.5, f32::NAN, f32::INFINITY] {
+fn indices_outside_the_supported_range_are_refused() {
+    let below = (1.0 / MAX_ETA).next_down();
+    let above = MAX_ETA.next_up();
+    for eta in [
+        0.0,
+        -1.5,
+        1e-22,
+        below,
+        above,
+        1e30,
+        f32::NAN,
+        f32::INFINITY,
+    ] {
         assert!(Dielectric::new(eta, FresnelModel::Exact).is_err(), "{eta}");
     }
-    assert!(
-        Dielectric::new(0.7, FresnelModel::Schlick).is_ok(),
-        "η < 1 is allowed"
-    );
+    for eta in [1.0 / MAX_ETA, 0.7, 1.0, 4.0, MAX_ETA] {
+        assert!(Dielectric::new(eta, FresnelModel::Schlick).is_ok(), "{eta}");
+    }
 }
 
 #[test]

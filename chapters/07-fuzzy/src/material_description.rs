@@ -199,7 +199,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
     }
 
     /// The material; refused for a fuzz that is negative or not finite, a reflectance outside
-    /// `[0, 1]`, and glass whose index is not finite and positive.
+    /// `[0, 1]`, and glass whose index lies outside `[1/MAX_ETA, MAX_ETA]`.
     fn build(&self) -> Result<FuzzyMaterial, (String, Option<&'static str>)> {
         let fuzz_of = |fuzz| Fuzz::new(fuzz).map_err(|e| (e.to_string(), Some("fuzz")));
         let built = match *self {

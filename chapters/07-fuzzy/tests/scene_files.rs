@@ -520,7 +520,7 @@ const BAD: &[Bad] = &[
         at: "eta = 0.0",
         says: &[
             "materials.misted",
-            "the index of refraction must be finite and positive, not 0",
+            "the index of refraction must be finite and within [0.1, 10], not 0",
         ],
     },
     Bad {
@@ -596,7 +596,7 @@ fn a_dielectric_index_of_zero_is_refused_whether_fuzzy_or_not() {
         let error = Fuzzy::parse(&path, &bad).expect_err(to).to_string();
         let expected = [
             "materials.misted.eta",
-            "the index of refraction must be finite and positive, not 0",
+            "the index of refraction must be finite and within [0.1, 10], not 0",
         ];
         let line = line_of(&bad, "eta = 0.0");
         assert_located(&error, &path, line, &expected, to);
@@ -606,7 +606,7 @@ fn a_dielectric_index_of_zero_is_refused_whether_fuzzy_or_not() {
         Dielectric::new(0.0, ch06_refraction::dielectric::FresnelModel::Exact)
             .expect_err("refused")
             .to_string(),
-        "the index of refraction must be finite and positive, not 0"
+        "the index of refraction must be finite and within [0.1, 10], not 0"
     );
 }
 

@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use drt_common::light::PointLight;
+use drt_common::limits::{check_coordinates, check_size};
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
 use drt_common::scene::describe::{Colour, Coordinates, Direction, Radius};
 use drt_common::scene::{
@@ -21,6 +22,23 @@ use crate::scene_light::SceneLight;
 
 /// The most samples an area light may take per shading point.
 pub const MAX_LIGHT_SAMPLES: u32 = 1024;
+
+/// An area light's `samples`: from 1 to [`MAX_LIGHT_SAMPLES`], refused where written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct LightSamples(u32);
+
+impl<'de> Deserialize<'de> for LightSamples {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        let samples = u32::deserialize(deserializer)?;
+        if (1..=MAX_LIGHT_SAMPLES).contains(&samples) {
+            Ok(Self(samples))
+        } else {
+            Err(serde::de::Error::custom(format!(
+                "{samples} samples per shading point: between 1 and {MAX_LIGHT_SAMPLES}"
+            )))
+        }
+    }
+}
 
 /// The shape of an area light as a scene file describes it.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,7 +119,7 @@ struct LightFields {
     path: Option<PathBuf>,
     radiance: Option<Colour>,
     two_sided: Option<bool>,
-    samples: Option<u32>,
+    samples: Option<LightSamples>,
     #[serde(default, deserialize_with = "optional_by_name")]
     sampling: Option<SphereSampling>,
 }
@@ -178,17 +196,11 @@ impl TryFrom<LightFields> for SceneLightDescription {
                 AreaShapeDescription::Mesh(required(name, "path", f.path.clone())?)
             }
         };
-        let samples = f.samples.unwrap_or(1);
-        if !(1..=MAX_LIGHT_SAMPLES).contains(&samples) {
-            return Err(format!(
-                "{samples} samples per shading point: between 1 and {MAX_LIGHT_SAMPLES}"
-            ));
-        }
         Ok(Self::Area {
             shape,
             radiance: required(name, "radiance", f.radiance)?,
             two_sided: f.two_sided.unwrap_or(false),
-            samples,
+            samples: f.samples.map_or(1, |LightSamples(n)| n),
             sampling: f.sampling.unwrap_or_default(),
         })
     }
@@ -230,9 +242,55 @@ impl AreaShapeDescription {
         }
     }
 
+    /// Checks that the light is no smaller than the ray offsets where it lies: a sphere's or
+    /// disc's radius, and each side of a parallelogram or triangle, at least
+    /// [`drt_common::limits::min_radius`] of its largest coordinate. A mesh's triangles are
+    /// checked as shapes.
+    fn check_size(&self) -> Result<(), (String, Option<&'static str>)> {
+        let size = |what, key, at, size| {
+            check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)))
+        };
+        match *self {
+            Self::Disc(centre, _, radius) | Self::Sphere(centre, radius) => {
+                size("radius", "radius", centre.vec3(), radius.get())
+            }
+            Self::Parallelogram([p0, p1, p2]) | Self::Triangle([p0, p1, p2]) => {
+                let [p0, p1, p2] = [p0.vec3(), p1.vec3(), p2.vec3()];
+                let at = p0.abs().max(p1.abs()).max(p2.abs());
+                size("side from p0 to p1", "p1", at, p0.distance(p1))?;
+                size("side from p0 to p2", "p2", at, p0.distance(p2))?;
+                if matches!(self, Self::Triangle(_)) {
+                    size("side from p1 to p2", "p2", at, p1.distance(p2))?;
+                }
+                Ok(())
+            }
+            Self::Mesh(_) => Ok(()),
+        }
+    }
+
     /// The shape, meshes read relative to `scene_file`; the message and the key at fault when
-    /// it is refused.
+    /// it is refused: a size below the ray offsets, a shape its constructor refuses, or one
+    /// that reaches out of the supported cube.
     fn build(&self, scene_file: &Path) -> Result<AreaShape, (String, Option<&'static str>)> {
+        self.check_size()?;
+        let shape = self.build_shape(scene_file)?;
+        // A mesh's vertices were checked as they were read.
+        let bounds = match &shape {
+            AreaShape::Parallelogram(s) => s.bounds(),
+            AreaShape::Triangle(s) => s.bounds(),
+            AreaShape::Disc(s) => s.bounds(),
+            AreaShape::Sphere(s) => s.bounds(),
+            AreaShape::Mesh(_) => return Ok(shape),
+        };
+        for corner in [bounds.min, bounds.max] {
+            check_coordinates("a point of the light at", corner)
+                .map_err(|e| (e.to_string(), None))?;
+        }
+        Ok(shape)
+    }
+
+    /// The shape, meshes read relative to `scene_file`, as its constructor builds it.
+    fn build_shape(&self, scene_file: &Path) -> Result<AreaShape, (String, Option<&'static str>)> {
         let refused = |e: drt_common::shapes::ShapeError| (e.to_string(), None);
         Ok(match *self {
             Self::Parallelogram([p0, p1, p2]) => AreaShape::Parallelogram(

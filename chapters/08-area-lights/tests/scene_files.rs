@@ -164,44 +164,88 @@ fn edited(from: &str, to: &str) -> String {
     CORNELL_SCENE.replacen(from, to, 1)
 }
 
+/// The line of the first line of `text` that starts with `needle`.
+fn line_of(text: &str, needle: &str) -> usize {
+    1 + text
+        .lines()
+        .position(|l| l.starts_with(needle))
+        .unwrap_or_else(|| panic!("{needle:?} is not in the text"))
+}
+
 #[test]
-fn bad_area_lights_are_refused_at_their_line() {
+fn bad_area_lights_are_refused_at_their_line_naming_the_key() {
     let light = "radiance = [18.387, 13.9873, 6.75357]";
+    let corners = "p0 = [-0.23, 0.99, -0.18]\np1 = [0.23, 0.99, -0.18]\np2 = [-0.23, 0.99, 0.2]";
+    let tiny_disc = "type = \"disc\"\ncentre = [0.0, 0.99, 0.0]\nnormal = [0.0, -1.0, 0.0]\n\
+                     radius = 1e-6";
+    // (from, to, the line's start, the key's path, what the message says)
     let cases = [
         (
-            light.to_owned(),
-            "radiance = [-1.0, 1.0, 1.0]".to_owned(),
+            light,
+            "radiance = [-1.0, 1.0, 1.0]",
+            "radiance",
+            "lights[0].radiance (parallelogram)",
             "negative",
         ),
         (
-            "p2 = [-0.23, 0.99, 0.2]\nradiance".to_owned(),
-            "p2 = [0.69, 0.99, -0.18]\nradiance".to_owned(),
+            "p2 = [-0.23, 0.99, 0.2]",
+            "p2 = [0.69, 0.99, -0.18]",
+            "[[lights]]",
+            "lights[0] (parallelogram)",
             "collinear",
         ),
         (
-            "samples = 1 ".to_owned(),
-            "samples = 0 ".to_owned(),
-            "between 1 and",
+            "p2 = [-0.23, 0.99, 0.2]",
+            "p2 = [-0.23, 0.99, -0.17999]",
+            "p2",
+            "lights[0].p2 (parallelogram)",
+            "the side from p0 to p2 1.001358e-5 is too small",
         ),
         (
-            light.to_owned(),
-            format!("{light}\nsampling = \"cone\""),
+            "samples = 1 ",
+            "samples = 0 ",
+            "samples",
+            "lights[0].samples (parallelogram)",
+            "0 samples per shading point: between 1 and 1024",
+        ),
+        (
+            "samples = 1 ",
+            "samples = 1025",
+            "samples",
+            "lights[0].samples (parallelogram)",
+            "between 1 and 1024",
+        ),
+        (
+            light,
+            &format!("{light}\nsampling = \"cone\""),
+            "[[lights]]",
+            "lights[0] (parallelogram)",
             "sampling",
         ),
         (
-            "type = \"parallelogram\"         # light".to_owned(),
-            "type = \"spotlight\"".to_owned(),
+            "type = \"parallelogram\"         # light",
+            "type = \"spotlight\"",
+            "type = \"spotlight\"",
+            "lights[0].type (spotlight)",
             "spotlight",
         ),
+        (
+            &format!("type = \"parallelogram\"         # light\n{corners}"),
+            tiny_disc,
+            "radius = 1e-6",
+            "lights[0].radius (disc)",
+            "the radius 1e-6 is too small",
+        ),
     ];
-    for (from, to, says) in cases {
-        let text = edited(&from, &to);
+    for (from, to, at, path, says) in cases {
+        let text = edited(from, to);
         let error = AreaLights::parse(Path::new("cornell-box.toml"), &text)
             .expect_err("refused")
             .to_string();
+        let expected = format!("cornell-box.toml:{}:", line_of(&text, at));
+        assert!(error.starts_with(&expected), "{to}: {error}");
+        assert!(error.contains(&format!(" {path}: ")), "{to}: {error}");
         assert!(error.contains(says), "{to}: {error}");
-        assert!(error.contains("cornell-box.toml:"), "{to}: {error}");
-        assert!(error.contains("lights"), "{to}: {error}");
     }
 }
 
