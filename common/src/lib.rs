@@ -3,7 +3,8 @@
 //! images, plots and tables, the speed-against-error bookkeeping, the command-line conventions,
 //! and the renderer: rays and shapes, the BVH, robust ray offsets, the interfaces chapters
 //! implement (camera, pixel pattern, filter, film, material, light, integrator), the parallel
-//! deterministic render loop, the base Whitted integrator and scene files.
+//! deterministic render loop, the world a scene is built into, the base Whitted integrator and
+//! scene files.
 //!
 //! Chapters extend this crate through its traits; they do not edit it for their own sake.
 
@@ -25,6 +26,7 @@ pub mod sampler;
 pub mod scene;
 pub mod shapes;
 pub mod stats;
+pub mod world;
 
 /// The math library of the workspace, re-exported so every chapter uses the same version.
 pub use glam;

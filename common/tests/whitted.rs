@@ -21,6 +21,7 @@ use drt_common::render::Integrator;
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
 use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle};
+use drt_common::world::World;
 
 const SEED: u64 = 0x3417;
 const RAYS: u64 = 2000;
@@ -59,8 +60,8 @@ fn whitted<M: Material>(
     materials: Vec<M>,
     lights: Vec<PointLight>,
     max_depth: u32,
-) -> Whitted<M, PointLight> {
-    Whitted::new(geometry, materials, lights, Background::BLACK, max_depth)
+) -> World<M, PointLight> {
+    World::new(geometry, materials, lights, Background::BLACK, max_depth)
         .expect("every material index has a material")
 }
 
@@ -125,7 +126,7 @@ fn lit_plane_errors(centre: Vec3, height: f32, spread: f32, stream: u64) -> (f32
         let offset = spread * (2.0 * rng.unit_pair() - 1.0);
         let target = centre + offset.x * u + offset.y * v;
         let ray = ray_from_above(target, normal, &mut rng);
-        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let radiance = Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
         if radiance == Vec3::ZERO {
             black += 1;
         }
@@ -176,7 +177,7 @@ fn a_blocker_casts_an_exact_hard_shadow() {
         let target = Vec3::new(offset.x, 0.0, offset.y);
         // Straight down from below the blocker, so only the shadow ray can meet it.
         let ray = Ray::new(target + Vec3::new(0.0, 0.4, 0.0), -Vec3::Y);
-        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let radiance = Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
         let distance = offset.length() / (2.0 * radius);
         if distance < 0.99 {
             shadowed += 1;
@@ -200,20 +201,24 @@ fn a_surface_is_lit_only_on_the_side_its_light_is() {
     let from_above = Ray::new(Vec3::new(0.5, 1.0, 0.0), -Vec3::Y);
     let from_below = Ray::new(Vec3::new(0.5, -1.0, 0.0), Vec3::Y);
     assert!(
-        scene
+        Whitted(&scene)
             .radiance(&from_above, &mut SampleStream::independent(&mut rng))
             .min_element()
             > 0.0
     );
     assert_eq!(
-        scene.radiance(&from_below, &mut SampleStream::independent(&mut rng)),
+        Whitted(&scene).radiance(&from_below, &mut SampleStream::independent(&mut rng)),
         Vec3::ZERO
     );
 }
 
 /// A mirror `y = 0` below an emitting ceiling `y = 5`, with a point light between them that
 /// neither may respond to.
-fn mirror_under_emitter(reflectance: Vec3, emitted: Vec3, max_depth: u32) -> impl Integrator {
+fn mirror_under_emitter(
+    reflectance: Vec3,
+    emitted: Vec3,
+    max_depth: u32,
+) -> World<WhittedMaterial, PointLight> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     builder.push_plane(plane(Vec3::new(0.0, 5.0, 0.0), Vec3::Y), 1);
@@ -230,7 +235,7 @@ fn a_mirror_returns_the_emitters_radiance_times_its_reflectance() {
     for _ in 0..RAYS {
         let offset = 3.0 * (2.0 * rng.unit_pair() - 1.0);
         let ray = ray_from_above(Vec3::new(offset.x, 0.0, offset.y), Vec3::Y, &mut rng);
-        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let radiance = Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
         let error = relative_error(radiance, reflectance * emitted);
         assert!(error < F32_TOLERANCE, "{ray:?} → {radiance}");
     }
@@ -241,7 +246,7 @@ fn a_mirror_at_depth_zero_reflects_nothing() {
     let scene = mirror_under_emitter(Vec3::ONE, Vec3::ONE, 0);
     let ray = Ray::new(Vec3::new(0.0, 1.0, -1.0), Vec3::new(0.0, -1.0, 1.0));
     assert_eq!(
-        scene.radiance(
+        Whitted(&scene).radiance(
             &ray,
             &mut SampleStream::independent(&mut stream_rng(SEED, &[5]))
         ),
@@ -254,7 +259,7 @@ fn a_mirror_facing_nothing_reflects_the_background() {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     let background = Vec3::new(0.25, 0.5, 1.0);
-    let scene: Whitted<_, PointLight> = Whitted::new(
+    let scene: World<_, PointLight> = World::new(
         builder.build(),
         vec![mirror(Vec3::splat(0.5))],
         Vec::new(),
@@ -263,14 +268,14 @@ fn a_mirror_facing_nothing_reflects_the_background() {
     )
     .expect("the plane's material exists");
     let ray = Ray::new(Vec3::new(0.0, 1.0, -1.0), Vec3::new(0.0, -1.0, 1.0));
-    let radiance = scene.radiance(
+    let radiance = Whitted(&scene).radiance(
         &ray,
         &mut SampleStream::independent(&mut stream_rng(SEED, &[6])),
     );
     assert_eq!(radiance, 0.5 * background);
     let missing = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::Y);
     assert_eq!(
-        scene.radiance(
+        Whitted(&scene).radiance(
             &missing,
             &mut SampleStream::independent(&mut stream_rng(SEED, &[6]))
         ),
@@ -308,13 +313,13 @@ fn a_closed_box_of_emitters_shows_their_radiance_from_inside_and_out() {
         let direction = uniform_direction(&mut rng);
         let from_inside = Ray::new(inside, direction);
         assert_eq!(
-            scene.radiance(&from_inside, &mut SampleStream::independent(&mut rng)),
+            Whitted(&scene).radiance(&from_inside, &mut SampleStream::independent(&mut rng)),
             emitted,
             "{from_inside:?}"
         );
         let from_outside = Ray::new(inside - 4.0 * direction, direction);
         assert_eq!(
-            scene.radiance(&from_outside, &mut SampleStream::independent(&mut rng)),
+            Whitted(&scene).radiance(&from_outside, &mut SampleStream::independent(&mut rng)),
             emitted,
             "{from_outside:?}"
         );
@@ -336,7 +341,7 @@ fn perfect_mirrors_facing_each_other_stop_at_the_depth_limit() {
     ] {
         let ray = Ray::new(Vec3::new(0.0, 0.5, 0.0), direction);
         assert_eq!(
-            scene.radiance(&ray, &mut SampleStream::independent(&mut rng)),
+            Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng)),
             Vec3::ZERO,
             "{ray:?}"
         );
@@ -376,7 +381,7 @@ fn max_depth_counts_the_bounces_after_the_first_hit() {
         builder.push_plane(plane(Vec3::Y, -Vec3::Y), 0);
         let scene = whitted(builder.build(), vec![GlowingHalfMirror], Vec::new(), depth);
         let ray = Ray::new(Vec3::new(0.0, 0.5, 0.0), Vec3::new(0.2, -1.0, 0.0));
-        let radiance = scene.radiance(
+        let radiance = Whitted(&scene).radiance(
             &ray,
             &mut SampleStream::independent(&mut stream_rng(SEED, &[9])),
         );
@@ -428,7 +433,7 @@ fn grazing_and_degenerate_rays_give_finite_non_negative_radiance() {
     }
     let mut rng = stream_rng(SEED, &[10]);
     for ray in rays {
-        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let radiance = Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
         assert!(
             radiance.is_finite() && radiance.min_element() >= 0.0,
             "{ray:?} → {radiance}"
@@ -521,7 +526,7 @@ fn bad_colours_and_positions_are_refused() {
 
 /// A small room with every material: a grey floor and back wall, a mirror ball, a red ball, an
 /// emitting panel and two point lights.
-fn room() -> Whitted<WhittedMaterial, PointLight> {
+fn room() -> World<WhittedMaterial, PointLight> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     builder.push_plane(plane(Vec3::new(0.0, 0.0, -3.0), Vec3::Z), 0);
@@ -550,7 +555,7 @@ fn room() -> Whitted<WhittedMaterial, PointLight> {
         point_light(Vec3::new(-1.5, 1.0, 1.0)),
     ];
     let background = Background::constant(Vec3::new(0.1, 0.2, 0.3)).expect("a background");
-    Whitted::new(builder.build(), materials, lights, background, 4)
+    World::new(builder.build(), materials, lights, background, 4)
         .expect("every material index has a material")
 }
 
@@ -567,7 +572,8 @@ fn a_room_with_every_material_keeps_its_image() {
                     let py = 1.0 - 2.0 * (y as f32 + 0.5) / height as f32;
                     let ray = Ray::new(origin, Vec3::new(0.6 * px, 0.4 * py - 0.1, -1.0));
                     let mut rng = stream_rng(SEED, &[13, x, y]);
-                    let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+                    let radiance =
+                        Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
                     format!("{:.3}", radiance.element_sum() / 3.0)
                 })
                 .collect();
@@ -584,7 +590,7 @@ fn a_shape_without_its_material_is_refused_at_construction() {
     builder.push_plane(plane(Vec3::Y, Vec3::Y), 2);
     let materials = vec![lambertian(Vec3::splat(0.5)), lambertian(Vec3::splat(0.5))];
     let refused =
-        Whitted::<_, PointLight>::new(builder.build(), materials, Vec::new(), Background::BLACK, 1)
+        World::<_, PointLight>::new(builder.build(), materials, Vec::new(), Background::BLACK, 1)
             .unwrap_err();
     assert_eq!(refused.needed, 2);
     assert_eq!(refused.available, 2);
@@ -628,7 +634,7 @@ fn leaning_shading_normal(light: Vec3) -> (Vec3, Vec3) {
     );
     let ray = Ray::new(Vec3::Y, -Vec3::Y);
     (
-        scene.radiance(
+        Whitted(&scene).radiance(
             &ray,
             &mut SampleStream::independent(&mut stream_rng(SEED, &[14])),
         ),
@@ -679,7 +685,7 @@ fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     let light = Vec3::new(0.3, LIGHT_HEIGHT, -0.2);
     let pair = OneOfTwo([point_light(light); 2]);
-    let scene = Whitted::new(
+    let scene = World::new(
         builder.build(),
         vec![lambertian(ALBEDO)],
         vec![pair],
@@ -692,7 +698,7 @@ fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
         let offset = 3.0 * (2.0 * rng.unit_pair() - 1.0);
         let target = Vec3::new(offset.x, 0.0, offset.y);
         let ray = ray_from_above(target, Vec3::Y, &mut rng);
-        let radiance = scene.radiance(&ray, &mut SampleStream::independent(&mut rng));
+        let radiance = Whitted(&scene).radiance(&ray, &mut SampleStream::independent(&mut rng));
         let expected = 2.0 * inverse_square(target, Vec3::Y, light);
         assert!(
             relative_error(radiance, expected) < F32_TOLERANCE,
@@ -734,7 +740,7 @@ fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
     };
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
-    let diffuse = Whitted::new(
+    let diffuse = World::new(
         builder.build(),
         vec![lambertian(Vec3::ONE)],
         vec![light],
@@ -745,14 +751,14 @@ fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
     let ray = Ray::new(Vec3::new(0.0, 1.0, 0.0), Vec3::new(0.1, -1.0, 0.0));
     let mut rng = stream_rng(SEED, &[13]);
     let mut expected_rng = rng.clone();
-    let radiance = diffuse.radiance(&ray, &mut SampleStream::independent(&mut rng));
+    let radiance = Whitted(&diffuse).radiance(&ray, &mut SampleStream::independent(&mut rng));
     let xis: Vec<f32> = (0..4).map(|_| expected_rng.unit_f32()).collect();
     let mean = xis.iter().sum::<f32>() / 4.0;
     assert!(
         (radiance.x - FRAC_1_PI * mean).abs() < F32_TOLERANCE,
         "{radiance} against the mean of {xis:?}"
     );
-    let asked = |scene: &Whitted<WhittedMaterial, CountingLight>| {
+    let asked = |scene: &World<WhittedMaterial, CountingLight>| {
         scene.lights()[0]
             .asked
             .load(std::sync::atomic::Ordering::Relaxed)
@@ -761,7 +767,7 @@ fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
     // A mirror over the same plane: the light is never asked, at the mirror or anywhere.
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
-    let mirror = Whitted::new(
+    let mirror = World::new(
         builder.build(),
         vec![Mirror::new(Vec3::ONE).expect("a mirror").into()],
         vec![CountingLight {
@@ -773,6 +779,6 @@ fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
     )
     .expect("a scene");
     let mut rng = stream_rng(SEED, &[14]);
-    let _ = mirror.radiance(&ray, &mut SampleStream::independent(&mut rng));
+    let _ = Whitted(&mirror).radiance(&ray, &mut SampleStream::independent(&mut rng));
     assert_eq!(asked(&mirror), 0, "a mirror drew light samples");
 }

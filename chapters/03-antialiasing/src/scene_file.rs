@@ -24,6 +24,7 @@ use drt_common::scene::{
     MaterialTable, Scene, SceneDescription, SceneFormat, Table, Tables, build_geometry,
     build_lights, by_name,
 };
+use drt_common::world::World;
 use glam::{UVec2, Vec2};
 use serde::Deserialize;
 
@@ -195,7 +196,7 @@ impl Table for IntegratorDescription {
 }
 
 /// The world a scene of format `F` builds: its materials and lights as `F` describes them.
-pub type WorldOf<F> = Whitted<
+pub type WorldOf<F> = World<
     <<F as SceneFormat>::Material as BuildMaterial>::Material,
     <<F as SceneFormat>::Light as BuildLight>::Light,
 >;
@@ -228,7 +229,7 @@ impl SceneFormat for AntiAliasing {
             overrides,
             Dimensions::Independent,
             Ok,
-            &scene.world,
+            &Whitted(&scene.world),
             progress,
         )
     }
@@ -331,7 +332,7 @@ pub fn build_world<F: SceneFormat>(
         None => drt_common::light::Background::BLACK,
     };
     let lights = build_lights(&description.lights, file)?;
-    Whitted::new(
+    World::new(
         geometry,
         materials.into_materials(),
         lights,

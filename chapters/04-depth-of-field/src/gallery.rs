@@ -12,6 +12,7 @@
 //!   stratified pixel offsets and lens points stratified in the same order (stratum `i` of the
 //!   pixel with stratum `i` of the lens) and with the lens strata shuffled per pixel.
 
+use drt_common::integrator::Whitted;
 use std::path::{Path, PathBuf};
 
 use ch03_antialiasing::gallery::{magnified_crop, side_by_side};
@@ -118,7 +119,7 @@ fn render_panel(scene: &Scene<DepthOfField>, panel: Panel) -> anyhow::Result<Lin
         &overrides,
         panel.dimensions,
         lens,
-        &scene.world,
+        &Whitted(&scene.world),
         &Progress::hidden(),
     )
 }

@@ -7,6 +7,7 @@
 //! film's pattern: stratified strata for the `stratified` pattern, Sobol′ points for `halton`,
 //! independent uniforms for `uniform` and `center`.
 
+use drt_common::integrator::Whitted;
 use std::path::Path;
 
 use ch03_antialiasing::AntiAliasing;
@@ -90,7 +91,12 @@ impl SceneFormat for DepthOfField {
         overrides: &RenderOverrides,
         progress: &Progress,
     ) -> anyhow::Result<LinearImage> {
-        render_through_lens(&scene.description.tables, overrides, &scene.world, progress)
+        render_through_lens(
+            &scene.description.tables,
+            overrides,
+            &Whitted(&scene.world),
+            progress,
+        )
     }
 }
 // ANCHOR_END: format

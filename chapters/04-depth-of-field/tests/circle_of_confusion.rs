@@ -29,6 +29,7 @@ use drt_common::output::LinearImage;
 use drt_common::render::{Film, PixelRect, RenderSettings, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::shapes::Disc;
+use drt_common::world::World;
 use glam::{DVec2, UVec2, Vec3};
 
 const SIZE: u32 = 256;
@@ -62,7 +63,7 @@ fn image(depth: f32, radius: f32, aperture: f32) -> LinearImage {
     let disc = Disc::new(Vec3::new(0.0, 0.0, -depth), Vec3::Z, radius).expect("a disc");
     builder.push(disc, 0);
     let lamp = Emissive::new(Vec3::ONE).expect("a lamp");
-    let world = Whitted::<WhittedMaterial, PointLight>::new(
+    let world = World::<WhittedMaterial, PointLight>::new(
         builder.build(),
         vec![lamp.into()],
         Vec::new(),
@@ -83,7 +84,7 @@ fn image(depth: f32, radius: f32, aperture: f32) -> LinearImage {
         &camera(aperture),
         &sampler,
         &mut film,
-        &world,
+        &Whitted(&world),
         &settings,
         &Progress::hidden(),
     )

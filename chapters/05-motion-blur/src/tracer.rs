@@ -1,5 +1,5 @@
-//! How a scene's Whitted world is traced: as Whitted traces it, or, in a later chapter, its own
-//! way over the same world.
+//! How a scene's world is traced: as Whitted traces it, or, in a later chapter, its own way over
+//! the same world.
 //!
 //! Chapter 05 renders three kinds of world from one scene — the static one, the one whose shapes
 //! move, and one per strobed image — and a later chapter that traces differently (glass, say)
@@ -11,8 +11,9 @@ use drt_common::integrator::Whitted;
 use drt_common::light::{Light, PointLight};
 use drt_common::material::Material;
 use drt_common::render::Integrator;
+use drt_common::world::World;
 
-/// Turns a Whitted world of materials `M` and lights `L` into the integrator that renders it.
+/// Turns a world of materials `M` and lights `L` into the integrator that renders it.
 pub trait Tracer<M, L = PointLight>: Sync {
     /// The integrator over a world whose shapes are `G`.
     type Integrator<'w, G: RayQueries + 'w>: Integrator
@@ -24,25 +25,25 @@ pub trait Tracer<M, L = PointLight>: Sync {
     /// The integrator that renders `world`.
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, L, G>,
+        world: &'w World<M, L, G>,
     ) -> Self::Integrator<'w, G>;
 }
 
-/// Whitted's own tracing: the world is its integrator.
+/// Whitted's tracing: the world under [`Whitted`]'s integrator.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct WhittedTracer;
 
 impl<M: Material, L: Light> Tracer<M, L> for WhittedTracer {
     type Integrator<'w, G: RayQueries + 'w>
-        = &'w Whitted<M, L, G>
+        = Whitted<'w, M, L, G>
     where
         M: 'w,
         L: 'w;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, L, G>,
+        world: &'w World<M, L, G>,
     ) -> Self::Integrator<'w, G> {
-        world
+        Whitted(world)
     }
 }

@@ -25,8 +25,8 @@ use ch05_motion_blur::world::MotionWorld;
 use drt_common::scene::{Scene, SceneFormat};
 
 use crate::Refraction;
-use crate::integrator::Termination;
-use crate::scene_file::{Rays, TracingDescription, glass_tracer};
+use crate::integrator::{Termination, Tracing};
+use crate::scene_file::{TracingDescription, glass_tracer};
 use crate::tracer::GlassTracer;
 
 /// The shipped glass scene.
@@ -81,10 +81,10 @@ pub const TREE_DEPTH: u32 = 8;
 ///
 /// # Errors
 /// When the scene is refused (a bug here).
-pub fn scene_with(rays: Rays) -> anyhow::Result<Scene<Refraction>> {
+pub fn scene_with(rays: Tracing) -> anyhow::Result<Scene<Refraction>> {
     let (termination, max_depth) = match rays {
-        Rays::Both => (Termination::Depth, TREE_DEPTH),
-        Rays::Half | Rays::Fresnel => (Termination::Roulette, 64),
+        Tracing::Both => (Termination::Depth, TREE_DEPTH),
+        Tracing::Choose(_) => (Termination::Roulette, 64),
     };
     let file = Path::new(GLASS_SCENE_PATH);
     let mut description = Refraction::parse_description(file, GLASS_SCENE)?;
@@ -143,7 +143,7 @@ pub fn rays_per_camera_ray(
 }
 
 /// Each strategy's rays per camera ray.
-pub type RayCounts = Vec<(Rays, f64)>;
+pub type RayCounts = Vec<(Tracing, f64)>;
 
 /// Every strategy at every spp of `plan`, and each strategy's rays per camera ray; one progress
 /// step per row.
@@ -151,23 +151,22 @@ pub type RayCounts = Vec<(Rays, f64)>;
 /// # Errors
 /// When a render is refused.
 pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurement>, RayCounts)> {
-    let reference_scene = scene_with(Rays::Fresnel)?;
+    let reference_scene = scene_with(Tracing::default())?;
     let reference = reference_scene.render(
         &overrides(plan, plan.reference_spp, plan.seed),
         &Progress::hidden(),
     )?;
     let pixels = reference.pixels().len() as f64;
-    let strategies = [Rays::Both, Rays::Half, Rays::Fresnel];
-    progress.extend((strategies.len() * plan.spps.len()) as u64);
+
+    progress.extend((Tracing::ALL.len() * plan.spps.len()) as u64);
     let (mut rows, mut counts) = (Vec::new(), Vec::new());
-    for rays in strategies {
+    for (index, rays) in (0_u64..).zip(Tracing::ALL) {
         let scene = scene_with(rays)?;
         counts.push((rays, rays_per_camera_ray(&scene, plan, plan.spps[0])?));
         for &spp in &plan.spps {
             let (mut squared, mut seconds) = (0.0, 0.0);
             for repetition in 0..plan.repetitions {
-                let seed =
-                    stream_rng(plan.seed, &[rays as u64, u64::from(spp), repetition]).next_u64();
+                let seed = stream_rng(plan.seed, &[index, u64::from(spp), repetition]).next_u64();
                 let start = Instant::now();
                 let image = scene.render(&overrides(plan, spp, seed), &Progress::hidden())?;
                 seconds += start.elapsed().as_secs_f64();
@@ -175,7 +174,7 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurem
             }
             let count = plan.repetitions as f64;
             rows.push(Measurement {
-                strategy: format!("{rays:?}").to_lowercase(),
+                strategy: rays.name().to_owned(),
                 n: u64::from(spp),
                 seconds: seconds / count,
                 rmse: (squared / (count * pixels)).sqrt(),
@@ -188,10 +187,10 @@ pub fn measure(plan: &Plan, progress: &Progress) -> anyhow::Result<(Vec<Measurem
 
 /// The rays per camera ray as a sentence for the report.
 #[must_use]
-pub fn rays_note(counts: &[(Rays, f64)]) -> String {
+pub fn rays_note(counts: &[(Tracing, f64)]) -> String {
     let parts: Vec<String> = counts
         .iter()
-        .map(|(rays, n)| format!("{} {n:.2}", format!("{rays:?}").to_lowercase()))
+        .map(|(rays, n)| format!("{} {n:.2}", rays.name()))
         .collect();
     format!(
         "Rays per camera ray (closest-hit and shadow queries, roulette on for the chosen rays, \

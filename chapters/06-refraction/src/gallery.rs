@@ -23,8 +23,8 @@ use ch03_antialiasing::scene_file::IntegratorDescription;
 use drt_common::scene::{Scene, SceneFormat};
 
 use crate::Refraction;
-use crate::integrator::Termination;
-use crate::scene_file::{Rays, TracingDescription};
+use crate::integrator::{Termination, Tracing};
+use crate::scene_file::TracingDescription;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["glass.png", "strategies.png", "depth-cap.png"];
@@ -74,14 +74,14 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     // the time of 64 samples per pixel of the cheapest.
     let mut panels = Vec::new();
     let mut costs = Vec::new();
-    for rays in [Rays::Both, Rays::Half, Rays::Fresnel] {
+    for rays in Tracing::ALL {
         let scene = scene_with(rays)?;
         let cost = seconds_per_sample(&scene)?;
         costs.push((scene, cost));
     }
     let cheapest = costs.iter().map(|(_, c)| *c).fold(f64::INFINITY, f64::min);
     let mut labels = Vec::new();
-    for ((scene, cost), rays) in costs.iter().zip(["both", "half", "fresnel"]) {
+    for ((scene, cost), rays) in costs.iter().zip(Tracing::ALL.map(Tracing::name)) {
         let spp = square_at_most(64.0 * cheapest / cost);
         let image = render(scene, spp)?;
         panels.push(magnified_crop(&image, UVec2::new(36, 68), 64, 2));
@@ -92,7 +92,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     let mut capped = scene.description.clone();
     let rays = capped
         .table::<TracingDescription>()
-        .map_or(Rays::default(), |t| t.rays);
+        .map_or(Tracing::default(), |t| t.rays);
     capped.tables.set(TracingDescription {
         rays,
         termination: Some(Termination::Depth),

@@ -7,11 +7,11 @@
 //! - **one, chosen** ([`Tracing::Choose`]): a single path, which picks its branch with a uniform
 //!   of the sample's next dimension and carries the branch's weight ([`crate::choice`]).
 //!
-//! The scene is a Whitted world (its shapes, materials, lights, background and depth cap),
-//! borrowed, over any [`PathMaterial`]: chapter 06's [`GlassMaterial`](crate::material::GlassMaterial),
-//! or a later chapter's set that adds surfaces of its own. Borrowed: whatever builds a Whitted world — every chapter's scene files, moving
-//! shapes included — builds this integrator's scene, and the integrator adds only how glass is
-//! traced.
+//! The scene is a [`World`] (its shapes, materials, lights, background and depth cap),
+//! borrowed, over any [`PathMaterial`]: chapter 06's
+//! [`GlassMaterial`](crate::material::GlassMaterial), or a later chapter's set that adds surfaces
+//! of its own. Borrowed: whatever builds a world — every chapter's scene files, moving shapes
+//! included — builds this integrator's scene, and the integrator adds only how glass is traced.
 //!
 //! Paths end at a depth cap ([`Termination::Depth`]) or by Russian roulette on their throughput
 //! ([`Termination::Roulette`], [`crate::roulette`]), with the same cap as a guard. A capped path
@@ -26,23 +26,61 @@
 
 use drt_common::accel::{Geometry, RayQueries};
 use drt_common::geometry::{Hit, Ray, spawn_ray};
-use drt_common::integrator::{Whitted, direct_light};
+use drt_common::integrator::direct_light;
 use drt_common::light::Light;
 use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
+use drt_common::world::World;
 use glam::Vec3;
 
 use crate::choice::RayChoice;
 use crate::roulette::survive;
 use crate::surface::{PathMaterial, Surface};
 
-/// Which rays a dielectric hit traces.
+/// Which rays a dielectric hit traces; named in scene files and on the command line `both`,
+/// `half` and `fresnel`. The ray a path follows is its [`crate::choice::Branch`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tracing {
-    /// Both, weighted by `R` and `1 − R`.
+    /// Both, weighted by `R` and `1 − R`: the ray tree.
     Both,
-    /// One, chosen as the [`RayChoice`] says.
+    /// One, chosen as the [`RayChoice`] says: a path.
     Choose(RayChoice),
+}
+
+/// One ray, chosen with the Fresnel reflectance, weight 1.
+impl Default for Tracing {
+    fn default() -> Self {
+        Self::Choose(RayChoice::Fresnel)
+    }
+}
+
+impl clap::ValueEnum for Tracing {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Self::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.name()))
+    }
+}
+
+impl Tracing {
+    /// Every tracing, in the order the experiment numbers them.
+    pub const ALL: [Self; 3] = [
+        Self::Both,
+        Self::Choose(RayChoice::Half),
+        Self::Choose(RayChoice::Fresnel),
+    ];
+
+    /// The name scene files and the command line give it.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Both => "both",
+            Self::Choose(RayChoice::Half) => "half",
+            Self::Choose(RayChoice::Fresnel) => "fresnel",
+        }
+    }
 }
 
 /// How paths end.
@@ -55,12 +93,12 @@ pub enum Termination {
     Roulette,
 }
 
-/// The integrator over a Whitted world of materials `M` — glass and chapter 03's, or a later
+/// The integrator over a world of materials `M` — glass and chapter 03's, or a later
 /// chapter's set — lights `L` and shapes `G`: the world's scene, traced with glass's choice of
 /// rays.
 #[derive(Debug)]
 pub struct GlassIntegrator<'w, M, L, G = Geometry> {
-    world: &'w Whitted<M, L, G>,
+    world: &'w World<M, L, G>,
     tracing: Tracing,
     termination: Termination,
 }
@@ -78,7 +116,7 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
     /// `tracing` says, its paths ended by `termination` and after the world's `max_depth`
     /// bounces.
     #[must_use]
-    pub fn new(world: &'w Whitted<M, L, G>, tracing: Tracing, termination: Termination) -> Self {
+    pub fn new(world: &'w World<M, L, G>, tracing: Tracing, termination: Termination) -> Self {
         Self {
             world,
             tracing,
@@ -88,7 +126,7 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
 
     /// The world it traces.
     #[must_use]
-    pub fn world(&self) -> &'w Whitted<M, L, G> {
+    pub fn world(&self) -> &'w World<M, L, G> {
         self.world
     }
 

@@ -23,35 +23,10 @@ use drt_common::scene::{
 use serde::Deserialize;
 
 use crate::Refraction;
-use crate::choice::RayChoice;
 use crate::integrator::{Termination, Tracing};
 use crate::material_description::GlassMaterialDescription;
 use crate::surface::PathMaterial;
 use crate::tracer::GlassTracer;
-
-/// Which rays a dielectric hit traces, by name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum Rays {
-    /// Both: the ray tree.
-    Both,
-    /// One, the lecture's way: reflect when `ξ < ½`, weight 2.
-    Half,
-    /// One, chosen with the Fresnel reflectance, weight 1.
-    #[default]
-    Fresnel,
-}
-
-impl Rays {
-    /// The integrator's tracing.
-    #[must_use]
-    pub fn tracing(self) -> Tracing {
-        match self {
-            Self::Both => Tracing::Both,
-            Self::Half => Tracing::Choose(RayChoice::Half),
-            Self::Fresnel => Tracing::Choose(RayChoice::Fresnel),
-        }
-    }
-}
 
 /// The `[tracing]` table.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -62,7 +37,7 @@ impl Rays {
 pub struct TracingDescription {
     /// Which rays a dielectric hit traces.
     #[serde(deserialize_with = "by_name")]
-    pub rays: Rays,
+    pub rays: Tracing,
     /// How paths end; Russian roulette when absent.
     #[serde(default, deserialize_with = "optional_by_name")]
     pub termination: Option<Termination>,
@@ -122,7 +97,7 @@ pub fn needs_paths<M: PathMaterial>(materials: &[M]) -> bool {
 pub fn glass_tracer(tables: &Tables) -> GlassTracer {
     let tracing = tables.get::<TracingDescription>();
     GlassTracer {
-        tracing: tracing.map_or(Rays::default(), |t| t.rays).tracing(),
+        tracing: tracing.map_or(Tracing::default(), |t| t.rays),
         termination: tracing.and_then(|t| t.termination).unwrap_or_default(),
     }
 }

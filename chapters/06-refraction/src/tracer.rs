@@ -3,8 +3,8 @@
 
 use ch05_motion_blur::tracer::Tracer;
 use drt_common::accel::RayQueries;
-use drt_common::integrator::Whitted;
 use drt_common::light::Light;
+use drt_common::world::World;
 
 use crate::integrator::{GlassIntegrator, Termination, Tracing};
 use crate::surface::PathMaterial;
@@ -27,7 +27,7 @@ impl<M: PathMaterial, L: Light> Tracer<M, L> for GlassTracer {
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, L, G>,
+        world: &'w World<M, L, G>,
     ) -> Self::Integrator<'w, G> {
         GlassIntegrator::new(world, self.tracing, self.termination)
     }

@@ -18,12 +18,12 @@ use ch06_refraction::material::GlassMaterial;
 use drt_common::accel::GeometryBuilder;
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::geometry::Ray;
-use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::render::Integrator;
 use drt_common::rng::{UnitInterval, stream_rng};
 use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Parallelogram, Primitive, Sphere};
+use drt_common::world::World;
 use glam::{UVec2, Vec2, Vec3};
 
 const SIZE: u32 = 12;
@@ -73,8 +73,8 @@ fn cube(centre: Vec3, half: f32) -> Vec<Parallelogram> {
     faces
 }
 
-/// The white furnace around `object`: a Whitted world of glass in a background of radiance 1.
-fn furnace(object: &Object, max_depth: u32) -> Whitted<GlassMaterial, PointLight> {
+/// The white furnace around `object`: a world of glass in a background of radiance 1.
+fn furnace(object: &Object, max_depth: u32) -> World<GlassMaterial, PointLight> {
     let glass = Dielectric::new(1.5, FresnelModel::Exact).expect("glass");
     let air_in_glass = Dielectric::new(1.0 / 1.5, FresnelModel::Exact).expect("air in glass");
     let mut builder = GeometryBuilder::new();
@@ -117,7 +117,7 @@ fn furnace(object: &Object, max_depth: u32) -> Whitted<GlassMaterial, PointLight
         GlassMaterial::from(air_in_glass),
     ];
     let background = Background::constant(Vec3::ONE).expect("a background");
-    Whitted::new(
+    World::new(
         builder.build(),
         materials,
         Vec::new(),

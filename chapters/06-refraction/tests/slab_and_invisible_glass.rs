@@ -10,13 +10,13 @@ use ch06_refraction::material::GlassMaterial;
 use drt_common::accel::GeometryBuilder;
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::geometry::Ray;
-use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::material::{Emissive, WhittedMaterial};
 use drt_common::render::Integrator;
 use drt_common::rng::stream_rng;
 use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Parallelogram, Sphere};
+use drt_common::world::World;
 use glam::{UVec2, Vec2, Vec3};
 use statrs::distribution::{Binomial, DiscreteCDF};
 
@@ -24,7 +24,7 @@ const ETA: f32 = 1.5;
 
 /// A slab of glass `thickness` thick below `z = 0`, 40 wide, in front of an emitter of radiance 1
 /// facing it at `z = −3`; black behind the camera.
-fn slab(thickness: f32) -> Whitted<GlassMaterial, PointLight> {
+fn slab(thickness: f32) -> World<GlassMaterial, PointLight> {
     let glass = Dielectric::new(ETA, FresnelModel::Exact).expect("glass");
     let light = WhittedMaterial::from(Emissive::new(Vec3::ONE).expect("an emitter"));
     let mut builder = GeometryBuilder::new();
@@ -50,7 +50,7 @@ fn slab(thickness: f32) -> Whitted<GlassMaterial, PointLight> {
     );
     builder.push(emitter.expect("emitter"), 1);
     let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
-    Whitted::new(
+    World::new(
         builder.build(),
         materials,
         Vec::new(),
@@ -142,7 +142,7 @@ fn glass_of_index_one_is_invisible() {
                 3,
             );
         }
-        let world: Whitted<GlassMaterial, PointLight> = Whitted::new(
+        let world: World<GlassMaterial, PointLight> = World::new(
             builder.build(),
             materials,
             Vec::new(),
@@ -190,7 +190,7 @@ fn radiance_crossing_a_boundary_is_not_scaled_by_the_squared_ratio_of_indices() 
     builder.push(Sphere::new(Vec3::ZERO, 1.0).expect("the ball"), 0);
     builder.push(Sphere::new(Vec3::ZERO, 0.3).expect("the emitter"), 1);
     let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
-    let world: Whitted<GlassMaterial, PointLight> = Whitted::new(
+    let world: World<GlassMaterial, PointLight> = World::new(
         builder.build(),
         materials,
         Vec::new(),

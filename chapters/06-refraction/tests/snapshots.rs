@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch06_refraction::experiment::scene_with;
-use ch06_refraction::scene_file::Rays;
+use ch06_refraction::integrator::Tracing;
 use drt_common::cli::Progress;
 use glam::UVec2;
 
@@ -20,12 +20,13 @@ fn the_glass_scene_under_every_choice_of_ray() {
         threads: Some(2),
     };
     let mut text = String::new();
-    for rays in [Rays::Both, Rays::Half, Rays::Fresnel] {
+    // The labels the snapshot has always had.
+    for (rays, label) in Tracing::ALL.into_iter().zip(["Both", "Half", "Fresnel"]) {
         let scene = scene_with(rays).expect("the scene");
         let image = scene
             .render(&overrides, &Progress::hidden())
             .expect("renders");
-        let _ = writeln!(text, "{rays:?}:");
+        let _ = writeln!(text, "{label}:");
         text.push_str(&image.block_means());
     }
     insta::assert_snapshot!(text);

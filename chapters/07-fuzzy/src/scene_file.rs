@@ -15,7 +15,7 @@ use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorldOf;
 use ch06_refraction::integrator::{Termination, Tracing};
-use ch06_refraction::scene_file::{Rays, needs_paths};
+use ch06_refraction::scene_file::needs_paths;
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
@@ -42,7 +42,7 @@ pub const MAX_PERTURBATIONS: u32 = 64;
 pub struct TracingDescription {
     /// Which rays a dielectric hit traces; the Fresnel choice when absent.
     #[serde(default, deserialize_with = "optional_by_name")]
-    pub rays: Option<Rays>,
+    pub rays: Option<Tracing>,
     /// How paths end; Russian roulette when absent.
     #[serde(default, deserialize_with = "optional_by_name")]
     pub termination: Option<Termination>,
@@ -134,17 +134,16 @@ pub fn build_tracer(tracing: Option<&TracingDescription>) -> Result<FuzzyTracer,
             "{perturbations} perturbed rays: between 1 and {MAX_PERTURBATIONS}"
         ));
     }
-    if perturbations > 1 && rays == Rays::Both {
+    if perturbations > 1 && rays == Tracing::Both {
         return refuse(
             "the ray tree already traces every branch: split only single paths (rays = \"half\" \
              or \"fresnel\")"
                 .to_owned(),
         );
     }
-    let tracing_of: Tracing = rays.tracing();
     Ok(FuzzyTracer {
         glass: GlassTracer {
-            tracing: tracing_of,
+            tracing: rays,
             termination: tracing.and_then(|t| t.termination).unwrap_or_default(),
         },
         perturbations,

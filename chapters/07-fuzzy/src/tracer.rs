@@ -6,8 +6,8 @@ use ch06_refraction::integrator::{GlassIntegrator, Tracing};
 use ch06_refraction::surface::PathMaterial;
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::accel::RayQueries;
-use drt_common::integrator::Whitted;
 use drt_common::light::Light;
+use drt_common::world::World;
 
 use crate::integrator::FuzzyIntegrator;
 use crate::material::Fuzzy;
@@ -31,7 +31,7 @@ impl<M: PathMaterial + Fuzzy, L: Light> Tracer<M, L> for FuzzyTracer {
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w Whitted<M, L, G>,
+        world: &'w World<M, L, G>,
     ) -> Self::Integrator<'w, G> {
         let glass = GlassIntegrator::new(world, self.glass.tracing, self.glass.termination);
         match self.glass.tracing {

@@ -29,13 +29,13 @@ use ch07_fuzzy::rough_metal::RoughMetal;
 use drt_common::accel::{Geometry, GeometryBuilder};
 use drt_common::camera::{Camera, CameraSample};
 use drt_common::geometry::{Hit, Ray};
-use drt_common::integrator::Whitted;
 use drt_common::light::{Background, PointLight};
 use drt_common::material::{Lambertian, Material, Mirror, WhittedMaterial, reflect};
 use drt_common::render::Integrator;
 use drt_common::rng::{ONE_MINUS_EPSILON, StreamRng, UnitInterval, stream_rng};
 use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Plane, Primitive, Sphere, Triangle};
+use drt_common::world::World;
 use glam::{UVec2, Vec2, Vec3};
 
 const WRONG_SIDES: [WrongSide; 2] = [WrongSide::Ignore, WrongSide::Resample];
@@ -556,10 +556,10 @@ fn two_balls() -> Geometry {
     builder.build()
 }
 
-fn two_balls_world<M>(materials: Vec<M>) -> Whitted<M, PointLight> {
+fn two_balls_world<M>(materials: Vec<M>) -> World<M, PointLight> {
     let light = PointLight::new(Vec3::new(2.0, 4.0, 3.0), Vec3::splat(20.0)).expect("a light");
     let background = Background::constant(Vec3::new(0.3, 0.4, 0.6)).expect("a background");
-    Whitted::new(two_balls(), materials, vec![light], background, 16).expect("a world")
+    World::new(two_balls(), materials, vec![light], background, 16).expect("a world")
 }
 
 /// The radiance of 384 camera rays (two per pixel of a 16 × 12 pinhole), each with its own
@@ -1039,7 +1039,7 @@ fn the_ggx_metal_weighs_at_most_its_reflectance_and_reflects_above_the_surface()
 
 /// A fuzzy mirror of reflectance ½ filling the view below a pinhole, under a uniform sky of
 /// radiance 1, nothing else.
-fn fuzzy_floor(g: f32, wrong_side: WrongSide) -> Whitted<FuzzyMaterial, PointLight> {
+fn fuzzy_floor(g: f32, wrong_side: WrongSide) -> World<FuzzyMaterial, PointLight> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(Plane::new(Vec3::ZERO, Vec3::Y).expect("a plane"), 0);
     let floor = FuzzyMaterial::FuzzyMirror(FuzzyMirror {
@@ -1048,7 +1048,7 @@ fn fuzzy_floor(g: f32, wrong_side: WrongSide) -> Whitted<FuzzyMaterial, PointLig
         wrong_side,
     });
     let sky = Background::constant(Vec3::ONE).expect("a sky");
-    Whitted::new(builder.build(), vec![floor], Vec::new(), sky, 8).expect("a world")
+    World::new(builder.build(), vec![floor], Vec::new(), sky, 8).expect("a world")
 }
 
 /// 40 × 30 pixels of 16 jittered camera rays each, looking down at the floor of

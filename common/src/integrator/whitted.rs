@@ -12,155 +12,39 @@ use glam::Vec3;
 use super::direct::direct_light;
 use crate::accel::{Geometry, RayQueries};
 use crate::geometry::{Ray, spawn_ray};
-use crate::light::{Background, Light};
+use crate::light::Light;
 use crate::material::Material;
 use crate::render::Integrator;
 use crate::sampler::SampleStream;
+use crate::world::World;
 
-/// The Whitted integrator over a scene of materials `M` and lights `L`, its shapes in `G`.
-///
-/// Generic rather than `dyn`: materials, lights and geometry are matched or called statically
-/// per ray, and a chapter extends the scene by choosing its own enums for `M` and `L`, or its
-/// own [`RayQueries`] for `G` (static scenes keep the plain [`Geometry`]). Built by
-/// [`Whitted::new`], which checks that every shape's material index has a material.
-#[derive(Debug, Clone)]
-pub struct Whitted<M, L, G = Geometry> {
-    geometry: G,
-    materials: Vec<M>,
-    lights: Vec<L>,
-    background: Background,
-    max_depth: u32,
-}
+/// Whitted's integrator over a world of materials `M` and lights `L`, its shapes in `G`:
+/// `Whitted(&world)` renders it.
+#[derive(Debug)]
+pub struct Whitted<'w, M, L, G = Geometry>(pub &'w World<M, L, G>);
 
-/// A shape refers to a material the scene does not have.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("the shapes use material indices up to {needed}, but the scene has {available} materials")]
-pub struct MissingMaterial {
-    /// The largest material index a shape uses.
-    pub needed: u32,
-    /// How many materials there are.
-    pub available: usize,
-}
-
-impl<M, L, G: RayQueries> Whitted<M, L, G> {
-    /// The integrator over `geometry`, whose shapes' material indices point into `materials`,
-    /// lit by `lights` (empty costs nothing) in front of `background`. `max_depth` is how many
-    /// times a path may continue after the camera ray's hit (mirror bounces): a path that has
-    /// reached it still gets its last surface's emission and direct light, but what would come
-    /// back along the next bounce counts as black; 0 means no reflections.
-    ///
-    /// # Errors
-    /// [`MissingMaterial`] when a shape's material index is not below `materials.len()`.
-    pub fn new(
-        geometry: G,
-        materials: Vec<M>,
-        lights: Vec<L>,
-        background: Background,
-        max_depth: u32,
-    ) -> Result<Self, MissingMaterial> {
-        let bound = geometry.material_bound();
-        if bound as usize > materials.len() {
-            return Err(MissingMaterial {
-                needed: bound - 1,
-                available: materials.len(),
-            });
-        }
-        Ok(Self {
-            geometry,
-            materials,
-            lights,
-            background,
-            max_depth,
-        })
-    }
-
-    /// The same materials, lights, background and depth over other `geometry` (a chapter's
-    /// own, whose shapes move, say).
-    ///
-    /// # Errors
-    /// [`MissingMaterial`] when a shape of `geometry` has a material index the scene lacks.
-    pub fn with_geometry<H: RayQueries>(
-        &self,
-        geometry: H,
-    ) -> Result<Whitted<M, L, H>, MissingMaterial>
-    where
-        M: Clone,
-        L: Clone,
-    {
-        Whitted::new(
-            geometry,
-            self.materials.clone(),
-            self.lights.clone(),
-            self.background,
-            self.max_depth,
-        )
-    }
-
-    /// The same shapes, materials, background and depth, lit by `lights` instead (a chapter's
-    /// own lights, areas say).
-    #[must_use]
-    pub fn with_lights<K>(self, lights: Vec<K>) -> Whitted<M, K, G> {
-        Whitted {
-            geometry: self.geometry,
-            materials: self.materials,
-            lights,
-            background: self.background,
-            max_depth: self.max_depth,
-        }
-    }
-
-    /// The scene's shapes.
-    #[must_use]
-    pub fn geometry(&self) -> &G {
-        &self.geometry
-    }
-
-    /// The materials, by the index the shapes refer to them by.
-    #[must_use]
-    pub fn materials(&self) -> &[M] {
-        &self.materials
-    }
-
-    /// The lights.
-    #[must_use]
-    pub fn lights(&self) -> &[L] {
-        &self.lights
-    }
-
-    /// The background.
-    #[must_use]
-    pub fn background(&self) -> &Background {
-        &self.background
-    }
-
-    /// How many bounces a path may take after the camera ray's hit.
-    #[must_use]
-    pub fn max_depth(&self) -> u32 {
-        self.max_depth
-    }
-}
-
-impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
+impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<'_, M, L, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
+        let world = self.0;
         let mut radiance = Vec3::ZERO;
         let mut throughput = Vec3::ONE;
         let mut ray = *ray;
         let mut depth = 0;
         loop {
-            let Some(hit) = self.geometry.intersect(&ray) else {
-                return radiance + throughput * self.background.radiance();
+            let Some(hit) = world.geometry().intersect(&ray) else {
+                return radiance + throughput * world.background().radiance();
             };
             // A direction too short to normalise in f32 has no defined outgoing direction.
             let Some(wo) = (-ray.direction).try_normalize() else {
                 return radiance;
             };
-            let material = &self.materials[hit.material as usize];
+            let material = &world.materials()[hit.material as usize];
             let emitted = material.emitted(&hit, wo);
             let hit = hit.oriented_towards(wo);
             let local = emitted
                 + direct_light(
-                    &self.geometry,
-                    &self.lights,
+                    world.geometry(),
+                    world.lights(),
                     material,
                     &hit,
                     wo,
@@ -168,7 +52,7 @@ impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<M, L, G> {
                     samples,
                 );
             radiance += throughput * local;
-            if depth == self.max_depth {
+            if depth == world.max_depth() {
                 return radiance;
             }
             let Some(scatter) = material.scatter(&hit, wo, samples.rng()) else {
