@@ -1,7 +1,7 @@
 //! Glass in a scene file: `[materials.glass] type = "dielectric", eta = 1.5`, beside chapter 03's
 //! materials, every key read at its position.
 
-use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
+use drt_common::scene::describe::keys::{Kind, deserialize_kind, none_of, only, required};
 use drt_common::scene::describe::{Colour, MaterialFields, MaterialKind};
 use drt_common::scene::{BuildMaterial, MaterialDescription, optional_by_name};
 use serde::Deserialize;
@@ -78,9 +78,7 @@ impl TryFrom<GlassFields> for GlassMaterialDescription {
                 })
             }
             GlassKind::Whitted(kind) => {
-                if let Some((key, _)) = present[3..].iter().find(|(_, given)| *given) {
-                    return Err(format!("only a dielectric has the key `{key}`"));
-                }
+                none_of("dielectric", &["eta", "fresnel"], &present)?;
                 let fields = MaterialFields {
                     kind,
                     albedo: f.albedo,

@@ -6,7 +6,7 @@
 use ch06_refraction::dielectric::{Dielectric, FresnelModel};
 use ch06_refraction::material_description::GlassMaterialDescription;
 use drt_common::material::{MaterialError, Mirror};
-use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
+use drt_common::scene::describe::keys::{Kind, deserialize_kind, none_of, only, required};
 use drt_common::scene::describe::{Colour, MaterialFields, MaterialKind};
 use drt_common::scene::{BuildMaterial, MaterialDescription, optional_by_name};
 use serde::Deserialize;
@@ -170,9 +170,7 @@ impl TryFrom<FuzzyFields> for FuzzyMaterialDescription {
                             .to_owned(),
                     );
                 }
-                if let Some((key, _)) = present[3..5].iter().find(|(_, given)| *given) {
-                    return Err(format!("only a dielectric has the key `{key}`"));
-                }
+                none_of("dielectric", &["eta", "fresnel"], &present)?;
                 let fields = MaterialFields {
                     kind,
                     albedo: f.albedo,

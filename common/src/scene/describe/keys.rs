@@ -100,6 +100,20 @@ pub fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Result<()
     }
 }
 
+/// `Ok` when none of `keys`, which only an item of type `owner` has, is given in `present`.
+///
+/// # Errors
+/// A message naming the first of them that is given, and the type that has it.
+pub fn none_of(owner: &str, keys: &[&str], present: &[(&str, bool)]) -> Result<(), String> {
+    match present
+        .iter()
+        .find(|(key, given)| *given && keys.contains(key))
+    {
+        Some((key, _)) => Err(format!("only a {owner} has the key `{key}`")),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use serde::Deserialize;
@@ -152,5 +166,13 @@ mod tests {
         let e = only("sphere", &["centre", "radius"], &present).unwrap_err();
         assert!(e.starts_with("a sphere has no key `normal`"), "{e}");
         assert!(only("disc", &["normal", "radius"], &present).is_ok());
+    }
+
+    #[test]
+    fn a_key_of_another_type_is_named_with_the_type_that_has_it() {
+        let present = [("albedo", true), ("eta", false), ("fresnel", true)];
+        let e = none_of("dielectric", &["eta", "fresnel"], &present).unwrap_err();
+        assert_eq!(e, "only a dielectric has the key `fresnel`");
+        assert!(none_of("dielectric", &["eta"], &present).is_ok());
     }
 }
