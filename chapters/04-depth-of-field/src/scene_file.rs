@@ -91,12 +91,8 @@ impl SceneFormat for DepthOfField {
         overrides: &RenderOverrides,
         progress: &Progress,
     ) -> anyhow::Result<LinearImage> {
-        render_through_lens(
-            &scene.description.tables,
-            overrides,
-            &Whitted(&scene.world),
-            progress,
-        )
+        let tables = &scene.description.tables;
+        render_through_lens(tables, overrides, &Whitted(&scene.world), progress)
     }
 }
 // ANCHOR_END: format

@@ -9,24 +9,40 @@
 //! ```ignore
 //! impl SceneFormat for DepthOfField {
 //!     // Chapter 03's tables, and the two this chapter adds.
-//!     type Tables = (<AntiAliasing as SceneFormat>::Tables, LensDescription, SamplerDescription);
+//!     type Tables = (
+//!         <AntiAliasing as SceneFormat>::Tables,
+//!         LensDescription,
+//!         SamplerDescription,
+//!     );
 //!     // Chapter 03's kinds of material and light.
 //!     type Material = MaterialDescription;
 //!     type Light = LightDescription;
-//!     // What a render traces: chapter 03's world.
-//!     type World = World;
+//!     // What a render traces: chapter 03's world of those materials and lights.
+//!     type World = WorldOf<Self>;
 //!
-//!     fn build(description: &SceneDescription<Self>, file: &Path) -> Result<World, DescriptionError> {
-//!         check_lens(description)?;
-//!         build_world(description, file)
+//!     fn build(
+//!         description: &SceneDescription<Self>,
+//!         file: &Path,
+//!     ) -> Result<Self::World, DescriptionError> {
+//!         check_view(&description.tables)?;
+//!         let world = build_world(description, file)?;
+//!         check_lens(&description.tables)?;
+//!         Ok(world)
 //!     }
 //!
-//!     fn render(scene: &Scene<Self>, overrides: &RenderOverrides, progress: &Progress)
-//!         -> anyhow::Result<LinearImage> {
-//!         render_through_lens(scene, &scene.world, overrides, progress)
+//!     fn render(
+//!         scene: &Scene<Self>,
+//!         overrides: &RenderOverrides,
+//!         progress: &Progress,
+//!     ) -> anyhow::Result<LinearImage> {
+//!         let tables = &scene.description.tables;
+//!         render_through_lens(tables, overrides, &Whitted(&scene.world), progress)
 //!     }
 //! }
 //! ```
+//!
+//! (The code itself is `chapters/04-depth-of-field/src/scene_file.rs`, and the book's page
+//! *Adding a chapter* walks through chapter 06's.)
 //!
 //! Every table is read where it is written, so a wrong type or an unknown key is reported at
 //! its line and column; a later chapter finds a table by its type
