@@ -2,106 +2,271 @@
 //! off one after another, newest first, each timed through chapter 08's renderer and through the
 //! earliest chapter that can render it. Equal times (and equal images) say that an unused
 //! feature costs nothing.
+//!
+//! Each variant is the loaded capstone changed as a value; the earliest chapter renders it as
+//! its own format describes the same scene, in its own materials, lights and tables.
 
 use std::path::Path;
 use std::time::Instant;
 
+use anyhow::Context;
 use ch03_antialiasing::AntiAliasing;
 use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::DepthOfField;
+use ch04_depth_of_field::scene_file::{LensDescription, SamplerDescription};
 use ch05_motion_blur::MotionBlur;
+use ch05_motion_blur::tables::{MovingShapes, ShutterDescription};
 use ch06_refraction::Refraction;
+use ch06_refraction::material_description::GlassMaterialDescription;
+use ch06_refraction::scene_file::TracingDescription as GlassTracing;
 use ch07_fuzzy::Fuzzy;
+use ch07_fuzzy::material_description::FuzzyMaterialDescription;
+use ch07_fuzzy::scene_file::TracingDescription as FuzzyTracing;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
-use glam::UVec2;
+use drt_common::scene::describe::{Colour, Coordinates};
+use drt_common::scene::{
+    LightDescription, MaterialDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
+};
+use glam::{UVec2, Vec3};
 
 use crate::AreaLights;
+use crate::light_description::SceneLightDescription;
+use crate::material_description::LitMaterialDescription;
 use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
-/// The capstone's text with `from` cut out (it must occur).
-fn without(text: &str, from: &str) -> String {
-    assert!(text.contains(from), "the capstone has changed: {from:?}");
-    text.replacen(from, "", 1)
-}
-
-/// The text from `start` (which must occur) up to the next table header after it, cut out.
-fn without_table(text: &str, start: &str) -> String {
-    let begin = text.find(start).expect("the capstone has changed");
-    let rest = &text[begin + start.len()..];
-    let end = rest
-        .find("\n[")
-        .map_or(text.len(), |i| begin + start.len() + i + 1);
-    format!("{}{}", &text[..begin], &text[end..])
-}
+/// A variant of the capstone: its name, the earliest chapter that renders it, its description.
+pub type Variant = (&'static str, u32, SceneDescription<AreaLights>);
 
 /// The capstone's variants, each with the features after it switched off, and the chapter
 /// that first renders it.
-#[must_use]
-pub fn variants() -> Vec<(&'static str, u32, String)> {
-    let mut text = CAPSTONE_SCENE.to_owned();
-    let mut out = vec![("the capstone: every feature", 8, text.clone())];
-    // No area lights: one point light above.
-    let lights = text.find("[[lights]]").expect("lights");
-    let background = text.find("[background]").expect("a background");
-    text = format!(
-        "{}[[lights]]\ntype = \"point\"\nposition = [0.0, 4.0, 0.0]\nintensity = [24.0, 22.0, 20.0]\n\n{}",
-        &text[..lights],
-        &text[background..]
-    );
-    out.push(("no area lights", 7, text.clone()));
-    text = without(&text, "fuzz = 0.2\n");
-    text = without(&text, "fuzz = 0.15\n");
-    text = without(&text, "wrong_side = \"ignore\"\n");
-    out.push(("nor fuzzy surfaces", 6, text.clone()));
-    text = text
-        .replace(
-            "type = \"dielectric\"\neta = 1.5\n",
-            "type = \"lambertian\"\nalbedo = [0.5, 0.5, 0.5]\n",
-        )
-        .replace(
-            "type = \"dielectric\"\neta = 0.6667\n",
-            "type = \"lambertian\"\nalbedo = [0.5, 0.5, 0.5]\n",
-        );
-    text = without_table(&text, "[tracing]\n");
-    out.push(("nor glass", 5, text.clone()));
-    text = text.replace(
-        "[[moving]]\ntranslate = [0.3, 0.0, 0.0]    # to the right while the shutter is open\n[moving.shape]",
-        "[[shapes]]",
-    );
-    text = without_table(&text, "[shutter]\n");
-    out.push(("nor motion", 4, text.clone()));
-    text = without_table(&text, "[lens]\n");
-    text = without_table(&text, "[sampler]\n");
-    out.push(("nor a lens or a sampler", 3, text.clone()));
-    out
-}
-
-/// The variant `text` rendered through chapter `chapter`'s renderer with `overrides`.
 ///
 /// # Errors
-/// When the scene is refused or the render fails.
+/// When the shipped capstone is refused or lacks a table a variant changes (a bug here).
+pub fn variants() -> anyhow::Result<Vec<Variant>> {
+    let mut description =
+        AreaLights::parse_description(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
+    let mut out = vec![("the capstone: every feature", 8, description.clone())];
+    // No area lights: one point light above.
+    description.lights = vec![SceneLightDescription::Point(LightDescription::Point {
+        position: Coordinates::new(Vec3::new(0.0, 4.0, 0.0)).map_err(anyhow::Error::msg)?,
+        intensity: Colour::new(Vec3::new(24.0, 22.0, 20.0)).map_err(anyhow::Error::msg)?,
+    })];
+    out.push(("no area lights", 7, description.clone()));
+    for material in description.materials.values_mut() {
+        without_fuzz(material);
+    }
+    let tracing = description
+        .table::<FuzzyTracing>()
+        .context("the capstone has a [tracing] table")?;
+    let tracing = FuzzyTracing {
+        wrong_side: None,
+        ..tracing.clone()
+    };
+    description.tables.set(tracing);
+    out.push(("nor fuzzy surfaces", 6, description.clone()));
+    let grey = Colour::grey(0.5).map_err(anyhow::Error::msg)?;
+    for material in description.materials.values_mut() {
+        if let LitMaterialDescription::File(FuzzyMaterialDescription::Smooth(
+            glass @ GlassMaterialDescription::Dielectric { .. },
+        )) = material
+        {
+            *glass =
+                GlassMaterialDescription::Whitted(MaterialDescription::Lambertian { albedo: grey });
+        }
+    }
+    description.tables.remove::<FuzzyTracing>();
+    out.push(("nor glass", 5, description.clone()));
+    // The moving shapes stand still where the shutter opens, after the still shapes.
+    let moving = description
+        .table::<MovingShapes>()
+        .context("the capstone has moving shapes")?;
+    let still = moving.0.iter().map(|m| m.shape.clone()).collect::<Vec<_>>();
+    description.shapes.extend(still);
+    description.tables.remove::<MovingShapes>();
+    description.tables.remove::<ShutterDescription>();
+    out.push(("nor motion", 4, description.clone()));
+    description.tables.remove::<LensDescription>();
+    description.tables.remove::<SamplerDescription>();
+    out.push(("nor a lens or a sampler", 3, description));
+    Ok(out)
+}
+
+/// A fuzzy mirror or fuzzy glass made smooth, as its table without `fuzz` reads.
+fn without_fuzz(material: &mut LitMaterialDescription) {
+    let LitMaterialDescription::File(file) = material else {
+        return;
+    };
+    let smooth = match file {
+        FuzzyMaterialDescription::FuzzyMirror { reflectance, .. } => {
+            GlassMaterialDescription::Whitted(MaterialDescription::Mirror {
+                reflectance: *reflectance,
+            })
+        }
+        FuzzyMaterialDescription::FuzzyGlass { eta, fresnel, .. } => {
+            GlassMaterialDescription::Dielectric {
+                eta: *eta,
+                fresnel: *fresnel,
+            }
+        }
+        _ => return,
+    };
+    *file = FuzzyMaterialDescription::Smooth(smooth);
+}
+
+/// The variant `description` rendered through chapter `chapter`'s renderer with `overrides`,
+/// described as that chapter's format describes the same scene.
+///
+/// # Errors
+/// When the chapter's format cannot describe the scene (it uses a later feature), the scene is
+/// refused or the render fails.
 pub fn render_through(
     chapter: u32,
-    text: &str,
+    description: &SceneDescription<AreaLights>,
     overrides: &RenderOverrides,
 ) -> anyhow::Result<LinearImage> {
     fn through<F: SceneFormat>(
-        text: &str,
+        description: SceneDescription<F>,
         overrides: &RenderOverrides,
     ) -> anyhow::Result<LinearImage> {
-        let scene = F::parse(Path::new(CAPSTONE_SCENE_PATH), text)?;
+        let scene = Scene::build(description, Path::new(CAPSTONE_SCENE_PATH))?;
         scene.render(overrides, &Progress::hidden())
     }
-    match chapter {
-        3 => through::<AntiAliasing>(text, overrides),
-        4 => through::<DepthOfField>(text, overrides),
-        5 => through::<MotionBlur>(text, overrides),
-        6 => through::<Refraction>(text, overrides),
-        7 => through::<Fuzzy>(text, overrides),
-        _ => through::<AreaLights>(text, overrides),
+    anyhow::ensure!(
+        (3..=8).contains(&chapter),
+        "chapter {chapter:02} reads no scene files"
+    );
+    let description = description.clone();
+    if chapter == 8 {
+        return through(description, overrides);
     }
+    let description = as_fuzzy(description)?;
+    if chapter == 7 {
+        return through(description, overrides);
+    }
+    let description = as_refraction(description)?;
+    if chapter == 6 {
+        return through(description, overrides);
+    }
+    let description = as_motion_blur(description)?;
+    if chapter == 5 {
+        return through(description, overrides);
+    }
+    let description = as_depth_of_field(description)?;
+    if chapter == 4 {
+        return through(description, overrides);
+    }
+    through(as_anti_aliasing(description)?, overrides)
+}
+
+/// `description` in the format `To`, each material and light converted by `material` and `light`.
+fn reformat<From: SceneFormat, To: SceneFormat>(
+    description: SceneDescription<From>,
+    material: impl Fn(From::Material) -> anyhow::Result<To::Material>,
+    light: impl Fn(From::Light) -> anyhow::Result<To::Light>,
+) -> anyhow::Result<SceneDescription<To>> {
+    let materials = description.materials.into_iter().map(|(name, m)| {
+        let m = material(m).with_context(|| format!("materials.{name}"))?;
+        Ok((name, m))
+    });
+    Ok(SceneDescription {
+        tables: description.tables,
+        materials: materials.collect::<anyhow::Result<_>>()?,
+        shapes: description.shapes,
+        lights: description
+            .lights
+            .into_iter()
+            .map(light)
+            .collect::<anyhow::Result<_>>()?,
+        background: description.background,
+    })
+}
+
+/// An error unless `tables` lacks `T`, a table chapter `chapter` does not read.
+fn lacks<T: Table>(tables: &Tables, chapter: u32) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        tables.get::<T>().is_none(),
+        "chapter {chapter:02} reads no [{}]",
+        T::NAME
+    );
+    Ok(())
+}
+
+/// Chapter 07's description of the scene: without area lights.
+fn as_fuzzy(description: SceneDescription<AreaLights>) -> anyhow::Result<SceneDescription<Fuzzy>> {
+    reformat(
+        description,
+        |material| match material {
+            LitMaterialDescription::File(m) => Ok(m),
+            LitMaterialDescription::Emitter(_) => anyhow::bail!("chapter 07 has no emitters"),
+        },
+        |light| match light {
+            SceneLightDescription::Point(l) => Ok(l),
+            SceneLightDescription::Area { .. } => anyhow::bail!("chapter 07 has no area lights"),
+        },
+    )
+}
+
+/// Chapter 06's description of the scene: without fuzzy surfaces, its `[tracing]` of chapter
+/// 06's keys.
+fn as_refraction(
+    mut description: SceneDescription<Fuzzy>,
+) -> anyhow::Result<SceneDescription<Refraction>> {
+    if let Some(tracing) = description.table::<FuzzyTracing>().cloned() {
+        anyhow::ensure!(
+            tracing.wrong_side.is_none() && tracing.perturbations.is_none(),
+            "chapter 06's [tracing] has no wrong_side or perturbations"
+        );
+        let rays = tracing
+            .rays
+            .context("chapter 06's [tracing] names its rays")?;
+        description.tables.remove::<FuzzyTracing>();
+        description.tables.set(GlassTracing {
+            rays,
+            termination: tracing.termination,
+        });
+    }
+    reformat(
+        description,
+        |material| match material {
+            FuzzyMaterialDescription::Smooth(m) => Ok(m),
+            _ => anyhow::bail!("chapter 06 has no fuzzy surfaces"),
+        },
+        Ok,
+    )
+}
+
+/// Chapter 05's description of the scene: without glass or `[tracing]`.
+fn as_motion_blur(
+    description: SceneDescription<Refraction>,
+) -> anyhow::Result<SceneDescription<MotionBlur>> {
+    lacks::<GlassTracing>(&description.tables, 5)?;
+    reformat(
+        description,
+        |material| match material {
+            GlassMaterialDescription::Whitted(m) => Ok(m),
+            GlassMaterialDescription::Dielectric { .. } => anyhow::bail!("chapter 05 has no glass"),
+        },
+        Ok,
+    )
+}
+
+/// Chapter 04's description of the scene: without a shutter or moving shapes.
+fn as_depth_of_field(
+    description: SceneDescription<MotionBlur>,
+) -> anyhow::Result<SceneDescription<DepthOfField>> {
+    lacks::<ShutterDescription>(&description.tables, 4)?;
+    lacks::<MovingShapes>(&description.tables, 4)?;
+    reformat(description, Ok, Ok)
+}
+
+/// Chapter 03's description of the scene: without a lens or a sampler.
+fn as_anti_aliasing(
+    description: SceneDescription<DepthOfField>,
+) -> anyhow::Result<SceneDescription<AntiAliasing>> {
+    lacks::<LensDescription>(&description.tables, 3)?;
+    lacks::<SamplerDescription>(&description.tables, 3)?;
+    reformat(description, Ok, Ok)
 }
 
 /// How many times each variant is rendered through each renderer; the best time counts.
@@ -112,7 +277,7 @@ const RENDERS: usize = 8;
 /// from turn to turn: the render after another can be faster or slower for it.
 fn timed_in_turns(
     earliest: u32,
-    text: &str,
+    description: &SceneDescription<AreaLights>,
     overrides: &RenderOverrides,
 ) -> anyhow::Result<[(f64, LinearImage); 2]> {
     let mut best = [f64::INFINITY; 2];
@@ -122,7 +287,7 @@ fn timed_in_turns(
         for i in order {
             let chapter = [8, earliest][i];
             let start = Instant::now();
-            let rendered = render_through(chapter, text, overrides)?;
+            let rendered = render_through(chapter, description, overrides)?;
             best[i] = best[i].min(start.elapsed().as_secs_f64());
             images[i] = Some(rendered);
         }
@@ -147,8 +312,9 @@ pub fn feature_cost_table() -> anyhow::Result<String> {
         "| the capstone scene | earliest chapter | through it (ms) | through chapter 08 (ms) | ratio | same image |\n\
          |---|---:|---:|---:|---:|---|\n",
     );
-    for (name, chapter, text) in variants() {
-        let [(ours, newest), (theirs, earliest)] = timed_in_turns(chapter, &text, &overrides)?;
+    for (name, chapter, description) in variants()? {
+        let [(ours, newest), (theirs, earliest)] =
+            timed_in_turns(chapter, &description, &overrides)?;
         let same = newest.bits() == earliest.bits();
         table.push_str(&format!(
             "| {name} | {chapter:02} | {:.1} | {:.1} | {:.3} | {} |\n",

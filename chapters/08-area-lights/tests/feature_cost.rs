@@ -14,7 +14,7 @@ fn every_variant_renders_the_same_through_its_earliest_chapter() {
         resolution: Some(UVec2::new(32, 18)),
         threads: Some(2),
     };
-    let variants = variants();
+    let variants = variants().expect("the capstone's variants");
     assert_eq!(
         variants
             .iter()
@@ -24,10 +24,10 @@ fn every_variant_renders_the_same_through_its_earliest_chapter() {
         "one variant per feature, newest first"
     );
     let mut previous: Option<Vec<[u32; 3]>> = None;
-    for (name, chapter, text) in &variants {
-        let newest = render_through(8, text, &overrides)
+    for (name, chapter, description) in &variants {
+        let newest = render_through(8, description, &overrides)
             .unwrap_or_else(|e| panic!("{name} through chapter 08: {e:#}"));
-        let earliest = render_through(*chapter, text, &overrides)
+        let earliest = render_through(*chapter, description, &overrides)
             .unwrap_or_else(|e| panic!("{name} through chapter {chapter:02}: {e:#}"));
         assert_eq!(newest.bits(), earliest.bits(), "{name}");
         if *chapter < 8 {
