@@ -2,15 +2,19 @@
 
 use std::path::Path;
 
+use anyhow::Context;
+use ch03_antialiasing::scene_file::CameraDescription;
 use ch04_depth_of_field::DepthOfField;
 use ch04_depth_of_field::gallery::FOCUS_SCENE;
+use ch04_depth_of_field::scene_file::LensDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
+use drt_common::scene::describe::Coordinates;
+use drt_common::scene::{Scene, SceneFormat};
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number, overrides, triple};
+use crate::scene_text::overrides;
 
 /// The samples per pixel: enough that the blur reads as blur, few enough for a frame.
 const SPP: u32 = 16;
@@ -32,15 +36,23 @@ pub(crate) fn figure() -> Figure {
 }
 
 fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
-    let shipped = DepthOfField::parse(Path::new("focus.toml"), FOCUS_SCENE)?;
-    let mut scene = SceneText::new(FOCUS_SCENE, &[])?;
-    scene.set(&["lens", "aperture"], number(values.number(0)))?;
+    let file = Path::new("focus.toml");
+    let mut description = DepthOfField::parse_description(file, FOCUS_SCENE)?;
+    let lens = description
+        .table::<LensDescription>()
+        .context("the focus scene has a lens")?;
+    description.tables.set(LensDescription {
+        aperture: values.number(0),
+        ..lens.clone()
+    });
     // The focal plane lies at the focal vector's length, along its direction.
-    let camera = shipped
-        .description
-        .required::<ch03_antialiasing::scene_file::CameraDescription>();
+    let camera = description.required::<CameraDescription>();
     let view = camera.focal.vec3().normalize();
-    scene.set(&["camera", "focal"], triple(view * values.number(1)))?;
-    let scene = DepthOfField::parse(Path::new("focus.toml"), &scene.text())?;
+    let focal = Coordinates::new(view * values.number(1)).map_err(anyhow::Error::msg)?;
+    description.tables.set(CameraDescription {
+        focal,
+        ..camera.clone()
+    });
+    let scene = Scene::build(description, file)?;
     scene.render(&overrides(SPP, size), &Progress::hidden())
 }

@@ -10,7 +10,7 @@ use drt_common::scene::{Scene, SceneFormat};
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, overrides};
+use crate::scene_text::{inline_meshes, overrides};
 
 /// The samples per pixel, which the strobed images divide.
 const SPP: u32 = 16;
@@ -44,8 +44,8 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         include_str!("../../../chapters/05-motion-blur/scenes/meshes/octahedron.obj"),
     )];
     let file = Path::new("moving-spheres.toml");
-    let text = SceneText::new(MOVING_SCENE, &meshes)?.text();
-    let mut description = MotionBlur::parse_description(file, &text)?;
+    let mut description =
+        MotionBlur::parse_description(file, &inline_meshes(MOVING_SCENE, &meshes)?)?;
     // The same speeds through a shorter shutter, as chapter 05's shutter sweep has them.
     expose(&mut description, values.number(0));
     description

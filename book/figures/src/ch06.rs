@@ -2,15 +2,18 @@
 
 use std::path::Path;
 
+use anyhow::Context;
 use ch06_refraction::Refraction;
 use ch06_refraction::experiment::GLASS_SCENE;
+use ch06_refraction::material_description::GlassMaterialDescription;
+use ch06_refraction::scene_file::{Rays, TracingDescription};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
+use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 use glam::UVec2;
 
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number, overrides};
+use crate::scene_text::{inline_meshes, overrides};
 
 /// Its checkered floor.
 pub(crate) const CHECKER_LIGHT: &str =
@@ -20,7 +23,11 @@ pub(crate) const CHECKER_DARK: &str =
     include_str!("../../../chapters/06-refraction/scenes/meshes/checker-dark.obj");
 
 /// The rays a hit on glass sends on, as the scene file names them.
-const RAYS: [&str; 3] = ["both", "half", "fresnel"];
+const RAYS: [(&str, Rays); 3] = [
+    ("both", Rays::Both),
+    ("half", Rays::Half),
+    ("fresnel", Rays::Fresnel),
+];
 
 /// The samples per pixel.
 const SPP: u32 = 4;
@@ -34,7 +41,7 @@ pub(crate) fn figure() -> Figure {
                   reflectance costs one ray per bounce, at more noise.",
         controls: vec![
             Control::range("η of the glass", 1.0, 2.5, 0.01, 1.5),
-            Control::choice("rays", &RAYS, 2),
+            Control::choice("rays", &RAYS.map(|(name, _)| name), 2),
         ],
         size: UVec2::new(240, 160),
         levels: 3,
@@ -47,12 +54,35 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         ("meshes/checker-light.obj", CHECKER_LIGHT),
         ("meshes/checker-dark.obj", CHECKER_DARK),
     ];
-    let mut scene = SceneText::new(GLASS_SCENE, &meshes)?;
+    let file = Path::new("glass.toml");
+    let mut description =
+        Refraction::parse_description(file, &inline_meshes(GLASS_SCENE, &meshes)?)?;
     let eta = values.number(0);
-    scene.set(&["materials", "glass", "eta"], number(eta))?;
+    set_eta(&mut description, "glass", eta)?;
     // The bubble is air inside that glass.
-    scene.set(&["materials", "air_in_glass", "eta"], number(1.0 / eta))?;
-    scene.set(&["tracing", "rays"], RAYS[values.option(1)])?;
-    let scene = Refraction::parse(Path::new("glass.toml"), &scene.text())?;
+    set_eta(&mut description, "air_in_glass", 1.0 / eta)?;
+    let tracing = description
+        .table::<TracingDescription>()
+        .context("the glass scene has a [tracing] table")?;
+    description.tables.set(TracingDescription {
+        rays: RAYS[values.option(1)].1,
+        ..tracing.clone()
+    });
+    let scene = Scene::build(description, file)?;
     scene.render(&overrides(SPP, size), &Progress::hidden())
+}
+
+/// Gives the glass `name` of `description` the index of refraction `eta`.
+fn set_eta(
+    description: &mut SceneDescription<Refraction>,
+    name: &str,
+    eta: f32,
+) -> anyhow::Result<()> {
+    match description.materials.get_mut(name) {
+        Some(GlassMaterialDescription::Dielectric { eta: index, .. }) => {
+            *index = eta;
+            Ok(())
+        }
+        _ => anyhow::bail!("the glass scene has no glass {name}"),
+    }
 }

@@ -2,16 +2,20 @@
 
 use std::path::Path;
 
+use anyhow::Context;
+use ch06_refraction::material_description::GlassMaterialDescription;
 use ch07_fuzzy::Fuzzy;
 use ch07_fuzzy::experiment::METALS_SCENE;
+use ch07_fuzzy::fuzz::WrongSide;
+use ch07_fuzzy::material_description::FuzzyMaterialDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::SceneFormat;
+use drt_common::scene::{MaterialDescription, Scene, SceneFormat};
 use glam::UVec2;
 
 use crate::ch06::{CHECKER_DARK, CHECKER_LIGHT};
 use crate::figure::{Control, Figure, Values};
-use crate::scene_text::{SceneText, number, overrides};
+use crate::scene_text::{inline_meshes, overrides};
 
 /// The mirrors of the scene, all given the same g.
 const MIRRORS: [&str; 4] = ["polished", "satin", "brushed", "rough"];
@@ -43,16 +47,40 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
             CHECKER_DARK,
         ),
     ];
-    let mut scene = SceneText::new(METALS_SCENE, &meshes)?;
+    let file = Path::new("metals.toml");
+    let mut description = Fuzzy::parse_description(file, &inline_meshes(METALS_SCENE, &meshes)?)?;
     let g = values.number(0);
     for mirror in MIRRORS {
-        let key = ["materials", mirror, "fuzz"];
-        if g > 0.0 {
-            scene.set(&key, number(g))?;
-        } else {
-            scene.remove(&key);
-        }
+        let blurred = description
+            .materials
+            .get(mirror)
+            .and_then(|material| blurred_mirror(material, g))
+            .with_context(|| format!("the metals scene has no mirror {mirror}"))?;
+        description.materials.insert(mirror.to_owned(), blurred);
     }
-    let scene = Fuzzy::parse(Path::new("metals.toml"), &scene.text())?;
+    let scene = Scene::build(description, file)?;
     scene.render(&overrides(SPP, size), &Progress::hidden())
+}
+
+/// The mirror `material` blurred by the disc of radius `g`, as its table with `fuzz = g` reads:
+/// chapter 03's perfect mirror at 0. `None` when it is not a mirror.
+fn blurred_mirror(material: &FuzzyMaterialDescription, g: f32) -> Option<FuzzyMaterialDescription> {
+    let reflectance = match material {
+        FuzzyMaterialDescription::FuzzyMirror { reflectance, .. }
+        | FuzzyMaterialDescription::Smooth(GlassMaterialDescription::Whitted(
+            MaterialDescription::Mirror { reflectance },
+        )) => *reflectance,
+        _ => return None,
+    };
+    Some(if g > 0.0 {
+        FuzzyMaterialDescription::FuzzyMirror {
+            reflectance,
+            fuzz: g,
+            wrong_side: WrongSide::default(),
+        }
+    } else {
+        FuzzyMaterialDescription::Smooth(GlassMaterialDescription::Whitted(
+            MaterialDescription::Mirror { reflectance },
+        ))
+    })
 }

@@ -1,4 +1,5 @@
-//! A shipped scene file, edited as the controls say, for the chapter's own scene reader.
+//! A shipped scene file's text for the chapter's own scene reader, which a figure then changes
+//! as a value, as its controls say.
 //!
 //! A web page has no files to read, so the meshes a scene names by path are written into it as
 //! triangles, from the same OBJ files compiled into the module.
@@ -10,82 +11,39 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::shapes::TriangleMesh;
 use toml::{Table, Value};
 
-/// A scene file's tables, to edit and write back.
-#[derive(Debug, Clone)]
-pub struct SceneText(Table);
-
-impl SceneText {
-    /// The scene file `text`, its meshes (by the paths it names them) taken from `meshes`.
-    ///
-    /// # Errors
-    /// When the text is not TOML, or names a mesh that `meshes` lacks or cannot read.
-    pub fn new(text: &str, meshes: &[(&str, &str)]) -> anyhow::Result<Self> {
-        let mut table: Table = text.parse().context("a shipped scene is not TOML")?;
-        if let Some(Value::Array(shapes)) = table.get_mut("shapes") {
-            let mut inlined = Vec::with_capacity(shapes.len());
-            for shape in shapes.drain(..) {
-                inlined.extend(inline_mesh(shape, meshes)?);
-            }
-            *shapes = inlined;
+/// The scene file `text` with its meshes (by the paths it names them) taken from `meshes` and
+/// written in as triangles.
+///
+/// # Errors
+/// When the text is not TOML, or names a mesh that `meshes` lacks or cannot read.
+pub fn inline_meshes(text: &str, meshes: &[(&str, &str)]) -> anyhow::Result<String> {
+    let mut table: Table = text.parse().context("a shipped scene is not TOML")?;
+    if let Some(Value::Array(shapes)) = table.get_mut("shapes") {
+        let mut inlined = Vec::with_capacity(shapes.len());
+        for shape in shapes.drain(..) {
+            inlined.extend(inline_mesh(shape, meshes)?);
         }
-        // A moving mesh (chapter 05) becomes its triangles, each with the mesh's motion.
-        if let Some(Value::Array(moving)) = table.get_mut("moving") {
-            let mut inlined = Vec::with_capacity(moving.len());
-            for entry in moving.drain(..) {
-                let Some(shape) = entry.get("shape") else {
-                    inlined.push(entry);
-                    continue;
-                };
-                for triangle in inline_mesh(shape.clone(), meshes)? {
-                    let mut entry = entry.clone();
-                    if let Some(table) = entry.as_table_mut() {
-                        table.insert("shape".into(), triangle);
-                    }
-                    inlined.push(entry);
+        *shapes = inlined;
+    }
+    // A moving mesh (chapter 05) becomes its triangles, each with the mesh's motion.
+    if let Some(Value::Array(moving)) = table.get_mut("moving") {
+        let mut inlined = Vec::with_capacity(moving.len());
+        for entry in moving.drain(..) {
+            let Some(shape) = entry.get("shape") else {
+                inlined.push(entry);
+                continue;
+            };
+            for triangle in inline_mesh(shape.clone(), meshes)? {
+                let mut entry = entry.clone();
+                if let Some(table) = entry.as_table_mut() {
+                    table.insert("shape".into(), triangle);
                 }
-            }
-            *moving = inlined;
-        }
-        Ok(Self(table))
-    }
-
-    /// Sets the key at `path` (tables, then the key) to `value`.
-    ///
-    /// # Errors
-    /// When a table of the path is missing.
-    pub fn set(&mut self, path: &[&str], value: impl Into<Value>) -> anyhow::Result<()> {
-        let (key, tables) = path.split_last().context("an empty key path")?;
-        let mut table = &mut self.0;
-        for name in tables {
-            table = table
-                .get_mut(*name)
-                .and_then(Value::as_table_mut)
-                .with_context(|| format!("the scene has no table [{name}]"))?;
-        }
-        table.insert((*key).to_owned(), value.into());
-        Ok(())
-    }
-
-    /// Removes the key at `path`, if it is there.
-    pub fn remove(&mut self, path: &[&str]) {
-        let Some((key, tables)) = path.split_last() else {
-            return;
-        };
-        let mut table = &mut self.0;
-        for name in tables {
-            match table.get_mut(*name).and_then(Value::as_table_mut) {
-                Some(inner) => table = inner,
-                None => return,
+                inlined.push(entry);
             }
         }
-        table.remove(*key);
+        *moving = inlined;
     }
-
-    /// The scene file as text again.
-    #[must_use]
-    pub fn text(&self) -> String {
-        self.0.to_string()
-    }
+    Ok(table.to_string())
 }
 
 /// A figure's render of its scene: `spp` samples per pixel at `size`, the scene's seed.
@@ -99,14 +57,12 @@ pub fn overrides(spp: u32, size: glam::UVec2) -> RenderOverrides {
 }
 
 /// A number of a scene file: f32 values are written exactly.
-#[must_use]
-pub fn number(x: f32) -> Value {
+fn number(x: f32) -> Value {
     Value::Float(f64::from(x))
 }
 
-/// A point or colour `[x, y, z]`.
-#[must_use]
-pub fn triple(p: glam::Vec3) -> Value {
+/// A point `[x, y, z]`.
+fn triple(p: glam::Vec3) -> Value {
     Value::Array(p.to_array().map(number).to_vec())
 }
 
@@ -151,8 +107,8 @@ mod tests {
     const OBJ: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
 
     /// The tables of the array `name` of the scene's text.
-    fn array(scene: &SceneText, name: &str) -> Vec<Table> {
-        let table: Table = scene.text().parse().expect("the text is TOML");
+    fn array(scene: &str, name: &str) -> Vec<Table> {
+        let table: Table = scene.parse().expect("the text is TOML");
         let items = table[name].as_array().expect("an array").iter();
         items.filter_map(|v| v.as_table().cloned()).collect()
     }
@@ -162,7 +118,7 @@ mod tests {
         let text = "[[shapes]]\ntype = \"mesh\"\npath = \"m.obj\"\nmaterial = \"a\"\n\n\
                     [[shapes]]\ntype = \"sphere\"\ncentre = [0.0, 0.0, 0.0]\nradius = 1.0\n\
                     material = \"b\"\n";
-        let scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let scene = inline_meshes(text, &[("m.obj", OBJ)]).unwrap();
         let shapes = array(&scene, "shapes");
         assert_eq!(shapes.len(), 3);
         assert_eq!(shapes[0]["type"].as_str(), Some("triangle"));
@@ -176,7 +132,7 @@ mod tests {
     fn a_moving_mesh_becomes_moving_triangles_with_its_motion() {
         let text = "[[moving]]\ntranslate = [0.0, 1.0, 0.0]\n[moving.shape]\ntype = \"mesh\"\n\
                     path = \"m.obj\"\nmaterial = \"a\"\n";
-        let scene = SceneText::new(text, &[("m.obj", OBJ)]).unwrap();
+        let scene = inline_meshes(text, &[("m.obj", OBJ)]).unwrap();
         let moving = array(&scene, "moving");
         assert_eq!(moving.len(), 2);
         for entry in &moving {
@@ -188,15 +144,7 @@ mod tests {
     #[test]
     fn a_mesh_that_is_not_compiled_in_is_an_error() {
         let text = "[[shapes]]\ntype = \"mesh\"\npath = \"other.obj\"\nmaterial = \"a\"\n";
-        let error = SceneText::new(text, &[("m.obj", OBJ)]).unwrap_err();
+        let error = inline_meshes(text, &[("m.obj", OBJ)]).unwrap_err();
         assert!(error.to_string().contains("other.obj"), "{error}");
-    }
-
-    #[test]
-    fn a_key_of_a_missing_table_is_an_error() {
-        let mut scene = SceneText::new("[film]\nspp = 1\n", &[]).unwrap();
-        scene.set(&["film", "spp"], 4).unwrap();
-        assert!(scene.text().contains("spp = 4"));
-        assert!(scene.set(&["lens", "aperture"], number(0.1)).is_err());
     }
 }
