@@ -220,7 +220,7 @@ fn as_refraction(
         let rays = tracing
             .rays
             .context("chapter 06's [tracing] names its rays")?;
-        description.tables.remove::<FuzzyTracing>();
+        // Chapter 06's table of the same name takes chapter 07's place.
         description.tables.set(GlassTracing {
             rays,
             termination: tracing.termination,
