@@ -5,8 +5,9 @@ use std::path::Path;
 use anyhow::Context;
 use ch06_refraction::Refraction;
 use ch06_refraction::experiment::GLASS_SCENE;
+use ch06_refraction::integrator::Tracing;
 use ch06_refraction::material_description::GlassMaterialDescription;
-use ch06_refraction::scene_file::{Rays, TracingDescription};
+use ch06_refraction::scene_file::TracingDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::scene::{Scene, SceneDescription, SceneFormat};
@@ -22,13 +23,6 @@ pub(crate) const CHECKER_LIGHT: &str =
 pub(crate) const CHECKER_DARK: &str =
     include_str!("../../../chapters/06-refraction/scenes/meshes/checker-dark.obj");
 
-/// The rays a hit on glass sends on, as the scene file names them.
-const RAYS: [(&str, Rays); 3] = [
-    ("both", Rays::Both),
-    ("half", Rays::Half),
-    ("fresnel", Rays::Fresnel),
-];
-
 /// The samples per pixel.
 const SPP: u32 = 4;
 
@@ -41,7 +35,7 @@ pub(crate) fn figure() -> Figure {
                   reflectance costs one ray per bounce, at more noise.",
         controls: vec![
             Control::range("η of the glass", 1.0, 2.5, 0.01, 1.5),
-            Control::choice("rays", &RAYS.map(|(name, _)| name), 2),
+            Control::choice("rays", &Tracing::ALL.map(Tracing::name), 2),
         ],
         size: UVec2::new(240, 160),
         levels: 3,
@@ -65,7 +59,7 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         .table::<TracingDescription>()
         .context("the glass scene has a [tracing] table")?;
     description.tables.set(TracingDescription {
-        rays: RAYS[values.option(1)].1,
+        rays: Tracing::ALL[values.option(1)],
         ..tracing.clone()
     });
     let scene = Scene::build(description, file)?;
