@@ -89,6 +89,8 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     }
     side_by_side(&panels, &labels, 4).write(&paths[1])?;
     progress.step();
+    // ANCHOR: variant
+    // The same scene with paths cut at depth 2 instead of ended by roulette: a changed value.
     let mut capped = scene.description.clone();
     let rays = capped
         .table::<TracingDescription>()
@@ -99,6 +101,7 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     });
     capped.tables.set(IntegratorDescription { max_depth: 2 });
     let capped = Scene::build(capped, file)?;
+    // ANCHOR_END: variant
     let panels = [render(&capped, 16)?, render(&scene, 16)?];
     side_by_side(&panels, &["depth cap 2", "Russian roulette"], 4).write(&paths[2])?;
     progress.step();
