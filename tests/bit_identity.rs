@@ -70,10 +70,11 @@ fn render_through(chapter: u32, path: &Path) -> LinearImage {
 
 /// Each shipped scene (chapter folder, file) and the hash of its image; the folder's number is
 /// the first chapter that reads it.
-const SHIPPED: [(&str, &str, u64); 10] = [
+const SHIPPED: [(&str, &str, u64); 11] = [
     ("03-antialiasing", "edge.toml", 0xece1_70b9_0796_3b92),
     ("03-antialiasing", "mesh.toml", 0xc06c_6c75_ea91_5c21),
     ("03-antialiasing", "spheres.toml", 0x6f79_581c_f0b1_feac),
+    ("04-depth-of-field", "bokeh.toml", 0xb54e_c33c_111e_8b25),
     ("04-depth-of-field", "focus.toml", 0x0e9a_40a6_07f5_6f2f),
     (
         "05-motion-blur",

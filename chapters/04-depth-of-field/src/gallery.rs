@@ -49,6 +49,9 @@ const PANEL: UVec2 = UVec2::new(240, 160);
 /// The shipped scene of the row of spheres.
 pub const FOCUS_SCENE: &str = include_str!("../scenes/focus.toml");
 
+/// The shipped scene of lamps far behind the focal plane.
+pub const BOKEH_SCENE: &str = include_str!("../scenes/bokeh.toml");
+
 /// Writes every figure of [`FIGURES`] into `dir` (which exists), one progress step each.
 ///
 /// # Errors
@@ -159,28 +162,10 @@ fn focus_pull(scene: &Scene<DepthOfField>) -> anyhow::Result<LinearImage> {
     Ok(side_by_side(&panels, &labels, 6))
 }
 
-/// Small bright lamps 24 units away, the focal plane at 4, through an aperture of radius 0.2.
+/// Small bright lamps 24 units away, the focal plane at 4, through an aperture of radius 0.2,
+/// by the naive and the concentric disc map.
 fn bokeh() -> anyhow::Result<LinearImage> {
-    let mut shapes = String::new();
-    for (x, y) in [
-        (-5.0, 1.0),
-        (0.0, 0.0),
-        (4.0, -1.5),
-        (-2.0, -3.0),
-        (3.0, 3.0),
-    ] {
-        shapes.push_str(&format!(
-            "[[shapes]]\ntype = \"sphere\"\ncentre = [{x}, {y}, -24.0]\nradius = 0.15\n\
-             material = \"lamp\"\n\n"
-        ));
-    }
-    let text = format!(
-        "[camera]\norigin = [0.0, 0.0, 0.0]\nfocal = [0.0, 0.0, -4.0]\nup = [0.0, 1.0, 0.0]\n\
-         fov = 40.0\n\n[lens]\naperture = 0.2\n\n[film]\nwidth = 240\nheight = 160\nspp = 256\n\
-         pattern = \"stratified\"\nfilter = \"box\"\n\n[materials.lamp]\ntype = \"emissive\"\n\
-         radiance = [12.0, 11.0, 9.0]\n\n{shapes}"
-    );
-    let scene = DepthOfField::parse(Path::new("bokeh.toml"), &text)?;
+    let scene = DepthOfField::parse(Path::new("scenes/bokeh.toml"), BOKEH_SCENE)?;
     let panels = [LensSampler::Naive, LensSampler::Concentric]
         .map(|sampler| {
             let panel = Panel {
