@@ -92,18 +92,22 @@ mod tests {
         covered as f64 / f64::from(n * n)
     }
 
+    /// Pixels and the edge's path from `start` to `end`: crossing the pixel, backwards, within
+    /// it, ahead of it, behind it, and a long path.
+    const CROSSINGS: [(u32, f64, f64); 7] = [
+        (3, 2.0, 6.0),
+        (4, 2.0, 6.0),
+        (5, 6.0, 2.0),
+        (2, 2.3, 2.8),
+        (7, 2.0, 6.0),
+        (1, 2.0, 6.0),
+        (10, 0.0, 100.0),
+    ];
+
     #[test]
     fn the_closed_form_is_the_average_over_pixel_and_shutter() {
         // The grid's error is at most about 2/n per dimension: 1e-3 over both.
-        for (x, start, end) in [
-            (3, 2.0, 6.0),
-            (4, 2.0, 6.0),
-            (5, 6.0, 2.0),
-            (2, 2.3, 2.8),
-            (7, 2.0, 6.0),
-            (1, 2.0, 6.0),
-            (10, 0.0, 100.0),
-        ] {
+        for (x, start, end) in CROSSINGS {
             let exact = moving_edge_pixel(x, start, end);
             let grid = numerically(x, start, end);
             assert!(
@@ -116,16 +120,8 @@ mod tests {
     #[test]
     fn the_variance_over_the_shutter_is_the_grids() {
         // A grid of n times errs by about 1/n on each moment: 1e-4 at n = 10⁵, with room.
-        for (x, start, end) in [
-            (3, 2.0, 6.0),
-            (4, 2.0, 6.0),
-            (5, 6.0, 2.0),
-            (2, 2.3, 2.8),
-            (7, 2.0, 6.0),
-            (1, 2.0, 6.0),
-            (10, 0.0, 100.0),
-            (3, 3.25, 3.25),
-        ] {
+        // And an edge that stands still inside the pixel.
+        for (x, start, end) in CROSSINGS.into_iter().chain([(3, 3.25, 3.25)]) {
             let exact = moving_edge_pixel_variance(x, start, end);
             let grid = variance_numerically(x, start, end);
             assert!(
