@@ -67,7 +67,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
         assert_eq!(old.bits(), new.bits(), "{}", path.display());
         walked += 1;
     }
-    assert_eq!(walked, 4, "chapter 03's three scenes and chapter 04's one");
+    assert_eq!(walked, 5, "chapter 03's three scenes and chapter 04's two");
 }
 
 fn shipped_path() -> PathBuf {

@@ -71,8 +71,8 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
         walked += 1;
     }
     assert_eq!(
-        walked, 5,
-        "three scenes of chapter 03, one of 04, one of 05"
+        walked, 6,
+        "three scenes of chapter 03, two of 04, one of 05"
     );
 }
 

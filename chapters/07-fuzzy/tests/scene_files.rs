@@ -234,8 +234,8 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         walked += 1;
     }
     assert_eq!(
-        walked, 6,
-        "three scenes of chapter 03, one each of 04, 05 and 06"
+        walked, 7,
+        "three scenes of chapter 03, two of 04, one each of 05 and 06"
     );
 }
 

@@ -92,8 +92,8 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
         check(&path, old.expect("renders"));
     }
     assert_eq!(
-        walked, 8,
-        "three scenes of chapter 03, one each of 04, 05 and 06, two of 07"
+        walked, 9,
+        "three scenes of chapter 03, two of 04, one each of 05 and 06, two of 07"
     );
 }
 
