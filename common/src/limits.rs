@@ -11,11 +11,12 @@
 //!   squares and cross products of the intersection tests then stay below about 1e13, far from
 //!   f32's overflow at 3.4e38 (a sphere of radius 1e20 squares to infinity and vanishes, and box
 //!   areas that overflow break the BVH builder's cost model).
-//! - A radius, an area light's side and a camera's focal length are at least
-//!   `MIN_RELATIVE_SIZE` times the larger of 1 and the largest coordinate of where they lie,
-//!   that is at least about 840 float spacings there: the offset that keeps a ray from hitting
-//!   its own surface again moves 256 spacings, and a sphere smaller than the spacing of its own
-//!   coordinates has no well-defined surface points or normals.
+//! - A radius, an area light's side and the focal length of a camera with an open lens are at
+//!   least `MIN_RELATIVE_SIZE` times the larger of 1 and the largest coordinate of where they
+//!   lie, that is at least about 840 float spacings there: the offset that keeps a ray from
+//!   hitting its own surface again moves 256 spacings, and a sphere smaller than the spacing of
+//!   its own coordinates has no well-defined surface points or normals. A pinhole's focal length
+//!   is at least `MIN_RELATIVE_SIZE` wherever it stands.
 //! - A triangle's or parallelogram's edge cross product must have a normal f32 square (area
 //!   above about 1e-19), so that its normal can be computed at all.
 //! - Directions (normals, up-vectors) may have any non-zero length: they are normalised as they

@@ -3,7 +3,7 @@
 
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, none_of, only, required};
 use drt_common::scene::describe::{Colour, MaterialFields, MaterialKind};
-use drt_common::scene::{BuildMaterial, MaterialDescription, optional_by_name};
+use drt_common::scene::{BuildMaterial, MaterialDescription, Refusal, optional_by_name};
 use serde::Deserialize;
 
 use crate::dielectric::{Dielectric, FresnelModel};
@@ -102,7 +102,7 @@ impl BuildMaterial for GlassMaterialDescription {
     }
 
     /// The material; glass is refused for an index outside `[1/MAX_ETA, MAX_ETA]`.
-    fn build(&self) -> Result<GlassMaterial, (String, Option<&'static str>)> {
+    fn build(&self) -> Result<GlassMaterial, Refusal> {
         match *self {
             Self::Whitted(ref description) => description.build().map(GlassMaterial::Whitted),
             Self::Dielectric { eta, fresnel } => Dielectric::new(eta, fresnel)

@@ -8,7 +8,7 @@ use ch06_refraction::material_description::GlassMaterialDescription;
 use drt_common::material::{MaterialError, Mirror};
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, none_of, only, required};
 use drt_common::scene::describe::{Colour, MaterialFields, MaterialKind};
-use drt_common::scene::{BuildMaterial, MaterialDescription, optional_by_name};
+use drt_common::scene::{BuildMaterial, MaterialDescription, Refusal, optional_by_name};
 use serde::Deserialize;
 
 use crate::fuzz::{Fuzz, WrongSide};
@@ -198,7 +198,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
 
     /// The material; refused for a fuzz that is negative or not finite, a reflectance outside
     /// `[0, 1]`, and glass whose index lies outside `[1/MAX_ETA, MAX_ETA]`.
-    fn build(&self) -> Result<FuzzyMaterial, (String, Option<&'static str>)> {
+    fn build(&self) -> Result<FuzzyMaterial, Refusal> {
         let fuzz_of = |fuzz| Fuzz::new(fuzz).map_err(|e| (e.to_string(), Some("fuzz")));
         let built = match *self {
             Self::Smooth(ref description) => description.build()?.into(),
@@ -235,10 +235,7 @@ impl BuildMaterial for FuzzyMaterialDescription {
 }
 
 /// The mirror of `reflectance`, refused in the words of a material of type `kind`.
-fn mirror_of(
-    kind: &'static str,
-    reflectance: Colour,
-) -> Result<Mirror, (String, Option<&'static str>)> {
+fn mirror_of(kind: &'static str, reflectance: Colour) -> Result<Mirror, Refusal> {
     Mirror::new(reflectance.vec3()).map_err(|e| {
         let renamed = match e {
             MaterialError::NotNonNegative { what, value, .. } => MaterialError::NotNonNegative {

@@ -11,7 +11,7 @@ use drt_common::limits::{check_coordinates, check_size};
 use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
 use drt_common::scene::describe::{Colour, Coordinates, Direction, Radius};
 use drt_common::scene::{
-    BuildLight, LightDescription, ShapeDescription, optional_by_name, relative_to,
+    BuildLight, LightDescription, Refusal, ShapeDescription, optional_by_name, relative_to,
 };
 use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle, TriangleMesh};
 use serde::Deserialize;
@@ -246,7 +246,7 @@ impl AreaShapeDescription {
     /// disc's radius, and each side of a parallelogram or triangle, at least
     /// [`drt_common::limits::min_radius`] of its largest coordinate. A mesh's triangles are
     /// checked as shapes.
-    fn check_size(&self) -> Result<(), (String, Option<&'static str>)> {
+    fn check_size(&self) -> Result<(), Refusal> {
         let size = |what, key, at, size| {
             check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)))
         };
@@ -271,7 +271,7 @@ impl AreaShapeDescription {
     /// The shape, meshes read relative to `scene_file`; the message and the key at fault when
     /// it is refused: a size below the ray offsets, a shape its constructor refuses, or one
     /// that reaches out of the supported cube.
-    fn build(&self, scene_file: &Path) -> Result<AreaShape, (String, Option<&'static str>)> {
+    fn build(&self, scene_file: &Path) -> Result<AreaShape, Refusal> {
         self.check_size()?;
         let shape = self.build_shape(scene_file)?;
         // A mesh's vertices were checked as they were read.
@@ -290,7 +290,7 @@ impl AreaShapeDescription {
     }
 
     /// The shape, meshes read relative to `scene_file`, as its constructor builds it.
-    fn build_shape(&self, scene_file: &Path) -> Result<AreaShape, (String, Option<&'static str>)> {
+    fn build_shape(&self, scene_file: &Path) -> Result<AreaShape, Refusal> {
         let refused = |e: drt_common::shapes::ShapeError| (e.to_string(), None);
         Ok(match *self {
             Self::Parallelogram([p0, p1, p2]) => AreaShape::Parallelogram(
@@ -342,7 +342,7 @@ impl BuildLight for SceneLightDescription {
 
     /// The light; refused for an area light whose shape has no area, a negative radiance or a
     /// mesh without triangles.
-    fn build(&self, scene_file: &Path) -> Result<SceneLight, (String, Option<&'static str>)> {
+    fn build(&self, scene_file: &Path) -> Result<SceneLight, Refusal> {
         match self {
             Self::Point(LightDescription::Point {
                 position,

@@ -2,7 +2,7 @@
 //! emitter per area light, which the file describes through the light.
 
 use ch07_fuzzy::material_description::FuzzyMaterialDescription;
-use drt_common::scene::BuildMaterial;
+use drt_common::scene::{BuildMaterial, Refusal};
 use serde::Deserialize;
 
 use crate::emitter::Emitter;
@@ -35,7 +35,7 @@ impl BuildMaterial for LitMaterialDescription {
     }
 
     /// The material, refused as chapter 07 refuses it.
-    fn build(&self) -> Result<LitMaterial, (String, Option<&'static str>)> {
+    fn build(&self) -> Result<LitMaterial, Refusal> {
         match self {
             Self::File(description) => description.build().map(LitMaterial::Fuzzy),
             Self::Emitter(emitter) => Ok(LitMaterial::Emitter(*emitter)),

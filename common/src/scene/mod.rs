@@ -11,7 +11,7 @@ pub mod format;
 
 pub use describe::{
     BackgroundDescription, BuildLight, BuildMaterial, DescriptionError, KeyPath, LightDescription,
-    MaterialDescription, MaterialTable, ShapeDescription, build_geometry, build_lights,
+    MaterialDescription, MaterialTable, Refusal, ShapeDescription, build_geometry, build_lights,
     parse_scene_toml,
 };
 pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};

@@ -98,6 +98,11 @@ fn heading(path: &KeyPath, kind: Option<&str>) -> String {
     }
 }
 
+/// Why a constructor refused a described item, and the item's key at fault if one is: what
+/// [`BuildMaterial::build`](super::BuildMaterial::build) and its kin return, and
+/// [`DescriptionError::refused`] places.
+pub type Refusal = (String, Option<&'static str>);
+
 /// A described item could not be built: which item or table, which of its keys if one is to
 /// blame, and why. Shown as `lights[2].radius (disc): …` (the item's path, the key, the item's
 /// type) or `film.width: …`.
@@ -122,6 +127,19 @@ impl DescriptionError {
             path,
             kind,
             key: None,
+            message,
+        }
+    }
+
+    /// The `refusal` of the item at `path`, of type `kind` if it has one: blamed on the key
+    /// the refusal names, if it names one.
+    #[must_use]
+    pub fn refused(path: KeyPath, kind: Option<&'static str>, refusal: Refusal) -> Self {
+        let (message, key) = refusal;
+        Self {
+            path,
+            kind,
+            key,
             message,
         }
     }
@@ -206,18 +224,23 @@ fn key_at(text: &str, span: Range<usize>) -> Option<(KeyPath, Option<String>)> {
 /// A path found, and the type of its innermost table that has one.
 type Found<'a> = (KeyPath, Option<&'a str>);
 
-/// The innermost key of `table` (at `path`, in an item of type `kind`) whose value holds byte
+/// The type `table` names (its `type` key), or else `outer`, the type of the item it lies in.
+fn kind_of<'a>(table: &'a DeTable<'_>, outer: Option<&'a str>) -> Option<&'a str> {
+    table
+        .get("type")
+        .and_then(|t| t.get_ref().as_str())
+        .or(outer)
+}
+
+/// The innermost key of `table` (at `path`, in an item of type `outer`) whose value holds byte
 /// `offset`.
 fn find_in_table<'a>(
     table: &'a DeTable<'_>,
     path: &KeyPath,
-    kind: Option<&'a str>,
+    outer: Option<&'a str>,
     offset: usize,
 ) -> Option<Found<'a>> {
-    let kind = table
-        .get("type")
-        .and_then(|t| t.get_ref().as_str())
-        .or(kind);
+    let kind = kind_of(table, outer);
     for (key, value) in table {
         if key.span().contains(&offset) {
             return Some((path.clone(), kind));
@@ -230,33 +253,33 @@ fn find_in_table<'a>(
     None
 }
 
-/// The innermost key at or inside `value` (at `path`) that holds byte `offset`.
+/// The innermost key at or inside `value` (at `path`, in an item of type `outer`) that holds
+/// byte `offset`.
 fn find_in_value<'a>(
     value: &'a Spanned<DeValue<'_>>,
     path: &KeyPath,
-    kind: Option<&'a str>,
+    outer: Option<&'a str>,
     offset: usize,
 ) -> Option<Found<'a>> {
-    let mut kind = kind;
-    match value.get_ref() {
+    let kind = match value.get_ref() {
         DeValue::Table(table) => {
-            if let Some(found) = find_in_table(table, path, kind, offset) {
-                return Some(found);
+            let found = find_in_table(table, path, outer, offset);
+            if found.is_some() {
+                return found;
             }
-            kind = table
-                .get("type")
-                .and_then(|t| t.get_ref().as_str())
-                .or(kind);
+            kind_of(table, outer)
         }
         DeValue::Array(items) if items.iter().any(|item| item.get_ref().is_table()) => {
-            for (i, item) in items.iter().enumerate() {
-                if let Some(found) = find_in_value(item, &path.clone().index(i), kind, offset) {
-                    return Some(found);
-                }
+            let mut items = items.iter().enumerate();
+            let found = items
+                .find_map(|(i, item)| find_in_value(item, &path.clone().index(i), outer, offset));
+            if found.is_some() {
+                return found;
             }
+            outer
         }
-        _ => {}
-    }
+        _ => outer,
+    };
     // A table's span is its header, a list of tables' its first header, a value's its text.
     value.span().contains(&offset).then(|| (path.clone(), kind))
 }

@@ -5,7 +5,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind};
-use super::{Colour, Coordinates, DescriptionError, KeyPath};
+use super::{Colour, Coordinates, DescriptionError, KeyPath, Refusal};
 use crate::light::{Background, PointLight};
 
 /// A light as a scene file describes it, tagged by `type`.
@@ -71,7 +71,7 @@ pub trait BuildLight {
     /// # Errors
     /// The constructor's refusal as a message without the item's name, and the key at fault if
     /// one is.
-    fn build(&self, scene_file: &Path) -> Result<Self::Light, (String, Option<&'static str>)>;
+    fn build(&self, scene_file: &Path) -> Result<Self::Light, Refusal>;
 }
 
 impl BuildLight for LightDescription {
@@ -83,7 +83,7 @@ impl BuildLight for LightDescription {
         }
     }
 
-    fn build(&self, _scene_file: &Path) -> Result<PointLight, (String, Option<&'static str>)> {
+    fn build(&self, _scene_file: &Path) -> Result<PointLight, Refusal> {
         match *self {
             Self::Point {
                 position,
@@ -107,16 +107,12 @@ pub fn build_lights<D: BuildLight>(
         .iter()
         .enumerate()
         .map(|(i, description)| {
-            description.build(scene_file).map_err(|(message, key)| {
-                let error = DescriptionError::new(
+            description.build(scene_file).map_err(|refusal| {
+                DescriptionError::refused(
                     KeyPath::item("lights", i),
                     Some(description.kind()),
-                    message,
-                );
-                match key {
-                    Some(key) => error.at_key(key),
-                    None => error,
-                }
+                    refusal,
+                )
             })
         })
         .collect()

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind, only, required};
-use super::{Colour, DescriptionError, KeyPath};
+use super::{Colour, DescriptionError, KeyPath, Refusal};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
 
 /// A material as a scene file describes it, tagged by `type`.
@@ -112,7 +112,7 @@ pub trait BuildMaterial {
     /// # Errors
     /// The constructor's refusal as a message without the item's name, and the key at fault if
     /// one is.
-    fn build(&self) -> Result<Self::Material, (String, Option<&'static str>)>;
+    fn build(&self) -> Result<Self::Material, Refusal>;
 }
 
 impl BuildMaterial for MaterialDescription {
@@ -128,7 +128,7 @@ impl BuildMaterial for MaterialDescription {
     }
 
     /// The material; refused for a reflectance outside `[0, 1]` or a negative radiance.
-    fn build(&self) -> Result<WhittedMaterial, (String, Option<&'static str>)> {
+    fn build(&self) -> Result<WhittedMaterial, Refusal> {
         let (built, key) = match *self {
             Self::Lambertian { albedo } => {
                 (Lambertian::new(albedo.vec3()).map(Into::into), "albedo")
@@ -169,13 +169,9 @@ impl<M> MaterialTable<M> {
             names: Vec::new(),
         };
         for (name, description) in descriptions {
-            let material = description.build().map_err(|(message, key)| {
+            let material = description.build().map_err(|refusal| {
                 let path = KeyPath::table("materials").key(name);
-                let error = DescriptionError::new(path, Some(description.kind()), message);
-                match key {
-                    Some(key) => error.at_key(key),
-                    None => error,
-                }
+                DescriptionError::refused(path, Some(description.kind()), refusal)
             })?;
             table.materials.push(material);
             table.names.push(name.clone());

@@ -26,7 +26,7 @@ mod sections;
 mod shape;
 mod value;
 
-pub use error::{DescriptionError, KeyPath, Step, parse_scene_toml};
+pub use error::{DescriptionError, KeyPath, Refusal, Step, parse_scene_toml};
 pub use light::{BackgroundDescription, BuildLight, LightDescription, build_lights};
 pub use material::{
     BuildMaterial, MaterialDescription, MaterialFields, MaterialKind, MaterialTable,

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::keys::{Kind, deserialize_kind, only, required};
-use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius};
+use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius, Refusal};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
 use crate::scene::relative_to;
@@ -241,7 +241,7 @@ impl ShapeDescription {
         builder: &mut GeometryBuilder,
         material: u32,
         scene_file: &Path,
-    ) -> Result<(), (String, Option<&'static str>)> {
+    ) -> Result<(), Refusal> {
         let shape_error = |e: crate::shapes::ShapeError| (e.to_string(), None);
         let radius_error = |e: crate::limits::LimitError| (e.to_string(), Some("radius"));
         let before = builder.primitives_len();
@@ -348,10 +348,7 @@ impl ShapeDescription {
             return Err(error(message).at_key("material"));
         };
         self.add_to(builder, material, scene_file)
-            .map_err(|(message, key)| match key {
-                Some(key) => error(message).at_key(key),
-                None => error(message),
-            })
+            .map_err(|refusal| DescriptionError::refused(path.clone(), Some(self.kind()), refusal))
     }
 }
 
