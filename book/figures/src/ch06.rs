@@ -6,7 +6,7 @@ use anyhow::Context;
 use ch06_refraction::Refraction;
 use ch06_refraction::experiment::GLASS_SCENE;
 use ch06_refraction::integrator::Tracing;
-use ch06_refraction::material_description::GlassMaterialDescription;
+use ch06_refraction::material_description::DielectricDescription;
 use ch06_refraction::scene_file::TracingDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
@@ -72,11 +72,11 @@ fn set_eta(
     name: &str,
     eta: f32,
 ) -> anyhow::Result<()> {
-    match description.materials.get_mut(name) {
-        Some(GlassMaterialDescription::Dielectric { eta: index, .. }) => {
-            *index = eta;
-            Ok(())
-        }
-        _ => anyhow::bail!("the glass scene has no glass {name}"),
-    }
+    let glass = description
+        .materials
+        .get_mut(name)
+        .and_then(|m| m.get_mut::<DielectricDescription>())
+        .with_context(|| format!("the glass scene has no glass {name}"))?;
+    glass.eta = eta;
+    Ok(())
 }

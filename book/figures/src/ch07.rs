@@ -3,14 +3,13 @@
 use std::path::Path;
 
 use anyhow::Context;
-use ch06_refraction::material_description::GlassMaterialDescription;
 use ch07_fuzzy::Fuzzy;
 use ch07_fuzzy::experiment::METALS_SCENE;
-use ch07_fuzzy::fuzz::WrongSide;
-use ch07_fuzzy::material_description::FuzzyMaterialDescription;
+use ch07_fuzzy::material::FuzzyMaterial;
+use ch07_fuzzy::material_description::FuzzyMirrorDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::{MaterialDescription, Scene, SceneFormat};
+use drt_common::scene::{Described, Scene, SceneFormat};
 use glam::UVec2;
 
 use crate::ch06::{CHECKER_DARK, CHECKER_LIGHT};
@@ -64,23 +63,10 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
 
 /// The mirror `material` blurred by the disc of radius `g`, as its table with `fuzz = g` reads:
 /// chapter 03's perfect mirror at 0. `None` when it is not a mirror.
-fn blurred_mirror(material: &FuzzyMaterialDescription, g: f32) -> Option<FuzzyMaterialDescription> {
-    let reflectance = match material {
-        FuzzyMaterialDescription::FuzzyMirror { reflectance, .. }
-        | FuzzyMaterialDescription::Smooth(GlassMaterialDescription::Whitted(
-            MaterialDescription::Mirror { reflectance },
-        )) => *reflectance,
-        _ => return None,
-    };
-    Some(if g > 0.0 {
-        FuzzyMaterialDescription::FuzzyMirror {
-            reflectance,
-            fuzz: g,
-            wrong_side: WrongSide::default(),
-        }
-    } else {
-        FuzzyMaterialDescription::Smooth(GlassMaterialDescription::Whitted(
-            MaterialDescription::Mirror { reflectance },
-        ))
-    })
+fn blurred_mirror(material: &Described<FuzzyMaterial>, g: f32) -> Option<Described<FuzzyMaterial>> {
+    let mirror = material.get::<FuzzyMirrorDescription>()?;
+    Some(Described::new(FuzzyMirrorDescription {
+        fuzz: g,
+        ..*mirror
+    }))
 }

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use ch08_area_lights::gallery::{penumbra_description, with_light_side};
-use ch08_area_lights::light_description::SceneLightDescription;
+use ch08_area_lights::light_description::AreaLightDescription;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::scene::Scene;
@@ -38,8 +38,8 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
     let mut description = penumbra_description()?;
     with_light_side(&mut description, values.number(0))?;
     for light in &mut description.lights {
-        if let SceneLightDescription::Area { samples, .. } = light {
-            *samples = LIGHT_SAMPLES[values.option(1)];
+        if let Some(area) = light.get_mut::<AreaLightDescription>() {
+            area.samples = LIGHT_SAMPLES[values.option(1)];
         }
     }
     let scene = Scene::build(description, Path::new("penumbra.toml"))?;

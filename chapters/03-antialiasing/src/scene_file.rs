@@ -13,16 +13,17 @@ use std::path::Path;
 use drt_common::camera::Camera;
 use drt_common::cli::Progress;
 use drt_common::integrator::Whitted;
+use drt_common::light::PointLight;
 use drt_common::limits::{MIN_RELATIVE_SIZE, check_depth, check_resolution, check_samples, number};
+use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 pub use drt_common::render::RenderOverrides;
 use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, RenderStats, render};
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction};
 use drt_common::scene::{
-    BuildLight, BuildMaterial, DescriptionError, LightDescription, MaterialDescription,
-    MaterialTable, Scene, SceneDescription, SceneFormat, Table, Tables, build_geometry,
-    build_lights, by_name,
+    DescriptionError, MaterialTable, PointLightDescription, Scene, SceneDescription, SceneFormat,
+    Table, Tables, WhittedMaterials, build_geometry, build_lights, by_name,
 };
 use drt_common::world::World;
 use glam::{UVec2, Vec2};
@@ -195,19 +196,18 @@ impl Table for IntegratorDescription {
     const NAME: &'static str = "integrator";
 }
 
-/// The world a scene of format `F` builds: its materials and lights as `F` describes them.
-pub type WorldOf<F> = World<
-    <<F as SceneFormat>::Material as BuildMaterial>::Material,
-    <<F as SceneFormat>::Light as BuildLight>::Light,
->;
+/// The world a scene of format `F` builds: its materials and lights as `F` builds them.
+pub type WorldOf<F> = World<<F as SceneFormat>::Material, <F as SceneFormat>::Light>;
 
 // ANCHOR: format
 /// Chapter 03's scene files: `[camera]`, `[film]` and `[integrator]`, and the shared sections
 /// with common's materials and point lights, rendered by the Whitted integrator.
 impl SceneFormat for AntiAliasing {
     type Tables = (CameraDescription, FilmDescription, IntegratorDescription);
-    type Material = MaterialDescription;
-    type Light = LightDescription;
+    type Material = WhittedMaterial;
+    type Materials = WhittedMaterials;
+    type Light = PointLight;
+    type Lights = PointLightDescription;
     type World = WorldOf<Self>;
 
     fn build(
@@ -325,7 +325,7 @@ pub fn build_world<F: SceneFormat>(
     description: &SceneDescription<F>,
     file: &Path,
 ) -> Result<WorldOf<F>, DescriptionError> {
-    let materials = MaterialTable::build(&description.materials)?;
+    let materials = MaterialTable::build(&description.materials, file)?;
     let geometry = build_geometry(&description.shapes, &materials, file)?;
     let background = match &description.background {
         Some(b) => b.build()?,

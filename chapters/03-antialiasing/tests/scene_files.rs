@@ -237,15 +237,32 @@ fn unknown_names_of_patterns_filters_and_materials_are_refused_where_written() {
 
 #[test]
 fn unknown_keys_are_refused_in_every_table() {
-    for (from, to) in [
-        ("fov = 40.0", "fov = 40.0\nzoom = 2.0"),
-        ("spp = 4", "spp = 4\nsamples = 4"),
-        ("albedo", "colour = [0.1, 0.1, 0.1]\nalbedo"),
-        ("radius = 1.0", "radius = 1.0\nradus = 1.0"),
-        ("[camera]", "[lens]\nradius = 1.0\n\n[camera]"),
+    for (from, to, expected) in [
+        (
+            "fov = 40.0",
+            "fov = 40.0\nzoom = 2.0",
+            "unknown field `zoom`",
+        ),
+        ("spp = 4", "spp = 4\nsamples = 4", "unknown field `samples`"),
+        (
+            "albedo",
+            "colour = [0.1, 0.1, 0.1]\nalbedo",
+            "s.toml:10:1: materials.white (lambertian): a lambertian material has no key \
+             `colour` (its keys: type, albedo)",
+        ),
+        (
+            "radius = 1.0",
+            "radius = 1.0\nradus = 1.0",
+            "unknown field `radus`",
+        ),
+        (
+            "[camera]",
+            "[lens]\nradius = 1.0\n\n[camera]",
+            "unknown table `lens`",
+        ),
     ] {
         let e = refused(from, to);
-        assert!(e.contains("unknown"), "{to:?}: {e}");
+        assert!(e.contains(expected), "{to:?}: {e}");
     }
 }
 

@@ -18,13 +18,15 @@ use ch03_antialiasing::scene_file::{
     check_view, pinhole, render_world,
 };
 use drt_common::cli::Progress;
+use drt_common::light::PointLight;
 use drt_common::limits::{MAX_COORDINATE, check_size};
+use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::render::Integrator;
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::{
-    DescriptionError, LightDescription, MaterialDescription, Scene, SceneDescription, SceneFormat,
-    Table, Tables, by_name, optional_by_name,
+    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
+    WhittedMaterials, by_name, optional_by_name,
 };
 use serde::Deserialize;
 
@@ -72,8 +74,10 @@ impl SceneFormat for DepthOfField {
         LensDescription,
         SamplerDescription,
     );
-    type Material = MaterialDescription;
-    type Light = LightDescription;
+    type Material = WhittedMaterial;
+    type Materials = WhittedMaterials;
+    type Light = PointLight;
+    type Lights = PointLightDescription;
     type World = WorldOf<Self>;
 
     fn build(

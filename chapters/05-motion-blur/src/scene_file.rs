@@ -22,12 +22,14 @@ use ch04_depth_of_field::DepthOfField;
 use ch04_depth_of_field::scene_file::{check_lens, dimensions};
 use drt_common::accel::{BvhLayout, GeometryBuilder};
 use drt_common::cli::Progress;
+use drt_common::light::PointLight;
 use drt_common::limits::check_coordinates;
+use drt_common::material::WhittedMaterial;
 use drt_common::output::LinearImage;
 use drt_common::sampler::Sampler;
 use drt_common::scene::{
-    BuildMaterial, DescriptionError, KeyPath, LightDescription, MaterialDescription, MaterialTable,
-    Scene, SceneDescription, SceneFormat, Tables,
+    DescriptionError, KeyPath, MaterialTable, PointLightDescription, Scene, SceneDescription,
+    SceneFormat, Tables, WhittedMaterials,
 };
 use drt_common::shapes::BoundedShape;
 use glam::Vec3;
@@ -54,8 +56,10 @@ impl SceneFormat for MotionBlur {
         ShutterDescription,
         MovingShapes,
     );
-    type Material = MaterialDescription;
-    type Light = LightDescription;
+    type Material = WhittedMaterial;
+    type Materials = WhittedMaterials;
+    type Light = PointLight;
+    type Lights = PointLightDescription;
     type World = MotionWorldOf<Self>;
 
     fn build(
@@ -152,8 +156,8 @@ pub fn build_motion_world<F: SceneFormat>(
     file: &Path,
 ) -> Result<MotionWorldOf<F>, DescriptionError>
 where
-    <F::Material as BuildMaterial>::Material: Clone,
-    <F::Light as drt_common::scene::BuildLight>::Light: Clone,
+    F::Material: Clone,
+    F::Light: Clone,
 {
     let tables = &description.tables;
     let shutter = shutter(tables)?;
@@ -171,7 +175,7 @@ where
             message.into(),
         ));
     }
-    let materials = MaterialTable::build(&description.materials)?;
+    let materials = MaterialTable::build(&description.materials, file)?;
     let mut still = description.clone();
     let mut moving = Vec::new();
     let described = tables.get::<MovingShapes>().map_or(&[][..], |m| &m.0);

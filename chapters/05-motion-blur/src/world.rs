@@ -3,7 +3,7 @@
 
 use drt_common::light::PointLight;
 use drt_common::material::WhittedMaterial;
-use drt_common::scene::{BuildLight, BuildMaterial, SceneFormat};
+use drt_common::scene::SceneFormat;
 use drt_common::world::World;
 
 use crate::geometry::SweptGeometry;
@@ -22,10 +22,7 @@ pub enum MotionWorld<M = WhittedMaterial, L = PointLight> {
 }
 
 /// The world of a scene of format `F`.
-pub type MotionWorldOf<F> = MotionWorld<
-    <<F as SceneFormat>::Material as BuildMaterial>::Material,
-    <<F as SceneFormat>::Light as BuildLight>::Light,
->;
+pub type MotionWorldOf<F> = MotionWorld<<F as SceneFormat>::Material, <F as SceneFormat>::Light>;
 
 impl<M, L> MotionWorld<M, L> {
     /// The materials, by the index the shapes refer to them by.

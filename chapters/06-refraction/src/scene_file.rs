@@ -15,16 +15,18 @@ use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorldOf;
 use drt_common::cli::Progress;
+use drt_common::light::PointLight;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    DescriptionError, LightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
+    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
     by_name, optional_by_name,
 };
 use serde::Deserialize;
 
 use crate::Refraction;
 use crate::integrator::{Termination, Tracing};
-use crate::material_description::GlassMaterialDescription;
+use crate::material::GlassMaterial;
+use crate::material_description::DielectricDescription;
 use crate::surface::PathMaterial;
 use crate::tracer::GlassTracer;
 
@@ -52,8 +54,13 @@ impl Table for TracingDescription {
 /// table, glass traced by [`GlassTracer`].
 impl SceneFormat for Refraction {
     type Tables = (<MotionBlur as SceneFormat>::Tables, TracingDescription);
-    type Material = GlassMaterialDescription;
-    type Light = LightDescription;
+    type Material = GlassMaterial;
+    type Materials = (
+        <MotionBlur as SceneFormat>::Materials,
+        DielectricDescription,
+    );
+    type Light = PointLight;
+    type Lights = PointLightDescription;
     type World = MotionWorldOf<Self>;
 
     fn build(

@@ -158,13 +158,13 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
             "eta = 1.5 ",
             "albedo = [0.5, 0.5, 0.5]",
             eta - 2,
-            "a dielectric has no key `albedo`",
+            "a dielectric material needs the key `eta` (and has no key `albedo`)",
         ),
         (
             "albedo = [0.7, 0.7, 0.7]",
             "albedo = [0.7, 0.7, 0.7]\neta = 1.2",
-            line_of("[materials.floor]"),
-            "only a dielectric has the key `eta`",
+            line_of("albedo = [0.7, 0.7, 0.7]") + 1,
+            "a lambertian material has no key `eta` (its keys: type, albedo)",
         ),
         (
             "albedo = [0.7, 0.7, 0.7]",

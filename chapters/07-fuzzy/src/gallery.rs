@@ -21,11 +21,12 @@ use glam::UVec2;
 use crate::experiment::{FURNACE_DRAWS, FURNACE_FUZZ, METALS_SCENE, METALS_SCENE_PATH};
 use crate::furnace::{Model, kept_by_ignoring, measured_energy};
 use anyhow::Context;
-use drt_common::scene::{Scene, SceneDescription, SceneFormat};
+use drt_common::scene::{Described, Scene, SceneDescription, SceneFormat};
 
 use crate::Fuzzy;
 use crate::fuzz::WrongSide;
-use crate::material_description::FuzzyMaterialDescription;
+use crate::material::FuzzyMaterial;
+use crate::material_description::{FuzzyMirrorDescription, MicrofacetDescription};
 use crate::scene_file::TracingDescription;
 
 /// The file names of the figures, in the order they are written.
@@ -89,15 +90,16 @@ fn render(scene: &Scene<Fuzzy>, size: UVec2, spp: u32) -> anyhow::Result<LinearI
 }
 
 /// `description` with its fuzzy mirrors turned into GGX metals of the matched roughness.
-pub fn as_ggx<F: SceneFormat<Material = FuzzyMaterialDescription>>(
-    description: &mut SceneDescription<F>,
-) {
+pub fn as_ggx<F: SceneFormat>(description: &mut SceneDescription<F>)
+where
+    F::Material: From<FuzzyMaterial>,
+{
     for material in description.materials.values_mut() {
-        if let FuzzyMaterialDescription::FuzzyMirror {
-            reflectance, fuzz, ..
-        } = *material
+        if let Some(&FuzzyMirrorDescription { mirror, fuzz, .. }) = material.get()
+            && fuzz != 0.0
         {
-            *material = FuzzyMaterialDescription::Microfacet { reflectance, fuzz };
+            let reflectance = mirror.reflectance;
+            *material = Described::new(MicrofacetDescription { reflectance, fuzz });
         }
     }
 }

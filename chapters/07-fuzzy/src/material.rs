@@ -4,6 +4,7 @@ use ch06_refraction::choice::RayChoice;
 use ch06_refraction::material::GlassMaterial;
 use ch06_refraction::surface::{Onward, PathMaterial, Surface};
 use drt_common::geometry::Hit;
+use drt_common::material::WhittedMaterial;
 use drt_common::material::{Material, Scatter};
 use drt_common::rng::StreamRng;
 use drt_common::sampler::SampleStream;
@@ -120,5 +121,11 @@ impl Fuzzy for FuzzyMaterial {
 impl From<GlassMaterial> for FuzzyMaterial {
     fn from(material: GlassMaterial) -> Self {
         Self::Smooth(material)
+    }
+}
+
+impl From<WhittedMaterial> for FuzzyMaterial {
+    fn from(material: WhittedMaterial) -> Self {
+        Self::Smooth(material.into())
     }
 }

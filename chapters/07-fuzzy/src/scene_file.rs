@@ -14,20 +14,25 @@ use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorldOf;
+use ch06_refraction::Refraction;
 use ch06_refraction::integrator::{Termination, Tracing};
 use ch06_refraction::scene_file::needs_paths;
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::cli::Progress;
+use drt_common::light::PointLight;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    DescriptionError, LightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
+    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
     optional_by_name,
 };
 use serde::Deserialize;
 
 use crate::Fuzzy;
 use crate::fuzz::WrongSide;
-use crate::material_description::FuzzyMaterialDescription;
+use crate::material::FuzzyMaterial;
+use crate::material_description::{
+    FuzzyDielectricDescription, FuzzyMirrorDescription, MicrofacetDescription,
+};
 use crate::tracer::FuzzyTracer;
 
 /// The most perturbed rays a first fuzzy hit may split into.
@@ -63,8 +68,15 @@ impl Table for TracingDescription {
 /// glass traced by [`FuzzyTracer`].
 impl SceneFormat for Fuzzy {
     type Tables = (<MotionBlur as SceneFormat>::Tables, TracingDescription);
-    type Material = FuzzyMaterialDescription;
-    type Light = LightDescription;
+    type Material = FuzzyMaterial;
+    type Materials = (
+        <Refraction as SceneFormat>::Materials,
+        FuzzyMirrorDescription,
+        FuzzyDielectricDescription,
+        MicrofacetDescription,
+    );
+    type Light = PointLight;
+    type Lights = PointLightDescription;
     type World = MotionWorldOf<Self>;
 
     fn build(
@@ -94,13 +106,16 @@ impl SceneFormat for Fuzzy {
 /// `description` with its fuzzy materials' perturbed rays on the wrong side handled as
 /// `[tracing] wrong_side` says.
 #[must_use]
-pub fn with_wrong_side<F: SceneFormat<Material = FuzzyMaterialDescription>>(
-    description: &SceneDescription<F>,
-) -> SceneDescription<F> {
+pub fn with_wrong_side<F: SceneFormat>(description: &SceneDescription<F>) -> SceneDescription<F> {
     let wrong_side = wrong_side(&description.tables);
     let mut described = description.clone();
     for material in described.materials.values_mut() {
-        *material = material.clone().with_wrong_side(wrong_side);
+        if let Some(mirror) = material.get_mut::<FuzzyMirrorDescription>() {
+            mirror.wrong_side = wrong_side;
+        }
+        if let Some(glass) = material.get_mut::<FuzzyDielectricDescription>() {
+            glass.wrong_side = wrong_side;
+        }
     }
     described
 }

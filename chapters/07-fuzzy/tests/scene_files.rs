@@ -416,32 +416,38 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "albedo = [0.7, 0.7, 0.7]",
         to: "albedo = [0.7, 0.7, 0.7]\nfuzz = 0.2",
-        at: "[materials.floor]",
+        at: "fuzz = 0.2",
         says: &[
             "materials.floor",
-            "only a mirror, a dielectric or a microfacet metal has the key `fuzz`",
+            "a lambertian material has no key `fuzz` (its keys: type, albedo)",
         ],
     },
     Bad {
         scene: "metals.toml",
         from: "albedo = [0.7, 0.7, 0.7]",
         to: "albedo = [0.7, 0.7, 0.7]\nfuzz = 0",
-        at: "[materials.floor]",
-        says: &["only a mirror, a dielectric or a microfacet metal has the key `fuzz`"],
+        at: "fuzz = 0",
+        says: &["a lambertian material has no key `fuzz`"],
     },
     Bad {
         scene: "metals.toml",
         from: "reflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "reflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6\neta = 1.5",
-        at: "[materials.rough]",
-        says: &["materials.rough", "a mirror has no key `eta`"],
+        at: "eta = 1.5",
+        says: &[
+            "materials.rough",
+            "a mirror material has no key `eta` (its keys: type, reflectance, fuzz)",
+        ],
     },
     Bad {
         scene: "metals.toml",
         from: "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]",
         at: "[materials.rough]",
-        says: &["materials.rough", "a microfacet needs the key `fuzz`"],
+        says: &[
+            "materials.rough",
+            "a microfacet material needs the key `fuzz`",
+        ],
     },
     Bad {
         scene: "metals.toml",
@@ -461,7 +467,7 @@ const BAD: &[Bad] = &[
         at: "[materials.rough]",
         says: &[
             "materials.rough",
-            "a microfacet needs the key `reflectance`",
+            "a microfacet material needs the key `reflectance`",
         ],
     },
     Bad {
@@ -475,8 +481,8 @@ const BAD: &[Bad] = &[
         scene: "metals.toml",
         from: "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6",
         to: "type = \"microfacet\"\nreflectance = [0.9, 0.9, 0.9]\nfuzz = 0.6\neta = 1.5",
-        at: "[materials.rough]",
-        says: &["materials.rough", "a microfacet has no key `eta`"],
+        at: "eta = 1.5",
+        says: &["materials.rough", "a microfacet material has no key `eta`"],
     },
     Bad {
         scene: "metals.toml",
@@ -528,14 +534,20 @@ const BAD: &[Bad] = &[
         from: "eta = 1.5\nfuzz = 0.05",
         to: "fuzz = 0.05",
         at: "[materials.misted]",
-        says: &["materials.misted", "a dielectric needs the key `eta`"],
+        says: &[
+            "materials.misted",
+            "a dielectric material needs the key `eta`",
+        ],
     },
     Bad {
         scene: "frosted.toml",
         from: "eta = 1.5\nfuzz = 0.05",
         to: "eta = 1.5\nfuzz = 0.05\nalbedo = [0.5, 0.5, 0.5]",
-        at: "[materials.misted]",
-        says: &["materials.misted", "a dielectric has no key `albedo`"],
+        at: "albedo = [0.5, 0.5, 0.5]",
+        says: &[
+            "materials.misted",
+            "a dielectric material has no key `albedo`",
+        ],
     },
 ];
 
@@ -661,7 +673,7 @@ fn the_program_refuses_bad_fuzz_with_the_line_and_writes_nothing() {
                 "albedo = [0.7, 0.7, 0.7]\nfuzz = 0.2",
                 1,
             ),
-            Some("only a mirror, a dielectric or a microfacet metal has the key `fuzz`"),
+            Some("a lambertian material has no key `fuzz`"),
         ),
         (
             "perturbations",

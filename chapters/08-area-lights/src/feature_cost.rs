@@ -17,22 +17,21 @@ use ch04_depth_of_field::scene_file::{LensDescription, SamplerDescription};
 use ch05_motion_blur::MotionBlur;
 use ch05_motion_blur::tables::{MovingShapes, ShutterDescription};
 use ch06_refraction::Refraction;
-use ch06_refraction::material_description::GlassMaterialDescription;
+use ch06_refraction::material_description::DielectricDescription;
 use ch06_refraction::scene_file::TracingDescription as GlassTracing;
 use ch07_fuzzy::Fuzzy;
-use ch07_fuzzy::material_description::FuzzyMaterialDescription;
+use ch07_fuzzy::material_description::{FuzzyDielectricDescription, FuzzyMirrorDescription};
 use ch07_fuzzy::scene_file::TracingDescription as FuzzyTracing;
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::scene::describe::{Colour, Coordinates};
 use drt_common::scene::{
-    LightDescription, MaterialDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
+    Described, LambertianDescription, PointLightDescription, Scene, SceneDescription, SceneFormat,
 };
 use glam::{UVec2, Vec3};
 
 use crate::AreaLights;
-use crate::light_description::SceneLightDescription;
-use crate::material_description::LitMaterialDescription;
+use crate::material::LitMaterial;
 use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// A variant of the capstone: its name, the earliest chapter that renders it, its description.
@@ -48,7 +47,7 @@ pub fn variants() -> anyhow::Result<Vec<Variant>> {
         AreaLights::parse_description(Path::new(CAPSTONE_SCENE_PATH), CAPSTONE_SCENE)?;
     let mut out = vec![("the capstone: every feature", 8, description.clone())];
     // No area lights: one point light above.
-    description.lights = vec![SceneLightDescription::Point(LightDescription::Point {
+    description.lights = vec![Described::new(PointLightDescription {
         position: Coordinates::new(Vec3::new(0.0, 4.0, 0.0)).map_err(anyhow::Error::msg)?,
         intensity: Colour::new(Vec3::new(24.0, 22.0, 20.0)).map_err(anyhow::Error::msg)?,
     })];
@@ -67,12 +66,8 @@ pub fn variants() -> anyhow::Result<Vec<Variant>> {
     out.push(("nor fuzzy surfaces", 6, description.clone()));
     let grey = Colour::grey(0.5).map_err(anyhow::Error::msg)?;
     for material in description.materials.values_mut() {
-        if let LitMaterialDescription::File(FuzzyMaterialDescription::Smooth(
-            glass @ GlassMaterialDescription::Dielectric { .. },
-        )) = material
-        {
-            *glass =
-                GlassMaterialDescription::Whitted(MaterialDescription::Lambertian { albedo: grey });
+        if material.get::<DielectricDescription>().is_some() {
+            *material = Described::new(LambertianDescription { albedo: grey });
         }
     }
     description.tables.remove::<FuzzyTracing>();
@@ -92,26 +87,14 @@ pub fn variants() -> anyhow::Result<Vec<Variant>> {
     Ok(out)
 }
 
-/// A fuzzy mirror or fuzzy glass made smooth, as its table without `fuzz` reads.
-fn without_fuzz(material: &mut LitMaterialDescription) {
-    let LitMaterialDescription::File(file) = material else {
-        return;
-    };
-    let smooth = match file {
-        FuzzyMaterialDescription::FuzzyMirror { reflectance, .. } => {
-            GlassMaterialDescription::Whitted(MaterialDescription::Mirror {
-                reflectance: *reflectance,
-            })
-        }
-        FuzzyMaterialDescription::FuzzyGlass { eta, fresnel, .. } => {
-            GlassMaterialDescription::Dielectric {
-                eta: *eta,
-                fresnel: *fresnel,
-            }
-        }
-        _ => return,
-    };
-    *file = FuzzyMaterialDescription::Smooth(smooth);
+/// A mirror or glass of chapter 07 (fuzzy or not) as the earlier chapter's smooth one, as its
+/// table without `fuzz` reads.
+fn without_fuzz(material: &mut Described<LitMaterial>) {
+    if let Some(fuzzy) = material.get::<FuzzyMirrorDescription>() {
+        *material = Described::new(fuzzy.mirror);
+    } else if let Some(fuzzy) = material.get::<FuzzyDielectricDescription>() {
+        *material = Described::new(fuzzy.glass);
+    }
 }
 
 /// The variant `description` rendered through chapter `chapter`'s renderer with `overrides`,
@@ -126,92 +109,31 @@ pub fn render_through(
     overrides: &RenderOverrides,
 ) -> anyhow::Result<LinearImage> {
     fn through<F: SceneFormat>(
-        description: SceneDescription<F>,
+        description: &SceneDescription<AreaLights>,
         overrides: &RenderOverrides,
     ) -> anyhow::Result<LinearImage> {
+        let description = description.reformat::<F>().map_err(anyhow::Error::msg)?;
         let scene = Scene::build(description, Path::new(CAPSTONE_SCENE_PATH))?;
         scene.render(overrides, &Progress::hidden())
     }
-    anyhow::ensure!(
-        (3..=8).contains(&chapter),
-        "chapter {chapter:02} reads no scene files"
-    );
-    let description = description.clone();
-    if chapter == 8 {
-        return through(description, overrides);
-    }
-    let description = as_fuzzy(description)?;
-    if chapter == 7 {
-        return through(description, overrides);
-    }
-    let description = as_refraction(description)?;
-    if chapter == 6 {
-        return through(description, overrides);
-    }
-    let description = as_motion_blur(description)?;
-    if chapter == 5 {
-        return through(description, overrides);
-    }
-    let description = as_depth_of_field(description)?;
-    if chapter == 4 {
-        return through(description, overrides);
-    }
-    through(as_anti_aliasing(description)?, overrides)
+    let image = match chapter {
+        8 => through::<AreaLights>(description, overrides),
+        7 => through::<Fuzzy>(description, overrides),
+        6 => through::<Refraction>(&with_glass_tracing(description)?, overrides),
+        5 => through::<MotionBlur>(description, overrides),
+        4 => through::<DepthOfField>(description, overrides),
+        3 => through::<AntiAliasing>(description, overrides),
+        _ => anyhow::bail!("chapter {chapter:02} reads no scene files"),
+    };
+    image.with_context(|| format!("through chapter {chapter:02}"))
 }
 
-/// `description` in the format `To`, each material and light converted by `material` and `light`.
-fn reformat<From: SceneFormat, To: SceneFormat>(
-    description: SceneDescription<From>,
-    material: impl Fn(From::Material) -> anyhow::Result<To::Material>,
-    light: impl Fn(From::Light) -> anyhow::Result<To::Light>,
-) -> anyhow::Result<SceneDescription<To>> {
-    let materials = description.materials.into_iter().map(|(name, m)| {
-        let m = material(m).with_context(|| format!("materials.{name}"))?;
-        Ok((name, m))
-    });
-    Ok(SceneDescription {
-        tables: description.tables,
-        materials: materials.collect::<anyhow::Result<_>>()?,
-        shapes: description.shapes,
-        lights: description
-            .lights
-            .into_iter()
-            .map(light)
-            .collect::<anyhow::Result<_>>()?,
-        background: description.background,
-    })
-}
-
-/// An error unless `tables` lacks `T`, a table chapter `chapter` does not read.
-fn lacks<T: Table>(tables: &Tables, chapter: u32) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        tables.get::<T>().is_none(),
-        "chapter {chapter:02} reads no [{}]",
-        T::NAME
-    );
-    Ok(())
-}
-
-/// Chapter 07's description of the scene: without area lights.
-fn as_fuzzy(description: SceneDescription<AreaLights>) -> anyhow::Result<SceneDescription<Fuzzy>> {
-    reformat(
-        description,
-        |material| match material {
-            LitMaterialDescription::File(m) => Ok(m),
-            LitMaterialDescription::Emitter(_) => anyhow::bail!("chapter 07 has no emitters"),
-        },
-        |light| match light {
-            SceneLightDescription::Point(l) => Ok(l),
-            SceneLightDescription::Area { .. } => anyhow::bail!("chapter 07 has no area lights"),
-        },
-    )
-}
-
-/// Chapter 06's description of the scene: without fuzzy surfaces, its `[tracing]` of chapter
-/// 06's keys.
-fn as_refraction(
-    mut description: SceneDescription<Fuzzy>,
-) -> anyhow::Result<SceneDescription<Refraction>> {
+/// `description` with chapter 07's `[tracing]` as chapter 06's table of the same name, which
+/// lacks chapter 07's keys.
+fn with_glass_tracing(
+    description: &SceneDescription<AreaLights>,
+) -> anyhow::Result<SceneDescription<AreaLights>> {
+    let mut description = description.clone();
     if let Some(tracing) = description.table::<FuzzyTracing>().cloned() {
         anyhow::ensure!(
             tracing.wrong_side.is_none() && tracing.perturbations.is_none(),
@@ -220,53 +142,12 @@ fn as_refraction(
         let rays = tracing
             .rays
             .context("chapter 06's [tracing] names its rays")?;
-        // Chapter 06's table of the same name takes chapter 07's place.
         description.tables.set(GlassTracing {
             rays,
             termination: tracing.termination,
         });
     }
-    reformat(
-        description,
-        |material| match material {
-            FuzzyMaterialDescription::Smooth(m) => Ok(m),
-            _ => anyhow::bail!("chapter 06 has no fuzzy surfaces"),
-        },
-        Ok,
-    )
-}
-
-/// Chapter 05's description of the scene: without glass or `[tracing]`.
-fn as_motion_blur(
-    description: SceneDescription<Refraction>,
-) -> anyhow::Result<SceneDescription<MotionBlur>> {
-    lacks::<GlassTracing>(&description.tables, 5)?;
-    reformat(
-        description,
-        |material| match material {
-            GlassMaterialDescription::Whitted(m) => Ok(m),
-            GlassMaterialDescription::Dielectric { .. } => anyhow::bail!("chapter 05 has no glass"),
-        },
-        Ok,
-    )
-}
-
-/// Chapter 04's description of the scene: without a shutter or moving shapes.
-fn as_depth_of_field(
-    description: SceneDescription<MotionBlur>,
-) -> anyhow::Result<SceneDescription<DepthOfField>> {
-    lacks::<ShutterDescription>(&description.tables, 4)?;
-    lacks::<MovingShapes>(&description.tables, 4)?;
-    reformat(description, Ok, Ok)
-}
-
-/// Chapter 03's description of the scene: without a lens or a sampler.
-fn as_anti_aliasing(
-    description: SceneDescription<DepthOfField>,
-) -> anyhow::Result<SceneDescription<AntiAliasing>> {
-    lacks::<LensDescription>(&description.tables, 3)?;
-    lacks::<SamplerDescription>(&description.tables, 3)?;
-    reformat(description, Ok, Ok)
+    Ok(description)
 }
 
 /// How many times each variant is rendered through each renderer; the best time counts.

@@ -19,7 +19,7 @@ use drt_common::scene::describe::{Colour, Coordinates};
 use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::AreaLights;
-use crate::light_description::{AreaShapeDescription, SceneLightDescription};
+use crate::light_description::{AreaLightDescription, AreaShapeDescription};
 pub use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
 
 /// The file names of the figures, in the order they are written.
@@ -106,11 +106,11 @@ pub fn with_light_side(
 ) -> anyhow::Result<()> {
     let half = side / 2.0;
     for light in &mut description.lights {
-        if let SceneLightDescription::Area {
+        if let Some(AreaLightDescription {
             shape: AreaShapeDescription::Parallelogram(corners),
             radiance,
             ..
-        } = light
+        }) = light.get_mut()
         {
             let corner = |x, z| Coordinates::new(Vec3::new(x, 3.0, z)).map_err(anyhow::Error::msg);
             *corners = [

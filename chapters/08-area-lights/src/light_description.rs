@@ -1,23 +1,20 @@
-//! Lights in a scene file: chapter 03's `type = "point"`, and area lights of the shapes
+//! Area lights in a scene file, beside chapter 03's `type = "point"`: the shapes
 //! `parallelogram` (`p0`, `p1`, `p2`), `triangle` (`p0`, `p1`, `p2`), `disc` (`centre`,
 //! `normal`, `radius`), `sphere` (`centre`, `radius`) and `mesh` (`path`, an OBJ file), each with
 //! a `radiance` and optional `two_sided` (false: the front face alone emits), `samples` (1) and,
-//! for a sphere, `sampling` (`cone` or `area`). Every key is read at its position.
+//! for a sphere, `sampling` (`cone` or `area`).
 
 use std::path::{Path, PathBuf};
 
-use drt_common::light::PointLight;
 use drt_common::limits::{check_coordinates, check_size};
-use drt_common::scene::describe::keys::{Kind, deserialize_kind, only, required};
 use drt_common::scene::describe::{Colour, Coordinates, Direction, Radius};
-use drt_common::scene::{
-    BuildLight, LightDescription, Refusal, ShapeDescription, optional_by_name, relative_to,
-};
+use drt_common::scene::{Keys, Kind, ReadError, ReadKind, Refusal, ShapeDescription, relative_to};
 use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle, TriangleMesh};
 use serde::Deserialize;
 
 use crate::area_light::{AreaLight, SphereSampling};
 use crate::area_shape::{AreaShape, TriangleSet};
+use crate::emitter::Emitter;
 use crate::scene_light::SceneLight;
 
 /// The most samples an area light may take per shading point.
@@ -55,158 +52,103 @@ pub enum AreaShapeDescription {
     Mesh(PathBuf),
 }
 
-/// A light as a chapter 08 scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(try_from = "LightFields")]
-pub enum SceneLightDescription {
-    /// Chapter 03's point light.
-    Point(LightDescription),
-    /// An area light.
-    Area {
-        /// Its shape.
-        shape: AreaShapeDescription,
-        /// The radiance it emits.
-        radiance: Colour,
-        /// Whether the back face emits too.
-        two_sided: bool,
-        /// Samples per shading point.
-        samples: u32,
-        /// How a sphere's points are drawn.
-        sampling: SphereSampling,
-    },
+/// `type = "parallelogram"`, `"triangle"`, `"disc"`, `"sphere"` or `"mesh"`: an area light, its
+/// shape's keys and the light's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AreaLightDescription {
+    /// Its shape.
+    pub shape: AreaShapeDescription,
+    /// The radiance it emits.
+    pub radiance: Colour,
+    /// Whether the back face emits too; false when absent.
+    pub two_sided: bool,
+    /// Samples per shading point; 1 when absent.
+    pub samples: u32,
+    /// How a sphere's points are drawn: `sampling`, a sphere's key alone.
+    pub sampling: SphereSampling,
 }
 
-/// The `type` of a light.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum LightKind {
-    Point,
-    Parallelogram,
-    Triangle,
-    Disc,
-    Sphere,
-    Mesh,
+impl AreaLightDescription {
+    /// The light's surface, which cameras and mirrors see.
+    #[must_use]
+    pub fn emitter(&self) -> Emitter {
+        Emitter {
+            radiance: self.radiance.vec3(),
+            two_sided: self.two_sided,
+        }
+    }
 }
 
-impl Kind for LightKind {
-    const ITEM: &'static str = "light";
-    const NAMES: &'static [(&'static str, Self)] = &[
-        ("point", Self::Point),
-        ("parallelogram", Self::Parallelogram),
-        ("triangle", Self::Triangle),
-        ("disc", Self::Disc),
-        ("sphere", Self::Sphere),
-        ("mesh", Self::Mesh),
-    ];
+impl Kind for AreaLightDescription {
+    const NAME: &'static str = "area light";
+    type Built = SceneLight;
+
+    fn name(&self) -> &'static str {
+        self.shape.name()
+    }
+
+    /// The light; refused for a shape without area or smaller than the ray offsets where it
+    /// lies, a negative radiance or a mesh without triangles.
+    fn build(&self, scene_file: &Path) -> Result<SceneLight, Refusal> {
+        let shape = self.shape.build(scene_file)?;
+        let radiance = self.radiance.vec3();
+        AreaLight::new(shape, radiance, self.two_sided, self.samples, self.sampling)
+            .map(SceneLight::Area)
+            .map_err(|e| (e.to_string(), None))
+    }
 }
 
-/// Every key a light of any type may have.
-#[derive(Debug, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a light: a table with a `type` and its keys, written [[lights]]"
-)]
-struct LightFields {
-    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-    kind: LightKind,
-    position: Option<Coordinates>,
-    intensity: Option<Colour>,
-    p0: Option<Coordinates>,
-    p1: Option<Coordinates>,
-    p2: Option<Coordinates>,
-    centre: Option<Coordinates>,
-    normal: Option<Direction>,
-    radius: Option<Radius>,
-    path: Option<PathBuf>,
-    radiance: Option<Colour>,
-    two_sided: Option<bool>,
-    samples: Option<LightSamples>,
-    #[serde(default, deserialize_with = "optional_by_name")]
-    sampling: Option<SphereSampling>,
-}
+impl ReadKind for AreaLightDescription {
+    const NAMES: &'static [&'static str] = &["parallelogram", "triangle", "disc", "sphere", "mesh"];
 
-impl TryFrom<LightFields> for SceneLightDescription {
-    type Error = String;
-
-    fn try_from(f: LightFields) -> Result<Self, String> {
-        let present = [
-            ("position", f.position.is_some()),
-            ("intensity", f.intensity.is_some()),
-            ("p0", f.p0.is_some()),
-            ("p1", f.p1.is_some()),
-            ("p2", f.p2.is_some()),
-            ("centre", f.centre.is_some()),
-            ("normal", f.normal.is_some()),
-            ("radius", f.radius.is_some()),
-            ("path", f.path.is_some()),
-            ("radiance", f.radiance.is_some()),
-            ("two_sided", f.two_sided.is_some()),
-            ("samples", f.samples.is_some()),
-            ("sampling", f.sampling.is_some()),
-        ];
-        let name = f.kind.name();
-        let area_keys = |shape: &[&'static str]| -> Vec<&'static str> {
-            let mut keys = shape.to_vec();
-            keys.extend(["radiance", "two_sided", "samples"]);
-            keys
-        };
-        let corners = |f: &LightFields| -> Result<[Coordinates; 3], String> {
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        let corners = |keys: &mut Keys<'_>| -> Result<[Coordinates; 3], ReadError> {
             Ok([
-                required(name, "p0", f.p0)?,
-                required(name, "p1", f.p1)?,
-                required(name, "p2", f.p2)?,
+                keys.required("p0")?,
+                keys.required("p1")?,
+                keys.required("p2")?,
             ])
         };
-        let shape = match f.kind {
-            LightKind::Point => {
-                only(name, &["position", "intensity"], &present)?;
-                return Ok(Self::Point(LightDescription::Point {
-                    position: required(name, "position", f.position)?,
-                    intensity: required(name, "intensity", f.intensity)?,
-                }));
+        let shape = match keys.kind() {
+            "parallelogram" => AreaShapeDescription::Parallelogram(corners(keys)?),
+            "triangle" => AreaShapeDescription::Triangle(corners(keys)?),
+            "disc" => AreaShapeDescription::Disc(
+                keys.required("centre")?,
+                keys.required("normal")?,
+                keys.required("radius")?,
+            ),
+            "sphere" => {
+                AreaShapeDescription::Sphere(keys.required("centre")?, keys.required("radius")?)
             }
-            LightKind::Parallelogram => {
-                only(name, &area_keys(&["p0", "p1", "p2"]), &present)?;
-                AreaShapeDescription::Parallelogram(corners(&f)?)
-            }
-            LightKind::Triangle => {
-                only(name, &area_keys(&["p0", "p1", "p2"]), &present)?;
-                AreaShapeDescription::Triangle(corners(&f)?)
-            }
-            LightKind::Disc => {
-                only(name, &area_keys(&["centre", "normal", "radius"]), &present)?;
-                AreaShapeDescription::Disc(
-                    required(name, "centre", f.centre)?,
-                    required(name, "normal", f.normal)?,
-                    required(name, "radius", f.radius)?,
-                )
-            }
-            LightKind::Sphere => {
-                only(
-                    name,
-                    &area_keys(&["centre", "radius", "sampling"]),
-                    &present,
-                )?;
-                AreaShapeDescription::Sphere(
-                    required(name, "centre", f.centre)?,
-                    required(name, "radius", f.radius)?,
-                )
-            }
-            LightKind::Mesh => {
-                only(name, &area_keys(&["path"]), &present)?;
-                AreaShapeDescription::Mesh(required(name, "path", f.path.clone())?)
-            }
+            _ => AreaShapeDescription::Mesh(keys.required("path")?),
         };
-        Ok(Self::Area {
+        let sampling = match shape {
+            AreaShapeDescription::Sphere(..) => keys.optional_by_name("sampling")?,
+            _ => None,
+        };
+        Ok(Self {
             shape,
-            radiance: required(name, "radiance", f.radiance)?,
-            two_sided: f.two_sided.unwrap_or(false),
-            samples: f.samples.map_or(1, |LightSamples(n)| n),
-            sampling: f.sampling.unwrap_or_default(),
+            radiance: keys.required("radiance")?,
+            two_sided: keys.optional("two_sided")?.unwrap_or(false),
+            samples: keys.optional("samples")?.map_or(1, |LightSamples(n)| n),
+            sampling: sampling.unwrap_or_default(),
         })
     }
 }
 
 impl AreaShapeDescription {
+    /// The `type` as the file writes it.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Parallelogram(_) => "parallelogram",
+            Self::Triangle(_) => "triangle",
+            Self::Disc(..) => "disc",
+            Self::Sphere(..) => "sphere",
+            Self::Mesh(_) => "mesh",
+        }
+    }
+
     /// The same shape as a chapter 03 shape of material `material`, for the geometry: what
     /// cameras, mirrors and shadow rays meet.
     #[must_use]
@@ -313,55 +255,5 @@ impl AreaShapeDescription {
                 AreaShape::Mesh(set)
             }
         })
-    }
-}
-
-impl SceneLightDescription {
-    /// The `type` as the file writes it.
-    #[must_use]
-    pub fn kind(&self) -> &'static str {
-        match self {
-            Self::Point(_) => LightKind::Point.name(),
-            Self::Area { shape, .. } => match shape {
-                AreaShapeDescription::Parallelogram(_) => LightKind::Parallelogram.name(),
-                AreaShapeDescription::Triangle(_) => LightKind::Triangle.name(),
-                AreaShapeDescription::Disc(..) => LightKind::Disc.name(),
-                AreaShapeDescription::Sphere(..) => LightKind::Sphere.name(),
-                AreaShapeDescription::Mesh(_) => LightKind::Mesh.name(),
-            },
-        }
-    }
-}
-
-impl BuildLight for SceneLightDescription {
-    type Light = SceneLight;
-
-    fn kind(&self) -> &'static str {
-        SceneLightDescription::kind(self)
-    }
-
-    /// The light; refused for an area light whose shape has no area, a negative radiance or a
-    /// mesh without triangles.
-    fn build(&self, scene_file: &Path) -> Result<SceneLight, Refusal> {
-        match self {
-            Self::Point(LightDescription::Point {
-                position,
-                intensity,
-            }) => PointLight::new(position.vec3(), intensity.vec3())
-                .map(SceneLight::Point)
-                .map_err(|e| (e.to_string(), None)),
-            Self::Area {
-                shape,
-                radiance,
-                two_sided,
-                samples,
-                sampling,
-            } => {
-                let shape = shape.build(scene_file)?;
-                AreaLight::new(shape, radiance.vec3(), *two_sided, *samples, *sampling)
-                    .map(SceneLight::Area)
-                    .map_err(|e| (e.to_string(), None))
-            }
-        }
     }
 }

@@ -1,10 +1,11 @@
 //! The materials of a scene with area lights: chapter 07's, and the lights' own surfaces.
 
 use ch06_refraction::choice::RayChoice;
+use ch06_refraction::material::GlassMaterial;
 use ch06_refraction::surface::{Onward, PathMaterial, Surface};
 use ch07_fuzzy::material::{Fuzzy, FuzzyMaterial};
 use drt_common::geometry::Hit;
-use drt_common::material::{Material, Scatter};
+use drt_common::material::{Material, Scatter, WhittedMaterial};
 use drt_common::rng::StreamRng;
 use drt_common::sampler::SampleStream;
 use glam::Vec3;
@@ -88,5 +89,23 @@ impl PathMaterial for LitMaterial {
 impl Fuzzy for LitMaterial {
     fn is_fuzzy(&self) -> bool {
         matches!(self, Self::Fuzzy(m) if m.is_fuzzy())
+    }
+}
+
+impl From<FuzzyMaterial> for LitMaterial {
+    fn from(material: FuzzyMaterial) -> Self {
+        Self::Fuzzy(material)
+    }
+}
+
+impl From<GlassMaterial> for LitMaterial {
+    fn from(material: GlassMaterial) -> Self {
+        Self::Fuzzy(material.into())
+    }
+}
+
+impl From<WhittedMaterial> for LitMaterial {
+    fn from(material: WhittedMaterial) -> Self {
+        Self::Fuzzy(material.into())
     }
 }

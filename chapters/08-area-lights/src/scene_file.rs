@@ -15,23 +15,27 @@ use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorldOf;
 use ch06_refraction::scene_file::needs_paths;
 use ch07_fuzzy::Fuzzy;
-use ch07_fuzzy::scene_file::{build_tracer, wrong_side};
+use ch07_fuzzy::scene_file::{build_tracer, with_wrong_side};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-use drt_common::scene::{DescriptionError, Scene, SceneDescription, SceneFormat, build_lights};
+use drt_common::scene::{
+    Described, DescriptionError, Scene, SceneDescription, SceneFormat, build_lights,
+};
 
 use crate::AreaLights;
-use crate::emitter::Emitter;
-use crate::light_description::SceneLightDescription;
-use crate::material_description::LitMaterialDescription;
+use crate::light_description::AreaLightDescription;
+use crate::material::LitMaterial;
+use crate::scene_light::SceneLight;
 
 // ANCHOR: format
 /// Chapter 08's scene files: chapter 07's, with area lights among the `[[lights]]`, each also a
 /// surface that cameras and mirrors see.
 impl SceneFormat for AreaLights {
     type Tables = <Fuzzy as SceneFormat>::Tables;
-    type Material = LitMaterialDescription;
-    type Light = SceneLightDescription;
+    type Material = LitMaterial;
+    type Materials = <Fuzzy as SceneFormat>::Materials;
+    type Light = SceneLight;
+    type Lights = (<Fuzzy as SceneFormat>::Lights, AreaLightDescription);
     type World = MotionWorldOf<Self>;
 
     fn build(
@@ -73,32 +77,16 @@ fn emitter_name(index: usize) -> String {
 pub fn with_light_surfaces(
     description: &SceneDescription<AreaLights>,
 ) -> SceneDescription<AreaLights> {
-    let wrong_side = wrong_side(&description.tables);
-    let mut described = description.clone();
-    for material in described.materials.values_mut() {
-        if let LitMaterialDescription::File(m) = material {
-            *m = m.clone().with_wrong_side(wrong_side);
-        }
-    }
+    let mut described = with_wrong_side(description);
     for (index, light) in description.lights.iter().enumerate() {
-        if let SceneLightDescription::Area {
-            shape,
-            radiance,
-            two_sided,
-            ..
-        } = light
-        {
-            let emitter = Emitter {
-                radiance: radiance.vec3(),
-                two_sided: *two_sided,
-            };
-            described.materials.insert(
-                emitter_name(index),
-                LitMaterialDescription::Emitter(emitter),
-            );
+        if let Some(area) = light.get::<AreaLightDescription>() {
+            let name = emitter_name(index);
             described
                 .shapes
-                .push(shape.shape_description(emitter_name(index)));
+                .push(area.shape.shape_description(name.clone()));
+            described
+                .materials
+                .insert(name, Described::new(area.emitter()));
         }
     }
     described

@@ -31,3 +31,9 @@ impl Light for SceneLight {
         }
     }
 }
+
+impl From<PointLight> for SceneLight {
+    fn from(light: PointLight) -> Self {
+        Self::Point(light)
+    }
+}

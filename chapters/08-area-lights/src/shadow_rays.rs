@@ -14,7 +14,7 @@ use obvhs::triangle::Triangle as ObvhsTriangle;
 
 use drt_common::scene::ShapeDescription;
 
-use crate::light_description::{AreaShapeDescription, SceneLightDescription};
+use crate::light_description::{AreaLightDescription, AreaShapeDescription};
 use ch05_motion_blur::world::MotionWorld;
 use drt_common::scene::{Scene, SceneDescription};
 
@@ -100,8 +100,8 @@ pub fn parallelograms(description: &SceneDescription<AreaLights>) -> Vec<[Vec3; 
         }
         _ => None,
     });
-    let lights = description.lights.iter().filter_map(|l| match l {
-        SceneLightDescription::Area {
+    let lights = description.lights.iter().filter_map(|l| match l.get()? {
+        AreaLightDescription {
             shape: AreaShapeDescription::Parallelogram([p0, p1, p2]),
             ..
         } => Some([p0.vec3(), p1.vec3(), p2.vec3()]),

@@ -10,7 +10,7 @@ use drt_common::sampler::Dimensions;
 use drt_common::scene::{Scene, SceneFormat};
 
 use crate::AreaLights;
-use crate::light_description::SceneLightDescription;
+use crate::light_description::AreaLightDescription;
 use crate::scenes::{CORNELL_SCENE, CORNELL_SCENE_PATH};
 
 /// A way to draw the pixels' positions and the light's points.
@@ -99,8 +99,8 @@ impl Strategy {
             dimensions: self.dimensions,
         });
         for light in &mut description.lights {
-            if let SceneLightDescription::Area { samples, .. } = light {
-                *samples = self.light_samples;
+            if let Some(area) = light.get_mut::<AreaLightDescription>() {
+                area.samples = self.light_samples;
             }
         }
         Ok(Scene::build(description, file)?)

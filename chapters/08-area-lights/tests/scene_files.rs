@@ -218,9 +218,10 @@ fn bad_area_lights_are_refused_at_their_line_naming_the_key() {
         (
             light,
             &format!("{light}\nsampling = \"cone\""),
-            "[[lights]]",
-            "lights[0] (parallelogram)",
             "sampling",
+            "lights[0] (parallelogram)",
+            "a parallelogram light has no key `sampling` (its keys: type, p0, p1, p2, radiance, \
+             two_sided, samples)",
         ),
         (
             "type = \"parallelogram\"         # light",

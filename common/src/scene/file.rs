@@ -78,13 +78,25 @@ pub(crate) fn invalid(
     error: &toml::de::Error,
     heading: Option<String>,
 ) -> SceneFileError {
-    let (line, column) = error
-        .span()
+    invalid_at(path, text, error.span(), error.message().trim(), heading)
+}
+
+/// The error `message` about the text at `span` of `text` (the contents of `path`), at the line
+/// and column where the span starts (1:1 without one), after `heading` when there is one.
+pub(crate) fn invalid_at(
+    path: &Path,
+    text: &str,
+    span: Option<std::ops::Range<usize>>,
+    message: &str,
+    heading: Option<String>,
+) -> SceneFileError {
+    let (line, column) = span
+        .clone()
         .map_or((1, 1), |s| line_and_column(text, s.start));
-    let mut message = error.message().trim().to_owned();
+    let mut message = message.to_owned();
     // toml says only "duplicate key": name it, as the text at the error's span.
     if message == "duplicate key"
-        && let Some(key) = error.span().and_then(|s| text.get(s)).map(str::trim)
+        && let Some(key) = span.and_then(|s| text.get(s)).map(str::trim)
     {
         message = format!("duplicate key `{key}`: a key or table may be given only once");
     }

@@ -10,9 +10,12 @@ mod file;
 pub mod format;
 
 pub use describe::{
-    BackgroundDescription, BuildLight, BuildMaterial, DescriptionError, KeyPath, LightDescription,
-    MaterialDescription, MaterialTable, Refusal, ShapeDescription, build_geometry, build_lights,
-    parse_scene_toml,
+    BackgroundDescription, DescriptionError, EmissiveDescription, KeyPath, LambertianDescription,
+    MaterialTable, MirrorDescription, PointLightDescription, Refusal, ShapeDescription,
+    WhittedMaterials, build_geometry, build_lights, place_read_error,
 };
 pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};
-pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};
+pub use format::{
+    Described, Keys, Kind, KindList, ReadError, ReadKind, Scene, SceneDescription, SceneFormat,
+    Table, TableList, Tables, read_value,
+};

@@ -8,12 +8,12 @@ use std::fmt;
 use std::ops::Range;
 use std::path::Path;
 
-use serde::de::DeserializeOwned;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use crate::scene::SceneFileError;
-use crate::scene::file::{invalid, line_and_column};
+use crate::scene::file::{invalid_at, line_and_column};
+use crate::scene::format::ReadError;
 
 /// One step of a path through a scene file's tables: a key, or an index into a list of tables.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -99,7 +99,7 @@ fn heading(path: &KeyPath, kind: Option<&str>) -> String {
 }
 
 /// Why a constructor refused a described item, and the item's key at fault if one is: what
-/// [`BuildMaterial::build`](super::BuildMaterial::build) and its kin return, and
+/// [`Kind::build`](crate::scene::Kind::build) returns, and
 /// [`DescriptionError::refused`] places.
 pub type Refusal = (String, Option<&'static str>);
 
@@ -190,21 +190,17 @@ impl DescriptionError {
     }
 }
 
-/// Parses `text`, the contents of the scene file `file`, as a `T`. An error that serde finds
-/// inside a table (a wrong type, a number out of range, an unknown key) is prefixed with the
-/// path of the key whose value holds it and the type of its item, as a [`DescriptionError`] is:
-/// `lights[0].p0 (parallelogram): …`, `camera.fov: …`; for a key the table does not know, with
-/// the table's path (`film: unknown field `heigth`…`). Syntax errors and errors of the whole
-/// file are left as they are.
-///
-/// # Errors
-/// [`SceneFileError::Invalid`] at the line and column of the offending text.
-pub fn parse_scene_toml<T: DeserializeOwned>(file: &Path, text: &str) -> Result<T, SceneFileError> {
-    toml::from_str(text).map_err(|e| {
-        let named = e.span().and_then(|span| key_at(text, span));
-        let heading = named.map(|(path, kind)| heading(&path, kind.as_deref()));
-        invalid(file, text, &e, heading)
-    })
+/// `error`, met while reading `text` (the contents of the scene file `file`), at its line and
+/// column. An error inside a table (a wrong type, a number out of range, an unknown key) is
+/// prefixed with the path of the key whose value holds it and the type of its item, as a
+/// [`DescriptionError`] is: `lights[0].p0 (parallelogram): …`, `camera.fov: …`; for a key the
+/// table does not know, with the table's path (`film: unknown field `heigth`…`). Syntax errors
+/// and errors of the whole file are left as they are.
+#[must_use]
+pub fn place_read_error(file: &Path, text: &str, error: &ReadError) -> SceneFileError {
+    let named = error.span.clone().and_then(|span| key_at(text, span));
+    let heading = named.map(|(path, kind)| heading(&path, kind.as_deref()));
+    invalid_at(file, text, error.span.clone(), &error.message, heading)
 }
 
 /// The path of the innermost key of `text` whose value holds the start of `span`, with the type
@@ -389,9 +385,8 @@ mod tests {
     #[test]
     fn errors_of_the_whole_file_and_syntax_errors_name_no_key() {
         let parse = |text: &str| {
-            parse_scene_toml::<Scene>(Path::new("s.toml"), text)
-                .unwrap_err()
-                .to_string()
+            let e = toml::from_str::<Scene>(text).unwrap_err();
+            place_read_error(Path::new("s.toml"), text, &e.into()).to_string()
         };
         assert_eq!(
             parse("[film]\nwidth = 1\nheight = 2\n[lens]\n"),

@@ -1,11 +1,12 @@
-//! The keys of a tagged item, read as one flat table and then checked against its `type`.
+//! The keys of a shape, read as one flat table and then checked against its `type`.
 //!
 //! Serde's internally tagged enums buffer the table before they look at it, and the buffer has
 //! lost the positions: a wrong type or a misspelt key would be reported at the start of the
-//! item. Reading every key an item of any type may have into one flat struct of `Option`s keeps
-//! each key's position; the checks here then say which keys the item's type needs and allows,
+//! item. Reading every key a shape of any type may have into one flat struct of `Option`s keeps
+//! each key's position; the checks here then say which keys the shape's type needs and allows,
 //! and [`deserialize_kind`] reads the `type` itself with a message that names the key and every
-//! type there is. A chapter whose items have types of its own reads them the same way.
+//! type there is. (Materials and lights, whose kinds chapters add, are read by
+//! [`crate::scene::Keys`] instead.)
 
 use std::fmt;
 use std::marker::PhantomData;
@@ -14,7 +15,7 @@ use serde::Deserializer;
 use serde::de::{self, Visitor};
 
 /// The `type` of a tagged item: a closed list of names.
-pub trait Kind: Copy + PartialEq + 'static {
+pub trait Tag: Copy + PartialEq + 'static {
     /// What the item is, for messages: `shape`, `material`, `light`.
     const ITEM: &'static str;
     /// Every type, with its name as the file writes it.
@@ -30,7 +31,7 @@ pub trait Kind: Copy + PartialEq + 'static {
 }
 
 /// The names of `K`'s types, quoted and separated by commas.
-fn names<K: Kind>() -> String {
+fn names<K: Tag>() -> String {
     let quoted: Vec<String> = K::NAMES.iter().map(|(n, _)| format!("`{n}`")).collect();
     quoted.join(", ")
 }
@@ -40,12 +41,10 @@ fn names<K: Kind>() -> String {
 ///
 /// # Errors
 /// A value that is not one of `K`'s names.
-pub fn deserialize_kind<'de, D: Deserializer<'de>, K: Kind>(
-    deserializer: D,
-) -> Result<K, D::Error> {
+pub fn deserialize_kind<'de, D: Deserializer<'de>, K: Tag>(deserializer: D) -> Result<K, D::Error> {
     struct Names<K>(PhantomData<K>);
 
-    impl<K: Kind> Visitor<'_> for Names<K> {
+    impl<K: Tag> Visitor<'_> for Names<K> {
         type Value = K;
 
         fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -100,20 +99,6 @@ pub fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Result<()
     }
 }
 
-/// `Ok` when none of `keys`, which only an item of type `owner` has, is given in `present`.
-///
-/// # Errors
-/// A message naming the first of them that is given, and the type that has it.
-pub fn none_of(owner: &str, keys: &[&str], present: &[(&str, bool)]) -> Result<(), String> {
-    match present
-        .iter()
-        .find(|(key, given)| *given && keys.contains(key))
-    {
-        Some((key, _)) => Err(format!("only a {owner} has the key `{key}`")),
-        None => Ok(()),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use serde::Deserialize;
@@ -126,7 +111,7 @@ mod tests {
         Pear,
     }
 
-    impl Kind for Fruit {
+    impl Tag for Fruit {
         const ITEM: &'static str = "fruit";
         const NAMES: &'static [(&'static str, Self)] =
             &[("apple", Self::Apple), ("pear", Self::Pear)];
@@ -166,13 +151,5 @@ mod tests {
         let e = only("sphere", &["centre", "radius"], &present).unwrap_err();
         assert!(e.starts_with("a sphere has no key `normal`"), "{e}");
         assert!(only("disc", &["normal", "radius"], &present).is_ok());
-    }
-
-    #[test]
-    fn a_key_of_another_type_is_named_with_the_type_that_has_it() {
-        let present = [("albedo", true), ("eta", false), ("fresnel", true)];
-        let e = none_of("dielectric", &["eta", "fresnel"], &present).unwrap_err();
-        assert_eq!(e, "only a dielectric has the key `fresnel`");
-        assert!(none_of("dielectric", &["eta"], &present).is_ok());
     }
 }

@@ -4,93 +4,35 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use super::keys::{Kind, deserialize_kind};
 use super::{Colour, Coordinates, DescriptionError, KeyPath, Refusal};
 use crate::light::{Background, PointLight};
+use crate::scene::format::{Described, Keys, Kind, ReadError, ReadKind};
 
-/// A light as a scene file describes it, tagged by `type`.
-///
-/// Read through a flat table of its keys, so that every key keeps its position in the file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(from = "LightFields")]
-pub enum LightDescription {
-    /// A point light: hard shadows, irradiance `I·cos θ / r²`.
-    Point {
-        /// Where it is.
-        position: Coordinates,
-        /// Its radiant intensity `I` per channel (power per steradian), non-negative.
-        intensity: Colour,
-    },
+/// `type = "point"`: a point light, hard shadows, irradiance `I·cos θ / r²`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointLightDescription {
+    /// Where it is.
+    pub position: Coordinates,
+    /// Its radiant intensity `I` per channel (power per steradian), non-negative.
+    pub intensity: Colour,
 }
 
-/// The `type` of a light.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum LightKind {
-    Point,
-}
-
-impl Kind for LightKind {
-    const ITEM: &'static str = "light";
-    const NAMES: &'static [(&'static str, Self)] = &[("point", Self::Point)];
-}
-
-/// Every key a light of any type may have: one type so far, so every key is required.
-#[derive(Debug, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a light: a table with a `type` and its keys, written [[lights]]"
-)]
-struct LightFields {
-    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-    kind: LightKind,
-    position: Coordinates,
-    intensity: Colour,
-}
-
-impl From<LightFields> for LightDescription {
-    fn from(f: LightFields) -> Self {
-        match f.kind {
-            LightKind::Point => Self::Point {
-                position: f.position,
-                intensity: f.intensity,
-            },
-        }
-    }
-}
-
-/// A light as a scene file describes it: its `type` for messages, and what it builds.
-pub trait BuildLight {
-    /// The light it builds.
-    type Light;
-
-    /// The `type` as the file writes it.
-    fn kind(&self) -> &'static str;
-
-    /// The light; paths it names (a mesh) are relative to `scene_file`.
-    ///
-    /// # Errors
-    /// The constructor's refusal as a message without the item's name, and the key at fault if
-    /// one is.
-    fn build(&self, scene_file: &Path) -> Result<Self::Light, Refusal>;
-}
-
-impl BuildLight for LightDescription {
-    type Light = PointLight;
-
-    fn kind(&self) -> &'static str {
-        match self {
-            Self::Point { .. } => LightKind::Point.name(),
-        }
-    }
+impl Kind for PointLightDescription {
+    const NAME: &'static str = "point";
+    type Built = PointLight;
 
     fn build(&self, _scene_file: &Path) -> Result<PointLight, Refusal> {
-        match *self {
-            Self::Point {
-                position,
-                intensity,
-            } => PointLight::new(position.vec3(), intensity.vec3())
-                .map_err(|e| (e.to_string(), None)),
-        }
+        PointLight::new(self.position.vec3(), self.intensity.vec3())
+            .map_err(|e| (e.to_string(), None))
+    }
+}
+
+impl ReadKind for PointLightDescription {
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            position: keys.required("position")?,
+            intensity: keys.required("intensity")?,
+        })
     }
 }
 
@@ -99,10 +41,10 @@ impl BuildLight for LightDescription {
 /// # Errors
 /// [`DescriptionError`] naming the first light (`lights[i] (point)`, and the key at fault if one
 /// is) its constructor refuses.
-pub fn build_lights<D: BuildLight>(
-    descriptions: &[D],
+pub fn build_lights<L>(
+    descriptions: &[Described<L>],
     scene_file: &Path,
-) -> Result<Vec<D::Light>, DescriptionError> {
+) -> Result<Vec<L>, DescriptionError> {
     descriptions
         .iter()
         .enumerate()
@@ -110,7 +52,7 @@ pub fn build_lights<D: BuildLight>(
             description.build(scene_file).map_err(|refusal| {
                 DescriptionError::refused(
                     KeyPath::item("lights", i),
-                    Some(description.kind()),
+                    Some(description.name()),
                     refusal,
                 )
             })
@@ -141,29 +83,43 @@ impl BackgroundDescription {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[derive(Debug, Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Scene {
-        #[serde(default)]
-        lights: Vec<LightDescription>,
-        background: Option<BackgroundDescription>,
-    }
-
-    fn parse(text: &str) -> Result<Scene, String> {
-        toml::from_str(text).map_err(|e| e.message().to_owned())
-    }
+    use crate::scene::format::read_value;
 
     const LIGHT: &str = "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\n";
 
+    /// The point lights of `text`, each of its `[[lights]]`.
+    fn lights(text: &str) -> Result<Vec<PointLightDescription>, String> {
+        let root = toml::de::DeTable::parse(text).map_err(|e| e.message().to_owned())?;
+        let Some(toml::de::DeValue::Array(items)) =
+            root.into_inner().remove("lights").map(|v| v.into_inner())
+        else {
+            return Err("no lights".into());
+        };
+        items
+            .into_iter()
+            .map(|item| {
+                let span = item.span();
+                let toml::de::DeValue::Table(mut table) = item.into_inner() else {
+                    return Err("not a table".into());
+                };
+                table.remove("type");
+                let mut keys = Keys::new("light", "point", span, table);
+                let light = PointLightDescription::read(&mut keys).map_err(|e| e.message)?;
+                keys.finish().map_err(|e| e.message)?;
+                Ok(light)
+            })
+            .collect()
+    }
+
     #[test]
     fn lights_build_in_order() {
-        let scene = parse(&format!(
+        let read = lights(&format!(
             "{LIGHT}intensity = [1, 2, 3]\n{LIGHT}intensity = [4, 4, 4]\n"
         ))
         .expect("valid lights");
-        let lights = build_lights(&scene.lights, Path::new("s.toml")).expect("valid lights");
-        let intensities: Vec<_> = lights.iter().map(PointLight::intensity).collect();
+        let described: Vec<Described<PointLight>> = read.into_iter().map(Described::new).collect();
+        let built = build_lights(&described, Path::new("s.toml")).expect("valid lights");
+        let intensities: Vec<_> = built.iter().map(PointLight::intensity).collect();
         assert_eq!(
             intensities,
             [glam::Vec3::new(1.0, 2.0, 3.0), glam::Vec3::splat(4.0)]
@@ -172,21 +128,33 @@ mod tests {
 
     #[test]
     fn a_negative_or_huge_intensity_and_a_far_position_are_refused_as_read() {
-        let e = parse(&format!("{LIGHT}intensity = [1, -1, 1]\n")).unwrap_err();
+        let e = lights(&format!("{LIGHT}intensity = [1, -1, 1]\n")).unwrap_err();
         assert!(e.contains("negative channel"), "{e}");
-        let e = parse(&format!("{LIGHT}intensity = [3e38, 1, 1]\n")).unwrap_err();
+        let e = lights(&format!("{LIGHT}intensity = [3e38, 1, 1]\n")).unwrap_err();
         assert!(e.contains("exceeds the supported maximum"), "{e}");
         let far = LIGHT.replace("[0, 2, 0]", "[0, 2e6, 0]");
-        let e = parse(&format!("{far}intensity = [1, 1, 1]\n")).unwrap_err();
+        let e = lights(&format!("{far}intensity = [1, 1, 1]\n")).unwrap_err();
         assert!(e.contains("outside the supported range"), "{e}");
+        let e = lights(LIGHT).unwrap_err();
+        assert_eq!(e, "a point light needs the key `intensity`");
     }
 
     #[test]
     fn a_negative_background_is_refused_as_read() {
-        let e = parse("[background]\nradiance = [0, -0.1, 0]\n").unwrap_err();
+        let background = |text: &str| {
+            let root = toml::de::DeTable::parse(text).expect("toml");
+            let value = root
+                .into_inner()
+                .remove("background")
+                .expect("a background");
+            read_value::<BackgroundDescription>(value).map_err(|e| e.message)
+        };
+        let e = background("[background]\nradiance = [0, -0.1, 0]\n").unwrap_err();
         assert!(e.contains("negative channel"), "{e}");
-        let scene = parse("[background]\nradiance = [0, 0.1, 0]\n").expect("a background");
-        let background = scene.background.expect("given").build().expect("valid");
-        assert_eq!(background.radiance(), glam::Vec3::new(0.0, 0.1, 0.0));
+        let built = background("[background]\nradiance = [0, 0.1, 0]\n")
+            .expect("a background")
+            .build()
+            .expect("valid");
+        assert_eq!(built.radiance(), glam::Vec3::new(0.0, 0.1, 0.0));
     }
 }

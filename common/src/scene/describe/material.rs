@@ -1,147 +1,98 @@
-//! Named materials: `[materials.red] type = "lambertian", albedo = [0.8, 0.1, 0.1]`.
+//! Named materials: `[materials.red] type = "lambertian", albedo = [0.8, 0.1, 0.1]`, and the
+//! kinds chapter 03 names, each a struct of its keys.
 
 use std::collections::BTreeMap;
+use std::path::Path;
 
-use serde::Deserialize;
-
-use super::keys::{Kind, deserialize_kind, only, required};
 use super::{Colour, DescriptionError, KeyPath, Refusal};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
+use crate::scene::format::{Described, Keys, Kind, ReadError, ReadKind};
 
-/// A material as a scene file describes it, tagged by `type`.
-///
-/// Read through a flat table of its keys, so that every key keeps its position in the file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(try_from = "MaterialFields")]
-pub enum MaterialDescription {
-    /// An ideal diffuse surface reflecting the fraction `albedo` (each in `[0, 1]`).
-    Lambertian {
-        /// The reflected fraction per channel.
-        albedo: Colour,
-    },
-    /// A perfect mirror reflecting the fraction `reflectance` (each in `[0, 1]`).
-    Mirror {
-        /// The reflected fraction per channel.
-        reflectance: Colour,
-    },
-    /// A two-sided emitter of constant, non-negative `radiance`.
-    Emissive {
-        /// The emitted radiance per channel.
-        radiance: Colour,
-    },
+/// The kinds of material of chapter 03's files, which every later chapter's start from.
+pub type WhittedMaterials = (
+    LambertianDescription,
+    MirrorDescription,
+    EmissiveDescription,
+);
+
+/// `type = "lambertian"`: an ideal diffuse surface reflecting the fraction `albedo`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LambertianDescription {
+    /// The reflected fraction per channel, each in `[0, 1]`.
+    pub albedo: Colour,
 }
 
-/// The `type` of a material.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MaterialKind {
-    /// `lambertian`.
-    Lambertian,
-    /// `mirror`.
-    Mirror,
-    /// `emissive`.
-    Emissive,
+/// `type = "mirror"`: a perfect mirror reflecting the fraction `reflectance`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MirrorDescription {
+    /// The reflected fraction per channel, each in `[0, 1]`.
+    pub reflectance: Colour,
 }
 
-impl Kind for MaterialKind {
-    const ITEM: &'static str = "material";
-    const NAMES: &'static [(&'static str, Self)] = &[
-        ("lambertian", Self::Lambertian),
-        ("mirror", Self::Mirror),
-        ("emissive", Self::Emissive),
-    ];
+/// `type = "emissive"`: a two-sided emitter of constant `radiance`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EmissiveDescription {
+    /// The emitted radiance per channel, non-negative.
+    pub radiance: Colour,
 }
 
-/// Every key a material of any type may have (see the `keys` module); a chapter with materials of
-/// its own reads its keys beside these and hands these on.
-#[derive(Debug, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a material: a table with a `type` and its keys, written [materials.NAME]"
-)]
-pub struct MaterialFields {
-    /// The `type`.
-    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-    pub kind: MaterialKind,
-    /// A Lambertian surface's albedo.
-    pub albedo: Option<Colour>,
-    /// A mirror's reflectance.
-    pub reflectance: Option<Colour>,
-    /// An emitter's radiance.
-    pub radiance: Option<Colour>,
+impl Kind for LambertianDescription {
+    const NAME: &'static str = "lambertian";
+    type Built = WhittedMaterial;
+
+    /// Refused for an albedo above 1.
+    fn build(&self, _scene_file: &Path) -> Result<WhittedMaterial, Refusal> {
+        Lambertian::new(self.albedo.vec3())
+            .map(Into::into)
+            .map_err(|e| (e.to_string(), Some("albedo")))
+    }
 }
 
-impl TryFrom<MaterialFields> for MaterialDescription {
-    type Error = String;
-
-    fn try_from(f: MaterialFields) -> Result<Self, String> {
-        let present = [
-            ("albedo", f.albedo.is_some()),
-            ("reflectance", f.reflectance.is_some()),
-            ("radiance", f.radiance.is_some()),
-        ];
-        let (key, value) = match f.kind {
-            MaterialKind::Lambertian => ("albedo", f.albedo),
-            MaterialKind::Mirror => ("reflectance", f.reflectance),
-            MaterialKind::Emissive => ("radiance", f.radiance),
-        };
-        let name = match f.kind {
-            MaterialKind::Lambertian => "lambertian material",
-            MaterialKind::Mirror => "mirror",
-            MaterialKind::Emissive => "emissive material",
-        };
-        only(name, &[key], &present)?;
-        let value = required(name, key, value)?;
-        Ok(match f.kind {
-            MaterialKind::Lambertian => Self::Lambertian { albedo: value },
-            MaterialKind::Mirror => Self::Mirror { reflectance: value },
-            MaterialKind::Emissive => Self::Emissive { radiance: value },
+impl ReadKind for LambertianDescription {
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            albedo: keys.required("albedo")?,
         })
     }
 }
 
-/// A material as a scene file describes it: its `type` for messages, and what it builds.
-pub trait BuildMaterial {
-    /// The material it builds.
-    type Material;
+impl Kind for MirrorDescription {
+    const NAME: &'static str = "mirror";
+    type Built = WhittedMaterial;
 
-    /// The `type` as the file writes it.
-    fn kind(&self) -> &'static str;
-
-    /// The material.
-    ///
-    /// # Errors
-    /// The constructor's refusal as a message without the item's name, and the key at fault if
-    /// one is.
-    fn build(&self) -> Result<Self::Material, Refusal>;
+    /// Refused for a reflectance above 1.
+    fn build(&self, _scene_file: &Path) -> Result<WhittedMaterial, Refusal> {
+        Mirror::new(self.reflectance.vec3())
+            .map(Into::into)
+            .map_err(|e| (e.to_string(), Some("reflectance")))
+    }
 }
 
-impl BuildMaterial for MaterialDescription {
-    type Material = WhittedMaterial;
-
-    fn kind(&self) -> &'static str {
-        let kind = match self {
-            Self::Lambertian { .. } => MaterialKind::Lambertian,
-            Self::Mirror { .. } => MaterialKind::Mirror,
-            Self::Emissive { .. } => MaterialKind::Emissive,
-        };
-        kind.name()
+impl ReadKind for MirrorDescription {
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            reflectance: keys.required("reflectance")?,
+        })
     }
+}
 
-    /// The material; refused for a reflectance outside `[0, 1]` or a negative radiance.
-    fn build(&self) -> Result<WhittedMaterial, Refusal> {
-        let (built, key) = match *self {
-            Self::Lambertian { albedo } => {
-                (Lambertian::new(albedo.vec3()).map(Into::into), "albedo")
-            }
-            Self::Mirror { reflectance } => (
-                Mirror::new(reflectance.vec3()).map(Into::into),
-                "reflectance",
-            ),
-            Self::Emissive { radiance } => {
-                (Emissive::new(radiance.vec3()).map(Into::into), "radiance")
-            }
-        };
-        built.map_err(|e| (e.to_string(), Some(key)))
+impl Kind for EmissiveDescription {
+    const NAME: &'static str = "emissive";
+    type Built = WhittedMaterial;
+
+    /// Refused for a negative radiance.
+    fn build(&self, _scene_file: &Path) -> Result<WhittedMaterial, Refusal> {
+        Emissive::new(self.radiance.vec3())
+            .map(Into::into)
+            .map_err(|e| (e.to_string(), Some("radiance")))
+    }
+}
+
+impl ReadKind for EmissiveDescription {
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            radiance: keys.required("radiance")?,
+        })
     }
 }
 
@@ -156,22 +107,23 @@ pub struct MaterialTable<M = WhittedMaterial> {
 }
 
 impl<M> MaterialTable<M> {
-    /// Builds every material of `descriptions`.
+    /// Builds every material of `descriptions`; paths are relative to `scene_file`.
     ///
     /// # Errors
     /// [`DescriptionError`] naming the first material (`materials.NAME (type)`, and the key at
     /// fault if one is) that its constructor refuses.
-    pub fn build<D: BuildMaterial<Material = M>>(
-        descriptions: &BTreeMap<String, D>,
+    pub fn build(
+        descriptions: &BTreeMap<String, Described<M>>,
+        scene_file: &Path,
     ) -> Result<Self, DescriptionError> {
         let mut table = Self {
             materials: Vec::new(),
             names: Vec::new(),
         };
         for (name, description) in descriptions {
-            let material = description.build().map_err(|refusal| {
+            let material = description.build(scene_file).map_err(|refusal| {
                 let path = KeyPath::table("materials").key(name);
-                DescriptionError::refused(path, Some(description.kind()), refusal)
+                DescriptionError::refused(path, Some(description.name()), refusal)
             })?;
             table.materials.push(material);
             table.names.push(name.clone());
@@ -207,27 +159,25 @@ mod tests {
         Colour::grey(value).expect("a colour")
     }
 
-    fn table(entries: &[(&str, MaterialDescription)]) -> Result<MaterialTable, DescriptionError> {
+    fn table(
+        entries: &[(&str, Described<WhittedMaterial>)],
+    ) -> Result<MaterialTable, DescriptionError> {
         let map = entries
             .iter()
             .map(|(n, d)| ((*n).to_owned(), d.clone()))
             .collect();
-        MaterialTable::build(&map)
+        MaterialTable::build(&map, Path::new("s.toml"))
     }
 
     #[test]
     fn names_index_in_sorted_order() {
+        let white = LambertianDescription { albedo: grey(0.5) };
+        let lamp = EmissiveDescription {
+            radiance: grey(4.0),
+        };
         let t = table(&[
-            (
-                "white",
-                MaterialDescription::Lambertian { albedo: grey(0.5) },
-            ),
-            (
-                "lamp",
-                MaterialDescription::Emissive {
-                    radiance: grey(4.0),
-                },
-            ),
+            ("white", Described::new(white)),
+            ("lamp", Described::new(lamp)),
         ])
         .expect("valid materials");
         assert_eq!((t.index("lamp"), t.index("white")), (Some(0), Some(1)));
@@ -236,13 +186,10 @@ mod tests {
 
     #[test]
     fn an_albedo_above_one_is_an_error_naming_the_material() {
-        let e = table(&[(
-            "hot",
-            MaterialDescription::Lambertian {
-                albedo: Colour::new(glam::Vec3::new(1.5, 0.0, 0.0)).expect("a colour"),
-            },
-        )])
-        .unwrap_err();
+        let hot = LambertianDescription {
+            albedo: Colour::new(glam::Vec3::new(1.5, 0.0, 0.0)).expect("a colour"),
+        };
+        let e = table(&[("hot", Described::new(hot))]).unwrap_err();
         assert!(
             e.to_string()
                 .starts_with("materials.hot.albedo (lambertian): "),

@@ -2,14 +2,15 @@
 //! that refer to them by name (OBJ meshes by a path relative to the scene file), point lights
 //! and the background.
 //!
-//! The descriptions are plain serde types; a chapter's scene type holds the sections it uses,
-//! each with `#[serde(deny_unknown_fields)]`. Building checks what serde cannot: every
+//! Shapes and the background are serde types with `#[serde(deny_unknown_fields)]`; chapter
+//! 03's materials and point lights are kinds ([`crate::scene::Kind`]), which later chapters
+//! list beside their own. Building checks what reading cannot: every
 //! constructor's refusal (a zero radius, collinear corners, an albedo above 1) and every
 //! reference (an unknown material, a missing or malformed OBJ file) becomes a
 //! [`DescriptionError`] that names the item and the key at fault, e.g.
 //! `shapes[2].radius (sphere): …`, and that [`DescriptionError::locate`] places at a line and
 //! column of the file. Errors found while reading name the key the same way
-//! ([`parse_scene_toml`]).
+//! ([`place_read_error`]).
 //!
 //! Every number is checked against the supported range of [`crate::limits`] as it is read (see
 //! the `value` module) or, where the check needs the whole item (a shape's bounding box), as it
@@ -19,18 +20,18 @@
 //! Illumination Model for Shaded Display", CACM 23(6)).
 
 mod error;
-pub mod keys;
+mod keys;
 mod light;
 mod material;
 mod sections;
 mod shape;
 mod value;
 
-pub use error::{DescriptionError, KeyPath, Refusal, Step, parse_scene_toml};
-pub use light::{BackgroundDescription, BuildLight, LightDescription, build_lights};
+pub use error::{DescriptionError, KeyPath, Refusal, Step, place_read_error};
+pub use light::{BackgroundDescription, PointLightDescription, build_lights};
 pub use material::{
-    BuildMaterial, MaterialDescription, MaterialFields, MaterialKind, MaterialTable,
+    EmissiveDescription, LambertianDescription, MaterialTable, MirrorDescription, WhittedMaterials,
 };
-pub use sections::{array_of_tables, light_list, material_map, shape_list};
+pub use sections::array_of_tables;
 pub use shape::{ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

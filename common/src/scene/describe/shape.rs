@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use super::keys::{Kind, deserialize_kind, only, required};
+use super::keys::{Tag, deserialize_kind, only, required};
 use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius, Refusal};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
@@ -90,7 +90,7 @@ enum ShapeKind {
     Mesh,
 }
 
-impl Kind for ShapeKind {
+impl Tag for ShapeKind {
     const ITEM: &'static str = "shape";
     const NAMES: &'static [(&'static str, Self)] = &[
         ("sphere", Self::Sphere),
@@ -359,16 +359,17 @@ mod tests {
     use glam::Vec3;
 
     use super::*;
-    use crate::scene::describe::{Colour, MaterialDescription};
+    use crate::scene::Described;
+    use crate::scene::describe::{Colour, LambertianDescription};
 
     fn materials() -> MaterialTable {
         let mut map = BTreeMap::new();
         let albedo = Colour::grey(0.5).expect("a colour");
         map.insert(
             "white".to_owned(),
-            MaterialDescription::Lambertian { albedo },
+            Described::new(LambertianDescription { albedo }),
         );
-        MaterialTable::build(&map).expect("valid materials")
+        MaterialTable::build(&map, Path::new("s.toml")).expect("valid materials")
     }
 
     fn at(x: f32, y: f32, z: f32) -> Coordinates {

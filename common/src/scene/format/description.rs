@@ -4,13 +4,15 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
-use std::marker::PhantomData;
 
-use serde::de::{self, Deserialize, DeserializeSeed, Deserializer, MapAccess, Visitor};
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
 
 use super::SceneFormat;
+use super::keys::{Keys, ReadError, read_value, read_value_with};
+use super::kinds::{Described, KindList};
 use super::table::{Table, TableList, Tables};
-use crate::scene::describe::{array_of_tables, material_map};
+use crate::scene::describe::array_of_tables;
 use crate::scene::{BackgroundDescription, ShapeDescription};
 
 /// A scene file of format `F`, as written.
@@ -21,11 +23,11 @@ pub struct SceneDescription<F: SceneFormat> {
     /// The chapters' tables (`[camera]`, `[film]`, `[lens]`, …), found by their type.
     pub tables: Tables,
     /// The materials, by name.
-    pub materials: BTreeMap<String, F::Material>,
+    pub materials: BTreeMap<String, Described<F::Material>>,
     /// The shapes.
     pub shapes: Vec<ShapeDescription>,
     /// The lights.
-    pub lights: Vec<F::Light>,
+    pub lights: Vec<Described<F::Light>>,
     /// The background; black when absent.
     pub background: Option<BackgroundDescription>,
 }
@@ -76,30 +78,41 @@ impl<F: SceneFormat> SceneDescription<F> {
     pub fn required<T: Table>(&self) -> &T {
         self.tables.required()
     }
+
+    /// The same scene in the format `G` (an earlier chapter's, say): every table, material and
+    /// light as it is, each one that `G` reads.
+    ///
+    /// # Errors
+    /// Naming the first table, material or light that `G` does not read.
+    pub fn reformat<G: SceneFormat>(&self) -> Result<SceneDescription<G>, String> {
+        if let Some((name, _)) = self
+            .tables
+            .iter()
+            .find(|(name, table)| !G::Tables::accepts(name, *table))
+        {
+            return Err(format!("the format reads no [{name}] of this kind"));
+        }
+        let materials = self.materials.iter().map(|(name, material)| {
+            let adopted = G::Materials::adopt(material.as_any());
+            let refused = || format!("materials.{name}: the format has no `{}`", material.name());
+            Ok((name.clone(), adopted.ok_or_else(refused)?))
+        });
+        let lights = self.lights.iter().enumerate().map(|(i, light)| {
+            G::Lights::adopt(light.as_any())
+                .ok_or_else(|| format!("lights[{i}]: the format has no `{}` light", light.name()))
+        });
+        Ok(SceneDescription {
+            tables: self.tables.clone(),
+            materials: materials.collect::<Result<_, String>>()?,
+            shapes: self.shapes.clone(),
+            lights: lights.collect::<Result<_, String>>()?,
+            background: self.background.clone(),
+        })
+    }
 }
 
 /// The sections every format has, written once here.
 const SHARED: [&str; 4] = ["materials", "shapes", "lights", "background"];
-
-/// A top-level key: read as a key so that an unknown one is reported where it is written.
-struct SectionName<'a> {
-    names: &'a [(&'static str, bool)],
-}
-
-impl<'de> DeserializeSeed<'de> for SectionName<'_> {
-    type Value = String;
-
-    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<String, D::Error> {
-        let name = String::deserialize(deserializer)?;
-        if SHARED.contains(&name.as_str()) || self.names.iter().any(|(n, _)| *n == name) {
-            return Ok(name);
-        }
-        Err(de::Error::custom(format!(
-            "unknown table `{name}`, expected one of {}",
-            every_name(self.names)
-        )))
-    }
-}
 
 /// The tables of a format and the shared sections, quoted, for messages.
 fn every_name(names: &[(&'static str, bool)]) -> String {
@@ -112,93 +125,175 @@ fn every_name(names: &[(&'static str, bool)]) -> String {
     all.join(", ")
 }
 
-struct SceneVisitor<F>(PhantomData<F>);
-
-impl<'de, F: SceneFormat> Visitor<'de> for SceneVisitor<F> {
-    type Value = SceneDescription<F>;
-
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut names = Vec::new();
-        F::Tables::names(&mut names);
-        write!(f, "a scene: its tables {}", every_name(&names))
-    }
-
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
-        let mut names = Vec::new();
-        F::Tables::names(&mut names);
-        let mut description = SceneDescription::<F> {
-            tables: Tables::default(),
-            materials: BTreeMap::new(),
-            shapes: Vec::new(),
-            lights: Vec::new(),
-            background: None,
-        };
-        while let Some(key) = map.next_key_seed(SectionName { names: &names })? {
-            match key.as_str() {
-                "materials" => {
-                    description.materials = map.next_value_seed(Materials::<F>(PhantomData))?
-                }
-                "shapes" => {
-                    description.shapes =
-                        map.next_value_seed(List::<ShapeDescription>::new("shapes"))?
-                }
-                "lights" => {
-                    description.lights = map.next_value_seed(List::<F::Light>::new("lights"))?
-                }
-                "background" => description.background = Some(map.next_value()?),
-                _ => {
-                    F::Tables::read(&key, &mut map, &mut description.tables)?;
+/// Reads `text`, a scene file of format `F`.
+///
+/// # Errors
+/// The first error, at the position of the text at fault: a syntax error, an unknown table or
+/// key, a wrong type, a value out of range, a missing table or key.
+pub(super) fn read_description<F: SceneFormat>(
+    text: &str,
+) -> Result<SceneDescription<F>, ReadError> {
+    let root = DeTable::parse(text)?;
+    let mut names = Vec::new();
+    F::Tables::names(&mut names);
+    let mut description = SceneDescription::<F> {
+        tables: Tables::default(),
+        materials: BTreeMap::new(),
+        shapes: Vec::new(),
+        lights: Vec::new(),
+        background: None,
+    };
+    for (key, value) in root.into_inner() {
+        match key.get_ref().as_ref() {
+            "materials" => description.materials = read_materials::<F>(value)?,
+            "shapes" => description.shapes = read_shapes(value)?,
+            "lights" => description.lights = read_lights::<F>(value)?,
+            "background" => description.background = Some(read_value(value)?),
+            name => {
+                if !F::Tables::read(name, &value, &mut description.tables)? {
+                    let message = format!(
+                        "unknown table `{name}`, expected one of {}",
+                        every_name(&names)
+                    );
+                    return Err(ReadError::at(key.span(), message));
                 }
             }
         }
-        if let Some((name, _)) = names
-            .iter()
-            .find(|(name, required)| *required && !description.tables.has(name))
-        {
-            return Err(de::Error::custom(format!(
-                "a scene needs the table [{name}]"
-            )));
+    }
+    if let Some((name, _)) = names
+        .iter()
+        .find(|(name, required)| *required && !description.tables.has(name))
+    {
+        return Err(ReadError {
+            span: None,
+            message: format!("a scene needs the table [{name}]"),
+        });
+    }
+    Ok(description)
+}
+
+/// The `[[shapes]]`.
+fn read_shapes(value: Spanned<DeValue<'_>>) -> Result<Vec<ShapeDescription>, ReadError> {
+    read_value_with(value, |d| array_of_tables(d, "shapes"))
+}
+
+/// The `[materials.NAME]` tables, each a material of one of `F`'s kinds.
+fn read_materials<F: SceneFormat>(
+    value: Spanned<DeValue<'_>>,
+) -> Result<BTreeMap<String, Described<F::Material>>, ReadError> {
+    let span = value.span();
+    let table = match value.into_inner() {
+        DeValue::Table(table) => table,
+        DeValue::Array(_) => {
+            return Err(ReadError::at(
+                span,
+                "`[[materials]]` makes a list, but materials are named: write each one as \
+                 `[materials.NAME]`, the name shapes refer to it by"
+                    .to_owned(),
+            ));
         }
-        Ok(description)
+        other => {
+            let message = format!(
+                "invalid type: {}, expected tables each written [materials.NAME]",
+                type_of(&other)
+            );
+            return Err(ReadError::at(span, message));
+        }
+    };
+    table
+        .into_iter()
+        .map(|(name, item)| {
+            let material = read_item::<F::Materials, _>("material", "[materials.NAME]", item)?;
+            Ok((name.into_inner().into_owned(), material))
+        })
+        .collect()
+}
+
+/// The `[[lights]]`, each a light of one of `F`'s kinds.
+fn read_lights<F: SceneFormat>(
+    value: Spanned<DeValue<'_>>,
+) -> Result<Vec<Described<F::Light>>, ReadError> {
+    let span = value.span();
+    match value.into_inner() {
+        DeValue::Array(items) => items
+            .into_iter()
+            .map(|item| read_item::<F::Lights, _>("light", "[[lights]]", item))
+            .collect(),
+        DeValue::Table(_) => Err(ReadError::at(
+            span,
+            "`[lights]` is one table, but `lights` is a list: write each item under its own \
+             `[[lights]]`"
+                .to_owned(),
+        )),
+        other => Err(ReadError::at(
+            span,
+            format!(
+                "invalid type: {}, expected tables each written [[lights]]",
+                type_of(&other)
+            ),
+        )),
     }
 }
 
-impl<'de, F: SceneFormat> Deserialize<'de> for SceneDescription<F> {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        deserializer.deserialize_map(SceneVisitor(PhantomData))
-    }
-}
-
-/// The `[materials.NAME]` tables, each a material of the format.
-struct Materials<F>(PhantomData<F>);
-
-impl<'de, F: SceneFormat> DeserializeSeed<'de> for Materials<F> {
-    type Value = BTreeMap<String, F::Material>;
-
-    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<Self::Value, D::Error> {
-        material_map(deserializer)
-    }
-}
-
-/// A section that is a list of tables, each written `[[section]]`.
-struct List<T> {
-    section: &'static str,
-    item: PhantomData<T>,
-}
-
-impl<T> List<T> {
-    fn new(section: &'static str) -> Self {
-        Self {
-            section,
-            item: PhantomData,
+/// One material or light (`item`, written `written`): its `type`, then that kind's keys.
+fn read_item<L: KindList<B>, B>(
+    item: &'static str,
+    written: &str,
+    value: Spanned<DeValue<'_>>,
+) -> Result<Described<B>, ReadError> {
+    let span = value.span();
+    let mut kinds = Vec::new();
+    L::names(&mut kinds);
+    let mut unique = Vec::new();
+    for name in kinds {
+        if !unique.contains(&name) {
+            unique.push(name);
         }
     }
+    let listed: Vec<String> = unique.iter().map(|n| format!("`{n}`")).collect();
+    let listed = listed.join(", ");
+    let mut table = match value.into_inner() {
+        DeValue::Table(table) => table,
+        other => {
+            let message = format!(
+                "invalid type: {}, expected a {item}: a table with a `type` and its keys, \
+                 written {written}",
+                type_of(&other)
+            );
+            return Err(ReadError::at(span, message));
+        }
+    };
+    let Some(kind) = table.remove("type") else {
+        let message = format!("a {item} needs the key `type`, one of {listed}");
+        return Err(ReadError::at(span, message));
+    };
+    let kind_span = kind.span();
+    let DeValue::String(written_kind) = kind.get_ref() else {
+        let message = format!(
+            "invalid type: {}, expected the {item} `type` as a string, one of {listed}",
+            type_of(kind.get_ref())
+        );
+        return Err(ReadError::at(kind_span, message));
+    };
+    let Some(&name) = unique.iter().find(|n| **n == written_kind.as_ref()) else {
+        let message = format!("unknown {item} type `{written_kind}`, expected one of {listed}");
+        return Err(ReadError::at(kind_span, message));
+    };
+    let mut keys = Keys::new(item, name, span, table);
+    let described = L::read(name, &mut keys).expect("a listed kind reads its name")?;
+    keys.finish()?;
+    Ok(described)
 }
 
-impl<'de, T: Deserialize<'de>> DeserializeSeed<'de> for List<T> {
-    type Value = Vec<T>;
-
-    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<Vec<T>, D::Error> {
-        array_of_tables(deserializer, self.section)
+/// What a value is, for messages: `integer`, `string "wide"`.
+fn type_of(value: &DeValue<'_>) -> String {
+    match value {
+        DeValue::String(s) => format!("string {s:?}"),
+        DeValue::Integer(i) => format!("integer `{}`", i.as_str()),
+        DeValue::Float(x) => format!("floating point `{}`", x.as_str()),
+        DeValue::Boolean(b) => format!("boolean `{b}`"),
+        DeValue::Datetime(d) => format!("datetime `{d}`"),
+        DeValue::Array(_) => "array".to_owned(),
+        DeValue::Table(_) => "table".to_owned(),
     }
 }

@@ -3,64 +3,82 @@
 //! are built and rendered; reading, checking and placing errors, and the `render` command, are
 //! written once, here and in [`crate::cli`].
 //!
-//! A chapter names only what it adds. Chapter 04, say, adds `[lens]` and `[sampler]` to chapter
-//! 03's files and renders through a thin lens:
+//! A chapter names only what it adds. Chapter 06, say, adds a `[tracing]` table and glass, a
+//! kind of material, to chapter 05's files, and traces glass with a tracer of its own:
 //!
 //! ```ignore
-//! impl SceneFormat for DepthOfField {
-//!     // Chapter 03's tables, and the two this chapter adds.
-//!     type Tables = (
-//!         <AntiAliasing as SceneFormat>::Tables,
-//!         LensDescription,
-//!         SamplerDescription,
-//!     );
-//!     // Chapter 03's kinds of material and light.
-//!     type Material = MaterialDescription;
-//!     type Light = LightDescription;
-//!     // What a render traces: chapter 03's world of those materials and lights.
-//!     type World = WorldOf<Self>;
+//! impl SceneFormat for Refraction {
+//!     // Chapter 05's tables, and the one this chapter adds.
+//!     type Tables = (<MotionBlur as SceneFormat>::Tables, TracingDescription);
+//!     // What its materials build, and their kinds: chapter 05's, and glass.
+//!     type Material = GlassMaterial;
+//!     type Materials = (<MotionBlur as SceneFormat>::Materials, DielectricDescription);
+//!     // Chapter 03's point lights.
+//!     type Light = PointLight;
+//!     type Lights = PointLightDescription;
+//!     // What a render traces: chapter 05's world of those materials and lights.
+//!     type World = MotionWorldOf<Self>;
 //!
-//!     fn build(
-//!         description: &SceneDescription<Self>,
-//!         file: &Path,
-//!     ) -> Result<Self::World, DescriptionError> {
-//!         check_view(&description.tables)?;
-//!         let world = build_world(description, file)?;
-//!         check_lens(&description.tables)?;
-//!         Ok(world)
+//!     fn build(description: &SceneDescription<Self>, file: &Path)
+//!         -> Result<Self::World, DescriptionError> {
+//!         build_motion_world(description, file)
 //!     }
 //!
-//!     fn render(
-//!         scene: &Scene<Self>,
-//!         overrides: &RenderOverrides,
-//!         progress: &Progress,
-//!     ) -> anyhow::Result<LinearImage> {
+//!     fn render(scene: &Scene<Self>, overrides: &RenderOverrides, progress: &Progress)
+//!         -> anyhow::Result<LinearImage> {
 //!         let tables = &scene.description.tables;
-//!         render_through_lens(tables, overrides, &Whitted(&scene.world), progress)
+//!         render_motion(tables, &scene.world, &glass_tracer(tables), overrides, progress)
 //!     }
 //! }
 //! ```
 //!
-//! (The code itself is `chapters/04-depth-of-field/src/scene_file.rs`, and the book's page
-//! *Adding a chapter* walks through chapter 06's.)
+//! A kind is a struct of its keys, its `type` name, how it reads its keys and what it builds:
 //!
-//! Every table is read where it is written, so a wrong type or an unknown key is reported at
-//! its line and column; a later chapter finds a table by its type
-//! (`description.table::<LensDescription>()`), whichever chapter added it.
+//! ```ignore
+//! impl Kind for DielectricDescription {
+//!     const NAME: &'static str = "dielectric";
+//!     type Built = GlassMaterial;
+//!
+//!     fn build(&self, _scene_file: &Path) -> Result<GlassMaterial, Refusal> {
+//!         Dielectric::new(self.eta, self.fresnel)
+//!             .map(GlassMaterial::Dielectric)
+//!             .map_err(|e| (e.to_string(), Some("eta")))
+//!     }
+//! }
+//!
+//! impl ReadKind for DielectricDescription {
+//!     fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+//!         Ok(Self {
+//!             eta: keys.required("eta")?,
+//!             fresnel: keys.optional_by_name("fresnel")?.unwrap_or_default(),
+//!         })
+//!     }
+//! }
+//! ```
+//!
+//! (The code itself is `chapters/06-refraction/src/scene_file.rs` and
+//! `src/material_description.rs`, and the book's page *Adding a chapter* walks through them.)
+//!
+//! Every table and every key is read where it is written, so a wrong type or an unknown key is
+//! reported at its line and column; a later chapter finds a table by its type
+//! (`description.table::<LensDescription>()`) and a material or light by its kind
+//! (`material.get::<DielectricDescription>()`), whichever chapter added it.
 
 mod description;
+mod keys;
+mod kinds;
 mod table;
 
 use std::fmt;
 use std::path::Path;
 
-use serde::de::DeserializeOwned;
-
 pub use description::SceneDescription;
+pub use keys::{Keys, ReadError, read_value, read_value_with};
+pub use kinds::{Described, Kind, KindList, ReadKind};
 pub use table::{Table, TableList, Tables};
 
 use super::SceneFileError;
-use super::describe::{BuildLight, BuildMaterial, DescriptionError, parse_scene_toml};
+use super::describe::{DescriptionError, place_read_error};
 use crate::cli::Progress;
 use crate::output::LinearImage;
 use crate::render::RenderOverrides;
@@ -70,10 +88,15 @@ use crate::render::RenderOverrides;
 pub trait SceneFormat: Sized + 'static {
     /// The top-level tables: the earlier chapter's, and those this one adds.
     type Tables: TableList;
-    /// A material as the file describes it (`[materials.NAME]`).
-    type Material: BuildMaterial + DeserializeOwned + Clone + fmt::Debug + PartialEq;
-    /// A light as the file describes it (`[[lights]]`).
-    type Light: BuildLight + DeserializeOwned + Clone + fmt::Debug + PartialEq;
+    /// What its materials build: the material its integrator shades with.
+    type Material: 'static;
+    /// The kinds of material its files name (`[materials.NAME] type = …`): the earlier
+    /// chapter's, and those this one adds.
+    type Materials: KindList<Self::Material>;
+    /// What its lights build.
+    type Light: 'static;
+    /// The kinds of light its files name (`[[lights]] type = …`).
+    type Lights: KindList<Self::Light>;
     /// What the renders of a loaded scene trace: its shapes, materials and lights, built once.
     type World;
 
@@ -109,7 +132,7 @@ pub trait SceneFormat: Sized + 'static {
         file: &Path,
         text: &str,
     ) -> Result<SceneDescription<Self>, SceneFileError> {
-        parse_scene_toml(file, text)
+        description::read_description(text).map_err(|e| place_read_error(file, text, &e))
     }
 
     /// Parses and builds the scene file `file`, whose contents are `text`.

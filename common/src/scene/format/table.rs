@@ -5,7 +5,11 @@ use std::any::Any;
 use std::collections::BTreeMap;
 use std::fmt;
 
-use serde::de::{DeserializeOwned, MapAccess};
+use serde::de::DeserializeOwned;
+use toml::Spanned;
+use toml::de::DeValue;
+
+use super::keys::{ReadError, read_value};
 
 /// A top-level table of a scene file that a chapter adds: its name as the file writes it, and
 /// whether every file of the chapter must have it.
@@ -22,16 +26,20 @@ pub trait TableList {
     /// Every table's name, with whether it is required, in the order they are listed.
     fn names(names: &mut Vec<(&'static str, bool)>);
 
-    /// Reads the value of the top-level key `key` into `tables` when it names one of these
-    /// tables; `false` when it names none.
+    /// Reads `value`, the value of the top-level key `key`, into `tables` when `key` names one
+    /// of these tables; `false` when it names none.
     ///
     /// # Errors
-    /// The table's own error, at its line and column.
-    fn read<'de, A: MapAccess<'de>>(
+    /// The table's own error, at its position.
+    fn read(
         key: &str,
-        map: &mut A,
+        value: &Spanned<DeValue<'_>>,
         tables: &mut Tables,
-    ) -> Result<bool, A::Error>;
+    ) -> Result<bool, ReadError>;
+
+    /// Whether `table`, the table named `name` of another format's description, is one of
+    /// these: the same name and the same type.
+    fn accepts(name: &str, table: &dyn Any) -> bool;
 }
 
 impl<T: Table> TableList for T {
@@ -39,16 +47,20 @@ impl<T: Table> TableList for T {
         names.push((T::NAME, T::REQUIRED));
     }
 
-    fn read<'de, A: MapAccess<'de>>(
+    fn read(
         key: &str,
-        map: &mut A,
+        value: &Spanned<DeValue<'_>>,
         tables: &mut Tables,
-    ) -> Result<bool, A::Error> {
+    ) -> Result<bool, ReadError> {
         if key != T::NAME {
             return Ok(false);
         }
-        tables.set(map.next_value::<T>()?);
+        tables.set(read_value::<T>(value.clone())?);
         Ok(true)
+    }
+
+    fn accepts(name: &str, table: &dyn Any) -> bool {
+        name == T::NAME && table.is::<T>()
     }
 }
 
@@ -60,12 +72,16 @@ macro_rules! table_tuple {
                 $($list::names(names);)+
             }
 
-            fn read<'de, A: MapAccess<'de>>(
+            fn read(
                 key: &str,
-                map: &mut A,
+                value: &Spanned<DeValue<'_>>,
                 tables: &mut Tables,
-            ) -> Result<bool, A::Error> {
-                Ok($($list::read(key, map, tables)? ||)+ false)
+            ) -> Result<bool, ReadError> {
+                Ok($($list::read(key, value, tables)? ||)+ false)
+            }
+
+            fn accepts(name: &str, table: &dyn Any) -> bool {
+                $($list::accepts(name, table) ||)+ false
             }
         }
     };
@@ -130,6 +146,11 @@ impl Tables {
     /// Removes the table `T`, if it is there: the variant without it.
     pub fn remove<T: Table>(&mut self) {
         self.0.remove(T::NAME);
+    }
+
+    /// Every table, by name.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &dyn Any)> {
+        self.0.iter().map(|(name, table)| (*name, table.as_any()))
     }
 
     /// Whether the table named `name` is there.
