@@ -1,24 +1,76 @@
 //! The world: what a scene file describes, built for rendering — shapes, materials, lights,
 //! background and the depth a path may reach.
 
-use crate::accel::{Geometry, RayQueries};
-use crate::light::Background;
+use std::fmt;
 
-/// A scene built for rendering: its shapes in `G`, its materials `M` by the index the shapes
-/// refer to them by, its lights `L`, its background and how deep a path may go.
+use crate::accel::{Geometry, RayQueries};
+use crate::light::{Background, Light};
+use crate::material::Material;
+use crate::scene::SceneFormat;
+
+/// What a world is made of: the type of its materials and the type of its lights. A chapter's
+/// scene format is one (`World<Refraction>` holds chapter 06's materials and lights), and so is
+/// a pair of types (`World<(WhittedMaterial, PointLight)>`).
+pub trait Palette: 'static {
+    /// The materials: an enum a chapter's integrator matches statically per ray.
+    type Material: Material + Clone + fmt::Debug;
+    /// The lights.
+    type Light: Light + Clone + fmt::Debug;
+}
+
+impl<F: SceneFormat> Palette for F {
+    type Material = F::Material;
+    type Light = F::Light;
+}
+
+impl<M, L> Palette for (M, L)
+where
+    M: Material + Clone + fmt::Debug + 'static,
+    L: Light + Clone + fmt::Debug + 'static,
+{
+    type Material = M;
+    type Light = L;
+}
+
+/// A scene built for rendering: its shapes in `G`, its materials and lights (of `P`), the
+/// materials by the index the shapes refer to them by, its background and how deep a path may
+/// go.
 ///
 /// Generic rather than `dyn`: materials, lights and geometry are matched or called statically
-/// per ray, and a chapter extends the scene by choosing its own enums for `M` and `L`, or its
+/// per ray, and a chapter extends the scene by choosing its own materials and lights, or its
 /// own [`RayQueries`] for `G` (static scenes keep the plain [`Geometry`]). Built by
 /// [`World::new`], which checks that every shape's material index has a material. An
 /// integrator borrows it: [`crate::integrator::Whitted`], or a chapter's own.
-#[derive(Debug, Clone)]
-pub struct World<M, L, G = Geometry> {
+pub struct World<P: Palette, G = Geometry> {
     geometry: G,
-    materials: Vec<M>,
-    lights: Vec<L>,
+    materials: Vec<P::Material>,
+    lights: Vec<P::Light>,
     background: Background,
     max_depth: u32,
+}
+
+impl<P: Palette, G: Clone> Clone for World<P, G> {
+    fn clone(&self) -> Self {
+        Self {
+            geometry: self.geometry.clone(),
+            materials: self.materials.clone(),
+            lights: self.lights.clone(),
+            background: self.background,
+            max_depth: self.max_depth,
+        }
+    }
+}
+
+impl<P: Palette, G: fmt::Debug> fmt::Debug for World<P, G> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("World")
+            .field("geometry", &self.geometry)
+            .field("materials", &self.materials)
+            .field("lights", &self.lights)
+            .field("background", &self.background)
+            .field("max_depth", &self.max_depth)
+            .finish()
+    }
 }
 
 /// A shape refers to a material the scene does not have.
@@ -31,7 +83,7 @@ pub struct MissingMaterial {
     pub available: usize,
 }
 
-impl<M, L, G: RayQueries> World<M, L, G> {
+impl<P: Palette, G: RayQueries> World<P, G> {
     /// The world of `geometry`, whose shapes' material indices point into `materials`,
     /// lit by `lights` (empty costs nothing) in front of `background`. `max_depth` is how many
     /// times a path may continue after the camera ray's hit (mirror bounces): a path that has
@@ -42,8 +94,8 @@ impl<M, L, G: RayQueries> World<M, L, G> {
     /// [`MissingMaterial`] when a shape's material index is not below `materials.len()`.
     pub fn new(
         geometry: G,
-        materials: Vec<M>,
-        lights: Vec<L>,
+        materials: Vec<P::Material>,
+        lights: Vec<P::Light>,
         background: Background,
         max_depth: u32,
     ) -> Result<Self, MissingMaterial> {
@@ -71,11 +123,7 @@ impl<M, L, G: RayQueries> World<M, L, G> {
     pub fn with_geometry<H: RayQueries>(
         &self,
         geometry: H,
-    ) -> Result<World<M, L, H>, MissingMaterial>
-    where
-        M: Clone,
-        L: Clone,
-    {
+    ) -> Result<World<P, H>, MissingMaterial> {
         World::new(
             geometry,
             self.materials.clone(),
@@ -83,19 +131,6 @@ impl<M, L, G: RayQueries> World<M, L, G> {
             self.background,
             self.max_depth,
         )
-    }
-
-    /// The same shapes, materials, background and depth, lit by `lights` instead (a chapter's
-    /// own lights, areas say).
-    #[must_use]
-    pub fn with_lights<K>(self, lights: Vec<K>) -> World<M, K, G> {
-        World {
-            geometry: self.geometry,
-            materials: self.materials,
-            lights,
-            background: self.background,
-            max_depth: self.max_depth,
-        }
     }
 
     /// The scene's shapes.
@@ -106,13 +141,13 @@ impl<M, L, G: RayQueries> World<M, L, G> {
 
     /// The materials, by the index the shapes refer to them by.
     #[must_use]
-    pub fn materials(&self) -> &[M] {
+    pub fn materials(&self) -> &[P::Material] {
         &self.materials
     }
 
     /// The lights.
     #[must_use]
-    pub fn lights(&self) -> &[L] {
+    pub fn lights(&self) -> &[P::Light] {
         &self.lights
     }
 

@@ -55,12 +55,12 @@ fn plane(point: Vec3, normal: Vec3) -> Plane {
     Plane::new(point, normal).expect("a valid plane")
 }
 
-fn whitted<M: Material>(
+fn whitted<M: Material + Clone + std::fmt::Debug + 'static>(
     geometry: Geometry,
     materials: Vec<M>,
     lights: Vec<PointLight>,
     max_depth: u32,
-) -> World<M, PointLight> {
+) -> World<(M, PointLight)> {
     World::new(geometry, materials, lights, Background::BLACK, max_depth)
         .expect("every material index has a material")
 }
@@ -218,7 +218,7 @@ fn mirror_under_emitter(
     reflectance: Vec3,
     emitted: Vec3,
     max_depth: u32,
-) -> World<WhittedMaterial, PointLight> {
+) -> World<(WhittedMaterial, PointLight)> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     builder.push_plane(plane(Vec3::new(0.0, 5.0, 0.0), Vec3::Y), 1);
@@ -259,7 +259,7 @@ fn a_mirror_facing_nothing_reflects_the_background() {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     let background = Vec3::new(0.25, 0.5, 1.0);
-    let scene: World<_, PointLight> = World::new(
+    let scene: World<(_, PointLight)> = World::new(
         builder.build(),
         vec![mirror(Vec3::splat(0.5))],
         Vec::new(),
@@ -350,6 +350,7 @@ fn perfect_mirrors_facing_each_other_stop_at_the_depth_limit() {
 
 /// A test material that emits 1 and mirrors half of what it receives: between two of them a ray
 /// with `max_depth = d` sees `Σ_{k=0..d} 2⁻ᵏ = 2 − 2⁻ᵈ`, which counts the bounces.
+#[derive(Debug, Clone)]
 struct GlowingHalfMirror;
 
 impl Material for GlowingHalfMirror {
@@ -526,7 +527,7 @@ fn bad_colours_and_positions_are_refused() {
 
 /// A small room with every material: a grey floor and back wall, a mirror ball, a red ball, an
 /// emitting panel and two point lights.
-fn room() -> World<WhittedMaterial, PointLight> {
+fn room() -> World<(WhittedMaterial, PointLight)> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     builder.push_plane(plane(Vec3::new(0.0, 0.0, -3.0), Vec3::Z), 0);
@@ -590,7 +591,7 @@ fn a_shape_without_its_material_is_refused_at_construction() {
     builder.push_plane(plane(Vec3::Y, Vec3::Y), 2);
     let materials = vec![lambertian(Vec3::splat(0.5)), lambertian(Vec3::splat(0.5))];
     let refused =
-        World::<_, PointLight>::new(builder.build(), materials, Vec::new(), Background::BLACK, 1)
+        World::<(_, PointLight)>::new(builder.build(), materials, Vec::new(), Background::BLACK, 1)
             .unwrap_err();
     assert_eq!(refused.needed, 2);
     assert_eq!(refused.available, 2);
@@ -663,6 +664,7 @@ fn a_light_behind_either_normal_sends_nothing() {
 
 /// Two point lights, sampled one at a time with probability 1/2 each, as a renderer picks one
 /// light of several: each sample's density is 1/2.
+#[derive(Debug, Clone)]
 struct OneOfTwo([PointLight; 2]);
 
 impl Light for OneOfTwo {
@@ -685,7 +687,7 @@ fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
     builder.push_plane(plane(Vec3::ZERO, Vec3::Y), 0);
     let light = Vec3::new(0.3, LIGHT_HEIGHT, -0.2);
     let pair = OneOfTwo([point_light(light); 2]);
-    let scene = World::new(
+    let scene: World<(WhittedMaterial, OneOfTwo)> = World::new(
         builder.build(),
         vec![lambertian(ALBEDO)],
         vec![pair],
@@ -709,9 +711,20 @@ fn a_light_sample_is_weighted_by_the_inverse_of_its_density() {
 
 /// A light of `count` samples per shading point whose `k`-th sample, drawn from the sample's
 /// next dimension ξ, brings radiance ξ from straight above; it counts the samples it is asked for.
+#[derive(Debug)]
 struct CountingLight {
     count: u32,
     asked: std::sync::atomic::AtomicU32,
+}
+
+impl Clone for CountingLight {
+    fn clone(&self) -> Self {
+        let asked = self.asked.load(std::sync::atomic::Ordering::Relaxed);
+        Self {
+            count: self.count,
+            asked: asked.into(),
+        }
+    }
 }
 
 impl Light for CountingLight {
@@ -758,7 +771,7 @@ fn a_light_of_several_samples_is_their_mean_and_a_mirror_draws_none() {
         (radiance.x - FRAC_1_PI * mean).abs() < F32_TOLERANCE,
         "{radiance} against the mean of {xis:?}"
     );
-    let asked = |scene: &World<WhittedMaterial, CountingLight>| {
+    let asked = |scene: &World<(WhittedMaterial, CountingLight)>| {
         scene.lights()[0]
             .asked
             .load(std::sync::atomic::Ordering::Relaxed)

@@ -196,9 +196,6 @@ impl Table for IntegratorDescription {
     const NAME: &'static str = "integrator";
 }
 
-/// The world a scene of format `F` builds: its materials and lights as `F` builds them.
-pub type WorldOf<F> = World<<F as SceneFormat>::Material, <F as SceneFormat>::Light>;
-
 // ANCHOR: format
 /// Chapter 03's scene files: `[camera]`, `[film]` and `[integrator]`, and the shared sections
 /// with common's materials and point lights, rendered by the Whitted integrator.
@@ -208,7 +205,7 @@ impl SceneFormat for AntiAliasing {
     type Materials = WhittedMaterials;
     type Light = PointLight;
     type Lights = PointLightDescription;
-    type World = WorldOf<Self>;
+    type World = World<Self>;
 
     fn build(
         description: &SceneDescription<Self>,
@@ -324,7 +321,7 @@ pub fn max_depth(tables: &Tables) -> u32 {
 pub fn build_world<F: SceneFormat>(
     description: &SceneDescription<F>,
     file: &Path,
-) -> Result<WorldOf<F>, DescriptionError> {
+) -> Result<World<F>, DescriptionError> {
     let materials = MaterialTable::build(&description.materials, file)?;
     let geometry = build_geometry(&description.shapes, &materials, file)?;
     let background = match &description.background {

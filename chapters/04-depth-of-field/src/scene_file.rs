@@ -14,8 +14,8 @@ use ch03_antialiasing::AntiAliasing;
 use ch03_antialiasing::pattern::PatternName;
 use ch03_antialiasing::pinhole::Pinhole;
 use ch03_antialiasing::scene_file::{
-    CameraDescription, DEFAULT_SEED, FilmDescription, RenderOverrides, WorldOf, build_world,
-    check_view, pinhole, render_world,
+    CameraDescription, DEFAULT_SEED, FilmDescription, RenderOverrides, build_world, check_view,
+    pinhole, render_world,
 };
 use drt_common::cli::Progress;
 use drt_common::light::PointLight;
@@ -28,6 +28,7 @@ use drt_common::scene::{
     DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
     WhittedMaterials, by_name, optional_by_name,
 };
+use drt_common::world::World;
 use serde::Deserialize;
 
 use crate::DepthOfField;
@@ -78,7 +79,7 @@ impl SceneFormat for DepthOfField {
     type Materials = WhittedMaterials;
     type Light = PointLight;
     type Lights = PointLightDescription;
-    type World = WorldOf<Self>;
+    type World = World<Self>;
 
     fn build(
         description: &SceneDescription<Self>,

@@ -63,7 +63,7 @@ fn image(depth: f32, radius: f32, aperture: f32) -> LinearImage {
     let disc = Disc::new(Vec3::new(0.0, 0.0, -depth), Vec3::Z, radius).expect("a disc");
     builder.push(disc, 0);
     let lamp = Emissive::new(Vec3::ONE).expect("a lamp");
-    let world = World::<WhittedMaterial, PointLight>::new(
+    let world = World::<(WhittedMaterial, PointLight)>::new(
         builder.build(),
         vec![lamp.into()],
         Vec::new(),

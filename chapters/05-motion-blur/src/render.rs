@@ -4,8 +4,6 @@
 use ch03_antialiasing::scene_file::{FilmDescription, RenderOverrides, render_world};
 use ch04_depth_of_field::scene_file::{dimensions, render_through_lens, thin_lens};
 use drt_common::cli::Progress;
-use drt_common::light::Light;
-use drt_common::material::Material;
 use drt_common::output::LinearImage;
 use drt_common::scene::Tables;
 
@@ -14,6 +12,7 @@ use crate::strobe::render_strobed;
 use crate::tables::{check_images, shutter, strobe_instants, strobed_images};
 use crate::tracer::Tracer;
 use crate::world::MotionWorld;
+use drt_common::world::Palette;
 
 /// Renders `world`, the world of the scene whose tables are `tables`, with `overrides`, every
 /// world traced by `tracer`, stepping `progress` once per tile.
@@ -21,9 +20,9 @@ use crate::world::MotionWorld;
 /// # Errors
 /// As chapter 04's render, and when the strobed images do not divide the overridden samples per
 /// pixel.
-pub fn render_motion<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
+pub fn render_motion<P: Palette, T: Tracer<P>>(
     tables: &Tables,
-    world: &MotionWorld<M, L>,
+    world: &MotionWorld<P>,
     tracer: &T,
     overrides: &RenderOverrides,
     progress: &Progress,

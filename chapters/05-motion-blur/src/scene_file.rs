@@ -40,7 +40,7 @@ use crate::moving::MovingPrimitive;
 use crate::render::render_motion;
 use crate::shutter::Shutter;
 use crate::tracer::WhittedTracer;
-use crate::world::{MotionWorld, MotionWorldOf};
+use crate::world::MotionWorld;
 
 pub use crate::tables::{
     MovingDescription, MovingShapes, ShutterDescription, check_images, shutter, strobe_instants,
@@ -60,7 +60,7 @@ impl SceneFormat for MotionBlur {
     type Materials = WhittedMaterials;
     type Light = PointLight;
     type Lights = PointLightDescription;
-    type World = MotionWorldOf<Self>;
+    type World = MotionWorld<Self>;
 
     fn build(
         description: &SceneDescription<Self>,
@@ -154,11 +154,7 @@ fn build_moving<M>(
 pub fn build_motion_world<F: SceneFormat>(
     description: &SceneDescription<F>,
     file: &Path,
-) -> Result<MotionWorldOf<F>, DescriptionError>
-where
-    F::Material: Clone,
-    F::Light: Clone,
-{
+) -> Result<MotionWorld<F>, DescriptionError> {
     let tables = &description.tables;
     let shutter = shutter(tables)?;
     let images = strobed_images(tables);

@@ -19,10 +19,9 @@ use ch04_depth_of_field::scene_file::{dimensions, thin_lens};
 use clap::ValueEnum;
 use drt_common::accel::BvhLayout;
 use drt_common::cli::Progress;
-use drt_common::light::Light;
-use drt_common::material::Material;
 use drt_common::output::LinearImage;
 use drt_common::rng::{UnitInterval, stream_rng};
+use drt_common::world::Palette;
 use rand_core::Rng;
 
 use drt_common::scene::Tables;
@@ -119,9 +118,9 @@ pub fn superimpose(sum: &mut LinearImage, image: &LinearImage, images: u32) {
 ///
 /// # Errors
 /// As a render of chapter 04's.
-pub fn render_strobed<M: Material + Clone, L: Light + Clone, T: Tracer<M, L>>(
+pub fn render_strobed<P: Palette, T: Tracer<P>>(
     tables: &Tables,
-    world: &MovingWorld<M, L>,
+    world: &MovingWorld<P>,
     (shutter, instants): (Shutter, StrobeInstants),
     tracer: &T,
     images: u32,

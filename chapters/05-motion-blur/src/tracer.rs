@@ -8,24 +8,20 @@
 
 use drt_common::accel::RayQueries;
 use drt_common::integrator::Whitted;
-use drt_common::light::{Light, PointLight};
-use drt_common::material::Material;
 use drt_common::render::Integrator;
-use drt_common::world::World;
+use drt_common::world::{Palette, World};
 
-/// Turns a world of materials `M` and lights `L` into the integrator that renders it.
-pub trait Tracer<M, L = PointLight>: Sync {
+/// Turns a world of the materials and lights of `P` into the integrator that renders it.
+pub trait Tracer<P: Palette>: Sync {
     /// The integrator over a world whose shapes are `G`.
     type Integrator<'w, G: RayQueries + 'w>: Integrator
     where
-        Self: 'w,
-        M: 'w,
-        L: 'w;
+        Self: 'w;
 
     /// The integrator that renders `world`.
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w World<M, L, G>,
+        world: &'w World<P, G>,
     ) -> Self::Integrator<'w, G>;
 }
 
@@ -33,16 +29,12 @@ pub trait Tracer<M, L = PointLight>: Sync {
 #[derive(Debug, Clone, Copy, Default)]
 pub struct WhittedTracer;
 
-impl<M: Material, L: Light> Tracer<M, L> for WhittedTracer {
-    type Integrator<'w, G: RayQueries + 'w>
-        = Whitted<'w, M, L, G>
-    where
-        M: 'w,
-        L: 'w;
+impl<P: Palette> Tracer<P> for WhittedTracer {
+    type Integrator<'w, G: RayQueries + 'w> = Whitted<'w, P, G>;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w World<M, L, G>,
+        world: &'w World<P, G>,
     ) -> Self::Integrator<'w, G> {
         Whitted(world)
     }

@@ -27,10 +27,10 @@
 use drt_common::accel::{Geometry, RayQueries};
 use drt_common::geometry::{Hit, Ray, spawn_ray};
 use drt_common::integrator::direct_light;
-use drt_common::light::Light;
+use drt_common::material::Material;
 use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
-use drt_common::world::World;
+use drt_common::world::{Palette, World};
 use glam::Vec3;
 
 use crate::choice::RayChoice;
@@ -93,30 +93,34 @@ pub enum Termination {
     Roulette,
 }
 
-/// The integrator over a world of materials `M` — glass and chapter 03's, or a later
-/// chapter's set — lights `L` and shapes `G`: the world's scene, traced with glass's choice of
+/// The integrator over a world of the materials and lights of `P` — glass and chapter 03's
+/// materials, or a later chapter's set — and shapes `G`: the world's scene, traced with glass's
+/// choice of
 /// rays.
 #[derive(Debug)]
-pub struct GlassIntegrator<'w, M, L, G = Geometry> {
-    world: &'w World<M, L, G>,
+pub struct GlassIntegrator<'w, P: Palette, G = Geometry> {
+    world: &'w World<P, G>,
     tracing: Tracing,
     termination: Termination,
 }
 
-impl<M, L, G> Clone for GlassIntegrator<'_, M, L, G> {
+impl<P: Palette, G> Clone for GlassIntegrator<'_, P, G> {
     fn clone(&self) -> Self {
         *self
     }
 }
 
-impl<M, L, G> Copy for GlassIntegrator<'_, M, L, G> {}
+impl<P: Palette, G> Copy for GlassIntegrator<'_, P, G> {}
 
-impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> {
+impl<'w, P: Palette, G: RayQueries> GlassIntegrator<'w, P, G>
+where
+    P::Material: PathMaterial,
+{
     /// The scene of `world` (its shapes, materials, lights, background and depth cap), traced as
     /// `tracing` says, its paths ended by `termination` and after the world's `max_depth`
     /// bounces.
     #[must_use]
-    pub fn new(world: &'w World<M, L, G>, tracing: Tracing, termination: Termination) -> Self {
+    pub fn new(world: &'w World<P, G>, tracing: Tracing, termination: Termination) -> Self {
         Self {
             world,
             tracing,
@@ -126,14 +130,14 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
 
     /// The world it traces.
     #[must_use]
-    pub fn world(&self) -> &'w World<M, L, G> {
+    pub fn world(&self) -> &'w World<P, G> {
         self.world
     }
 
     /// The light reaching `hit` (oriented toward `wo`) directly from the world's lights.
     fn direct(
         &self,
-        material: &M,
+        material: &P::Material,
         hit: &Hit,
         wo: Vec3,
         time: f32,
@@ -256,7 +260,10 @@ impl<'w, M: PathMaterial, L: Light, G: RayQueries> GlassIntegrator<'w, M, L, G> 
     // ANCHOR_END: tree
 }
 
-impl<M: PathMaterial, L: Light, G: RayQueries> Integrator for GlassIntegrator<'_, M, L, G> {
+impl<P: Palette, G: RayQueries> Integrator for GlassIntegrator<'_, P, G>
+where
+    P::Material: PathMaterial,
+{
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         match self.tracing {
             Tracing::Both => self.tree(ray, Vec3::ONE, 0, samples),

@@ -13,7 +13,7 @@ use ch05_motion_blur::MotionBlur;
 use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
-use ch05_motion_blur::world::MotionWorldOf;
+use ch05_motion_blur::world::MotionWorld;
 use drt_common::cli::Progress;
 use drt_common::light::PointLight;
 use drt_common::output::LinearImage;
@@ -61,7 +61,7 @@ impl SceneFormat for Refraction {
     );
     type Light = PointLight;
     type Lights = PointLightDescription;
-    type World = MotionWorldOf<Self>;
+    type World = MotionWorld<Self>;
 
     fn build(
         description: &SceneDescription<Self>,

@@ -3,8 +3,7 @@
 
 use ch05_motion_blur::tracer::Tracer;
 use drt_common::accel::RayQueries;
-use drt_common::light::Light;
-use drt_common::world::World;
+use drt_common::world::{Palette, World};
 
 use crate::integrator::{GlassIntegrator, Termination, Tracing};
 use crate::surface::PathMaterial;
@@ -18,16 +17,15 @@ pub struct GlassTracer {
     pub termination: Termination,
 }
 
-impl<M: PathMaterial, L: Light> Tracer<M, L> for GlassTracer {
-    type Integrator<'w, G: RayQueries + 'w>
-        = GlassIntegrator<'w, M, L, G>
-    where
-        M: 'w,
-        L: 'w;
+impl<P: Palette> Tracer<P> for GlassTracer
+where
+    P::Material: PathMaterial,
+{
+    type Integrator<'w, G: RayQueries + 'w> = GlassIntegrator<'w, P, G>;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w World<M, L, G>,
+        world: &'w World<P, G>,
     ) -> Self::Integrator<'w, G> {
         GlassIntegrator::new(world, self.tracing, self.termination)
     }

@@ -74,7 +74,7 @@ fn cube(centre: Vec3, half: f32) -> Vec<Parallelogram> {
 }
 
 /// The white furnace around `object`: a world of glass in a background of radiance 1.
-fn furnace(object: &Object, max_depth: u32) -> World<GlassMaterial, PointLight> {
+fn furnace(object: &Object, max_depth: u32) -> World<(GlassMaterial, PointLight)> {
     let glass = Dielectric::new(1.5, FresnelModel::Exact).expect("glass");
     let air_in_glass = Dielectric::new(1.0 / 1.5, FresnelModel::Exact).expect("air in glass");
     let mut builder = GeometryBuilder::new();

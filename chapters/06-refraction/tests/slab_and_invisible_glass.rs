@@ -24,7 +24,7 @@ const ETA: f32 = 1.5;
 
 /// A slab of glass `thickness` thick below `z = 0`, 40 wide, in front of an emitter of radiance 1
 /// facing it at `z = −3`; black behind the camera.
-fn slab(thickness: f32) -> World<GlassMaterial, PointLight> {
+fn slab(thickness: f32) -> World<(GlassMaterial, PointLight)> {
     let glass = Dielectric::new(ETA, FresnelModel::Exact).expect("glass");
     let light = WhittedMaterial::from(Emissive::new(Vec3::ONE).expect("an emitter"));
     let mut builder = GeometryBuilder::new();
@@ -142,7 +142,7 @@ fn glass_of_index_one_is_invisible() {
                 3,
             );
         }
-        let world: World<GlassMaterial, PointLight> = World::new(
+        let world: World<(GlassMaterial, PointLight)> = World::new(
             builder.build(),
             materials,
             Vec::new(),
@@ -190,7 +190,7 @@ fn radiance_crossing_a_boundary_is_not_scaled_by_the_squared_ratio_of_indices() 
     builder.push(Sphere::new(Vec3::ZERO, 1.0).expect("the ball"), 0);
     builder.push(Sphere::new(Vec3::ZERO, 0.3).expect("the emitter"), 1);
     let materials = vec![GlassMaterial::from(glass), GlassMaterial::from(light)];
-    let world: World<GlassMaterial, PointLight> = World::new(
+    let world: World<(GlassMaterial, PointLight)> = World::new(
         builder.build(),
         materials,
         Vec::new(),

@@ -13,34 +13,37 @@ use ch06_refraction::integrator::GlassIntegrator;
 use ch06_refraction::surface::{PathMaterial, Surface};
 use drt_common::accel::{Geometry, RayQueries};
 use drt_common::geometry::{Ray, spawn_ray};
-use drt_common::light::Light;
 use drt_common::render::Integrator;
 use drt_common::sampler::SampleStream;
+use drt_common::world::Palette;
 use glam::Vec3;
 
-use crate::material::{Fuzzy, FuzzyMaterial};
+use crate::material::Fuzzy;
 
 /// Chapter 06's glass integrator over materials `M` with fuzzy surfaces among them (chapter 07's
-/// [`FuzzyMaterial`], or a later chapter's set), splitting into `perturbations` rays at a camera
+/// [`FuzzyMaterial`](crate::material::FuzzyMaterial), or a later chapter's set), splitting into `perturbations` rays at a camera
 /// ray's first fuzzy hit.
 #[derive(Debug)]
-pub struct FuzzyIntegrator<'w, L, G = Geometry, M = FuzzyMaterial> {
-    glass: GlassIntegrator<'w, M, L, G>,
+pub struct FuzzyIntegrator<'w, P: Palette, G = Geometry> {
+    glass: GlassIntegrator<'w, P, G>,
     split: Option<(RayChoice, u32)>,
 }
 
-impl<L, G, M> Clone for FuzzyIntegrator<'_, L, G, M> {
+impl<P: Palette, G> Clone for FuzzyIntegrator<'_, P, G> {
     fn clone(&self) -> Self {
         *self
     }
 }
 
-impl<L, G, M> Copy for FuzzyIntegrator<'_, L, G, M> {}
+impl<P: Palette, G> Copy for FuzzyIntegrator<'_, P, G> {}
 
-impl<'w, L: Light, G: RayQueries, M: PathMaterial + Fuzzy> FuzzyIntegrator<'w, L, G, M> {
+impl<'w, P: Palette, G: RayQueries> FuzzyIntegrator<'w, P, G>
+where
+    P::Material: PathMaterial + Fuzzy,
+{
     /// `glass`, unchanged.
     #[must_use]
-    pub fn new(glass: GlassIntegrator<'w, M, L, G>) -> Self {
+    pub fn new(glass: GlassIntegrator<'w, P, G>) -> Self {
         Self { glass, split: None }
     }
 
@@ -48,7 +51,7 @@ impl<'w, L: Light, G: RayQueries, M: PathMaterial + Fuzzy> FuzzyIntegrator<'w, L
     /// at a camera ray's first fuzzy hit.
     #[must_use]
     pub fn splitting(
-        glass: GlassIntegrator<'w, M, L, G>,
+        glass: GlassIntegrator<'w, P, G>,
         choice: RayChoice,
         perturbations: u32,
     ) -> Self {
@@ -90,7 +93,10 @@ impl<'w, L: Light, G: RayQueries, M: PathMaterial + Fuzzy> FuzzyIntegrator<'w, L
     // ANCHOR_END: split
 }
 
-impl<L: Light, G: RayQueries, M: PathMaterial + Fuzzy> Integrator for FuzzyIntegrator<'_, L, G, M> {
+impl<P: Palette, G: RayQueries> Integrator for FuzzyIntegrator<'_, P, G>
+where
+    P::Material: PathMaterial + Fuzzy,
+{
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         match self.split {
             None => self.glass.radiance(ray, samples),

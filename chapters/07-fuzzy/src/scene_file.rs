@@ -13,7 +13,7 @@ use ch05_motion_blur::MotionBlur;
 use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
-use ch05_motion_blur::world::MotionWorldOf;
+use ch05_motion_blur::world::MotionWorld;
 use ch06_refraction::Refraction;
 use ch06_refraction::integrator::{Termination, Tracing};
 use ch06_refraction::scene_file::needs_paths;
@@ -77,7 +77,7 @@ impl SceneFormat for Fuzzy {
     );
     type Light = PointLight;
     type Lights = PointLightDescription;
-    type World = MotionWorldOf<Self>;
+    type World = MotionWorld<Self>;
 
     fn build(
         description: &SceneDescription<Self>,

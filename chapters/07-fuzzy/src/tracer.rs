@@ -6,8 +6,7 @@ use ch06_refraction::integrator::{GlassIntegrator, Tracing};
 use ch06_refraction::surface::PathMaterial;
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::accel::RayQueries;
-use drt_common::light::Light;
-use drt_common::world::World;
+use drt_common::world::{Palette, World};
 
 use crate::integrator::FuzzyIntegrator;
 use crate::material::Fuzzy;
@@ -22,16 +21,15 @@ pub struct FuzzyTracer {
     pub perturbations: u32,
 }
 
-impl<M: PathMaterial + Fuzzy, L: Light> Tracer<M, L> for FuzzyTracer {
-    type Integrator<'w, G: RayQueries + 'w>
-        = FuzzyIntegrator<'w, L, G, M>
-    where
-        M: 'w,
-        L: 'w;
+impl<P: Palette> Tracer<P> for FuzzyTracer
+where
+    P::Material: PathMaterial + Fuzzy,
+{
+    type Integrator<'w, G: RayQueries + 'w> = FuzzyIntegrator<'w, P, G>;
 
     fn integrator<'w, G: RayQueries + 'w>(
         &'w self,
-        world: &'w World<M, L, G>,
+        world: &'w World<P, G>,
     ) -> Self::Integrator<'w, G> {
         let glass = GlassIntegrator::new(world, self.glass.tracing, self.glass.termination);
         match self.glass.tracing {

@@ -556,7 +556,10 @@ fn two_balls() -> Geometry {
     builder.build()
 }
 
-fn two_balls_world<M>(materials: Vec<M>) -> World<M, PointLight> {
+fn two_balls_world<M>(materials: Vec<M>) -> World<(M, PointLight)>
+where
+    M: Material + Clone + std::fmt::Debug + 'static,
+{
     let light = PointLight::new(Vec3::new(2.0, 4.0, 3.0), Vec3::splat(20.0)).expect("a light");
     let background = Background::constant(Vec3::new(0.3, 0.4, 0.6)).expect("a background");
     World::new(two_balls(), materials, vec![light], background, 16).expect("a world")
@@ -1039,7 +1042,7 @@ fn the_ggx_metal_weighs_at_most_its_reflectance_and_reflects_above_the_surface()
 
 /// A fuzzy mirror of reflectance ½ filling the view below a pinhole, under a uniform sky of
 /// radiance 1, nothing else.
-fn fuzzy_floor(g: f32, wrong_side: WrongSide) -> World<FuzzyMaterial, PointLight> {
+fn fuzzy_floor(g: f32, wrong_side: WrongSide) -> World<(FuzzyMaterial, PointLight)> {
     let mut builder = GeometryBuilder::new();
     builder.push_plane(Plane::new(Vec3::ZERO, Vec3::Y).expect("a plane"), 0);
     let floor = FuzzyMaterial::FuzzyMirror(FuzzyMirror {

@@ -12,7 +12,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
-use ch05_motion_blur::world::MotionWorldOf;
+use ch05_motion_blur::world::MotionWorld;
 use ch06_refraction::scene_file::needs_paths;
 use ch07_fuzzy::Fuzzy;
 use ch07_fuzzy::scene_file::{build_tracer, with_wrong_side};
@@ -36,7 +36,7 @@ impl SceneFormat for AreaLights {
     type Materials = <Fuzzy as SceneFormat>::Materials;
     type Light = SceneLight;
     type Lights = (<Fuzzy as SceneFormat>::Lights, AreaLightDescription);
-    type World = MotionWorldOf<Self>;
+    type World = MotionWorld<Self>;
 
     fn build(
         description: &SceneDescription<Self>,

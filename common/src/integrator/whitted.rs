@@ -12,18 +12,16 @@ use glam::Vec3;
 use super::direct::direct_light;
 use crate::accel::{Geometry, RayQueries};
 use crate::geometry::{Ray, spawn_ray};
-use crate::light::Light;
 use crate::material::Material;
 use crate::render::Integrator;
 use crate::sampler::SampleStream;
-use crate::world::World;
+use crate::world::{Palette, World};
 
-/// Whitted's integrator over a world of materials `M` and lights `L`, its shapes in `G`:
+/// Whitted's integrator over a world of the materials and lights of `P`, its shapes in `G`:
 /// `Whitted(&world)` renders it.
-#[derive(Debug)]
-pub struct Whitted<'w, M, L, G = Geometry>(pub &'w World<M, L, G>);
+pub struct Whitted<'w, P: Palette, G = Geometry>(pub &'w World<P, G>);
 
-impl<M: Material, L: Light, G: RayQueries> Integrator for Whitted<'_, M, L, G> {
+impl<P: Palette, G: RayQueries> Integrator for Whitted<'_, P, G> {
     fn radiance(&self, ray: &Ray, samples: &mut SampleStream<'_>) -> Vec3 {
         let world = self.0;
         let mut radiance = Vec3::ZERO;

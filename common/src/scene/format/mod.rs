@@ -17,7 +17,7 @@
 //!     type Light = PointLight;
 //!     type Lights = PointLightDescription;
 //!     // What a render traces: chapter 05's world of those materials and lights.
-//!     type World = MotionWorldOf<Self>;
+//!     type World = MotionWorld<Self>;
 //!
 //!     fn build(description: &SceneDescription<Self>, file: &Path)
 //!         -> Result<Self::World, DescriptionError> {
@@ -89,12 +89,12 @@ pub trait SceneFormat: Sized + 'static {
     /// The top-level tables: the earlier chapter's, and those this one adds.
     type Tables: TableList;
     /// What its materials build: the material its integrator shades with.
-    type Material: 'static;
+    type Material: crate::material::Material + Clone + fmt::Debug + 'static;
     /// The kinds of material its files name (`[materials.NAME] type = …`): the earlier
     /// chapter's, and those this one adds.
     type Materials: KindList<Self::Material>;
     /// What its lights build.
-    type Light: 'static;
+    type Light: crate::light::Light + Clone + fmt::Debug + 'static;
     /// The kinds of light its files name (`[[lights]] type = …`).
     type Lights: KindList<Self::Light>;
     /// What the renders of a loaded scene trace: its shapes, materials and lights, built once.
