@@ -5,5 +5,6 @@ mod bvh;
 mod render;
 mod robustness;
 mod sampler;
+mod scene_format;
 mod watertight;
 mod whitted;
