@@ -6,7 +6,7 @@
 //! A chapter names only what it adds. Chapter 06, say, adds a `[tracing]` table and glass, a
 //! kind of material, to chapter 05's files, and traces glass with a tracer of its own:
 //!
-//! ```ignore
+//! ```text
 //! impl SceneFormat for Refraction {
 //!     // Chapter 05's tables, and the one this chapter adds.
 //!     type Tables = (<MotionBlur as SceneFormat>::Tables, TracingDescription);
@@ -34,7 +34,7 @@
 //!
 //! A kind is a struct of its keys, its `type` name, how it reads its keys and what it builds:
 //!
-//! ```ignore
+//! ```text
 //! impl Kind for DielectricDescription {
 //!     const NAME: &'static str = "dielectric";
 //!     type Built = GlassMaterial;
