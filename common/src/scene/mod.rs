@@ -1,21 +1,20 @@
 //! Scene files: TOML read with serde, with errors that name the file, line and column.
 //!
-//! Each chapter's scene types say what its scenes may hold (and derive `Deserialize` with
-//! `#[serde(deny_unknown_fields)]`, so a misspelt key is an error rather than silently
-//! ignored); this module reads the text and places the errors, and [`describe`] holds the
-//! sections every chapter shares (materials, shapes, lights, background) and builds them.
+//! [`describe`] holds what a file may describe and how its items are read: the sections every
+//! chapter shares (shapes, background, chapter 03's materials and lights), the kinds of
+//! material and light later chapters add to them ([`Kind`]), every key read where it is written,
+//! and the errors' places. [`format`](mod@format) builds on it the one mechanism through which a chapter
+//! extends the format ([`SceneFormat`]).
 
 pub mod describe;
 mod file;
 pub mod format;
 
 pub use describe::{
-    BackgroundDescription, DescriptionError, EmissiveDescription, KeyPath, LambertianDescription,
-    MaterialTable, MirrorDescription, PointLightDescription, Refusal, ShapeDescription,
-    WhittedMaterials, build_geometry, build_lights, place_read_error,
+    BackgroundDescription, Described, DescriptionError, EmissiveDescription, KeyPath, Keys, Kind,
+    KindList, LambertianDescription, MaterialTable, MirrorDescription, PointLightDescription,
+    ReadError, ReadKind, Refusal, ShapeDescription, WhittedMaterials, build_geometry, build_lights,
+    place_read_error, read_value,
 };
 pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};
-pub use format::{
-    Described, Keys, Kind, KindList, ReadError, ReadKind, Scene, SceneDescription, SceneFormat,
-    Table, TableList, Tables, read_value,
-};
+pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};

@@ -11,9 +11,9 @@ use std::path::Path;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
+use super::keys::ReadError;
 use crate::scene::SceneFileError;
 use crate::scene::file::{invalid_at, line_and_column};
-use crate::scene::format::ReadError;
 
 /// One step of a path through a scene file's tables: a key, or an index into a list of tables.
 #[derive(Debug, Clone, PartialEq, Eq)]

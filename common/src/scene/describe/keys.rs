@@ -1,155 +1,185 @@
-//! The keys of a shape, read as one flat table and then checked against its `type`.
+//! The keys of one material or light of a scene file, each read where it is written.
 //!
-//! Serde's internally tagged enums buffer the table before they look at it, and the buffer has
-//! lost the positions: a wrong type or a misspelt key would be reported at the start of the
-//! item. Reading every key a shape of any type may have into one flat struct of `Option`s keeps
-//! each key's position; the checks here then say which keys the shape's type needs and allows,
-//! and [`deserialize_kind`] reads the `type` itself with a message that names the key and every
-//! type there is. (Materials and lights, whose kinds chapters add, are read by
-//! [`crate::scene::Keys`] instead.)
+//! A kind of material or light reads its keys by name (`keys.required("eta")`), and a later
+//! chapter's kind may read an earlier kind's keys first and then its own, as chapter 07's fuzzy
+//! mirror reads chapter 03's mirror and then `fuzz`. Every value is read at its position in the
+//! file, so a wrong value is reported at its line and column; a key that no reader asked for is
+//! reported at its own.
 
-use std::fmt;
-use std::marker::PhantomData;
+use std::ops::Range;
 
-use serde::Deserializer;
-use serde::de::{self, Visitor};
+use clap::ValueEnum;
+use serde::de::DeserializeOwned;
+use toml::Spanned;
+use toml::de::{DeTable, DeValue, ValueDeserializer};
 
-/// The `type` of a tagged item: a closed list of names.
-pub trait Tag: Copy + PartialEq + 'static {
-    /// What the item is, for messages: `shape`, `material`, `light`.
-    const ITEM: &'static str;
-    /// Every type, with its name as the file writes it.
-    const NAMES: &'static [(&'static str, Self)];
+use crate::scene::by_name;
 
-    /// The name as the file writes it.
-    fn name(self) -> &'static str {
-        Self::NAMES
-            .iter()
-            .find(|(_, kind)| *kind == self)
-            .map_or("", |(name, _)| name)
-    }
+/// What is wrong with a scene file's text, and where: the byte range of the value or key at
+/// fault (the whole file when there is none).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ReadError {
+    /// Where in the file's text.
+    pub span: Option<Range<usize>>,
+    /// What is wrong.
+    pub message: String,
 }
 
-/// The names of `K`'s types, quoted and separated by commas.
-fn names<K: Tag>() -> String {
-    let quoted: Vec<String> = K::NAMES.iter().map(|(n, _)| format!("`{n}`")).collect();
-    quoted.join(", ")
-}
-
-/// Reads the `type` of an item; anything but one of its names is an error that names the key
-/// and lists the names.
-///
-/// # Errors
-/// A value that is not one of `K`'s names.
-pub fn deserialize_kind<'de, D: Deserializer<'de>, K: Tag>(deserializer: D) -> Result<K, D::Error> {
-    struct Names<K>(PhantomData<K>);
-
-    impl<K: Tag> Visitor<'_> for Names<K> {
-        type Value = K;
-
-        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-            write!(
-                f,
-                "the {} `type` as a string, one of {}",
-                K::ITEM,
-                names::<K>()
-            )
-        }
-
-        fn visit_str<E: de::Error>(self, name: &str) -> Result<K, E> {
-            K::NAMES
-                .iter()
-                .find(|(n, _)| *n == name)
-                .map(|(_, kind)| *kind)
-                .ok_or_else(|| {
-                    E::custom(format!(
-                        "unknown {} type `{name}`, expected one of {}",
-                        K::ITEM,
-                        names::<K>()
-                    ))
-                })
+impl ReadError {
+    /// The error `message` about the text at `span`.
+    #[must_use]
+    pub fn at(span: Range<usize>, message: String) -> Self {
+        Self {
+            span: Some(span),
+            message,
         }
     }
-
-    deserializer.deserialize_str(Names(PhantomData))
 }
 
-/// The value of the key `key` that an item of type `kind` needs.
+impl From<toml::de::Error> for ReadError {
+    fn from(e: toml::de::Error) -> Self {
+        Self {
+            span: e.span(),
+            message: e.message().trim().to_owned(),
+        }
+    }
+}
+
+/// Reads the value `value` as a `T`, its errors at its position.
 ///
 /// # Errors
-/// A message naming the missing key.
-pub fn required<T>(kind: &str, key: &str, value: Option<T>) -> Result<T, String> {
-    value.ok_or_else(|| format!("a {kind} needs the key `{key}`"))
+/// The value's own error: a wrong type, a number out of range, an unknown key.
+pub fn read_value<T: DeserializeOwned>(value: Spanned<DeValue<'_>>) -> Result<T, ReadError> {
+    read_value_with(value, T::deserialize)
 }
 
-/// `Ok` when every present key of `present` (key, whether given) is one of `allowed`.
+/// Reads the value `value` with `read` (say, [`by_name`]), its errors at its position.
 ///
 /// # Errors
-/// A message naming the first key that an item of type `kind` does not have, with its keys.
-pub fn only(kind: &str, allowed: &[&str], present: &[(&str, bool)]) -> Result<(), String> {
-    match present
-        .iter()
-        .find(|(key, given)| *given && !allowed.contains(key))
-    {
-        Some((key, _)) => Err(format!(
-            "a {kind} has no key `{key}` (its keys: type, {})",
-            allowed.join(", ")
-        )),
-        None => Ok(()),
-    }
+/// `read`'s error.
+pub fn read_value_with<'i, T>(
+    value: Spanned<DeValue<'i>>,
+    read: impl FnOnce(ValueDeserializer<'i>) -> Result<T, toml::de::Error>,
+) -> Result<T, ReadError> {
+    let span = value.span();
+    read(ValueDeserializer::from(value)).map_err(|e| {
+        let mut e = ReadError::from(e);
+        e.span.get_or_insert(span);
+        e
+    })
 }
 
-#[cfg(test)]
-mod tests {
-    use serde::Deserialize;
+/// The keys of one item (a material or a light) of type `kind`, read one by one.
+#[derive(Debug)]
+pub struct Keys<'i> {
+    item: &'static str,
+    kind: &'static str,
+    span: Range<usize>,
+    table: DeTable<'i>,
+    asked: Vec<&'static str>,
+}
 
-    use super::*;
-
-    #[derive(Debug, Clone, Copy, PartialEq)]
-    enum Fruit {
-        Apple,
-        Pear,
+impl<'i> Keys<'i> {
+    /// The keys of `table`, the item at `span` of type `kind` (its `type` key already read);
+    /// `item` says what it is (`material`, `light`).
+    #[must_use]
+    pub fn new(
+        item: &'static str,
+        kind: &'static str,
+        span: Range<usize>,
+        table: DeTable<'i>,
+    ) -> Self {
+        Self {
+            item,
+            kind,
+            span,
+            table,
+            asked: Vec::new(),
+        }
     }
 
-    impl Tag for Fruit {
-        const ITEM: &'static str = "fruit";
-        const NAMES: &'static [(&'static str, Self)] =
-            &[("apple", Self::Apple), ("pear", Self::Pear)];
+    /// The item's `type` as the file writes it.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        self.kind
     }
 
-    #[derive(Debug, Deserialize)]
-    struct Basket {
-        #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-        kind: Fruit,
+    /// The value of `key`, if the item has it.
+    ///
+    /// # Errors
+    /// The value's own error, at its position.
+    pub fn optional<T: DeserializeOwned>(
+        &mut self,
+        key: &'static str,
+    ) -> Result<Option<T>, ReadError> {
+        self.optional_with(key, read_value)
     }
 
-    #[test]
-    fn a_type_is_read_by_name_and_anything_else_names_the_key_and_the_types() {
-        let kind = |text: &str| {
-            toml::from_str::<Basket>(text)
-                .map(|b| b.kind)
-                .map_err(|e| e.message().to_owned())
-        };
-        assert_eq!(kind("type = \"pear\""), Ok(Fruit::Pear));
-        assert_eq!(Fruit::Pear.name(), "pear");
-        assert_eq!(
-            kind("type = \"plum\""),
-            Err("unknown fruit type `plum`, expected one of `apple`, `pear`".into())
-        );
-        assert_eq!(
-            kind("type = true"),
-            Err("invalid type: boolean `true`, expected the fruit `type` as a string, one of `apple`, `pear`".into())
-        );
+    /// The value of `key`, a name of `T`'s as the command line writes it (`schlick`), if the
+    /// item has it.
+    ///
+    /// # Errors
+    /// A name that is not one of `T`'s, at its position.
+    pub fn optional_by_name<T: ValueEnum>(
+        &mut self,
+        key: &'static str,
+    ) -> Result<Option<T>, ReadError> {
+        self.optional_with(key, |value| read_value_with(value, by_name))
     }
 
-    #[test]
-    fn a_missing_or_foreign_key_is_named() {
-        assert_eq!(required("sphere", "radius", Some(1.0)), Ok(1.0));
-        let e = required::<f32>("sphere", "radius", None).unwrap_err();
-        assert_eq!(e, "a sphere needs the key `radius`");
-        let present = [("radius", true), ("normal", true), ("point", false)];
-        let e = only("sphere", &["centre", "radius"], &present).unwrap_err();
-        assert!(e.starts_with("a sphere has no key `normal`"), "{e}");
-        assert!(only("disc", &["normal", "radius"], &present).is_ok());
+    /// The value of `key`, read by `read`, if the item has it.
+    fn optional_with<T>(
+        &mut self,
+        key: &'static str,
+        read: impl FnOnce(Spanned<DeValue<'i>>) -> Result<T, ReadError>,
+    ) -> Result<Option<T>, ReadError> {
+        self.asked.push(key);
+        self.table.remove(key).map(read).transpose()
+    }
+
+    /// The value of `key`, which an item of this type needs.
+    ///
+    /// # Errors
+    /// The value's own error at its position, or the item's when it lacks the key.
+    pub fn required<T: DeserializeOwned>(&mut self, key: &'static str) -> Result<T, ReadError> {
+        if let Some(value) = self.optional(key)? {
+            return Ok(value);
+        }
+        let mut message = format!("{} needs the key `{key}`", self.described());
+        // A key of the wrong name is the likeliest reason: say which.
+        if let Some((other, _)) = self.table.iter().next() {
+            message = format!("{message} (and has no key `{}`)", other.get_ref());
+        }
+        Err(self.error(message))
+    }
+
+    /// The error `message` about the item as a whole, at its position.
+    #[must_use]
+    pub fn error(&self, message: String) -> ReadError {
+        ReadError::at(self.span.clone(), message)
+    }
+
+    /// `a dielectric material`, `a disc light`: the item as messages name it.
+    fn described(&self) -> String {
+        format!("a {} {}", self.kind, self.item)
+    }
+
+    /// Checks that every key was read.
+    ///
+    /// # Errors
+    /// At the first key no reader asked for, with the keys an item of this type has.
+    pub fn finish(self) -> Result<(), ReadError> {
+        match self.table.iter().next() {
+            Some((key, _)) => Err(ReadError::at(
+                key.span(),
+                format!(
+                    "{} has no key `{}` (its keys: type, {})",
+                    self.described(),
+                    key.get_ref(),
+                    self.asked.join(", ")
+                ),
+            )),
+            None => Ok(()),
+        }
     }
 }

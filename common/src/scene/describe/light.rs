@@ -4,9 +4,10 @@ use std::path::Path;
 
 use serde::Deserialize;
 
+use super::keys::{Keys, ReadError};
+use super::kinds::{Described, Kind, ReadKind};
 use super::{Colour, Coordinates, DescriptionError, KeyPath, Refusal};
 use crate::light::{Background, PointLight};
-use crate::scene::format::{Described, Keys, Kind, ReadError, ReadKind};
 
 /// `type = "point"`: a point light, hard shadows, irradiance `I·cos θ / r²`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,7 +84,7 @@ impl BackgroundDescription {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::format::read_value;
+    use crate::scene::describe::read_value;
 
     const LIGHT: &str = "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\n";
 

@@ -4,9 +4,10 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use super::keys::{Keys, ReadError};
+use super::kinds::{Described, Kind, ReadKind};
 use super::{Colour, DescriptionError, KeyPath, Refusal};
 use crate::material::{Emissive, Lambertian, Mirror, WhittedMaterial};
-use crate::scene::format::{Described, Keys, Kind, ReadError, ReadKind};
 
 /// The kinds of material of chapter 03's files, which every later chapter's start from.
 pub type WhittedMaterials = (

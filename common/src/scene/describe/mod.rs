@@ -21,13 +21,17 @@
 
 mod error;
 mod keys;
+mod kinds;
 mod light;
 mod material;
 mod sections;
 mod shape;
+mod tagged;
 mod value;
 
 pub use error::{DescriptionError, KeyPath, Refusal, Step, place_read_error};
+pub use keys::{Keys, ReadError, read_value, read_value_with};
+pub use kinds::{Described, Kind, KindList, ReadKind};
 pub use light::{BackgroundDescription, PointLightDescription, build_lights};
 pub use material::{
     EmissiveDescription, LambertianDescription, MaterialTable, MirrorDescription, WhittedMaterials,

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use super::keys::{Tag, deserialize_kind, only, required};
+use super::tagged::{Tag, deserialize_kind, only, required};
 use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius, Refusal};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};

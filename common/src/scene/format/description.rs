@@ -9,10 +9,10 @@ use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
 use super::SceneFormat;
-use super::keys::{Keys, ReadError, read_value, read_value_with};
-use super::kinds::{Described, KindList};
 use super::table::{Table, TableList, Tables};
-use crate::scene::describe::array_of_tables;
+use crate::scene::describe::{
+    Described, Keys, KindList, ReadError, array_of_tables, read_value, read_value_with,
+};
 use crate::scene::{BackgroundDescription, ShapeDescription};
 
 /// A scene file of format `F`, as written.

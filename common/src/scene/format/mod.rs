@@ -65,20 +65,16 @@
 //! (`material.get::<DielectricDescription>()`), whichever chapter added it.
 
 mod description;
-mod keys;
-mod kinds;
 mod table;
 
 use std::fmt;
 use std::path::Path;
 
 pub use description::SceneDescription;
-pub use keys::{Keys, ReadError, read_value, read_value_with};
-pub use kinds::{Described, Kind, KindList, ReadKind};
 pub use table::{Table, TableList, Tables};
 
 use super::SceneFileError;
-use super::describe::{DescriptionError, place_read_error};
+use super::describe::{DescriptionError, KindList, place_read_error};
 use crate::cli::Progress;
 use crate::output::LinearImage;
 use crate::render::RenderOverrides;

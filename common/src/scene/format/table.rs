@@ -9,7 +9,7 @@ use serde::de::DeserializeOwned;
 use toml::Spanned;
 use toml::de::DeValue;
 
-use super::keys::{ReadError, read_value};
+use crate::scene::describe::{ReadError, read_value};
 
 /// A top-level table of a scene file that a chapter adds: its name as the file writes it, and
 /// whether every file of the chapter must have it.

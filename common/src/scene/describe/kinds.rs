@@ -11,8 +11,8 @@ use std::any::Any;
 use std::fmt;
 use std::path::Path;
 
+use super::Refusal;
 use super::keys::{Keys, ReadError};
-use crate::scene::Refusal;
 
 /// A material or light as a scene file describes it: what it builds, and its `type` for
 /// messages. Every kind a file can name is a [`ReadKind`]; a chapter may build items of other
