@@ -11,6 +11,9 @@ use std::any::Any;
 use std::fmt;
 use std::path::Path;
 
+use toml::Spanned;
+use toml::de::DeValue;
+
 use super::Refusal;
 use super::keys::{Keys, ReadError};
 
@@ -200,5 +203,83 @@ impl<B> fmt::Debug for Described<B> {
 impl<B> PartialEq for Described<B> {
     fn eq(&self, other: &Self) -> bool {
         self.0.equals(other.as_any())
+    }
+}
+
+/// One material or light (`item`, written `written`) of one of the kinds of `L`: its `type`,
+/// then that kind's keys.
+///
+/// # Errors
+/// An item that is not a table, a missing, mistyped or unknown `type`, or the kind's own error.
+pub(crate) fn read_item<L: KindList<B>, B>(
+    item: &'static str,
+    written: &str,
+    value: Spanned<DeValue<'_>>,
+) -> Result<Described<B>, ReadError> {
+    let span = value.span();
+    let mut names = Vec::new();
+    L::names(&mut names);
+    // A later kind of an earlier one's name is listed once.
+    let mut unique: Vec<&'static str> = Vec::new();
+    for name in names {
+        if !unique.contains(&name) {
+            unique.push(name);
+        }
+    }
+    let listed = || {
+        let quoted: Vec<String> = unique.iter().map(|n| format!("`{n}`")).collect();
+        quoted.join(", ")
+    };
+    let mut table = match value.into_inner() {
+        DeValue::Table(table) => table,
+        other => {
+            let message = format!(
+                "invalid type: {}, expected a {item}: a table with a `type` and its keys, \
+                 written {written}",
+                type_of(&other)
+            );
+            return Err(ReadError::at(span, message));
+        }
+    };
+    let Some(kind) = table.remove("type") else {
+        let message = format!("a {item} needs the key `type`, one of {}", listed());
+        return Err(ReadError::at(span, message));
+    };
+    let kind_span = kind.span();
+    let DeValue::String(written_kind) = kind.get_ref() else {
+        let message = format!(
+            "invalid type: {}, expected the {item} `type` as a string, one of {}",
+            type_of(kind.get_ref()),
+            listed()
+        );
+        return Err(ReadError::at(kind_span, message));
+    };
+    let unknown = || {
+        let message = format!(
+            "unknown {item} type `{written_kind}`, expected one of {}",
+            listed()
+        );
+        ReadError::at(kind_span.clone(), message)
+    };
+    let &name = unique
+        .iter()
+        .find(|n| **n == written_kind.as_ref())
+        .ok_or_else(unknown)?;
+    let mut keys = Keys::new(item, name, span, table);
+    let described = L::read(name, &mut keys).ok_or_else(unknown)??;
+    keys.finish()?;
+    Ok(described)
+}
+
+/// What a value is, for messages: `integer`, `string "wide"`.
+pub(crate) fn type_of(value: &DeValue<'_>) -> String {
+    match value {
+        DeValue::String(s) => format!("string {s:?}"),
+        DeValue::Integer(i) => format!("integer `{}`", i.as_str()),
+        DeValue::Float(x) => format!("floating point `{}`", x.as_str()),
+        DeValue::Boolean(b) => format!("boolean `{b}`"),
+        DeValue::Datetime(d) => format!("datetime `{d}`"),
+        DeValue::Array(_) => "array".to_owned(),
+        DeValue::Table(_) => "table".to_owned(),
     }
 }

@@ -84,12 +84,12 @@ impl BackgroundDescription {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::describe::read_value;
+    use crate::scene::describe::{read_item, read_value};
 
     const LIGHT: &str = "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\n";
 
-    /// The point lights of `text`, each of its `[[lights]]`.
-    fn lights(text: &str) -> Result<Vec<PointLightDescription>, String> {
+    /// The point lights of `text`, each of its `[[lights]]` read as a scene file's are.
+    fn lights(text: &str) -> Result<Vec<Described<PointLight>>, String> {
         let root = toml::de::DeTable::parse(text).map_err(|e| e.message().to_owned())?;
         let Some(toml::de::DeValue::Array(items)) =
             root.into_inner().remove("lights").map(|v| v.into_inner())
@@ -99,15 +99,8 @@ mod tests {
         items
             .into_iter()
             .map(|item| {
-                let span = item.span();
-                let toml::de::DeValue::Table(mut table) = item.into_inner() else {
-                    return Err("not a table".into());
-                };
-                table.remove("type");
-                let mut keys = Keys::new("light", "point", span, table);
-                let light = PointLightDescription::read(&mut keys).map_err(|e| e.message)?;
-                keys.finish().map_err(|e| e.message)?;
-                Ok(light)
+                read_item::<PointLightDescription, _>("light", "[[lights]]", item)
+                    .map_err(|e| e.message)
             })
             .collect()
     }
@@ -118,8 +111,7 @@ mod tests {
             "{LIGHT}intensity = [1, 2, 3]\n{LIGHT}intensity = [4, 4, 4]\n"
         ))
         .expect("valid lights");
-        let described: Vec<Described<PointLight>> = read.into_iter().map(Described::new).collect();
-        let built = build_lights(&described, Path::new("s.toml")).expect("valid lights");
+        let built = build_lights(&read, Path::new("s.toml")).expect("valid lights");
         let intensities: Vec<_> = built.iter().map(PointLight::intensity).collect();
         assert_eq!(
             intensities,

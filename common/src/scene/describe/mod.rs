@@ -32,10 +32,12 @@ mod value;
 pub use error::{DescriptionError, KeyPath, Refusal, Step, place_read_error};
 pub use keys::{Keys, ReadError, read_value, read_value_with};
 pub use kinds::{Described, Kind, KindList, ReadKind};
+pub(crate) use kinds::{read_item, type_of};
 pub use light::{BackgroundDescription, PointLightDescription, build_lights};
 pub use material::{
     EmissiveDescription, LambertianDescription, MaterialTable, MirrorDescription, WhittedMaterials,
 };
 pub use sections::array_of_tables;
+pub(crate) use sections::list_written_as_one_table;
 pub use shape::{ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

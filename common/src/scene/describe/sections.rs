@@ -29,11 +29,15 @@ impl<'de, T: Deserialize<'de>> Visitor<'de> for ArrayOfTables<T> {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, _map: A) -> Result<Vec<T>, A::Error> {
-        Err(de::Error::custom(format!(
-            "`[{0}]` is one table, but `{0}` is a list: write each item under its own `[[{0}]]`",
-            self.section
-        )))
+        Err(de::Error::custom(list_written_as_one_table(self.section)))
     }
+}
+
+/// What is wrong with the list section `section` written as one table, `[section]`.
+pub(crate) fn list_written_as_one_table(section: &str) -> String {
+    format!(
+        "`[{section}]` is one table, but `{section}` is a list: write each item under its own `[[{section}]]`"
+    )
 }
 
 /// The items of the section `section`, an array of tables: how a chapter reads a list section

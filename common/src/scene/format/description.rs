@@ -11,7 +11,8 @@ use toml::de::{DeTable, DeValue};
 use super::SceneFormat;
 use super::table::{Table, TableList, Tables};
 use crate::scene::describe::{
-    Described, Keys, KindList, ReadError, array_of_tables, read_value, read_value_with,
+    Described, KindList, ReadError, array_of_tables, list_written_as_one_table, read_item,
+    read_value, read_value_with, type_of,
 };
 use crate::scene::{BackgroundDescription, ShapeDescription};
 
@@ -219,12 +220,7 @@ fn read_lights<F: SceneFormat>(
             .into_iter()
             .map(|item| read_item::<F::Lights, _>("light", "[[lights]]", item))
             .collect(),
-        DeValue::Table(_) => Err(ReadError::at(
-            span,
-            "`[lights]` is one table, but `lights` is a list: write each item under its own \
-             `[[lights]]`"
-                .to_owned(),
-        )),
+        DeValue::Table(_) => Err(ReadError::at(span, list_written_as_one_table("lights"))),
         other => Err(ReadError::at(
             span,
             format!(
@@ -232,68 +228,5 @@ fn read_lights<F: SceneFormat>(
                 type_of(&other)
             ),
         )),
-    }
-}
-
-/// One material or light (`item`, written `written`): its `type`, then that kind's keys.
-fn read_item<L: KindList<B>, B>(
-    item: &'static str,
-    written: &str,
-    value: Spanned<DeValue<'_>>,
-) -> Result<Described<B>, ReadError> {
-    let span = value.span();
-    let mut kinds = Vec::new();
-    L::names(&mut kinds);
-    let mut unique = Vec::new();
-    for name in kinds {
-        if !unique.contains(&name) {
-            unique.push(name);
-        }
-    }
-    let listed: Vec<String> = unique.iter().map(|n| format!("`{n}`")).collect();
-    let listed = listed.join(", ");
-    let mut table = match value.into_inner() {
-        DeValue::Table(table) => table,
-        other => {
-            let message = format!(
-                "invalid type: {}, expected a {item}: a table with a `type` and its keys, \
-                 written {written}",
-                type_of(&other)
-            );
-            return Err(ReadError::at(span, message));
-        }
-    };
-    let Some(kind) = table.remove("type") else {
-        let message = format!("a {item} needs the key `type`, one of {listed}");
-        return Err(ReadError::at(span, message));
-    };
-    let kind_span = kind.span();
-    let DeValue::String(written_kind) = kind.get_ref() else {
-        let message = format!(
-            "invalid type: {}, expected the {item} `type` as a string, one of {listed}",
-            type_of(kind.get_ref())
-        );
-        return Err(ReadError::at(kind_span, message));
-    };
-    let Some(&name) = unique.iter().find(|n| **n == written_kind.as_ref()) else {
-        let message = format!("unknown {item} type `{written_kind}`, expected one of {listed}");
-        return Err(ReadError::at(kind_span, message));
-    };
-    let mut keys = Keys::new(item, name, span, table);
-    let described = L::read(name, &mut keys).expect("a listed kind reads its name")?;
-    keys.finish()?;
-    Ok(described)
-}
-
-/// What a value is, for messages: `integer`, `string "wide"`.
-fn type_of(value: &DeValue<'_>) -> String {
-    match value {
-        DeValue::String(s) => format!("string {s:?}"),
-        DeValue::Integer(i) => format!("integer `{}`", i.as_str()),
-        DeValue::Float(x) => format!("floating point `{}`", x.as_str()),
-        DeValue::Boolean(b) => format!("boolean `{b}`"),
-        DeValue::Datetime(d) => format!("datetime `{d}`"),
-        DeValue::Array(_) => "array".to_owned(),
-        DeValue::Table(_) => "table".to_owned(),
     }
 }
