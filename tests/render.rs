@@ -145,7 +145,7 @@ fn an_unknown_key_is_an_error_not_ignored() {
         &[],
         &["scene.toml:22:1: shapes[0] (sphere)", "radus"],
     );
-    let dir = scene_with("radius = 1.0", "normal = [0.0, 1.0, 0.0]");
+    let dir = scene_with("radius = 1.0", "radius = 1.0\nnormal = [0.0, 1.0, 0.0]");
     assert_refused(dir.path(), &[], &["shapes[0] (sphere)", "no key `normal`"]);
 }
 

@@ -14,11 +14,8 @@ use drt_common::scene::{
     DescriptionError, Keys, Kind, MirrorDescription, PointLightDescription, ReadError, ReadKind,
     Refusal, Scene, SceneDescription, SceneFormat, Table, WhittedMaterials,
 };
-use serde::Deserialize;
-
 /// The one table both formats need.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, PartialEq)]
 struct Size {
     width: u32,
 }
@@ -26,6 +23,12 @@ struct Size {
 impl Table for Size {
     const NAME: &'static str = "size";
     const REQUIRED: bool = true;
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            width: keys.required("width")?,
+        })
+    }
 }
 
 /// The first format: chapter 03's materials and lights.

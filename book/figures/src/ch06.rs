@@ -60,7 +60,7 @@ fn render(values: &Values, size: UVec2) -> anyhow::Result<LinearImage> {
         .context("the glass scene has a [tracing] table")?;
     description.tables.set(TracingDescription {
         rays: Tracing::ALL[values.option(1)],
-        ..tracing.clone()
+        ..*tracing
     });
     let scene = Scene::build(description, file)?;
     scene.render(&overrides(SPP, size), &Progress::hidden())

@@ -22,12 +22,11 @@ use drt_common::render::{Film, Integrator, PixelPattern, RenderSettings, RenderS
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::describe::{Coordinates, Direction};
 use drt_common::scene::{
-    DescriptionError, MaterialTable, PointLightDescription, Scene, SceneDescription, SceneFormat,
-    Table, Tables, WhittedMaterials, build_geometry, build_lights, by_name,
+    DescriptionError, Keys, MaterialTable, PointLightDescription, ReadError, Scene,
+    SceneDescription, SceneFormat, Table, Tables, WhittedMaterials, build_geometry, build_lights,
 };
 use drt_common::world::World;
 use glam::{UVec2, Vec2};
-use serde::Deserialize;
 
 use crate::AntiAliasing;
 use crate::film::FilteredFilm;
@@ -44,11 +43,7 @@ pub const DEFAULT_SEED: u64 = 1;
 pub const DEFAULT_MAX_DEPTH: u32 = 5;
 
 /// The lecture's pinhole camera as a scene file describes it (see [`Pinhole::new`]).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [camera] table: origin, focal, up, fov"
-)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct CameraDescription {
     /// The point of view `o`.
     pub origin: Coordinates,
@@ -61,12 +56,7 @@ pub struct CameraDescription {
 }
 
 /// The film as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [film] table: width, height, spp, pattern, filter and optional filter_sigma, \
-                 filter_radius, seed and refine"
-)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FilmDescription {
     /// The width in pixels, at least 1 (at most `MAX_PIXELS` in all, see `drt_common::limits`).
     pub width: u32,
@@ -75,10 +65,8 @@ pub struct FilmDescription {
     /// Samples per pixel, from 1 to `MAX_SPP` (a square for the stratified pattern).
     pub spp: u32,
     /// Where in each pixel the samples go, by its command-line name (`stratified`, …).
-    #[serde(deserialize_with = "by_name")]
     pub pattern: PatternName,
     /// How samples are weighted into pixels, by its command-line name (`box`, `mitchell`, …).
-    #[serde(deserialize_with = "by_name")]
     pub filter: FilterName,
     /// The Gaussian's standard deviation in pixels; its default when absent.
     pub filter_sigma: Option<f32>,
@@ -175,8 +163,7 @@ impl FilmDescription {
 }
 
 /// The integrator's settings as a scene file describes them.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "the [integrator] table: max_depth")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct IntegratorDescription {
     /// How many mirror bounces a path may take after the camera ray's hit, at most `MAX_DEPTH`.
     pub max_depth: u32,
@@ -185,15 +172,44 @@ pub struct IntegratorDescription {
 impl Table for CameraDescription {
     const NAME: &'static str = "camera";
     const REQUIRED: bool = true;
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            origin: keys.required("origin")?,
+            focal: keys.required("focal")?,
+            up: keys.required("up")?,
+            fov: keys.required("fov")?,
+        })
+    }
 }
 
 impl Table for FilmDescription {
     const NAME: &'static str = "film";
     const REQUIRED: bool = true;
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            width: keys.required("width")?,
+            height: keys.required("height")?,
+            spp: keys.required("spp")?,
+            pattern: keys.required_by_name("pattern")?,
+            filter: keys.required_by_name("filter")?,
+            filter_sigma: keys.optional("filter_sigma")?,
+            filter_radius: keys.optional("filter_radius")?,
+            seed: keys.optional("seed")?,
+            refine: keys.optional("refine")?,
+        })
+    }
 }
 
 impl Table for IntegratorDescription {
     const NAME: &'static str = "integrator";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            max_depth: keys.required("max_depth")?,
+        })
+    }
 }
 
 // ANCHOR: format

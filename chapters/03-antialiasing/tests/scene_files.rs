@@ -241,9 +241,14 @@ fn unknown_keys_are_refused_in_every_table() {
         (
             "fov = 40.0",
             "fov = 40.0\nzoom = 2.0",
-            "unknown field `zoom`",
+            "camera: the table has no key `zoom` (its keys: origin, focal, up, fov)",
         ),
-        ("spp = 4", "spp = 4\nsamples = 4", "unknown field `samples`"),
+        (
+            "spp = 4",
+            "spp = 4\nsamples = 4",
+            "film: the table has no key `samples` (its keys: width, height, spp, pattern, \
+             filter, filter_sigma, filter_radius, seed, refine)",
+        ),
         (
             "albedo",
             "colour = [0.1, 0.1, 0.1]\nalbedo",
@@ -253,7 +258,8 @@ fn unknown_keys_are_refused_in_every_table() {
         (
             "radius = 1.0",
             "radius = 1.0\nradus = 1.0",
-            "unknown field `radus`",
+            "shapes[0] (sphere): a sphere shape has no key `radus` (its keys: type, centre, \
+             radius, material)",
         ),
         (
             "[camera]",

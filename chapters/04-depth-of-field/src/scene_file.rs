@@ -25,45 +25,50 @@ use drt_common::output::LinearImage;
 use drt_common::render::Integrator;
 use drt_common::sampler::{Dimensions, Sampler};
 use drt_common::scene::{
-    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
-    WhittedMaterials, by_name, optional_by_name,
+    DescriptionError, Keys, PointLightDescription, ReadError, Scene, SceneDescription, SceneFormat,
+    Table, Tables, WhittedMaterials,
 };
 use drt_common::world::World;
-use serde::Deserialize;
 
 use crate::DepthOfField;
 use crate::lens::LensSampler;
 use crate::thin_lens::{LensError, ThinLens};
 
 /// The lens as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [lens] table: aperture and an optional sampler"
-)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LensDescription {
     /// The aperture radius `r`, from 0 (the pinhole) to `MAX_COORDINATE`.
     pub aperture: f32,
     /// The disc map of the lens point, by its command-line name; concentric when absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
     pub sampler: Option<LensSampler>,
 }
 
 /// The sampler as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "the [sampler] table: dimensions")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SamplerDescription {
     /// How the dimensions after the pixel's are drawn, by its command-line name.
-    #[serde(deserialize_with = "by_name")]
     pub dimensions: Dimensions,
 }
 
 impl Table for LensDescription {
     const NAME: &'static str = "lens";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            aperture: keys.required("aperture")?,
+            sampler: keys.optional_by_name("sampler")?,
+        })
+    }
 }
 
 impl Table for SamplerDescription {
     const NAME: &'static str = "sampler";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            dimensions: keys.required_by_name("dimensions")?,
+        })
+    }
 }
 
 // ANCHOR: format

@@ -155,7 +155,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         ),
         (
             "[lens]\naperture = 0.1\nradius = 2\n\n",
-            "s.toml:9:1: lens: unknown field `radius`",
+            "s.toml:9:1: lens: the table has no key `radius` (its keys: aperture, sampler)",
         ),
         (
             "[sampler]\ndimensions = \"random\"\n\n",

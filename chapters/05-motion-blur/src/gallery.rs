@@ -22,7 +22,7 @@ use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::MotionBlur;
 use crate::strobe::StrobeInstants;
-use crate::tables::{MovingShapes, ShutterDescription};
+use crate::tables::{MovingDescription, ShutterDescription};
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 2] = ["per-ray-and-strobed.png", "shutter-sweep.png"];
@@ -71,14 +71,14 @@ pub fn open_shutter(images: Option<u32>, instants: Option<StrobeInstants>) -> Sh
 /// `description` as a shutter open for `fraction` of the motion's time sees it: every
 /// `translate` scaled by `fraction` (0 is an instant: nothing moves).
 pub fn expose(description: &mut SceneDescription<MotionBlur>, fraction: f32) {
-    let Some(moving) = description.table::<MovingShapes>() else {
+    let mut moving = description.tables.list::<MovingDescription>().to_vec();
+    if moving.is_empty() {
         return;
-    };
-    let mut moving = moving.clone();
-    for shape in &mut moving.0 {
+    }
+    for shape in &mut moving {
         shape.translate = Triple(shape.translate.0.map(|x| fraction * x));
     }
-    description.tables.set(moving);
+    description.tables.set_list(moving);
 }
 
 /// The shipped scene as a shutter open for `fraction` of the motion's time sees it (see

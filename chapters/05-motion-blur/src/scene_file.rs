@@ -43,8 +43,7 @@ use crate::tracer::WhittedTracer;
 use crate::world::MotionWorld;
 
 pub use crate::tables::{
-    MovingDescription, MovingShapes, ShutterDescription, check_images, shutter, strobe_instants,
-    strobed_images,
+    MovingDescription, ShutterDescription, check_images, shutter, strobe_instants, strobed_images,
 };
 
 // ANCHOR: format
@@ -54,7 +53,7 @@ impl SceneFormat for MotionBlur {
     type Tables = (
         <DepthOfField as SceneFormat>::Tables,
         ShutterDescription,
-        MovingShapes,
+        Vec<MovingDescription>,
     );
     type Material = WhittedMaterial;
     type Materials = WhittedMaterials;
@@ -119,9 +118,8 @@ fn build_moving<M>(
         let message = "a plane is unbounded and cannot move: a keyframe needs a sphere, triangle, \
                        parallelogram, disc or mesh";
         let shape_path = path.key("shape");
-        return Err(
-            DescriptionError::new(shape_path, Some(shape.kind()), message.into()).at_key("type"),
-        );
+        let kind = Some(shape.shape.kind());
+        return Err(DescriptionError::new(shape_path, kind, message.into()).at_key("type"));
     }
     let motion = moving.translate.vec3();
     let primitives: Vec<_> = builder
@@ -174,8 +172,7 @@ pub fn build_motion_world<F: SceneFormat>(
     let materials = MaterialTable::build(&description.materials, file)?;
     let mut still = description.clone();
     let mut moving = Vec::new();
-    let described = tables.get::<MovingShapes>().map_or(&[][..], |m| &m.0);
-    for (index, shape) in described.iter().enumerate() {
+    for (index, shape) in tables.list::<MovingDescription>().iter().enumerate() {
         let primitives = build_moving(index, shape, &materials, shutter, file)?;
         // What does not move during the exposure is a static shape at its first keyframe.
         if shutter.is_open() && shape.translate.vec3() != Vec3::ZERO {

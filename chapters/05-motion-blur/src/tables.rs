@@ -1,19 +1,14 @@
 //! The tables chapter 05 adds to the scene format, `[shutter]` and `[[moving]]`, and what a
 //! render reads from them.
 
-use drt_common::scene::describe::{Triple, array_of_tables};
-use drt_common::scene::{DescriptionError, ShapeDescription, Table, Tables, optional_by_name};
-use serde::{Deserialize, Deserializer};
+use drt_common::scene::describe::Triple;
+use drt_common::scene::{DescriptionError, Keys, ReadError, SceneShape, Table, Tables};
 
 use crate::shutter::{Shutter, ShutterError};
 use crate::strobe::StrobeInstants;
 
 /// The shutter as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [shutter] table: open, close and an optional images and instants"
-)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ShutterDescription {
     /// When the shutter opens, `t0`.
     pub open: f32,
@@ -23,39 +18,42 @@ pub struct ShutterDescription {
     pub images: Option<u32>,
     /// How the strobed images' instants are chosen, by name; the lecture's random instants when
     /// absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
     pub instants: Option<StrobeInstants>,
 }
 
-/// A moving shape as a scene file describes it.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a moving shape: translate and its shape, written [[moving]] and [moving.shape]"
-)]
+/// A moving shape as a scene file describes it, one of the `[[moving]]` list.
+#[derive(Debug, Clone, PartialEq)]
 pub struct MovingDescription {
     /// How far the shape moves from the shutter's opening to its closing.
     pub translate: Triple,
-    /// The shape at its keyframe when the shutter opens.
-    pub shape: ShapeDescription,
-}
-
-/// The `[[moving]]` shapes of a scene file.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MovingShapes(pub Vec<MovingDescription>);
-
-impl<'de> Deserialize<'de> for MovingShapes {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        array_of_tables(deserializer, "moving").map(Self)
-    }
+    /// The shape at its keyframe when the shutter opens, `[moving.shape]`.
+    pub shape: SceneShape,
 }
 
 impl Table for ShutterDescription {
     const NAME: &'static str = "shutter";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            open: keys.required("open")?,
+            close: keys.required("close")?,
+            images: keys.optional("images")?,
+            instants: keys.optional_by_name("instants")?,
+        })
+    }
 }
 
-impl Table for MovingShapes {
+impl Table for MovingDescription {
     const NAME: &'static str = "moving";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            translate: keys.required("translate")?,
+            shape: keys.required_with("shape", |shape| {
+                SceneShape::read_item(shape, "[moving.shape]")
+            })?,
+        })
+    }
 }
 
 /// The shutter of a scene: `[shutter]`, or an instant at 0.

@@ -252,7 +252,7 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
             "close = 1.0",
             "close = 1.0\nlength = 2",
             shutter_line + 3,
-            "unknown field `length`",
+            "shutter: the table has no key `length` (its keys: open, close, images, instants)",
         ),
         (
             "translate = [0.5, 0.0, 0.0]",

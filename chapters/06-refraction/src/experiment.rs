@@ -88,10 +88,9 @@ pub fn scene_with(rays: Tracing) -> anyhow::Result<Scene<Refraction>> {
     };
     let file = Path::new(GLASS_SCENE_PATH);
     let mut description = Refraction::parse_description(file, GLASS_SCENE)?;
-    description.tables.set(TracingDescription {
-        rays,
-        termination: Some(termination),
-    });
+    description
+        .tables
+        .set(TracingDescription { rays, termination });
     description.tables.set(IntegratorDescription { max_depth });
     Ok(Scene::build(description, file)?)
 }

@@ -92,12 +92,10 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     // ANCHOR: variant
     // The same scene with paths cut at depth 2 instead of ended by roulette: a changed value.
     let mut capped = scene.description.clone();
-    let rays = capped
-        .table::<TracingDescription>()
-        .map_or(Tracing::default(), |t| t.rays);
+    let tracing = capped.table::<TracingDescription>().copied();
     capped.tables.set(TracingDescription {
-        rays,
-        termination: Some(Termination::Depth),
+        termination: Termination::Depth,
+        ..tracing.unwrap_or_default()
     });
     capped.tables.set(IntegratorDescription { max_depth: 2 });
     let capped = Scene::build(capped, file)?;

@@ -1,6 +1,7 @@
 //! Chapter 06's scene files: chapter 05's, with glass among the materials
 //! (`type = "dielectric"`, `eta`, an optional `fresnel`) and an optional `[tracing]` table that
-//! says which rays a dielectric hit traces and how paths end.
+//! says which rays a dielectric hit traces (`rays`, the Fresnel choice when absent) and how
+//! paths end (`termination`, Russian roulette when absent).
 //!
 //! A scene without glass pays nothing for it: it is traced as chapter 05 traces it, by Whitted's
 //! integrator, and renders bit for bit as there. A chapter 05 file has neither glass nor
@@ -18,10 +19,9 @@ use drt_common::cli::Progress;
 use drt_common::light::PointLight;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
-    by_name, optional_by_name,
+    DescriptionError, Keys, PointLightDescription, ReadError, Scene, SceneDescription, SceneFormat,
+    Table, Tables,
 };
-use serde::Deserialize;
 
 use crate::Refraction;
 use crate::integrator::{Termination, Tracing};
@@ -30,23 +30,24 @@ use crate::material_description::DielectricDescription;
 use crate::surface::PathMaterial;
 use crate::tracer::GlassTracer;
 
-/// The `[tracing]` table.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [tracing] table: rays and an optional termination"
-)]
+/// The `[tracing]` table: which rays a dielectric hit traces, and how paths end.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct TracingDescription {
-    /// Which rays a dielectric hit traces.
-    #[serde(deserialize_with = "by_name")]
+    /// Which rays a dielectric hit traces; the Fresnel choice when absent.
     pub rays: Tracing,
     /// How paths end; Russian roulette when absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
-    pub termination: Option<Termination>,
+    pub termination: Termination,
 }
 
 impl Table for TracingDescription {
     const NAME: &'static str = "tracing";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            rays: keys.optional_by_name("rays")?.unwrap_or_default(),
+            termination: keys.optional_by_name("termination")?.unwrap_or_default(),
+        })
+    }
 }
 
 // ANCHOR: format
@@ -102,9 +103,10 @@ pub fn needs_paths<M: PathMaterial>(materials: &[M]) -> bool {
 /// The tracer `[tracing]` asks for: the Fresnel choice with Russian roulette when absent.
 #[must_use]
 pub fn glass_tracer(tables: &Tables) -> GlassTracer {
-    let tracing = tables.get::<TracingDescription>();
+    let tracing = tables.get::<TracingDescription>().copied();
+    let TracingDescription { rays, termination } = tracing.unwrap_or_default();
     GlassTracer {
-        tracing: tracing.map_or(Tracing::default(), |t| t.rays),
-        termination: tracing.and_then(|t| t.termination).unwrap_or_default(),
+        tracing: rays,
+        termination,
     }
 }

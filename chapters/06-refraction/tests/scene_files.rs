@@ -156,9 +156,9 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
         ),
         (
             "eta = 1.5 ",
-            "albedo = [0.5, 0.5, 0.5]",
+            "etta = 1.5",
             eta - 2,
-            "a dielectric material needs the key `eta` (and has no key `albedo`)",
+            "a dielectric material needs the key `eta` (and has no key `etta`)",
         ),
         (
             "albedo = [0.7, 0.7, 0.7]",

@@ -95,7 +95,7 @@ impl Strategy {
         description.tables.set(SamplerDescription { dimensions });
         let tracing = description.table::<TracingDescription>().cloned();
         description.tables.set(TracingDescription {
-            perturbations: Some(self.perturbations),
+            perturbations: self.perturbations,
             ..tracing.context("the metals scene has a [tracing] table")?
         });
         Ok(Scene::build(description, file)?)

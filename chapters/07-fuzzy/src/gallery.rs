@@ -127,7 +127,7 @@ pub fn furnace_scene(model: Model) -> anyhow::Result<Scene<Fuzzy>> {
         Model::Resample => {
             let tracing = description.table::<TracingDescription>().cloned();
             description.tables.set(TracingDescription {
-                wrong_side: Some(WrongSide::Resample),
+                wrong_side: WrongSide::Resample,
                 ..tracing.context("the furnace has a [tracing] table")?
             });
         }

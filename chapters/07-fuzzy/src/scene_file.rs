@@ -15,17 +15,16 @@ use ch05_motion_blur::scene_file::build_motion_world;
 use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorld;
 use ch06_refraction::Refraction;
-use ch06_refraction::integrator::{Termination, Tracing};
-use ch06_refraction::scene_file::needs_paths;
+use ch06_refraction::integrator::Tracing;
+use ch06_refraction::scene_file::{TracingDescription as GlassTracing, needs_paths};
 use ch06_refraction::tracer::GlassTracer;
 use drt_common::cli::Progress;
 use drt_common::light::PointLight;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    DescriptionError, PointLightDescription, Scene, SceneDescription, SceneFormat, Table, Tables,
-    optional_by_name,
+    DescriptionError, Keys, PointLightDescription, ReadError, Scene, SceneDescription, SceneFormat,
+    Table, Tables,
 };
-use serde::Deserialize;
 
 use crate::Fuzzy;
 use crate::fuzz::WrongSide;
@@ -39,27 +38,36 @@ use crate::tracer::FuzzyTracer;
 pub const MAX_PERTURBATIONS: u32 = 64;
 
 /// The `[tracing]` table: chapter 06's keys, and the fuzzy surfaces'.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "the [tracing] table: optional rays, termination, wrong_side and perturbations"
-)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TracingDescription {
-    /// Which rays a dielectric hit traces; the Fresnel choice when absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
-    pub rays: Option<Tracing>,
-    /// How paths end; Russian roulette when absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
-    pub termination: Option<Termination>,
+    /// Chapter 06's keys: which rays a dielectric hit traces, and how paths end.
+    pub glass: GlassTracing,
     /// What a perturbed ray on the wrong side does; ignored when absent.
-    #[serde(default, deserialize_with = "optional_by_name")]
-    pub wrong_side: Option<WrongSide>,
+    pub wrong_side: WrongSide,
     /// The rays a camera ray's first fuzzy hit splits into; 1 when absent.
-    pub perturbations: Option<u32>,
+    pub perturbations: u32,
+}
+
+impl Default for TracingDescription {
+    fn default() -> Self {
+        Self {
+            glass: GlassTracing::default(),
+            wrong_side: WrongSide::default(),
+            perturbations: 1,
+        }
+    }
 }
 
 impl Table for TracingDescription {
     const NAME: &'static str = "tracing";
+
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            glass: GlassTracing::read(keys)?,
+            wrong_side: keys.optional_by_name("wrong_side")?.unwrap_or_default(),
+            perturbations: keys.optional("perturbations")?.unwrap_or(1),
+        })
+    }
 }
 
 // ANCHOR: format
@@ -83,7 +91,7 @@ impl SceneFormat for Fuzzy {
         description: &SceneDescription<Self>,
         file: &Path,
     ) -> Result<Self::World, DescriptionError> {
-        build_tracer(description.table())?;
+        build_tracer(&description.tables)?;
         build_motion_world(&with_wrong_side(description), file)
     }
 
@@ -94,7 +102,7 @@ impl SceneFormat for Fuzzy {
     ) -> anyhow::Result<LinearImage> {
         let tables = &scene.description.tables;
         if needs_paths(scene.world.materials()) {
-            let tracer = build_tracer(tables.get())?;
+            let tracer = build_tracer(tables)?;
             render_motion(tables, &scene.world, &tracer, overrides, progress)
         } else {
             render_motion(tables, &scene.world, &WhittedTracer, overrides, progress)
@@ -125,7 +133,7 @@ pub fn with_wrong_side<F: SceneFormat>(description: &SceneDescription<F>) -> Sce
 pub fn wrong_side(tables: &Tables) -> WrongSide {
     tables
         .get::<TracingDescription>()
-        .and_then(|t| t.wrong_side)
+        .map(|t| t.wrong_side)
         .unwrap_or_default()
 }
 
@@ -134,9 +142,13 @@ pub fn wrong_side(tables: &Tables) -> WrongSide {
 /// # Errors
 /// [`DescriptionError`] at `[tracing] perturbations` when it is out of range, or above 1 for
 /// the ray tree.
-pub fn build_tracer(tracing: Option<&TracingDescription>) -> Result<FuzzyTracer, DescriptionError> {
-    let rays = tracing.and_then(|t| t.rays).unwrap_or_default();
-    let perturbations = tracing.and_then(|t| t.perturbations).unwrap_or(1);
+pub fn build_tracer(tables: &Tables) -> Result<FuzzyTracer, DescriptionError> {
+    let tracing = tables.get::<TracingDescription>().copied();
+    let TracingDescription {
+        glass: GlassTracing { rays, termination },
+        perturbations,
+        ..
+    } = tracing.unwrap_or_default();
     let refuse = |message| {
         Err(DescriptionError::of_table_key(
             "tracing",
@@ -159,7 +171,7 @@ pub fn build_tracer(tracing: Option<&TracingDescription>) -> Result<FuzzyTracer,
     Ok(FuzzyTracer {
         glass: GlassTracer {
             tracing: rays,
-            termination: tracing.and_then(|t| t.termination).unwrap_or_default(),
+            termination,
         },
         perturbations,
     })

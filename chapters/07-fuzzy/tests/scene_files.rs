@@ -85,14 +85,14 @@ fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
         let scene = Fuzzy::load(&shipped_path(name)).unwrap_or_else(|e| panic!("{name}: {e:#}"));
         assert!(needs_paths(scene.world.materials()), "{name}");
         assert_eq!(
-            build_tracer(scene.description.table())
+            build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .perturbations,
             1,
             "{name}"
         );
         assert_eq!(
-            build_tracer(scene.description.table())
+            build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .glass
                 .tracing,
@@ -100,7 +100,7 @@ fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
             "{name}"
         );
         assert_eq!(
-            build_tracer(scene.description.table())
+            build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .glass
                 .termination,
@@ -153,7 +153,7 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
     let split = frosted.replacen("perturbations = 1 ", "perturbations = 4 ", 1);
     let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &split).expect("a scene");
     assert_eq!(
-        build_tracer(scene.description.table())
+        build_tracer(&scene.description.tables)
             .expect("a tracer")
             .perturbations,
         4
@@ -166,8 +166,8 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
     let without = Fuzzy::parse(&shipped_path("metals.toml"), &text).expect("a scene");
     let with = Fuzzy::load(&shipped_path("metals.toml")).expect("a scene");
     assert_eq!(
-        build_tracer(without.description.table()).expect("a tracer"),
-        build_tracer(with.description.table()).expect("a tracer")
+        build_tracer(&without.description.tables).expect("a tracer"),
+        build_tracer(&with.description.tables).expect("a tracer")
     );
     assert_eq!(render(&without).bits(), render(&with).bits());
 }
@@ -222,7 +222,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
             path.display()
         );
         assert_eq!(
-            build_tracer(scene.description.table())
+            build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .glass,
             glass_tracer(&old.description.tables),
@@ -587,7 +587,7 @@ fn splitting_the_ray_tree_is_refused_with_the_reason() {
     let text = shipped("frosted.toml").replacen("rays = \"fresnel\"", "rays = \"both\"", 1);
     let scene = Fuzzy::parse(&path, &text).expect("a scene");
     assert_eq!(
-        build_tracer(scene.description.table())
+        build_tracer(&scene.description.tables)
             .expect("a tracer")
             .glass
             .tracing,

@@ -15,11 +15,11 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::DepthOfField;
 use ch04_depth_of_field::scene_file::{LensDescription, SamplerDescription};
 use ch05_motion_blur::MotionBlur;
-use ch05_motion_blur::tables::{MovingShapes, ShutterDescription};
+use ch05_motion_blur::tables::{MovingDescription, ShutterDescription};
 use ch06_refraction::Refraction;
 use ch06_refraction::material_description::DielectricDescription;
-use ch06_refraction::scene_file::TracingDescription as GlassTracing;
 use ch07_fuzzy::Fuzzy;
+use ch07_fuzzy::fuzz::WrongSide;
 use ch07_fuzzy::material_description::{FuzzyDielectricDescription, FuzzyMirrorDescription};
 use ch07_fuzzy::scene_file::TracingDescription as FuzzyTracing;
 use drt_common::cli::Progress;
@@ -59,8 +59,8 @@ pub fn variants() -> anyhow::Result<Vec<Variant>> {
         .table::<FuzzyTracing>()
         .context("the capstone has a [tracing] table")?;
     let tracing = FuzzyTracing {
-        wrong_side: None,
-        ..tracing.clone()
+        wrong_side: WrongSide::default(),
+        ..*tracing
     };
     description.tables.set(tracing);
     out.push(("nor fuzzy surfaces", 6, description.clone()));
@@ -73,12 +73,11 @@ pub fn variants() -> anyhow::Result<Vec<Variant>> {
     description.tables.remove::<FuzzyTracing>();
     out.push(("nor glass", 5, description.clone()));
     // The moving shapes stand still where the shutter opens, after the still shapes.
-    let moving = description
-        .table::<MovingShapes>()
-        .context("the capstone has moving shapes")?;
-    let still = moving.0.iter().map(|m| m.shape.clone()).collect::<Vec<_>>();
+    let moving = description.tables.list::<MovingDescription>();
+    anyhow::ensure!(!moving.is_empty(), "the capstone has moving shapes");
+    let still = moving.iter().map(|m| m.shape.clone()).collect::<Vec<_>>();
     description.shapes.extend(still);
-    description.tables.remove::<MovingShapes>();
+    description.tables.remove::<MovingDescription>();
     description.tables.remove::<ShutterDescription>();
     out.push(("nor motion", 4, description.clone()));
     description.tables.remove::<LensDescription>();
@@ -134,18 +133,16 @@ fn with_glass_tracing(
     description: &SceneDescription<AreaLights>,
 ) -> anyhow::Result<SceneDescription<AreaLights>> {
     let mut description = description.clone();
-    if let Some(tracing) = description.table::<FuzzyTracing>().cloned() {
+    if let Some(tracing) = description.table::<FuzzyTracing>().copied() {
         anyhow::ensure!(
-            tracing.wrong_side.is_none() && tracing.perturbations.is_none(),
+            tracing
+                == FuzzyTracing {
+                    glass: tracing.glass,
+                    ..FuzzyTracing::default()
+                },
             "chapter 06's [tracing] has no wrong_side or perturbations"
         );
-        let rays = tracing
-            .rays
-            .context("chapter 06's [tracing] names its rays")?;
-        description.tables.set(GlassTracing {
-            rays,
-            termination: tracing.termination,
-        });
+        description.tables.set(tracing.glass);
     }
     Ok(description)
 }

@@ -19,8 +19,9 @@ use drt_common::scene::describe::{Colour, Coordinates};
 use drt_common::scene::{Scene, SceneDescription, SceneFormat};
 
 use crate::AreaLights;
-use crate::light_description::{AreaLightDescription, AreaShapeDescription};
+use crate::light_description::AreaLightDescription;
 pub use crate::scenes::{CAPSTONE_SCENE, CAPSTONE_SCENE_PATH};
+use drt_common::scene::ShapeDescription;
 
 /// The file names of the figures, in the order they are written.
 pub const FIGURES: [&str; 3] = ["cornell-box.png", "penumbrae.png", "capstone.png"];
@@ -107,17 +108,17 @@ pub fn with_light_side(
     let half = side / 2.0;
     for light in &mut description.lights {
         if let Some(AreaLightDescription {
-            shape: AreaShapeDescription::Parallelogram(corners),
+            shape: ShapeDescription::Parallelogram { p0, p1, p2 },
             radiance,
             ..
         }) = light.get_mut()
         {
             let corner = |x, z| Coordinates::new(Vec3::new(x, 3.0, z)).map_err(anyhow::Error::msg);
-            *corners = [
+            (*p0, *p1, *p2) = (
                 corner(-half, -half)?,
                 corner(half, -half)?,
                 corner(-half, half)?,
-            ];
+            );
             *radiance = Colour::grey(10.0 / (side * side)).map_err(anyhow::Error::msg)?;
         }
     }

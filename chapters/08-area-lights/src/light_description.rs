@@ -4,10 +4,10 @@
 //! a `radiance` and optional `two_sided` (false: the front face alone emits), `samples` (1) and,
 //! for a sphere, `sampling` (`cone` or `area`).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use drt_common::limits::{check_coordinates, check_size};
-use drt_common::scene::describe::{Colour, Coordinates, Direction, Radius};
+use drt_common::scene::describe::Colour;
 use drt_common::scene::{Keys, Kind, ReadError, ReadKind, Refusal, ShapeDescription, relative_to};
 use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle, TriangleMesh};
 use serde::Deserialize;
@@ -37,27 +37,12 @@ impl<'de> Deserialize<'de> for LightSamples {
     }
 }
 
-/// The shape of an area light as a scene file describes it.
-#[derive(Debug, Clone, PartialEq)]
-pub enum AreaShapeDescription {
-    /// `p0`, `p1`, `p2`: the lecture's parallelogram.
-    Parallelogram([Coordinates; 3]),
-    /// `p0`, `p1`, `p2`.
-    Triangle([Coordinates; 3]),
-    /// `centre`, `normal`, `radius`.
-    Disc(Coordinates, Direction, Radius),
-    /// `centre`, `radius`.
-    Sphere(Coordinates, Radius),
-    /// An OBJ file, relative to the scene file.
-    Mesh(PathBuf),
-}
-
 /// `type = "parallelogram"`, `"triangle"`, `"disc"`, `"sphere"` or `"mesh"`: an area light, its
 /// shape's keys and the light's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AreaLightDescription {
-    /// Its shape.
-    pub shape: AreaShapeDescription,
+    /// Its shape: any of chapter 03's but the plane, which has no finite area.
+    pub shape: ShapeDescription,
     /// The radiance it emits.
     pub radiance: Colour,
     /// Whether the back face emits too; false when absent.
@@ -84,13 +69,13 @@ impl Kind for AreaLightDescription {
     type Built = SceneLight;
 
     fn name(&self) -> &'static str {
-        self.shape.name()
+        self.shape.kind()
     }
 
     /// The light; refused for a shape without area or smaller than the ray offsets where it
     /// lies, a negative radiance or a mesh without triangles.
     fn build(&self, scene_file: &Path) -> Result<SceneLight, Refusal> {
-        let shape = self.shape.build(scene_file)?;
+        let shape = build_area_shape(&self.shape, scene_file)?;
         let radiance = self.radiance.vec3();
         AreaLight::new(shape, radiance, self.two_sided, self.samples, self.sampling)
             .map(SceneLight::Area)
@@ -102,28 +87,9 @@ impl ReadKind for AreaLightDescription {
     const NAMES: &'static [&'static str] = &["parallelogram", "triangle", "disc", "sphere", "mesh"];
 
     fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
-        let corners = |keys: &mut Keys<'_>| -> Result<[Coordinates; 3], ReadError> {
-            Ok([
-                keys.required("p0")?,
-                keys.required("p1")?,
-                keys.required("p2")?,
-            ])
-        };
-        let shape = match keys.kind() {
-            "parallelogram" => AreaShapeDescription::Parallelogram(corners(keys)?),
-            "triangle" => AreaShapeDescription::Triangle(corners(keys)?),
-            "disc" => AreaShapeDescription::Disc(
-                keys.required("centre")?,
-                keys.required("normal")?,
-                keys.required("radius")?,
-            ),
-            "sphere" => {
-                AreaShapeDescription::Sphere(keys.required("centre")?, keys.required("radius")?)
-            }
-            _ => AreaShapeDescription::Mesh(keys.required("path")?),
-        };
+        let shape = ShapeDescription::read(keys)?;
         let sampling = match shape {
-            AreaShapeDescription::Sphere(..) => keys.optional_by_name("sampling")?,
+            ShapeDescription::Sphere { .. } => keys.optional_by_name("sampling")?,
             _ => None,
         };
         Ok(Self {
@@ -136,124 +102,83 @@ impl ReadKind for AreaLightDescription {
     }
 }
 
-impl AreaShapeDescription {
-    /// The `type` as the file writes it.
-    #[must_use]
-    pub fn name(&self) -> &'static str {
-        match self {
-            Self::Parallelogram(_) => "parallelogram",
-            Self::Triangle(_) => "triangle",
-            Self::Disc(..) => "disc",
-            Self::Sphere(..) => "sphere",
-            Self::Mesh(_) => "mesh",
+/// Checks that the light `shape` is no smaller than the ray offsets where it lies: a sphere's or
+/// disc's radius, and each side of a parallelogram or triangle, at least
+/// [`drt_common::limits::min_radius`] of its largest coordinate. A mesh's triangles are checked
+/// as shapes.
+fn check_light_size(shape: &ShapeDescription) -> Result<(), Refusal> {
+    let size =
+        |what, key, at, size| check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)));
+    match *shape {
+        ShapeDescription::Disc { centre, radius, .. }
+        | ShapeDescription::Sphere { centre, radius } => {
+            size("radius", "radius", centre.vec3(), radius.get())
         }
-    }
-
-    /// The same shape as a chapter 03 shape of material `material`, for the geometry: what
-    /// cameras, mirrors and shadow rays meet.
-    #[must_use]
-    pub fn shape_description(&self, material: String) -> ShapeDescription {
-        match *self {
-            Self::Parallelogram([p0, p1, p2]) => ShapeDescription::Parallelogram {
-                p0,
-                p1,
-                p2,
-                material,
-            },
-            Self::Triangle([p0, p1, p2]) => ShapeDescription::Triangle {
-                p0,
-                p1,
-                p2,
-                material,
-            },
-            Self::Disc(centre, normal, radius) => ShapeDescription::Disc {
-                centre,
-                normal,
-                radius,
-                material,
-            },
-            Self::Sphere(centre, radius) => ShapeDescription::Sphere {
-                centre,
-                radius,
-                material,
-            },
-            Self::Mesh(ref path) => ShapeDescription::Mesh {
-                path: path.clone(),
-                material,
-            },
+        ShapeDescription::Parallelogram { p0, p1, p2 }
+        | ShapeDescription::Triangle { p0, p1, p2 } => {
+            let [p0, p1, p2] = [p0.vec3(), p1.vec3(), p2.vec3()];
+            let at = p0.abs().max(p1.abs()).max(p2.abs());
+            size("side from p0 to p1", "p1", at, p0.distance(p1))?;
+            size("side from p0 to p2", "p2", at, p0.distance(p2))?;
+            if matches!(shape, ShapeDescription::Triangle { .. }) {
+                size("side from p1 to p2", "p2", at, p1.distance(p2))?;
+            }
+            Ok(())
         }
+        ShapeDescription::Plane { .. } | ShapeDescription::Mesh { .. } => Ok(()),
     }
+}
 
-    /// Checks that the light is no smaller than the ray offsets where it lies: a sphere's or
-    /// disc's radius, and each side of a parallelogram or triangle, at least
-    /// [`drt_common::limits::min_radius`] of its largest coordinate. A mesh's triangles are
-    /// checked as shapes.
-    fn check_size(&self) -> Result<(), Refusal> {
-        let size = |what, key, at, size| {
-            check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)))
-        };
-        match *self {
-            Self::Disc(centre, _, radius) | Self::Sphere(centre, radius) => {
-                size("radius", "radius", centre.vec3(), radius.get())
-            }
-            Self::Parallelogram([p0, p1, p2]) | Self::Triangle([p0, p1, p2]) => {
-                let [p0, p1, p2] = [p0.vec3(), p1.vec3(), p2.vec3()];
-                let at = p0.abs().max(p1.abs()).max(p2.abs());
-                size("side from p0 to p1", "p1", at, p0.distance(p1))?;
-                size("side from p0 to p2", "p2", at, p0.distance(p2))?;
-                if matches!(self, Self::Triangle(_)) {
-                    size("side from p1 to p2", "p2", at, p1.distance(p2))?;
-                }
-                Ok(())
-            }
-            Self::Mesh(_) => Ok(()),
+/// The light's `shape`, meshes read relative to `scene_file`; the message and the key at fault
+/// when it is refused: a plane, a size below the ray offsets, a shape its constructor refuses,
+/// or one that reaches out of the supported cube.
+fn build_area_shape(shape: &ShapeDescription, scene_file: &Path) -> Result<AreaShape, Refusal> {
+    check_light_size(shape)?;
+    let built = build_shape(shape, scene_file)?;
+    // A mesh's vertices were checked as they were read.
+    let bounds = match &built {
+        AreaShape::Parallelogram(s) => s.bounds(),
+        AreaShape::Triangle(s) => s.bounds(),
+        AreaShape::Disc(s) => s.bounds(),
+        AreaShape::Sphere(s) => s.bounds(),
+        AreaShape::Mesh(_) => return Ok(built),
+    };
+    for corner in [bounds.min, bounds.max] {
+        check_coordinates("a point of the light at", corner).map_err(|e| (e.to_string(), None))?;
+    }
+    Ok(built)
+}
+
+/// The light's `shape`, meshes read relative to `scene_file`, as its constructor builds it.
+fn build_shape(shape: &ShapeDescription, scene_file: &Path) -> Result<AreaShape, Refusal> {
+    let refused = |e: drt_common::shapes::ShapeError| (e.to_string(), None);
+    Ok(match *shape {
+        ShapeDescription::Parallelogram { p0, p1, p2 } => AreaShape::Parallelogram(
+            Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?,
+        ),
+        ShapeDescription::Triangle { p0, p1, p2 } => {
+            AreaShape::Triangle(Triangle::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?)
         }
-    }
-
-    /// The shape, meshes read relative to `scene_file`; the message and the key at fault when
-    /// it is refused: a size below the ray offsets, a shape its constructor refuses, or one
-    /// that reaches out of the supported cube.
-    fn build(&self, scene_file: &Path) -> Result<AreaShape, Refusal> {
-        self.check_size()?;
-        let shape = self.build_shape(scene_file)?;
-        // A mesh's vertices were checked as they were read.
-        let bounds = match &shape {
-            AreaShape::Parallelogram(s) => s.bounds(),
-            AreaShape::Triangle(s) => s.bounds(),
-            AreaShape::Disc(s) => s.bounds(),
-            AreaShape::Sphere(s) => s.bounds(),
-            AreaShape::Mesh(_) => return Ok(shape),
-        };
-        for corner in [bounds.min, bounds.max] {
-            check_coordinates("a point of the light at", corner)
-                .map_err(|e| (e.to_string(), None))?;
+        ShapeDescription::Disc {
+            centre,
+            normal,
+            radius,
+        } => {
+            AreaShape::Disc(Disc::new(centre.vec3(), normal.vec3(), radius.get()).map_err(refused)?)
         }
-        Ok(shape)
-    }
-
-    /// The shape, meshes read relative to `scene_file`, as its constructor builds it.
-    fn build_shape(&self, scene_file: &Path) -> Result<AreaShape, Refusal> {
-        let refused = |e: drt_common::shapes::ShapeError| (e.to_string(), None);
-        Ok(match *self {
-            Self::Parallelogram([p0, p1, p2]) => AreaShape::Parallelogram(
-                Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?,
-            ),
-            Self::Triangle([p0, p1, p2]) => AreaShape::Triangle(
-                Triangle::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?,
-            ),
-            Self::Disc(centre, normal, radius) => AreaShape::Disc(
-                Disc::new(centre.vec3(), normal.vec3(), radius.get()).map_err(refused)?,
-            ),
-            Self::Sphere(centre, radius) => {
-                AreaShape::Sphere(Sphere::new(centre.vec3(), radius.get()).map_err(refused)?)
-            }
-            Self::Mesh(ref path) => {
-                let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
-                    .map_err(|e| (e.to_string(), Some("path")))?;
-                let triangles = mesh.shapes().map_err(refused)?;
-                let set = TriangleSet::new(triangles).map_err(|e| (e.to_string(), Some("path")))?;
-                AreaShape::Mesh(set)
-            }
-        })
-    }
+        ShapeDescription::Sphere { centre, radius } => {
+            AreaShape::Sphere(Sphere::new(centre.vec3(), radius.get()).map_err(refused)?)
+        }
+        ShapeDescription::Plane { .. } => {
+            let message = "a plane has no finite area to emit from: it cannot be a light";
+            return Err((message.to_owned(), Some("type")));
+        }
+        ShapeDescription::Mesh { ref path } => {
+            let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
+                .map_err(|e| (e.to_string(), Some("path")))?;
+            let triangles = mesh.shapes().map_err(refused)?;
+            let set = TriangleSet::new(triangles).map_err(|e| (e.to_string(), Some("path")))?;
+            AreaShape::Mesh(set)
+        }
+    })
 }

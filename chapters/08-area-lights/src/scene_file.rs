@@ -19,7 +19,7 @@ use ch07_fuzzy::scene_file::{build_tracer, with_wrong_side};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    Described, DescriptionError, Scene, SceneDescription, SceneFormat, build_lights,
+    Described, DescriptionError, Scene, SceneDescription, SceneFormat, SceneShape, build_lights,
 };
 
 use crate::AreaLights;
@@ -42,7 +42,7 @@ impl SceneFormat for AreaLights {
         description: &SceneDescription<Self>,
         file: &Path,
     ) -> Result<Self::World, DescriptionError> {
-        build_tracer(description.table())?;
+        build_tracer(&description.tables)?;
         // Each light is checked where the file describes it, before its surface is a shape.
         build_lights(&description.lights, file)?;
         build_motion_world(&with_light_surfaces(description), file)
@@ -55,7 +55,7 @@ impl SceneFormat for AreaLights {
     ) -> anyhow::Result<LinearImage> {
         let tables = &scene.description.tables;
         if needs_paths(scene.world.materials()) {
-            let tracer = build_tracer(tables.get())?;
+            let tracer = build_tracer(tables)?;
             render_motion(tables, &scene.world, &tracer, overrides, progress)
         } else {
             render_motion(tables, &scene.world, &WhittedTracer, overrides, progress)
@@ -81,9 +81,10 @@ pub fn with_light_surfaces(
     for (index, light) in description.lights.iter().enumerate() {
         if let Some(area) = light.get::<AreaLightDescription>() {
             let name = emitter_name(index);
-            described
-                .shapes
-                .push(area.shape.shape_description(name.clone()));
+            described.shapes.push(SceneShape {
+                shape: area.shape.clone(),
+                material: name.clone(),
+            });
             described
                 .materials
                 .insert(name, Described::new(area.emitter()));

@@ -14,7 +14,7 @@ use obvhs::triangle::Triangle as ObvhsTriangle;
 
 use drt_common::scene::ShapeDescription;
 
-use crate::light_description::{AreaLightDescription, AreaShapeDescription};
+use crate::light_description::AreaLightDescription;
 use ch05_motion_blur::world::MotionWorld;
 use drt_common::scene::{Scene, SceneDescription};
 
@@ -94,20 +94,14 @@ impl RawObvhs {
 /// lights (its other shapes are left out: the Cornell box has none).
 #[must_use]
 pub fn parallelograms(description: &SceneDescription<AreaLights>) -> Vec<[Vec3; 3]> {
-    let shapes = description.shapes.iter().filter_map(|s| match s {
-        ShapeDescription::Parallelogram { p0, p1, p2, .. } => {
-            Some([p0.vec3(), p1.vec3(), p2.vec3()])
-        }
+    let corners = |shape: &ShapeDescription| match *shape {
+        ShapeDescription::Parallelogram { p0, p1, p2 } => Some([p0.vec3(), p1.vec3(), p2.vec3()]),
         _ => None,
-    });
-    let lights = description.lights.iter().filter_map(|l| match l.get()? {
-        AreaLightDescription {
-            shape: AreaShapeDescription::Parallelogram([p0, p1, p2]),
-            ..
-        } => Some([p0.vec3(), p1.vec3(), p2.vec3()]),
-        _ => None,
-    });
-    shapes.chain(lights).collect()
+    };
+    let shapes = description.shapes.iter().map(|s| &s.shape);
+    let lights = (description.lights.iter())
+        .filter_map(|l| l.get::<AreaLightDescription>().map(|area| &area.shape));
+    shapes.chain(lights).filter_map(corners).collect()
 }
 
 /// Shadow rays per second of `occluded` over `rays`, the best of three passes, and how many it

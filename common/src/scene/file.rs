@@ -121,9 +121,8 @@ pub fn load_toml<T: DeserializeOwned>(path: &Path) -> Result<T, SceneFileError> 
     parse_toml(path, &text)
 }
 
-/// A [`ValueEnum`] read from its command-line name, with the names it could have been (for
-/// `#[serde(deserialize_with = "by_name")]`: a scene file names patterns, filters and samplers as
-/// the command line does).
+/// A [`ValueEnum`] read from its command-line name, with the names it could have been: a scene
+/// file names patterns, filters and samplers as the command line does ([`Keys::optional_by_name`](crate::scene::Keys::optional_by_name)).
 ///
 /// # Errors
 /// A message naming the unknown name and every known one.
@@ -139,16 +138,6 @@ pub fn by_name<'de, D: Deserializer<'de>, T: ValueEnum>(deserializer: D) -> Resu
             names.join(", ")
         ))
     })
-}
-
-/// An optional [`ValueEnum`] read by name (for `#[serde(default, deserialize_with = …)]`).
-///
-/// # Errors
-/// As [`by_name`].
-pub fn optional_by_name<'de, D: Deserializer<'de>, T: ValueEnum>(
-    deserializer: D,
-) -> Result<Option<T>, D::Error> {
-    by_name(deserializer).map(Some)
 }
 
 /// `file` as named inside the scene file `scene`: relative paths are relative to the folder

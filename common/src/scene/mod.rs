@@ -1,4 +1,4 @@
-//! Scene files: TOML read with serde, with errors that name the file, line and column.
+//! Scene files: TOML read key by key, with errors that name the file, line and column.
 //!
 //! [`describe`] holds what a file may describe and how its items are read: the sections every
 //! chapter shares (shapes, background, chapter 03's materials and lights), the kinds of
@@ -13,8 +13,8 @@ pub mod format;
 pub use describe::{
     BackgroundDescription, Described, DescriptionError, EmissiveDescription, KeyPath, Keys, Kind,
     KindList, LambertianDescription, MaterialTable, MirrorDescription, PointLightDescription,
-    ReadError, ReadKind, Refusal, ShapeDescription, WhittedMaterials, build_geometry, build_lights,
-    place_read_error, read_value,
+    ReadError, ReadKind, Refusal, SceneShape, ShapeDescription, WhittedMaterials, build_geometry,
+    build_lights, place_read_error, read_value,
 };
-pub use file::{SceneFileError, by_name, load_toml, optional_by_name, parse_toml, relative_to};
+pub use file::{SceneFileError, by_name, load_toml, parse_toml, relative_to};
 pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};

@@ -1,10 +1,11 @@
-//! The keys of one material or light of a scene file, each read where it is written.
+//! The keys of one table of a scene file (a chapter's table, a shape, a material, a light), each
+//! read where it is written.
 //!
-//! A kind of material or light reads its keys by name (`keys.required("eta")`), and a later
-//! chapter's kind may read an earlier kind's keys first and then its own, as chapter 07's fuzzy
-//! mirror reads chapter 03's mirror and then `fuzz`. Every value is read at its position in the
-//! file, so a wrong value is reported at its line and column; a key that no reader asked for is
-//! reported at its own.
+//! A table or a kind reads its keys by name (`keys.required("eta")`), and a later chapter's may
+//! read an earlier chapter's keys first and then its own, as chapter 07's fuzzy mirror reads
+//! chapter 03's mirror and then `fuzz`. Every value is read at its position in the file, so a
+//! wrong value is reported at its line and column; a key that no reader asked for is reported at
+//! its own.
 
 use std::ops::Range;
 
@@ -69,11 +70,22 @@ pub fn read_value_with<'i, T>(
     })
 }
 
-/// The keys of one item (a material or a light) of type `kind`, read one by one.
+/// What a table of keys is, for messages.
+#[derive(Debug, Clone, Copy)]
+enum Subject {
+    /// An item with a `type`: `a dielectric material`.
+    Item {
+        item: &'static str,
+        kind: &'static str,
+    },
+    /// A chapter's table, which messages name by its path.
+    Table,
+}
+
+/// The keys of one table of a scene file, read one by one.
 #[derive(Debug)]
 pub struct Keys<'i> {
-    item: &'static str,
-    kind: &'static str,
+    subject: Subject,
     span: Range<usize>,
     table: DeTable<'i>,
     asked: Vec<&'static str>,
@@ -81,7 +93,7 @@ pub struct Keys<'i> {
 
 impl<'i> Keys<'i> {
     /// The keys of `table`, the item at `span` of type `kind` (its `type` key already read);
-    /// `item` says what it is (`material`, `light`).
+    /// `item` says what it is (`shape`, `material`, `light`).
     #[must_use]
     pub fn new(
         item: &'static str,
@@ -89,19 +101,31 @@ impl<'i> Keys<'i> {
         span: Range<usize>,
         table: DeTable<'i>,
     ) -> Self {
+        Self::of(Subject::Item { item, kind }, span, table)
+    }
+
+    /// The keys of a chapter's table, at `span`.
+    #[must_use]
+    pub fn of_table(span: Range<usize>, table: DeTable<'i>) -> Self {
+        Self::of(Subject::Table, span, table)
+    }
+
+    fn of(subject: Subject, span: Range<usize>, table: DeTable<'i>) -> Self {
         Self {
-            item,
-            kind,
+            subject,
             span,
             table,
             asked: Vec::new(),
         }
     }
 
-    /// The item's `type` as the file writes it.
+    /// The item's `type` as the file writes it; empty for a chapter's table.
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        self.kind
+        match self.subject {
+            Subject::Item { kind, .. } => kind,
+            Subject::Table => "",
+        }
     }
 
     /// The value of `key`, if the item has it.
@@ -127,8 +151,11 @@ impl<'i> Keys<'i> {
         self.optional_with(key, |value| read_value_with(value, by_name))
     }
 
-    /// The value of `key`, read by `read`, if the item has it.
-    fn optional_with<T>(
+    /// The value of `key`, read by `read` (a table of its own, say), if the item has it.
+    ///
+    /// # Errors
+    /// `read`'s error.
+    pub fn optional_with<T>(
         &mut self,
         key: &'static str,
         read: impl FnOnce(Spanned<DeValue<'i>>) -> Result<T, ReadError>,
@@ -142,15 +169,45 @@ impl<'i> Keys<'i> {
     /// # Errors
     /// The value's own error at its position, or the item's when it lacks the key.
     pub fn required<T: DeserializeOwned>(&mut self, key: &'static str) -> Result<T, ReadError> {
-        if let Some(value) = self.optional(key)? {
+        self.required_with(key, read_value)
+    }
+
+    /// The value of `key`, a name of `T`'s as the command line writes it, which the item needs.
+    ///
+    /// # Errors
+    /// A name that is not one of `T`'s at its position, or the item's when it lacks the key.
+    pub fn required_by_name<T: ValueEnum>(&mut self, key: &'static str) -> Result<T, ReadError> {
+        self.required_with(key, |value| read_value_with(value, by_name))
+    }
+
+    /// The value of `key`, read by `read`, which the item needs.
+    ///
+    /// # Errors
+    /// `read`'s error, or the item's when it lacks the key.
+    pub fn required_with<T>(
+        &mut self,
+        key: &'static str,
+        read: impl FnOnce(Spanned<DeValue<'i>>) -> Result<T, ReadError>,
+    ) -> Result<T, ReadError> {
+        if let Some(value) = self.optional_with(key, read)? {
             return Ok(value);
         }
         let mut message = format!("{} needs the key `{key}`", self.described());
-        // A key of the wrong name is the likeliest reason: say which.
-        if let Some((other, _)) = self.table.iter().next() {
-            message = format!("{message} (and has no key `{}`)", other.get_ref());
+        if let Some(misspelt) = self.misspelling_of(key) {
+            message = format!("{message} (and has no key `{misspelt}`)");
         }
         Err(self.error(message))
+    }
+
+    /// The key not read yet that is most likely `key` misspelt, if one is close (as clap
+    /// suggests a subcommand); a key that a later reader asks for may be left in the table too.
+    fn misspelling_of(&self, key: &str) -> Option<String> {
+        self.table
+            .iter()
+            .map(|(other, _)| (strsim::jaro(key, other.get_ref()), other.get_ref()))
+            .filter(|(likeness, _)| *likeness > 0.7)
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, other)| other.to_string())
     }
 
     /// The error `message` about the item as a whole, at its position.
@@ -159,27 +216,35 @@ impl<'i> Keys<'i> {
         ReadError::at(self.span.clone(), message)
     }
 
-    /// `a dielectric material`, `a disc light`: the item as messages name it.
+    /// `a dielectric material`, `the table`: the table as messages name it.
     fn described(&self) -> String {
-        format!("a {} {}", self.kind, self.item)
+        match self.subject {
+            Subject::Item { item, kind } => format!("a {kind} {item}"),
+            // An error names the table's path before the message: `lens: the table …`.
+            Subject::Table => "the table".to_owned(),
+        }
     }
 
     /// Checks that every key was read.
     ///
     /// # Errors
-    /// At the first key no reader asked for, with the keys an item of this type has.
+    /// At the first key no reader asked for, with the keys a table of this kind has.
     pub fn finish(self) -> Result<(), ReadError> {
-        match self.table.iter().next() {
-            Some((key, _)) => Err(ReadError::at(
-                key.span(),
-                format!(
-                    "{} has no key `{}` (its keys: type, {})",
-                    self.described(),
-                    key.get_ref(),
-                    self.asked.join(", ")
-                ),
-            )),
-            None => Ok(()),
-        }
+        let Some((key, _)) = self.table.iter().next() else {
+            return Ok(());
+        };
+        let typed = matches!(self.subject, Subject::Item { .. });
+        let keys: Vec<&str> = typed
+            .then_some("type")
+            .into_iter()
+            .chain(self.asked.clone())
+            .collect();
+        let message = format!(
+            "{} has no key `{}` (its keys: {})",
+            self.described(),
+            key.get_ref(),
+            keys.join(", ")
+        );
+        Err(ReadError::at(key.span(), message))
     }
 }

@@ -16,6 +16,7 @@ use toml::de::DeValue;
 
 use super::Refusal;
 use super::keys::{Keys, ReadError};
+use super::sections::read_typed;
 
 /// A material or light as a scene file describes it: what it builds, and its `type` for
 /// messages. Every kind a file can name is a [`ReadKind`]; a chapter may build items of other
@@ -216,7 +217,6 @@ pub(crate) fn read_item<L: KindList<B>, B>(
     written: &str,
     value: Spanned<DeValue<'_>>,
 ) -> Result<Described<B>, ReadError> {
-    let span = value.span();
     let mut names = Vec::new();
     L::names(&mut names);
     // A later kind of an earlier one's name is listed once.
@@ -226,60 +226,9 @@ pub(crate) fn read_item<L: KindList<B>, B>(
             unique.push(name);
         }
     }
-    let listed = || {
-        let quoted: Vec<String> = unique.iter().map(|n| format!("`{n}`")).collect();
-        quoted.join(", ")
-    };
-    let mut table = match value.into_inner() {
-        DeValue::Table(table) => table,
-        other => {
-            let message = format!(
-                "invalid type: {}, expected a {item}: a table with a `type` and its keys, \
-                 written {written}",
-                type_of(&other)
-            );
-            return Err(ReadError::at(span, message));
-        }
-    };
-    let Some(kind) = table.remove("type") else {
-        let message = format!("a {item} needs the key `type`, one of {}", listed());
-        return Err(ReadError::at(span, message));
-    };
-    let kind_span = kind.span();
-    let DeValue::String(written_kind) = kind.get_ref() else {
-        let message = format!(
-            "invalid type: {}, expected the {item} `type` as a string, one of {}",
-            type_of(kind.get_ref()),
-            listed()
-        );
-        return Err(ReadError::at(kind_span, message));
-    };
-    let unknown = || {
-        let message = format!(
-            "unknown {item} type `{written_kind}`, expected one of {}",
-            listed()
-        );
-        ReadError::at(kind_span.clone(), message)
-    };
-    let &name = unique
-        .iter()
-        .find(|n| **n == written_kind.as_ref())
-        .ok_or_else(unknown)?;
-    let mut keys = Keys::new(item, name, span, table);
-    let described = L::read(name, &mut keys).ok_or_else(unknown)??;
-    keys.finish()?;
-    Ok(described)
-}
-
-/// What a value is, for messages: `integer`, `string "wide"`.
-pub(crate) fn type_of(value: &DeValue<'_>) -> String {
-    match value {
-        DeValue::String(s) => format!("string {s:?}"),
-        DeValue::Integer(i) => format!("integer `{}`", i.as_str()),
-        DeValue::Float(x) => format!("floating point `{}`", x.as_str()),
-        DeValue::Boolean(b) => format!("boolean `{b}`"),
-        DeValue::Datetime(d) => format!("datetime `{d}`"),
-        DeValue::Array(_) => "array".to_owned(),
-        DeValue::Table(_) => "table".to_owned(),
-    }
+    read_typed(item, written, &unique, value, |keys| {
+        let kind = keys.kind();
+        L::read(kind, keys)
+            .unwrap_or_else(|| Err(keys.error(format!("unknown {item} type `{kind}`"))))
+    })
 }

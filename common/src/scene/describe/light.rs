@@ -2,8 +2,6 @@
 
 use std::path::Path;
 
-use serde::Deserialize;
-
 use super::keys::{Keys, ReadError};
 use super::kinds::{Described, Kind, ReadKind};
 use super::{Colour, Coordinates, DescriptionError, KeyPath, Refusal};
@@ -63,14 +61,23 @@ pub fn build_lights<L>(
 
 /// The background as a scene file describes it: a constant radiance. A scene without a
 /// `[background]` table has a black one.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, expecting = "the [background] table: radiance")]
+#[derive(Debug, Clone, PartialEq)]
 pub struct BackgroundDescription {
     /// The radiance of every direction that leaves the scene, non-negative.
     pub radiance: Colour,
 }
 
 impl BackgroundDescription {
+    /// Reads the table's keys.
+    ///
+    /// # Errors
+    /// The radiance's own error at its position, or a missing radiance.
+    pub fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        Ok(Self {
+            radiance: keys.required("radiance")?,
+        })
+    }
+
     /// The background.
     ///
     /// # Errors
@@ -84,25 +91,18 @@ impl BackgroundDescription {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::describe::{read_item, read_value};
+    use crate::scene::describe::{read_item, read_list, read_table};
 
     const LIGHT: &str = "[[lights]]\ntype = \"point\"\nposition = [0, 2, 0]\n";
 
     /// The point lights of `text`, each of its `[[lights]]` read as a scene file's are.
     fn lights(text: &str) -> Result<Vec<Described<PointLight>>, String> {
         let root = toml::de::DeTable::parse(text).map_err(|e| e.message().to_owned())?;
-        let Some(toml::de::DeValue::Array(items)) =
-            root.into_inner().remove("lights").map(|v| v.into_inner())
-        else {
-            return Err("no lights".into());
-        };
-        items
-            .into_iter()
-            .map(|item| {
-                read_item::<PointLightDescription, _>("light", "[[lights]]", item)
-                    .map_err(|e| e.message)
-            })
-            .collect()
+        let lights = root.into_inner().remove("lights").ok_or("no lights")?;
+        read_list("lights", lights, |item| {
+            read_item::<PointLightDescription, _>("light", "[[lights]]", item)
+        })
+        .map_err(|e| e.message)
     }
 
     #[test]
@@ -140,7 +140,7 @@ mod tests {
                 .into_inner()
                 .remove("background")
                 .expect("a background");
-            read_value::<BackgroundDescription>(value).map_err(|e| e.message)
+            read_table("background", value, BackgroundDescription::read).map_err(|e| e.message)
         };
         let e = background("[background]\nradiance = [0, -0.1, 0]\n").unwrap_err();
         assert!(e.contains("negative channel"), "{e}");

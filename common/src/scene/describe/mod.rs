@@ -2,9 +2,9 @@
 //! that refer to them by name (OBJ meshes by a path relative to the scene file), point lights
 //! and the background.
 //!
-//! Shapes and the background are serde types with `#[serde(deny_unknown_fields)]`; chapter
-//! 03's materials and point lights are kinds ([`crate::scene::Kind`]), which later chapters
-//! list beside their own. Building checks what reading cannot: every
+//! Every table is read through [`Keys`], each value at its position; chapter 03's materials and
+//! point lights are kinds ([`crate::scene::Kind`]), which later chapters list beside their own.
+//! Building checks what reading cannot: every
 //! constructor's refusal (a zero radius, collinear corners, an albedo above 1) and every
 //! reference (an unknown material, a missing or malformed OBJ file) becomes a
 //! [`DescriptionError`] that names the item and the key at fault, e.g.
@@ -26,18 +26,17 @@ mod light;
 mod material;
 mod sections;
 mod shape;
-mod tagged;
 mod value;
 
 pub use error::{DescriptionError, KeyPath, Refusal, Step, place_read_error};
 pub use keys::{Keys, ReadError, read_value, read_value_with};
+pub(crate) use kinds::read_item;
 pub use kinds::{Described, Kind, KindList, ReadKind};
-pub(crate) use kinds::{read_item, type_of};
 pub use light::{BackgroundDescription, PointLightDescription, build_lights};
 pub use material::{
     EmissiveDescription, LambertianDescription, MaterialTable, MirrorDescription, WhittedMaterials,
 };
-pub use sections::array_of_tables;
-pub(crate) use sections::list_written_as_one_table;
-pub use shape::{ShapeDescription, build_geometry};
+pub(crate) use sections::type_of;
+pub use sections::{read_list, read_table};
+pub use shape::{SceneShape, ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

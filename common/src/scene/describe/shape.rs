@@ -2,21 +2,19 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use toml::Spanned;
+use toml::de::DeValue;
 
-use super::tagged::{Tag, deserialize_kind, only, required};
+use super::keys::{Keys, ReadError};
+use super::sections::read_typed;
 use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Radius, Refusal};
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
 use crate::scene::relative_to;
 use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
 
-/// A shape as a scene file describes it, tagged by `type`; `material` names an entry of the
-/// scene's `[materials]`.
-///
-/// Read through a flat table of its keys, so that every key keeps its position in the file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(try_from = "ShapeFields")]
+/// A shape as a scene file describes it, by its `type`.
+#[derive(Debug, Clone, PartialEq)]
 pub enum ShapeDescription {
     /// A sphere of positive `radius` (at least [`crate::limits::min_radius`] of its centre).
     Sphere {
@@ -24,8 +22,6 @@ pub enum ShapeDescription {
         centre: Coordinates,
         /// Its radius.
         radius: Radius,
-        /// The name of its material.
-        material: String,
     },
     /// The triangle `p0, p1, p2` (not collinear).
     Triangle {
@@ -35,8 +31,6 @@ pub enum ShapeDescription {
         p1: Coordinates,
         /// The third corner.
         p2: Coordinates,
-        /// The name of its material.
-        material: String,
     },
     /// The lecture's parallelogram `p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2`, `u, v ∈ [0, 1]`.
     Parallelogram {
@@ -46,8 +40,6 @@ pub enum ShapeDescription {
         p1: Coordinates,
         /// The end of the second side.
         p2: Coordinates,
-        /// The name of its material.
-        material: String,
     },
     /// A disc of positive `radius` (at least [`crate::limits::min_radius`] of its centre) facing
     /// `normal` (non-zero).
@@ -58,8 +50,6 @@ pub enum ShapeDescription {
         normal: Direction,
         /// Its radius.
         radius: Radius,
-        /// The name of its material.
-        material: String,
     },
     /// The infinite plane through `point` facing `normal` (non-zero).
     Plane {
@@ -67,166 +57,87 @@ pub enum ShapeDescription {
         point: Coordinates,
         /// Its normal (normalised).
         normal: Direction,
-        /// The name of its material.
-        material: String,
     },
     /// The triangles of a Wavefront OBJ file, `path` relative to the scene file.
     Mesh {
         /// The OBJ file.
         path: PathBuf,
-        /// The name of its material.
-        material: String,
     },
 }
 
-/// The `type` of a shape.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum ShapeKind {
-    Sphere,
-    Triangle,
-    Parallelogram,
-    Disc,
-    Plane,
-    Mesh,
-}
-
-impl Tag for ShapeKind {
-    const ITEM: &'static str = "shape";
-    const NAMES: &'static [(&'static str, Self)] = &[
-        ("sphere", Self::Sphere),
-        ("triangle", Self::Triangle),
-        ("parallelogram", Self::Parallelogram),
-        ("disc", Self::Disc),
-        ("plane", Self::Plane),
-        ("mesh", Self::Mesh),
-    ];
-}
-
-/// Every key a shape of any type may have (see the `keys` module).
-#[derive(Debug, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a shape: a table with a `type` and its keys, written [[shapes]]"
-)]
-struct ShapeFields {
-    #[serde(rename = "type", deserialize_with = "deserialize_kind")]
-    kind: ShapeKind,
-    material: String,
-    centre: Option<Coordinates>,
-    radius: Option<Radius>,
-    p0: Option<Coordinates>,
-    p1: Option<Coordinates>,
-    p2: Option<Coordinates>,
-    normal: Option<Direction>,
-    point: Option<Coordinates>,
-    path: Option<PathBuf>,
-}
-
-impl TryFrom<ShapeFields> for ShapeDescription {
-    type Error = String;
-
-    fn try_from(f: ShapeFields) -> Result<Self, String> {
-        let present = [
-            ("centre", f.centre.is_some()),
-            ("radius", f.radius.is_some()),
-            ("p0", f.p0.is_some()),
-            ("p1", f.p1.is_some()),
-            ("p2", f.p2.is_some()),
-            ("normal", f.normal.is_some()),
-            ("point", f.point.is_some()),
-            ("path", f.path.is_some()),
-        ];
-        let (kind, material) = (f.kind, f.material);
-        let name = kind.name();
-        let corners = |allowed: &[&str]| -> Result<[Coordinates; 3], String> {
-            only(name, allowed, &present)?;
-            Ok([
-                required(name, "p0", f.p0)?,
-                required(name, "p1", f.p1)?,
-                required(name, "p2", f.p2)?,
-            ])
-        };
-        Ok(match kind {
-            ShapeKind::Sphere => {
-                only(name, &["centre", "radius", "material"], &present)?;
-                Self::Sphere {
-                    centre: required(name, "centre", f.centre)?,
-                    radius: required(name, "radius", f.radius)?,
-                    material,
-                }
-            }
-            ShapeKind::Triangle => {
-                let [p0, p1, p2] = corners(&["p0", "p1", "p2", "material"])?;
-                Self::Triangle {
-                    p0,
-                    p1,
-                    p2,
-                    material,
-                }
-            }
-            ShapeKind::Parallelogram => {
-                let [p0, p1, p2] = corners(&["p0", "p1", "p2", "material"])?;
-                Self::Parallelogram {
-                    p0,
-                    p1,
-                    p2,
-                    material,
-                }
-            }
-            ShapeKind::Disc => {
-                only(name, &["centre", "normal", "radius", "material"], &present)?;
-                Self::Disc {
-                    centre: required(name, "centre", f.centre)?,
-                    normal: required(name, "normal", f.normal)?,
-                    radius: required(name, "radius", f.radius)?,
-                    material,
-                }
-            }
-            ShapeKind::Plane => {
-                only(name, &["point", "normal", "material"], &present)?;
-                Self::Plane {
-                    point: required(name, "point", f.point)?,
-                    normal: required(name, "normal", f.normal)?,
-                    material,
-                }
-            }
-            ShapeKind::Mesh => {
-                only(name, &["path", "material"], &present)?;
-                Self::Mesh {
-                    path: required(name, "path", f.path)?,
-                    material,
-                }
-            }
-        })
-    }
+/// A shape of the scene, `[[shapes]]`: its geometry, and the name of its material, an entry of
+/// the scene's `[materials]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneShape {
+    /// The shape.
+    pub shape: ShapeDescription,
+    /// The name of its material.
+    pub material: String,
 }
 
 impl ShapeDescription {
+    /// Every shape's `type`, as the file writes it.
+    pub const NAMES: [&'static str; 6] = [
+        "sphere",
+        "triangle",
+        "parallelogram",
+        "disc",
+        "plane",
+        "mesh",
+    ];
+
     /// The `type` as the file writes it.
     #[must_use]
     pub fn kind(&self) -> &'static str {
-        let kind = match self {
-            Self::Sphere { .. } => ShapeKind::Sphere,
-            Self::Triangle { .. } => ShapeKind::Triangle,
-            Self::Parallelogram { .. } => ShapeKind::Parallelogram,
-            Self::Disc { .. } => ShapeKind::Disc,
-            Self::Plane { .. } => ShapeKind::Plane,
-            Self::Mesh { .. } => ShapeKind::Mesh,
+        let index = match self {
+            Self::Sphere { .. } => 0,
+            Self::Triangle { .. } => 1,
+            Self::Parallelogram { .. } => 2,
+            Self::Disc { .. } => 3,
+            Self::Plane { .. } => 4,
+            Self::Mesh { .. } => 5,
         };
-        kind.name()
+        Self::NAMES[index]
     }
 
-    /// The name of its material.
-    #[must_use]
-    pub fn material(&self) -> &str {
-        match self {
-            Self::Sphere { material, .. }
-            | Self::Triangle { material, .. }
-            | Self::Parallelogram { material, .. }
-            | Self::Disc { material, .. }
-            | Self::Plane { material, .. }
-            | Self::Mesh { material, .. } => material,
-        }
+    /// Reads the keys of a shape of type [`Keys::kind`], one of [`Self::NAMES`].
+    ///
+    /// # Errors
+    /// A value's own error at its position, or a missing key.
+    pub fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+        let corners = |keys: &mut Keys<'_>| -> Result<_, ReadError> {
+            Ok((
+                keys.required("p0")?,
+                keys.required("p1")?,
+                keys.required("p2")?,
+            ))
+        };
+        Ok(match keys.kind() {
+            "sphere" => Self::Sphere {
+                centre: keys.required("centre")?,
+                radius: keys.required("radius")?,
+            },
+            "triangle" => {
+                let (p0, p1, p2) = corners(keys)?;
+                Self::Triangle { p0, p1, p2 }
+            }
+            "parallelogram" => {
+                let (p0, p1, p2) = corners(keys)?;
+                Self::Parallelogram { p0, p1, p2 }
+            }
+            "disc" => Self::Disc {
+                centre: keys.required("centre")?,
+                normal: keys.required("normal")?,
+                radius: keys.required("radius")?,
+            },
+            "plane" => Self::Plane {
+                point: keys.required("point")?,
+                normal: keys.required("normal")?,
+            },
+            _ => Self::Mesh {
+                path: keys.required("path")?,
+            },
+        })
     }
 
     /// Adds the shape to `builder` with `material`; a mesh is read from its path relative to
@@ -275,7 +186,7 @@ impl ShapeDescription {
                 let shape = Plane::new(point.vec3(), normal.vec3()).map_err(shape_error)?;
                 builder.push_plane(shape, material);
             }
-            Self::Mesh { ref path, .. } => {
+            Self::Mesh { ref path } => {
                 let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
                     .map_err(|e| (e.to_string(), Some("path")))?;
                 if mesh.triangles.is_empty() {
@@ -305,7 +216,7 @@ impl ShapeDescription {
 /// is) whose material is not in
 /// `materials`, whose constructor refuses it, or whose mesh cannot be read.
 pub fn build_geometry<M>(
-    shapes: &[ShapeDescription],
+    shapes: &[SceneShape],
     materials: &MaterialTable<M>,
     scene_file: &Path,
 ) -> Result<Geometry, DescriptionError> {
@@ -321,7 +232,21 @@ pub fn build_geometry<M>(
     Ok(builder.build())
 }
 
-impl ShapeDescription {
+impl SceneShape {
+    /// The `[[shapes]]` item at `value`: its shape's keys, then `material`.
+    ///
+    /// # Errors
+    /// A missing or unknown `type`, a value's own error at its position, a missing key or one
+    /// the shape does not have.
+    pub fn read_item(value: Spanned<DeValue<'_>>, written: &str) -> Result<Self, ReadError> {
+        read_typed("shape", written, &ShapeDescription::NAMES, value, |keys| {
+            Ok(Self {
+                shape: ShapeDescription::read(keys)?,
+                material: keys.required("material")?,
+            })
+        })
+    }
+
     /// Adds the shape to `builder` with its material's index in `materials`; a mesh is read from
     /// its path relative to `scene_file`. A chapter whose scene files hold shapes in a section
     /// of its own builds them with this, its errors naming the table at `path` and the shape's
@@ -337,18 +262,19 @@ impl ShapeDescription {
         scene_file: &Path,
         path: KeyPath,
     ) -> Result<(), DescriptionError> {
-        let error =
-            |message: String| DescriptionError::new(path.clone(), Some(self.kind()), message);
-        let Some(material) = materials.index(self.material()) else {
+        let kind = Some(self.shape.kind());
+        let error = |message: String| DescriptionError::new(path.clone(), kind, message);
+        let Some(material) = materials.index(&self.material) else {
             let known = match materials.names() {
                 [] => "the scene defines no [materials]".to_owned(),
                 names => format!("the scene defines {}", names.join(", ")),
             };
-            let message = format!("unknown material \"{}\"; {known}", self.material());
+            let message = format!("unknown material \"{}\"; {known}", self.material);
             return Err(error(message).at_key("material"));
         };
-        self.add_to(builder, material, scene_file)
-            .map_err(|refusal| DescriptionError::refused(path.clone(), Some(self.kind()), refusal))
+        self.shape
+            .add_to(builder, material, scene_file)
+            .map_err(|refusal| DescriptionError::refused(path.clone(), kind, refusal))
     }
 }
 
@@ -376,27 +302,23 @@ mod tests {
         Coordinates::new(Vec3::new(x, y, z)).expect("inside the cube")
     }
 
-    fn sphere_at(centre: Coordinates, radius: f32, material: &str) -> ShapeDescription {
-        ShapeDescription::Sphere {
-            centre,
-            radius: Radius::new(radius).expect("a radius"),
+    fn sphere_at(centre: Coordinates, radius: f32, material: &str) -> SceneShape {
+        let radius = Radius::new(radius).expect("a radius");
+        SceneShape {
+            shape: ShapeDescription::Sphere { centre, radius },
             material: material.to_owned(),
         }
     }
 
-    fn sphere(radius: f32, material: &str) -> ShapeDescription {
+    fn sphere(radius: f32, material: &str) -> SceneShape {
         sphere_at(at(0.0, 0.0, 0.0), radius, material)
     }
 
-    #[derive(Debug, Deserialize)]
-    struct Shapes {
-        shapes: Vec<ShapeDescription>,
-    }
-
-    fn parse(text: &str) -> Result<Vec<ShapeDescription>, String> {
-        toml::from_str::<Shapes>(text)
-            .map(|s| s.shapes)
-            .map_err(|e| e.message().to_owned())
+    fn parse(text: &str) -> Result<Vec<SceneShape>, String> {
+        let root = toml::de::DeTable::parse(text).map_err(|e| e.message().to_owned())?;
+        let (_, shapes) = root.into_inner().into_iter().next().expect("[[shapes]]");
+        let read = |item| SceneShape::read_item(item, "[[shapes]]");
+        crate::scene::describe::sections::read_list("shapes", shapes, read).map_err(|e| e.message)
     }
 
     #[test]
@@ -405,25 +327,40 @@ mod tests {
                     material = \"m\"\n";
         assert_eq!(
             parse(&format!("{disc}radius = 2.0\n")),
-            Ok(vec![ShapeDescription::Disc {
-                centre: at(0.0, 0.0, 0.0),
-                normal: Direction::new(Vec3::Z).expect("a direction"),
-                radius: Radius::new(2.0).expect("a radius"),
+            Ok(vec![SceneShape {
+                shape: ShapeDescription::Disc {
+                    centre: at(0.0, 0.0, 0.0),
+                    normal: Direction::new(Vec3::Z).expect("a direction"),
+                    radius: Radius::new(2.0).expect("a radius"),
+                },
                 material: "m".into(),
             }])
         );
-        assert_eq!(parse(disc), Err("a disc needs the key `radius`".into()));
+        // `material`, read after `radius`, is not taken for its misspelling; `radus` is.
+        assert_eq!(
+            parse(disc),
+            Err("a disc shape needs the key `radius`".into())
+        );
+        assert_eq!(
+            parse(&format!("{disc}radus = 2.0\n")),
+            Err("a disc shape needs the key `radius` (and has no key `radus`)".into())
+        );
         let e = parse(&format!("{disc}radius = 2.0\np0 = [0, 0, 0]\n")).unwrap_err();
-        assert!(e.starts_with("a disc has no key `p0`"), "{e}");
+        assert_eq!(
+            e,
+            "a disc shape has no key `p0` (its keys: type, centre, normal, radius, material)"
+        );
     }
 
     #[test]
     fn valid_shapes_build_in_order() {
         let shapes = [
             sphere(1.0, "white"),
-            ShapeDescription::Plane {
-                point: at(0.0, -1.0, 0.0),
-                normal: Direction::new(Vec3::new(0.0, 1e20, 0.0)).expect("a direction"),
+            SceneShape {
+                shape: ShapeDescription::Plane {
+                    point: at(0.0, -1.0, 0.0),
+                    normal: Direction::new(Vec3::new(0.0, 1e20, 0.0)).expect("a direction"),
+                },
                 material: "white".into(),
             },
         ];
@@ -507,8 +444,10 @@ mod tests {
 
     #[test]
     fn a_missing_mesh_is_an_error_naming_the_resolved_path() {
-        let mesh = ShapeDescription::Mesh {
-            path: "meshes/none.obj".into(),
+        let mesh = SceneShape {
+            shape: ShapeDescription::Mesh {
+                path: "meshes/none.obj".into(),
+            },
             material: "white".into(),
         };
         let e = build_geometry(&[mesh], &materials(), Path::new("scenes/s.toml")).unwrap_err();

@@ -11,10 +11,9 @@ use toml::de::{DeTable, DeValue};
 use super::SceneFormat;
 use super::table::{Table, TableList, Tables};
 use crate::scene::describe::{
-    Described, KindList, ReadError, array_of_tables, list_written_as_one_table, read_item,
-    read_value, read_value_with, type_of,
+    Described, KindList, ReadError, read_item, read_list, read_table, type_of,
 };
-use crate::scene::{BackgroundDescription, ShapeDescription};
+use crate::scene::{BackgroundDescription, SceneShape};
 
 /// A scene file of format `F`, as written.
 ///
@@ -26,7 +25,7 @@ pub struct SceneDescription<F: SceneFormat> {
     /// The materials, by name.
     pub materials: BTreeMap<String, Described<F::Material>>,
     /// The shapes.
-    pub shapes: Vec<ShapeDescription>,
+    pub shapes: Vec<SceneShape>,
     /// The lights.
     pub lights: Vec<Described<F::Light>>,
     /// The background; black when absent.
@@ -149,7 +148,10 @@ pub(super) fn read_description<F: SceneFormat>(
             "materials" => description.materials = read_materials::<F>(value)?,
             "shapes" => description.shapes = read_shapes(value)?,
             "lights" => description.lights = read_lights::<F>(value)?,
-            "background" => description.background = Some(read_value(value)?),
+            "background" => {
+                let background = read_table("background", value, BackgroundDescription::read)?;
+                description.background = Some(background);
+            }
             name => {
                 if !F::Tables::read(name, &value, &mut description.tables)? {
                     let message = format!(
@@ -174,8 +176,10 @@ pub(super) fn read_description<F: SceneFormat>(
 }
 
 /// The `[[shapes]]`.
-fn read_shapes(value: Spanned<DeValue<'_>>) -> Result<Vec<ShapeDescription>, ReadError> {
-    read_value_with(value, |d| array_of_tables(d, "shapes"))
+fn read_shapes(value: Spanned<DeValue<'_>>) -> Result<Vec<SceneShape>, ReadError> {
+    read_list("shapes", value, |item| {
+        SceneShape::read_item(item, "[[shapes]]")
+    })
 }
 
 /// The `[materials.NAME]` tables, each a material of one of `F`'s kinds.
@@ -214,19 +218,7 @@ fn read_materials<F: SceneFormat>(
 fn read_lights<F: SceneFormat>(
     value: Spanned<DeValue<'_>>,
 ) -> Result<Vec<Described<F::Light>>, ReadError> {
-    let span = value.span();
-    match value.into_inner() {
-        DeValue::Array(items) => items
-            .into_iter()
-            .map(|item| read_item::<F::Lights, _>("light", "[[lights]]", item))
-            .collect(),
-        DeValue::Table(_) => Err(ReadError::at(span, list_written_as_one_table("lights"))),
-        other => Err(ReadError::at(
-            span,
-            format!(
-                "invalid type: {}, expected tables each written [[lights]]",
-                type_of(&other)
-            ),
-        )),
-    }
+    read_list("lights", value, |item| {
+        read_item::<F::Lights, _>("light", "[[lights]]", item)
+    })
 }

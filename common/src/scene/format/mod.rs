@@ -56,8 +56,26 @@
 //! }
 //! ```
 //!
+//! A table is read the same way, and a later chapter's may read an earlier one's keys first, as
+//! chapter 07's `[tracing]` reads chapter 06's and then two of its own:
+//!
+//! ```text
+//! impl Table for TracingDescription {
+//!     const NAME: &'static str = "tracing";
+//!
+//!     fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError> {
+//!         Ok(Self {
+//!             glass: GlassTracing::read(keys)?,
+//!             wrong_side: keys.optional_by_name("wrong_side")?.unwrap_or_default(),
+//!             perturbations: keys.optional("perturbations")?.unwrap_or(1),
+//!         })
+//!     }
+//! }
+//! ```
+//!
 //! (The code itself is `chapters/06-refraction/src/scene_file.rs` and
-//! `src/material_description.rs`, and the book's page *Adding a chapter* walks through them.)
+//! `src/material_description.rs`, and chapter 07's `src/scene_file.rs`; the book's page *Adding
+//! a chapter* walks through them.)
 //!
 //! Every table and every key is read where it is written, so a wrong type or an unknown key is
 //! reported at its line and column; a later chapter finds a table by its type

@@ -5,23 +5,32 @@ use std::any::Any;
 use std::collections::BTreeMap;
 use std::fmt;
 
-use serde::de::DeserializeOwned;
 use toml::Spanned;
 use toml::de::DeValue;
 
-use crate::scene::describe::{ReadError, read_value};
+use crate::scene::describe::{Keys, ReadError, read_list, read_table};
 
-/// A top-level table of a scene file that a chapter adds: its name as the file writes it, and
-/// whether every file of the chapter must have it.
-pub trait Table: DeserializeOwned + Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
+/// A top-level table of a scene file that a chapter adds: its name as the file writes it,
+/// whether every file of the chapter must have it, and how its keys are read.
+///
+/// A list of them, written `[[NAME]]` once per item, is the table list `Vec<T>`.
+pub trait Table: Clone + fmt::Debug + PartialEq + Send + Sync + 'static {
     /// The name as the file writes it: `lens` for `[lens]`, `moving` for `[[moving]]`.
     const NAME: &'static str;
     /// Whether a file without it is refused (`[camera]`, `[film]`).
     const REQUIRED: bool = false;
+
+    /// Reads the table's keys; a key it does not ask for is refused after it returns. A later
+    /// chapter's table may read an earlier one's keys first, then its own.
+    ///
+    /// # Errors
+    /// A value's own error at its position, or a missing key.
+    fn read(keys: &mut Keys<'_>) -> Result<Self, ReadError>;
 }
 
-/// The tables a format reads: one [`Table`], or a tuple of lists (an earlier chapter's and the
-/// ones a chapter adds), so that a chapter names only what it adds.
+/// The tables a format reads: one [`Table`], a list of one (`Vec<T>`, written `[[NAME]]`), or a
+/// tuple of lists (an earlier chapter's and the ones a chapter adds), so that a chapter names
+/// only what it adds.
 pub trait TableList {
     /// Every table's name, with whether it is required, in the order they are listed.
     fn names(names: &mut Vec<(&'static str, bool)>);
@@ -55,12 +64,37 @@ impl<T: Table> TableList for T {
         if key != T::NAME {
             return Ok(false);
         }
-        tables.set(read_value::<T>(value.clone())?);
+        tables.set(read_table(T::NAME, value.clone(), T::read)?);
         Ok(true)
     }
 
     fn accepts(name: &str, table: &dyn Any) -> bool {
         name == T::NAME && table.is::<T>()
+    }
+}
+
+impl<T: Table> TableList for Vec<T> {
+    fn names(names: &mut Vec<(&'static str, bool)>) {
+        names.push((T::NAME, false));
+    }
+
+    fn read(
+        key: &str,
+        value: &Spanned<DeValue<'_>>,
+        tables: &mut Tables,
+    ) -> Result<bool, ReadError> {
+        if key != T::NAME {
+            return Ok(false);
+        }
+        let items = read_list(T::NAME, value.clone(), |item| {
+            read_table(T::NAME, item, T::read)
+        })?;
+        tables.set_list(items);
+        Ok(true)
+    }
+
+    fn accepts(name: &str, table: &dyn Any) -> bool {
+        name == T::NAME && table.is::<Self>()
     }
 }
 
@@ -98,7 +132,7 @@ trait AnyTable: fmt::Debug + Send + Sync {
     fn equals(&self, other: &dyn AnyTable) -> bool;
 }
 
-impl<T: Table> AnyTable for T {
+impl<T: Clone + fmt::Debug + PartialEq + Send + Sync + 'static> AnyTable for T {
     fn as_any(&self) -> &dyn Any {
         self
     }
@@ -138,12 +172,26 @@ impl Tables {
             .unwrap_or_else(|| panic!("a parsed scene has its [{}]", T::NAME))
     }
 
+    /// The tables of the list `[[T]]`; none if the file gave none.
+    #[must_use]
+    pub fn list<T: Table>(&self) -> &[T] {
+        self.0
+            .get(T::NAME)
+            .and_then(|list| list.as_any().downcast_ref::<Vec<T>>())
+            .map_or(&[], Vec::as_slice)
+    }
+
     /// Sets the table `T`, replacing what the file gave: how a variant of a scene is made.
     pub fn set<T: Table>(&mut self, table: T) {
         self.0.insert(T::NAME, Box::new(table));
     }
 
-    /// Removes the table `T`, if it is there: the variant without it.
+    /// Sets the list `[[T]]` to `items`, replacing what the file gave.
+    pub fn set_list<T: Table>(&mut self, items: Vec<T>) {
+        self.0.insert(T::NAME, Box::new(items));
+    }
+
+    /// Removes the table or list `T`, if it is there: the variant without it.
     pub fn remove<T: Table>(&mut self) {
         self.0.remove(T::NAME);
     }
