@@ -17,12 +17,10 @@
 //! *Physically Based Rendering*, 4th edition, 2023 (pbrt-v4), §5.2.3.
 
 mod chapter;
-mod cli;
 pub mod experiment;
 pub mod gallery;
 pub mod lens;
 pub mod scene_file;
 pub mod thin_lens;
 
-pub use chapter::DepthOfField;
-pub use cli::{ABOUT, Args, run};
+pub use chapter::{ABOUT, Args, DepthOfField, run};

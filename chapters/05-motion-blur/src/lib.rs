@@ -16,7 +16,6 @@
 
 pub mod camera;
 mod chapter;
-mod cli;
 pub mod edge;
 pub mod experiment;
 pub mod gallery;
@@ -30,5 +29,4 @@ pub mod tables;
 pub mod tracer;
 pub mod world;
 
-pub use chapter::MotionBlur;
-pub use cli::{ABOUT, Args, run};
+pub use chapter::{ABOUT, Args, MotionBlur, run};

@@ -19,7 +19,6 @@
 
 mod chapter;
 pub mod choice;
-mod cli;
 pub mod counting;
 pub mod dielectric;
 pub mod experiment;
@@ -35,5 +34,4 @@ pub mod scene_file;
 pub mod surface;
 pub mod tracer;
 
-pub use chapter::Refraction;
-pub use cli::{ABOUT, Args, run};
+pub use chapter::{ABOUT, Args, Refraction, run};

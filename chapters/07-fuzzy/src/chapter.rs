@@ -1,9 +1,11 @@
-//! The chapter as the whole-workspace jobs (`drt gallery`, `drt report`) see it.
+//! The chapter as a program of its own (`render` a scene file in the chapter's format, and the
+//! `figures` and `experiment` every chapter has) and as the whole-workspace jobs (`drt gallery`,
+//! `drt report`) see it.
 
 use std::path::{Path, PathBuf};
 
 use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::Progress;
+use drt_common::cli::{ChapterArgs, Progress};
 
 use crate::experiment::{self, Plan};
 use crate::gallery;
@@ -11,6 +13,21 @@ use crate::gallery;
 /// Chapter 07, fuzzy reflection and refraction.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Fuzzy;
+
+/// What the program says it is.
+pub const ABOUT: &str =
+    "Fuzzy reflection and refraction: the lecture's blur disc, and GGX beside it";
+
+/// The chapter's command line.
+pub type Args = ChapterArgs;
+
+/// Runs the chapter's command line.
+///
+/// # Errors
+/// When the scene, an override or the output is refused, all before the render.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    args.run(&Fuzzy, |none| match none {})
+}
 
 impl Chapter for Fuzzy {
     fn crate_name(&self) -> &'static str {

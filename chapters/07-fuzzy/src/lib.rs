@@ -15,7 +15,6 @@
 //! (gloss); P. Shirley, *Ray Tracing in One Weekend*, 2016 (fuzzy metal, the same rule).
 
 mod chapter;
-mod cli;
 pub mod experiment;
 pub mod furnace;
 pub mod fuzz;
@@ -31,5 +30,4 @@ pub mod rough_metal;
 pub mod scene_file;
 pub mod tracer;
 
-pub use chapter::Fuzzy;
-pub use cli::{ABOUT, Args, run};
+pub use chapter::{ABOUT, Args, Fuzzy, run};
