@@ -13,7 +13,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch05_motion_blur::MotionBlur;
 use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
-use ch05_motion_blur::tracer::WhittedTracer;
+use ch05_motion_blur::tracer::{Tracer, WhittedTracer};
 use ch05_motion_blur::world::MotionWorld;
 use drt_common::cli::Progress;
 use drt_common::light::PointLight;
@@ -76,21 +76,34 @@ impl SceneFormat for Refraction {
         overrides: &RenderOverrides,
         progress: &Progress,
     ) -> anyhow::Result<LinearImage> {
-        let tables = &scene.description.tables;
-        if needs_paths(scene.world.materials()) {
-            render_motion(
-                tables,
-                &scene.world,
-                &glass_tracer(tables),
-                overrides,
-                progress,
-            )
-        } else {
-            render_motion(tables, &scene.world, &WhittedTracer, overrides, progress)
-        }
+        let tracer = glass_tracer(&scene.description.tables);
+        render_paths(scene, &tracer, overrides, progress)
     }
 }
 // ANCHOR_END: format
+
+/// Renders `scene` with `tracer` when any of its materials sends paths on, and as chapter 05
+/// renders it, by Whitted's integrator, when none does.
+///
+/// # Errors
+/// As chapter 05's render.
+pub fn render_paths<F>(
+    scene: &Scene<F>,
+    tracer: &impl Tracer<F>,
+    overrides: &RenderOverrides,
+    progress: &Progress,
+) -> anyhow::Result<LinearImage>
+where
+    F: SceneFormat<World = MotionWorld<F>>,
+    F::Material: PathMaterial,
+{
+    let (tables, world) = (&scene.description.tables, &scene.world);
+    if needs_paths(world.materials()) {
+        render_motion(tables, world, tracer, overrides, progress)
+    } else {
+        render_motion(tables, world, &WhittedTracer, overrides, progress)
+    }
+}
 
 /// Whether any of `materials` only sends paths on (glass, and a later chapter's surfaces that
 /// blur): only then is a scene traced by a path tracer of this chapter's kind, and a scene

@@ -9,11 +9,9 @@
 use std::path::Path;
 
 use ch03_antialiasing::scene_file::RenderOverrides;
-use ch05_motion_blur::render::render_motion;
 use ch05_motion_blur::scene_file::build_motion_world;
-use ch05_motion_blur::tracer::WhittedTracer;
 use ch05_motion_blur::world::MotionWorld;
-use ch06_refraction::scene_file::needs_paths;
+use ch06_refraction::scene_file::render_paths;
 use ch07_fuzzy::Fuzzy;
 use ch07_fuzzy::scene_file::{build_tracer, with_wrong_side};
 use drt_common::cli::Progress;
@@ -53,13 +51,8 @@ impl SceneFormat for AreaLights {
         overrides: &RenderOverrides,
         progress: &Progress,
     ) -> anyhow::Result<LinearImage> {
-        let tables = &scene.description.tables;
-        if needs_paths(scene.world.materials()) {
-            let tracer = build_tracer(tables)?;
-            render_motion(tables, &scene.world, &tracer, overrides, progress)
-        } else {
-            render_motion(tables, &scene.world, &WhittedTracer, overrides, progress)
-        }
+        let tracer = build_tracer(&scene.description.tables)?;
+        render_paths(scene, &tracer, overrides, progress)
     }
 }
 // ANCHOR_END: format
