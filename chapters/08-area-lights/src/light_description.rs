@@ -6,10 +6,10 @@
 
 use std::path::Path;
 
-use drt_common::limits::{check_coordinates, check_size};
+use drt_common::limits::check_size;
 use drt_common::scene::describe::Colour;
-use drt_common::scene::{Keys, Kind, ReadError, ReadKind, Refusal, ShapeDescription, relative_to};
-use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle, TriangleMesh};
+use drt_common::scene::{BuiltShape, Keys, Kind, ReadError, ReadKind, Refusal, ShapeDescription};
+use drt_common::shapes::Primitive;
 use serde::Deserialize;
 
 use crate::area_light::{AreaLight, SphereSampling};
@@ -102,81 +102,43 @@ impl ReadKind for AreaLightDescription {
     }
 }
 
-/// Checks that the light `shape` is no smaller than the ray offsets where it lies: a sphere's or
-/// disc's radius, and each side of a parallelogram or triangle, at least
-/// [`drt_common::limits::min_radius`] of its largest coordinate. A mesh's triangles are checked
-/// as shapes.
-fn check_light_size(shape: &ShapeDescription) -> Result<(), Refusal> {
-    let size =
-        |what, key, at, size| check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)));
-    match *shape {
-        ShapeDescription::Disc { centre, radius, .. }
-        | ShapeDescription::Sphere { centre, radius } => {
-            size("radius", "radius", centre.vec3(), radius.get())
-        }
-        ShapeDescription::Parallelogram { p0, p1, p2 }
-        | ShapeDescription::Triangle { p0, p1, p2 } => {
-            let [p0, p1, p2] = [p0.vec3(), p1.vec3(), p2.vec3()];
-            let at = p0.abs().max(p1.abs()).max(p2.abs());
-            size("side from p0 to p1", "p1", at, p0.distance(p1))?;
-            size("side from p0 to p2", "p2", at, p0.distance(p2))?;
-            if matches!(shape, ShapeDescription::Triangle { .. }) {
-                size("side from p1 to p2", "p2", at, p1.distance(p2))?;
-            }
-            Ok(())
-        }
-        ShapeDescription::Plane { .. } | ShapeDescription::Mesh { .. } => Ok(()),
-    }
-}
-
-/// The light's `shape`, meshes read relative to `scene_file`; the message and the key at fault
-/// when it is refused: a plane, a size below the ray offsets, a shape its constructor refuses,
-/// or one that reaches out of the supported cube.
-fn build_area_shape(shape: &ShapeDescription, scene_file: &Path) -> Result<AreaShape, Refusal> {
-    check_light_size(shape)?;
-    let built = build_shape(shape, scene_file)?;
-    // A mesh's vertices were checked as they were read.
-    let bounds = match &built {
-        AreaShape::Parallelogram(s) => s.bounds(),
-        AreaShape::Triangle(s) => s.bounds(),
-        AreaShape::Disc(s) => s.bounds(),
-        AreaShape::Sphere(s) => s.bounds(),
-        AreaShape::Mesh(_) => return Ok(built),
+/// Checks that each side of a light parallelogram or triangle is no smaller than the ray offsets
+/// where it lies, at least [`drt_common::limits::min_radius`] of its largest coordinate, as a
+/// sphere's or disc's radius is when the shape is built.
+fn check_sides(shape: &ShapeDescription) -> Result<(), Refusal> {
+    let (ShapeDescription::Parallelogram { p0, p1, p2 }
+    | ShapeDescription::Triangle { p0, p1, p2 }) = *shape
+    else {
+        return Ok(());
     };
-    for corner in [bounds.min, bounds.max] {
-        check_coordinates("a point of the light at", corner).map_err(|e| (e.to_string(), None))?;
+    let side =
+        |what, key, at, size| check_size(what, at, size).map_err(|e| (e.to_string(), Some(key)));
+    let [p0, p1, p2] = [p0.vec3(), p1.vec3(), p2.vec3()];
+    let at = p0.abs().max(p1.abs()).max(p2.abs());
+    side("side from p0 to p1", "p1", at, p0.distance(p1))?;
+    side("side from p0 to p2", "p2", at, p0.distance(p2))?;
+    if matches!(shape, ShapeDescription::Triangle { .. }) {
+        side("side from p1 to p2", "p2", at, p1.distance(p2))?;
     }
-    Ok(built)
+    Ok(())
 }
 
-/// The light's `shape`, meshes read relative to `scene_file`, as its constructor builds it.
-fn build_shape(shape: &ShapeDescription, scene_file: &Path) -> Result<AreaShape, Refusal> {
-    let refused = |e: drt_common::shapes::ShapeError| (e.to_string(), None);
-    Ok(match *shape {
-        ShapeDescription::Parallelogram { p0, p1, p2 } => AreaShape::Parallelogram(
-            Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?,
-        ),
-        ShapeDescription::Triangle { p0, p1, p2 } => {
-            AreaShape::Triangle(Triangle::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(refused)?)
-        }
-        ShapeDescription::Disc {
-            centre,
-            normal,
-            radius,
-        } => {
-            AreaShape::Disc(Disc::new(centre.vec3(), normal.vec3(), radius.get()).map_err(refused)?)
-        }
-        ShapeDescription::Sphere { centre, radius } => {
-            AreaShape::Sphere(Sphere::new(centre.vec3(), radius.get()).map_err(refused)?)
-        }
-        ShapeDescription::Plane { .. } => {
+/// The light's `shape`, built as a shape of the scene is, meshes read relative to `scene_file`;
+/// the message and the key at fault when it is refused: a plane, a size below the ray offsets, a
+/// shape its constructor refuses, or one that reaches out of the supported cube.
+fn build_area_shape(shape: &ShapeDescription, scene_file: &Path) -> Result<AreaShape, Refusal> {
+    check_sides(shape)?;
+    Ok(match shape.build(scene_file)? {
+        BuiltShape::Primitive(Primitive::Parallelogram(s)) => AreaShape::Parallelogram(s),
+        BuiltShape::Primitive(Primitive::Triangle(s)) => AreaShape::Triangle(s),
+        BuiltShape::Primitive(Primitive::Disc(s)) => AreaShape::Disc(s),
+        BuiltShape::Primitive(Primitive::Sphere(s)) => AreaShape::Sphere(s),
+        BuiltShape::Plane(_) => {
             let message = "a plane has no finite area to emit from: it cannot be a light";
             return Err((message.to_owned(), Some("type")));
         }
-        ShapeDescription::Mesh { ref path } => {
-            let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
-                .map_err(|e| (e.to_string(), Some("path")))?;
-            let triangles = mesh.shapes().map_err(refused)?;
+        BuiltShape::Mesh(mesh) => {
+            let triangles = mesh.shapes().map_err(|e| (e.to_string(), None))?;
             let set = TriangleSet::new(triangles).map_err(|e| (e.to_string(), Some("path")))?;
             AreaShape::Mesh(set)
         }

@@ -237,6 +237,13 @@ fn bad_area_lights_are_refused_at_their_line_naming_the_key() {
             "lights[0].radius (disc)",
             "the radius 1e-6 is too small",
         ),
+        (
+            &format!("type = \"parallelogram\"         # light\n{corners}"),
+            "type = \"sphere\"\ncentre = [9e5, 0.0, 0.0]\nradius = 2e5",
+            "[[lights]]",
+            "lights[0] (sphere)",
+            "a point of the shape at 1.1e6 lies outside the supported range",
+        ),
     ];
     for (from, to, at, path, says) in cases {
         let text = edited(from, to);

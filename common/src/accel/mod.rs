@@ -11,7 +11,7 @@ use std::ops::Range;
 
 pub use bvh::{Bvh, BvhLayout, build_params, obvhs_aabb, obvhs_ray};
 
-use crate::geometry::{Bounds3, Hit, Intersection, Ray};
+use crate::geometry::{Hit, Intersection, Ray};
 use crate::shapes::{Plane, Primitive, ShapeError, TriangleMesh};
 
 /// The queries an integrator makes of a scene's geometry.
@@ -109,14 +109,6 @@ impl GeometryBuilder {
     #[must_use]
     pub fn planes_len(&self) -> usize {
         self.planes.len()
-    }
-
-    /// The box of the primitives added since the first `first` were, or `None` when there are
-    /// none (planes have no box).
-    #[must_use]
-    pub fn bounds_from(&self, first: usize) -> Option<Bounds3> {
-        let added = self.primitives.get(first..)?;
-        added.iter().map(Primitive::bounds).reduce(Bounds3::union)
     }
 
     /// The geometry, traversed with the default layout.

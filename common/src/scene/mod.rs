@@ -11,10 +11,10 @@ mod file;
 pub mod format;
 
 pub use describe::{
-    BackgroundDescription, Described, DescriptionError, EmissiveDescription, KeyPath, Keys, Kind,
-    KindList, LambertianDescription, MaterialTable, MirrorDescription, PointLightDescription,
-    ReadError, ReadKind, Refusal, SceneShape, ShapeDescription, WhittedMaterials, build_geometry,
-    build_lights, place_read_error, read_value,
+    BackgroundDescription, BuiltShape, Described, DescriptionError, EmissiveDescription, KeyPath,
+    Keys, Kind, KindList, LambertianDescription, MaterialTable, MirrorDescription,
+    PointLightDescription, ReadError, ReadKind, Refusal, SceneShape, ShapeDescription,
+    WhittedMaterials, build_geometry, build_lights, place_read_error, read_value,
 };
 pub use file::{SceneFileError, by_name, load_toml, parse_toml, relative_to};
 pub use format::{Scene, SceneDescription, SceneFormat, Table, TableList, Tables};

@@ -38,5 +38,5 @@ pub use material::{
 };
 pub(crate) use sections::type_of;
 pub use sections::{read_list, read_table};
-pub use shape::{SceneShape, ShapeDescription, build_geometry};
+pub use shape::{BuiltShape, SceneShape, ShapeDescription, build_geometry};
 pub use value::{Colour, Coordinates, Direction, Radius, Triple};

@@ -11,7 +11,7 @@ use super::{Coordinates, DescriptionError, Direction, KeyPath, MaterialTable, Ra
 use crate::accel::{Geometry, GeometryBuilder};
 use crate::limits::{check_coordinates, check_radius};
 use crate::scene::relative_to;
-use crate::shapes::{Disc, Parallelogram, Plane, Sphere, Triangle, TriangleMesh};
+use crate::shapes::{Disc, Parallelogram, Plane, Primitive, Sphere, Triangle, TriangleMesh};
 
 /// A shape as a scene file describes it, by its `type`.
 #[derive(Debug, Clone, PartialEq)]
@@ -140,72 +140,77 @@ impl ShapeDescription {
         })
     }
 
-    /// Adds the shape to `builder` with `material`; a mesh is read from its path relative to
+    /// The shape as its constructor builds it; a mesh is read from its path relative to
     /// `scene_file`.
     ///
     /// # Errors
-    /// The constructor's refusal, a radius too small for where the shape lies, a shape that
-    /// reaches outside the supported cube, or the OBJ reader's error, with the key to blame
+    /// The constructor's refusal, a radius too small for where the shape lies, a bounded shape
+    /// that reaches outside the supported cube, or the OBJ reader's error, with the key to blame
     /// (`radius`, or `path` for a mesh) when there is one.
-    fn add_to(
-        &self,
-        builder: &mut GeometryBuilder,
-        material: u32,
-        scene_file: &Path,
-    ) -> Result<(), Refusal> {
+    pub fn build(&self, scene_file: &Path) -> Result<BuiltShape, Refusal> {
         let shape_error = |e: crate::shapes::ShapeError| (e.to_string(), None);
         let radius_error = |e: crate::limits::LimitError| (e.to_string(), Some("radius"));
-        let before = builder.primitives_len();
-        match *self {
-            Self::Sphere { centre, radius, .. } => {
+        let primitive: Primitive = match *self {
+            Self::Sphere { centre, radius } => {
                 check_radius(centre.vec3(), radius.get()).map_err(radius_error)?;
-                let shape = Sphere::new(centre.vec3(), radius.get()).map_err(shape_error)?;
-                builder.push(shape, material);
+                Sphere::new(centre.vec3(), radius.get())
+                    .map_err(shape_error)?
+                    .into()
             }
-            Self::Triangle { p0, p1, p2, .. } => {
-                let shape = Triangle::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(shape_error)?;
-                builder.push(shape, material);
-            }
-            Self::Parallelogram { p0, p1, p2, .. } => {
-                let shape =
-                    Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3()).map_err(shape_error)?;
-                builder.push(shape, material);
+            Self::Triangle { p0, p1, p2 } => Triangle::new(p0.vec3(), p1.vec3(), p2.vec3())
+                .map_err(shape_error)?
+                .into(),
+            Self::Parallelogram { p0, p1, p2 } => {
+                Parallelogram::new(p0.vec3(), p1.vec3(), p2.vec3())
+                    .map_err(shape_error)?
+                    .into()
             }
             Self::Disc {
                 centre,
                 normal,
                 radius,
-                ..
             } => {
                 check_radius(centre.vec3(), radius.get()).map_err(radius_error)?;
-                let shape =
-                    Disc::new(centre.vec3(), normal.vec3(), radius.get()).map_err(shape_error)?;
-                builder.push(shape, material);
+                Disc::new(centre.vec3(), normal.vec3(), radius.get())
+                    .map_err(shape_error)?
+                    .into()
             }
-            Self::Plane { point, normal, .. } => {
-                let shape = Plane::new(point.vec3(), normal.vec3()).map_err(shape_error)?;
-                builder.push_plane(shape, material);
+            Self::Plane { point, normal } => {
+                let plane = Plane::new(point.vec3(), normal.vec3()).map_err(shape_error)?;
+                return Ok(BuiltShape::Plane(plane));
             }
             Self::Mesh { ref path } => {
-                let mesh = TriangleMesh::load_obj(&relative_to(scene_file, path))
-                    .map_err(|e| (e.to_string(), Some("path")))?;
+                let path = relative_to(scene_file, path);
+                let mesh =
+                    TriangleMesh::load_obj(&path).map_err(|e| (e.to_string(), Some("path")))?;
                 if mesh.triangles.is_empty() {
-                    let path = relative_to(scene_file, path);
                     let message = format!("the mesh {} has no faces", path.display());
                     return Err((message, Some("path")));
                 }
-                builder.push_mesh(&mesh, material).map_err(shape_error)?;
+                return Ok(BuiltShape::Mesh(mesh));
             }
-        }
+        };
         // A shape whose box leaves the supported cube (a sphere reaching past it) is refused as a
-        // whole: its points, not only the numbers written, must lie inside.
-        let bounds = builder.bounds_from(before).into_iter();
-        for corner in bounds.flat_map(|b| [b.min, b.max]) {
+        // whole: its points, not only the numbers written, must lie inside. A mesh's vertices
+        // were checked as they were read.
+        let bounds = primitive.bounds();
+        for corner in [bounds.min, bounds.max] {
             check_coordinates("a point of the shape at", corner)
                 .map_err(|e| (e.to_string(), None))?;
         }
-        Ok(())
+        Ok(BuiltShape::Primitive(primitive))
     }
+}
+
+/// A shape of a scene file as its constructor builds it.
+#[derive(Debug, Clone)]
+pub enum BuiltShape {
+    /// A bounded shape: a sphere, triangle, parallelogram or disc.
+    Primitive(Primitive),
+    /// An infinite plane.
+    Plane(Plane),
+    /// The triangles of an OBJ file.
+    Mesh(TriangleMesh),
 }
 
 /// The geometry of `shapes`, each with its material's index in `materials`; meshes are read
@@ -272,9 +277,18 @@ impl SceneShape {
             let message = format!("unknown material \"{}\"; {known}", self.material);
             return Err(error(message).at_key("material"));
         };
-        self.shape
-            .add_to(builder, material, scene_file)
-            .map_err(|refusal| DescriptionError::refused(path.clone(), kind, refusal))
+        let refused = |refusal| DescriptionError::refused(path.clone(), kind, refusal);
+        match self.shape.build(scene_file).map_err(refused)? {
+            BuiltShape::Primitive(primitive) => _ = builder.push(primitive, material),
+            BuiltShape::Plane(plane) => _ = builder.push_plane(plane, material),
+            BuiltShape::Mesh(mesh) => {
+                let refusal = |e: crate::shapes::ShapeError| (e.to_string(), None);
+                builder
+                    .push_mesh(&mesh, material)
+                    .map_err(|e| refused(refusal(e)))?;
+            }
+        }
+        Ok(())
     }
 }
 
