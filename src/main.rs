@@ -2,6 +2,7 @@
 //! whole workspace (the gallery of figures, the speed-against-error report, assignments).
 
 mod assignment;
+mod book;
 mod chapters;
 mod gallery;
 mod render;
@@ -67,6 +68,9 @@ enum Command {
     Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
+    /// Make the book: every figure, the report and the interactive figures, then mdBook; says
+    /// what to install when a tool is missing.
+    Book(book::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -92,5 +96,6 @@ fn main() -> std::process::ExitCode {
         } => report::run(&out, quiet, &chapters),
         Command::Render(args) => render::run(args),
         Command::Assignment(args) => assignment::run(args),
+        Command::Book(args) => book::run(&args),
     })
 }

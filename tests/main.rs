@@ -4,6 +4,7 @@
 mod assignment;
 mod bit_identity;
 mod book;
+mod book_command;
 mod cli;
 mod jobs;
 mod render;

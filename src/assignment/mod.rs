@@ -19,7 +19,8 @@ use anyhow::Context;
 
 use self::copy::{Stubs, copy_workspace, write_chapter};
 use self::markers::Hints;
-use self::workspace::{Chapter, check_root, find_root, select_chapters};
+pub use self::workspace::find_root;
+use self::workspace::{Chapter, check_root, select_chapters};
 
 /// The options of `drt assignment`.
 #[derive(Debug, clap::Args)]

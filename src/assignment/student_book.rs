@@ -17,7 +17,7 @@ use super::workspace::{Chapter, files_with_extension, read};
 const BOOK: &str = "book";
 /// What mdBook builds, inside the book's folder.
 const BUILT: &str = "book";
-/// The figures and the report that the book shows, made by `drt gallery` and `drt report`.
+/// The figures and the report that the book shows, made by `drt book`.
 const GENERATED: &str = "book/src/generated";
 /// What the student's book leaves out of the figures: the interactive figures' WebAssembly
 /// module, compiled from the solutions. Its pages keep the static figures.
@@ -69,10 +69,7 @@ pub fn check_prerequisites(root: &Path) -> anyhow::Result<()> {
         );
     }
     if !root.join(GENERATED).is_dir() {
-        bail!(
-            "--book needs the book's figures in {GENERATED}; make them first with \
-             `drt gallery --out {GENERATED}/gallery` and `drt report --out {GENERATED}/report`"
-        );
+        bail!("--book needs the book's figures in {GENERATED}; make them first with `drt book`");
     }
     Ok(())
 }
