@@ -139,9 +139,9 @@ fn detailed_hints_add_the_detail_under_the_short_hint() {
         ),
         "{lib}"
     );
-    let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
+    let readme = fs::read_to_string(out.join("README.md")).unwrap();
     assert!(
-        readme.contains("`chapters/01-demo/src/lib.rs:6` `answer`"),
+        readme.contains("- `answer` in `chapters/01-demo/src/lib.rs:6`\n"),
         "{readme}"
     );
 }
@@ -182,7 +182,7 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     // Short hints unless the instructor asks for the detailed ones.
     assert!(!lib.contains("product of the two"), "{lib}");
 
-    assert!(out.join("Cargo.toml").is_file() && out.join("README.md").is_file());
+    assert!(out.join("Cargo.toml").is_file() && out.join("WORKSPACE.md").is_file());
     assert!(out.join(".ci/file").is_file() && out.join("book/src/page.md").is_file());
     // A file copied unchanged keeps its time, so cargo may take its build as up to date.
     let modified = |path: &Path| fs::metadata(path).unwrap().modified().unwrap();
@@ -197,9 +197,9 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     ] {
         assert!(!out.join(left_out).exists(), "{left_out} was copied");
     }
-    let readme = fs::read_to_string(out.join("ASSIGNMENT.md")).unwrap();
+    let readme = fs::read_to_string(out.join("README.md")).unwrap();
     assert!(
-        readme.contains("`chapters/01-demo/src/lib.rs:6` `answer`"),
+        readme.contains("- `answer` in `chapters/01-demo/src/lib.rs:6`\n"),
         "{readme}"
     );
     assert!(readme.contains("cargo test -p ch01-demo"), "{readme}");

@@ -98,14 +98,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the copy with every region of `chapters` stubbed with `hints`, and its
-/// `ASSIGNMENT.md`.
+/// Writes the copy with every region of `chapters` stubbed with `hints`, and its README, the
+/// student's.
 fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyhow::Result<()> {
     copy_workspace(root, out)?;
     for chapter in chapters {
         write_chapter(out, chapter, Stubs::All(hints))?;
     }
-    let readme = out.join("ASSIGNMENT.md");
+    // The copy's README is the student's; the workspace's own stays beside it.
+    let readme = out.join("README.md");
+    if readme.is_file() {
+        let workspace = out.join("WORKSPACE.md");
+        std::fs::rename(&readme, &workspace).with_context(|| {
+            format!(
+                "cannot move {} to {}",
+                readme.display(),
+                workspace.display()
+            )
+        })?;
+    }
     std::fs::write(&readme, readme::assignment_readme(chapters, hints))
         .with_context(|| format!("cannot write {}", readme.display()))?;
     println!("{}", readme::summary(chapters, &out.display().to_string()));

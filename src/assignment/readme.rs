@@ -1,4 +1,4 @@
-//! `ASSIGNMENT.md`: the student's README of a generated copy, and the one-line summary the
+//! `README.md` of a generated copy, the student's, and the one-line summary the
 //! command prints.
 
 use std::fmt::Write as _;
@@ -9,7 +9,8 @@ use super::workspace::Chapter;
 /// Up to how many files the summary names one by one.
 const NAMED_FILES: usize = 3;
 
-/// The student README for a copy in which every region of `chapters` is stubbed with `hints`.
+/// The student's README of a copy in which every region of `chapters` is stubbed with `hints`:
+/// what to write, how to build, run and test it, what done looks like and how to hand it in.
 #[must_use]
 pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
     let mut page = format!("# Assignment: {}\n\n", chapter_list(chapters));
@@ -17,35 +18,45 @@ pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
         "This is a copy of the distribution ray tracing workspace in which some of the lecture's \
          key functions have lost their bodies. Each one now holds a `// TODO:` hint and a \
          `todo!()` that panics when called; replace both with your code. Everything else, \
-         including the other chapters, works as before.\n",
+         including the other chapters, works as before. The workspace's own README is \
+         `WORKSPACE.md`; the book's chapter on each topic explains the idea.\n",
     );
     for chapter in chapters {
         let _ = write!(
             page,
-            "\n## Chapter {} ({})\n\nThe functions to write, at the line of their hint:\n\n",
+            "\n## Chapter {} ({}): the functions to write\n\nEach at the line of its hint, \
+             with the hint's lines: the idea, the lecture's formula, and what the tests check.\n\n",
             chapter.number, chapter.package
         );
         for file in &chapter.files {
             for (region, line) in file.regions.iter().zip(stub_lines(&file.regions, hints)) {
                 let _ = writeln!(
                     page,
-                    "- `{}:{line}` `{}`: {}",
-                    file.path.display(),
+                    "- `{}` in `{}:{line}`",
                     region.function,
-                    region.hint.join(" ")
+                    file.path.display()
                 );
+                for hint in &region.hint {
+                    let _ = writeln!(page, "  - {hint}");
+                }
             }
         }
         let _ = write!(
             page,
-            "\nRun the chapter's tests:\n\n    cargo test -p {package}\n\nThey fail while a \
-             `todo!()` is left, and pass when the work is done. See the chapter's figures:\n\n    \
-             cargo run --release -p {package} -- figures --out out\n",
+            "\nBuild and test the chapter:\n\n    cargo test -p {package}\n\nIts tests fail \
+             while a `todo!()` is left. See what your code draws:\n\n    \
+             cargo run --release -p {package} -- figures --out out\n\n\
+             **Done** is every test of `cargo test -p {package}` passing, with no warning from \
+             `cargo clippy -p {package} --all-targets`.\n",
             package = chapter.package
         );
     }
     page.push_str(
-        "\n## Every chapter's figures\n\n    cargo run --release -- gallery\n\nwrites them all \
+        "\n## Handing in\n\nHand in this folder as your course says (an archive of it, or a \
+         push to the course's repository). Change only the bodies of the functions above: keep \
+         their names and signatures, and leave the tests and their snapshots as they are, since \
+         your work is tested with the course's own.\n\n\
+         ## Every chapter's figures\n\n    cargo run --release -- gallery\n\nwrites them all \
          into `out/`, one folder per chapter.\n",
     );
     page
@@ -63,7 +74,7 @@ pub fn summary(chapters: &[Chapter], out: &str) -> String {
     let files = if files.len() <= NAMED_FILES {
         files.join(", ")
     } else {
-        format!("{} files (listed in ASSIGNMENT.md)", files.len())
+        format!("{} files (listed in README.md)", files.len())
     };
     format!(
         "stubbed {regions} {} of {} in {files}; wrote {out}",
@@ -122,11 +133,18 @@ mod tests {
             page.starts_with("# Assignment: chapter 01 (ch01-demo)\n"),
             "{page}"
         );
-        assert!(page.contains("- `chapters/01-demo/src/lib.rs:2` `one`: return one, not two\n"));
+        // Each hint line stands on its own line.
         assert!(
-            page.contains("- `chapters/01-demo/src/lib.rs:8` `two`: return two\n"),
+            page.contains(
+                "- `one` in `chapters/01-demo/src/lib.rs:2`\n  - return one,\n  - not two\n"
+            ),
             "{page}"
         );
+        assert!(
+            page.contains("- `two` in `chapters/01-demo/src/lib.rs:8`\n  - return two\n"),
+            "{page}"
+        );
+        assert!(page.contains("## Handing in\n"), "{page}");
         assert!(page.contains("    cargo test -p ch01-demo\n"));
         assert!(page.contains("    cargo run --release -p ch01-demo -- figures --out out\n"));
         assert!(page.contains("    cargo run --release -- gallery\n"));
@@ -138,7 +156,7 @@ mod tests {
         chapter.files = vec![chapter.files[0].clone(); NAMED_FILES + 1];
         assert_eq!(
             summary(&[chapter], "copy"),
-            "stubbed 8 regions of chapter 01 (ch01-demo) in 4 files (listed in ASSIGNMENT.md); \
+            "stubbed 8 regions of chapter 01 (ch01-demo) in 4 files (listed in README.md); \
              wrote copy"
         );
     }
