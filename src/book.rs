@@ -2,6 +2,10 @@
 //! install any that is missing, all before anything is written; then it makes every chapter's
 //! figures and the speed-against-error report, compiles the interactive figures to
 //! WebAssembly, checks that every generated file a page names is there, and runs mdBook.
+//!
+//! In a hand-out of `drt assignment` it builds the student's edition instead: the figures are
+//! the ones the hand-out came with (its stubs cannot draw them), and there is no interactive
+//! module, which would be compiled from the solutions.
 
 use std::ffi::OsString;
 use std::fs;
@@ -10,7 +14,7 @@ use std::process::Command;
 
 use anyhow::{Context, bail};
 
-use crate::assignment::find_root;
+use crate::assignment::{HANDOUT_MARKER, find_root};
 use crate::{gallery, report};
 
 /// The options of `drt book`.
@@ -83,7 +87,10 @@ impl Tool {
 /// warns.
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let root = find_root(&std::env::current_dir().context("cannot read the current folder")?)?;
-    check_tools(&root)?;
+    if root.join(HANDOUT_MARKER).is_file() {
+        return student_edition(&root, args.serve);
+    }
+    check_tools(&root, true)?;
     let generated = root.join(GENERATED);
     if !args.keep_generated {
         make_generated(&generated, args.quiet)?;
@@ -109,17 +116,37 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     run_mdbook(&root, args.serve)
 }
 
-/// Checks that every tool the book needs runs, before anything is written.
+/// Builds (or serves) the student's edition of the hand-out at `root`, from its own figures.
+fn student_edition(root: &Path, serve: bool) -> anyhow::Result<()> {
+    check_tools(root, false)?;
+    let missing = missing_generated(&root.join("book/src"))?;
+    if !missing.is_empty() {
+        bail!(
+            "this hand-out came without the book's figures ({} and more are missing); the \
+             instructor's `drt assignment` copies them when the workspace has made them with \
+             `drt book`",
+            missing[0]
+        );
+    }
+    run_mdbook(root, serve)?;
+    if !serve {
+        println!("this is the student's edition: its listings show this copy's code");
+    }
+    Ok(())
+}
+
+/// Checks that every tool the book needs runs (the WebAssembly target only `with_wasm`), before
+/// anything is written.
 ///
 /// # Errors
 /// Naming each missing tool and the command that installs it.
-fn check_tools(root: &Path) -> anyhow::Result<()> {
+fn check_tools(root: &Path, with_wasm: bool) -> anyhow::Result<()> {
     let mut missing: Vec<String> = TOOLS
         .iter()
         .filter(|tool| !tool.runs())
         .map(|tool| format!("{} (`{}`)", tool.program, tool.install))
         .collect();
-    if !has_wasm_target(root) {
+    if with_wasm && !has_wasm_target(root) {
         missing.push(format!(
             "the {WASM_TARGET} target (`rustup target add {WASM_TARGET}`)"
         ));
@@ -255,8 +282,7 @@ fn run_mdbook(root: &Path, serve: bool) -> anyhow::Result<()> {
         bail!("mdBook did not build the book cleanly:\n{log}");
     }
     println!(
-        "built the book into {}; the interactive figures need it served: drt book --serve \
-         --keep-generated",
+        "built the book into {}; the interactive figures need it served (--serve)",
         root.join("book/book/index.html").display()
     );
     Ok(())

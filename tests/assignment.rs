@@ -192,11 +192,15 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
         ".git",
         "out",
         "book/book",
-        "book/src/generated",
+        "book/src/generated/interactive",
         "book/browser-check/node_modules",
     ] {
         assert!(!out.join(left_out).exists(), "{left_out} was copied");
     }
+    // The figures come with the hand-out, for its book: its stubs cannot draw them.
+    assert!(out.join("book/src/generated/file").is_file());
+    let marker = fs::read_to_string(out.join("ASSIGNMENT.toml")).unwrap();
+    assert!(marker.contains("stubbed = [\"01\"]"), "{marker}");
     let readme = fs::read_to_string(out.join("README.md")).unwrap();
     assert!(
         readme.contains("- `answer` in `chapters/01-demo/src/lib.rs:6`\n"),

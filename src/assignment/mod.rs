@@ -88,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     generate(&root, &chapters, &out, args.hints)?;
     if args.book {
-        let (built, lines) = student_book::write(&root, &out, &chapters)?;
+        let (built, lines) = student_book::write(&out, &chapters)?;
         println!(
             "wrote the student's book, {}; no page shows any of the {lines} solution {} looked for",
             built.join("index.html").display(),
@@ -105,6 +105,10 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
     for chapter in chapters {
         write_chapter(out, chapter, Stubs::All(hints))?;
     }
+    student_book::copy_figures(root, out)?;
+    let marker = out.join(HANDOUT_MARKER);
+    std::fs::write(&marker, handout_marker(chapters))
+        .with_context(|| format!("cannot write {}", marker.display()))?;
     // The copy's README is the student's; the workspace's own stays beside it.
     let readme = out.join("README.md");
     if readme.is_file() {
@@ -121,6 +125,23 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
         .with_context(|| format!("cannot write {}", readme.display()))?;
     println!("{}", readme::summary(chapters, &out.display().to_string()));
     Ok(())
+}
+
+/// The file at a hand-out's root that says it is one, and of which chapters: `drt book` builds
+/// a hand-out's book from the figures it came with, which its stubs cannot draw.
+pub const HANDOUT_MARKER: &str = "ASSIGNMENT.toml";
+
+/// The marker's text for a copy with `chapters` stubbed.
+fn handout_marker(chapters: &[Chapter]) -> String {
+    let numbers: Vec<String> = chapters
+        .iter()
+        .map(|c| format!("\"{}\"", c.number))
+        .collect();
+    format!(
+        "# A hand-out written by `drt assignment`: these chapters' solution regions are stubs.\n\
+         stubbed = [{}]\n",
+        numbers.join(", ")
+    )
 }
 
 fn absolute(path: &Path) -> anyhow::Result<PathBuf> {

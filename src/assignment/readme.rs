@@ -57,7 +57,10 @@ pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
          their names and signatures, and leave the tests and their snapshots as they are, since \
          your work is tested with the course's own.\n\n\
          ## Every chapter's figures\n\n    cargo run --release -- gallery\n\nwrites them all \
-         into `out/`, one folder per chapter.\n",
+         into `out/`, one folder per chapter.\n\n\
+         ## The book\n\n    cargo run --release -- book\n\nbuilds this copy's edition of the \
+         book into `book/book/`, its listings showing your code, with the figures this copy came \
+         with (`--serve` opens it in a browser).\n",
     );
     page
 }
@@ -148,6 +151,7 @@ mod tests {
         assert!(page.contains("    cargo test -p ch01-demo\n"));
         assert!(page.contains("    cargo run --release -p ch01-demo -- figures --out out\n"));
         assert!(page.contains("    cargo run --release -- gallery\n"));
+        assert!(page.contains("    cargo run --release -- book\n"));
     }
 
     #[test]

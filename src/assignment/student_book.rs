@@ -74,19 +74,14 @@ pub fn check_prerequisites(root: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Builds the book of the stubbed copy at `copy`, with the figures of the workspace at `root`,
-/// and checks that no page shows a solution line of `chapters`. Returns the built book's folder
-/// and how many lines were looked for.
+/// Builds the book of the stubbed copy at `copy` (its figures copied by [`copy_figures`]), and
+/// checks that no page shows a solution line of `chapters`. Returns the built book's folder and
+/// how many lines were looked for.
 ///
 /// # Errors
-/// When a file cannot be copied or read, mdBook fails or warns, or a page shows a solution line
-/// (each one named).
-pub fn write(root: &Path, copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(PathBuf, usize)> {
-    copy_folder(
-        &root.join(GENERATED),
-        &copy.join(GENERATED),
-        &[COMPILED_SOLUTIONS],
-    )?;
+/// When a file cannot be read, mdBook fails or warns, or a page shows a solution line (each one
+/// named).
+pub fn write(copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(PathBuf, usize)> {
     let book = copy.join(BOOK);
     let output = Command::new(mdbook())
         .arg("build")
@@ -196,6 +191,20 @@ fn pages(built: &Path) -> anyhow::Result<Vec<PathBuf>> {
     files_with_extension(built, Path::new(""), "html", &mut pages)?;
     pages.sort();
     Ok(pages)
+}
+
+/// Copies the workspace's figures and report, when it has them, into the copy at `copy`, so that
+/// its book can be built there: a stubbed chapter cannot draw its own. The interactive figures'
+/// module, compiled from the solutions, stays behind.
+///
+/// # Errors
+/// When a file cannot be copied.
+pub fn copy_figures(root: &Path, copy: &Path) -> anyhow::Result<()> {
+    let figures = root.join(GENERATED);
+    if !figures.is_dir() {
+        return Ok(());
+    }
+    copy_folder(&figures, &copy.join(GENERATED), &[COMPILED_SOLUTIONS])
 }
 
 /// Copies the folder `from` to `to`, which must not exist yet, but for the entries of `from`
