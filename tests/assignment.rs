@@ -201,6 +201,7 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     assert!(out.join("book/src/generated/file").is_file());
     let marker = fs::read_to_string(out.join("ASSIGNMENT.toml")).unwrap();
     assert!(marker.contains("stubbed = [\"01\"]"), "{marker}");
+    assert!(marker.contains("function = \"answer\""), "{marker}");
     let readme = fs::read_to_string(out.join("README.md")).unwrap();
     assert!(
         readme.contains("- `answer` in `chapters/01-demo/src/lib.rs:6`\n"),
@@ -514,4 +515,61 @@ fn the_student_book_without_mdbook_is_a_clear_error_and_writes_nothing() {
     assert!(stderr.contains("--book needs mdBook"), "{stderr}");
     assert!(stderr.contains("cargo install --locked mdbook"), "{stderr}");
     assert!(!out.exists());
+}
+
+#[test]
+fn status_in_a_hand_out_lists_what_is_to_write_and_the_first_failure() {
+    let dir = fixture(false);
+    let out = dir.path().join("copy");
+    let run = drt(
+        &dir.path().join("ws"),
+        &["--chapter", "01", "--out", out.to_str().unwrap()],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let status = drt(&out.join("chapters"), &["status"]);
+    let said = text(&status.stdout);
+    assert!(status.status.success(), "{}", text(&status.stderr));
+    assert!(
+        said.starts_with("ch01-demo: 0 of 1 functions written; tests: 0 passed, 1 failed\n"),
+        "{said}"
+    );
+    assert!(
+        said.contains("  to write  answer  (chapters/01-demo/src/lib.rs:6)\n"),
+        "{said}"
+    );
+    assert!(
+        said.contains("  first failure: tests::answer_is_42\n"),
+        "{said}"
+    );
+    assert!(said.contains("not yet implemented: multiply"), "{said}");
+
+    // The student writes the body.
+    let lib = out.join("chapters/01-demo/src/lib.rs");
+    let stubbed = fs::read_to_string(&lib).unwrap();
+    let todo = stubbed
+        .lines()
+        .find(|l| l.contains("todo!("))
+        .unwrap()
+        .to_owned();
+    fs::write(&lib, stubbed.replace(&todo, "    6 * 7")).unwrap();
+    let status = drt(&out, &["status"]);
+    let said = text(&status.stdout);
+    assert!(
+        said.starts_with("ch01-demo: 1 of 1 functions written; tests: 1 passed, 0 failed\n"),
+        "{said}"
+    );
+    assert!(said.contains("  written   answer"), "{said}");
+    assert!(said.contains("  done: every test passes\n"), "{said}");
+}
+
+#[test]
+fn status_outside_a_hand_out_says_where_to_run_it() {
+    let dir = fixture(false);
+    let status = drt(&dir.path().join("ws"), &["status"]);
+    let err = text(&status.stderr);
+    assert!(!status.status.success(), "{err}");
+    assert!(
+        err.contains("is not a hand-out (it has no ASSIGNMENT.toml)"),
+        "{err}"
+    );
 }

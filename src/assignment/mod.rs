@@ -8,6 +8,7 @@
 
 mod check;
 mod copy;
+mod handout;
 mod markers;
 mod readme;
 mod student_book;
@@ -18,16 +19,22 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 
 use self::copy::{Stubs, copy_workspace, write_chapter};
+pub use self::handout::HANDOUT_MARKER;
+use self::handout::Handout;
 use self::markers::Hints;
 pub use self::workspace::find_root;
 use self::workspace::{Chapter, check_root, select_chapters};
 
 /// The options of `drt assignment`.
 #[derive(Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct Args {
+    /// What to do in a hand-out instead of writing one.
+    #[command(subcommand)]
+    command: Option<HandoutCommand>,
     /// The chapter whose solution regions become stubs: its number (`01`) or `all`.
-    #[arg(long)]
-    chapter: String,
+    #[arg(long, required = true)]
+    chapter: Option<String>,
     /// The folder that receives the copy; it must not exist or be empty. With `--check` it is
     /// optional (a temporary folder, removed at the end) and keeps the solutions.
     #[arg(long, required_unless_present = "check")]
@@ -54,12 +61,25 @@ pub struct Args {
     target_dir: Option<PathBuf>,
 }
 
+/// What a student runs in a hand-out.
+#[derive(Debug, clap::Subcommand)]
+enum HandoutCommand {
+    /// In a hand-out: which functions are still to write, and how the chapter's tests fare,
+    /// with the first failure's message (runs `cargo test -p <chapter>`).
+    Status,
+}
+
 /// Writes the student copy, or runs the check, as `args` says.
 ///
 /// # Errors
 /// When the workspace or the chapter cannot be found, a marker is wrong, the copy cannot be
 /// written, or (with `--check`) a requirement is violated.
 pub fn run(args: Args) -> anyhow::Result<()> {
+    if let Some(HandoutCommand::Status) = args.command {
+        let here = std::env::current_dir().context("cannot read the current folder")?;
+        return handout::status(&find_root(&here)?);
+    }
+    let chapter = args.chapter.as_deref().context("--chapter is required")?;
     let root = match &args.workspace {
         Some(path) => {
             let root = absolute(path)?;
@@ -68,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         None => find_root(&std::env::current_dir().context("cannot read the current folder")?)?,
     };
-    let chapters = select_chapters(&root, &args.chapter)?;
+    let chapters = select_chapters(&root, chapter)?;
     let out = args.out.as_deref().map(absolute).transpose()?;
     if args.check {
         let target_dir = match &args.target_dir {
@@ -107,7 +127,7 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
     }
     student_book::copy_figures(root, out)?;
     let marker = out.join(HANDOUT_MARKER);
-    std::fs::write(&marker, handout_marker(chapters))
+    std::fs::write(&marker, Handout::of(chapters, hints).to_toml()?)
         .with_context(|| format!("cannot write {}", marker.display()))?;
     // The copy's README is the student's; the workspace's own stays beside it.
     let readme = out.join("README.md");
@@ -125,23 +145,6 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
         .with_context(|| format!("cannot write {}", readme.display()))?;
     println!("{}", readme::summary(chapters, &out.display().to_string()));
     Ok(())
-}
-
-/// The file at a hand-out's root that says it is one, and of which chapters: `drt book` builds
-/// a hand-out's book from the figures it came with, which its stubs cannot draw.
-pub const HANDOUT_MARKER: &str = "ASSIGNMENT.toml";
-
-/// The marker's text for a copy with `chapters` stubbed.
-fn handout_marker(chapters: &[Chapter]) -> String {
-    let numbers: Vec<String> = chapters
-        .iter()
-        .map(|c| format!("\"{}\"", c.number))
-        .collect();
-    format!(
-        "# A hand-out written by `drt assignment`: these chapters' solution regions are stubs.\n\
-         stubbed = [{}]\n",
-        numbers.join(", ")
-    )
 }
 
 fn absolute(path: &Path) -> anyhow::Result<PathBuf> {

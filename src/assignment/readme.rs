@@ -44,7 +44,9 @@ pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
         let _ = write!(
             page,
             "\nBuild and test the chapter:\n\n    cargo test -p {package}\n\nIts tests fail \
-             while a `todo!()` is left. See what your code draws:\n\n    \
+             while a `todo!()` is left. Which functions are still to write, and the first failing \
+             test's message:\n\n    cargo run --release -- assignment status\n\nSee what your \
+             code draws:\n\n    \
              cargo run --release -p {package} -- figures --out out\n\n\
              **Done** is every test of `cargo test -p {package}` passing, with no warning from \
              `cargo clippy -p {package} --all-targets`.\n",
@@ -152,6 +154,7 @@ mod tests {
         assert!(page.contains("    cargo run --release -p ch01-demo -- figures --out out\n"));
         assert!(page.contains("    cargo run --release -- gallery\n"));
         assert!(page.contains("    cargo run --release -- book\n"));
+        assert!(page.contains("    cargo run --release -- assignment status\n"));
     }
 
     #[test]

@@ -16,7 +16,7 @@ pub enum Hints {
 impl Hints {
     /// The lines of `region`'s hint that a stub shows: the short hint, then the detailed one
     /// (its first line labelled) if asked for.
-    fn lines(self, region: &Region) -> Vec<String> {
+    pub fn lines(self, region: &Region) -> Vec<String> {
         let mut lines = region.hint.clone();
         if self == Self::Detailed
             && let Some((first, rest)) = region.detail.split_first()
