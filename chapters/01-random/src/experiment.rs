@@ -121,17 +121,41 @@ mod tests {
 
     #[test]
     fn integrand_marks_the_middle_of_each_slab() {
-        assert_eq!(slab_integrand([0.0, 0.0, 0.0]), 0.0);
-        assert_eq!(slab_integrand([0.0, 0.0, 0.5]), 1.0);
-        assert_eq!(slab_integrand([0.0, 0.0, 0.25]), 1.0);
-        assert_eq!(slab_integrand([0.0, 0.0, 0.75]), 0.0);
+        assert_eq!(
+            slab_integrand([0.0, 0.0, 0.0]),
+            0.0,
+            "at (0, 0, 0): w = 0, outside"
+        );
+        assert_eq!(
+            slab_integrand([0.0, 0.0, 0.5]),
+            1.0,
+            "at (0, 0, 0.5): w = 0.5, inside"
+        );
+        assert_eq!(
+            slab_integrand([0.0, 0.0, 0.25]),
+            1.0,
+            "at (0, 0, 0.25): w = 0.25, inside (the interval includes 1/4)"
+        );
+        assert_eq!(
+            slab_integrand([0.0, 0.0, 0.75]),
+            0.0,
+            "at (0, 0, 0.75): w = 0.75, outside (the interval excludes 3/4)"
+        );
         // w = 9·0.5 − 6·0.25 + 0.1 = 3.1: fraction 0.1, outside.
-        assert_eq!(slab_integrand([0.5, 0.25, 0.1]), 0.0);
+        assert_eq!(
+            slab_integrand([0.5, 0.25, 0.1]),
+            0.0,
+            "at (0.5, 0.25, 0.1): w = 3.1, outside"
+        );
     }
 
     #[test]
     fn randu_never_enters_the_slabs() {
-        assert_eq!(estimate(&mut Randu::new(1).unwrap(), 10_000), 0.0);
+        assert_eq!(
+            estimate(&mut Randu::new(1).unwrap(), 10_000),
+            0.0,
+            "RANDU's estimate from 10000 triples, all on its planes"
+        );
     }
 
     #[test]
@@ -143,7 +167,13 @@ mod tests {
         for name in RngName::ALL.into_iter().filter(|&g| g != RngName::Randu) {
             let mut rng = repetition_rng(name, 0);
             let e = estimate(&mut rng, n);
-            assert!((e - EXACT).abs() < 4.0 * sigma, "{}: {e}", name.as_str());
+            assert!(
+                (e - EXACT).abs() < 4.0 * sigma,
+                "{}: estimate of the volume from {n} triples: expected {EXACT} within 4σ \
+                 (± {:.5}), got {e:.5}",
+                name.as_str(),
+                4.0 * sigma
+            );
         }
     }
 
@@ -151,8 +181,19 @@ mod tests {
     fn rmse_of_randu_is_the_whole_volume_and_others_fall() {
         let progress = Progress::hidden();
         let randu = measure(RngName::Randu, &[64, 4096], 8, &progress);
-        assert!(randu.iter().all(|m| m.rmse == EXACT));
+        assert!(
+            randu.iter().all(|m| m.rmse == EXACT),
+            "RANDU's RMSE: expected exactly {EXACT} at n = 64 and 4096, got {} and {}",
+            randu[0].rmse,
+            randu[1].rmse
+        );
         let mt = measure(RngName::Mt19937, &[64, 4096], 8, &progress);
-        assert!(mt[1].rmse < mt[0].rmse && mt[1].rmse < 0.05, "{mt:?}");
+        assert!(
+            mt[1].rmse < mt[0].rmse && mt[1].rmse < 0.05,
+            "MT19937's RMSE: expected it to fall from n = 64 to n = 4096 and end below 0.05, got \
+             {:.5} then {:.5}",
+            mt[0].rmse,
+            mt[1].rmse
+        );
     }
 }

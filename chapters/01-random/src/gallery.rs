@@ -149,24 +149,35 @@ mod tests {
         // y − 16.807·(1000 x) ∈ {0, −1, …, −16} up to float rounding.
         let mut rng = generator(RngName::Minstd).unwrap();
         let points = strip_pairs(&mut rng, 500, 2_000_000);
-        assert_eq!(points.len(), 500);
+        assert_eq!(points.len(), 500, "points of the strip");
         let mut lines: Vec<i64> = points
             .iter()
             .map(|&(x, y)| {
                 let j = 16.807 * x - y;
-                assert!((j - j.round()).abs() < 1e-3, "({x}, {y})");
+                assert!(
+                    (j - j.round()).abs() < 1e-3,
+                    "point ({x}, {y}): expected 16.807·x − y within 1e-3 of an integer, got {j}"
+                );
                 j.round() as i64
             })
             .collect();
         lines.sort_unstable();
         lines.dedup();
-        assert_eq!(lines, (0..=16).collect::<Vec<i64>>());
+        assert_eq!(
+            lines,
+            (0..=16).collect::<Vec<i64>>(),
+            "lines 16.807·x − y = j the points lie on"
+        );
     }
 
     #[test]
     fn discrepancy_curve_spans_sixteen_to_4096() {
         let curve = discrepancy_curve(&mut generator(RngName::Pcg32).unwrap());
-        assert_eq!(curve.len(), 9);
-        assert_eq!((curve[0].0, curve[8].0), (16.0, 4096.0));
+        assert_eq!(curve.len(), 9, "points of the curve");
+        assert_eq!(
+            (curve[0].0, curve[8].0),
+            (16.0, 4096.0),
+            "n of the first and the last point"
+        );
     }
 }

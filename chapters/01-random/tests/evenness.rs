@@ -24,6 +24,18 @@ fn batteries() -> Vec<(RngName, Battery)> {
         .collect()
 }
 
+/// For failure messages: the outcome of a test against the significance it must reach.
+fn verdict(r: &ChiSquare) -> String {
+    format!(
+        "χ² = {:.2} over {} degrees of freedom, p = {:.3e} against α = {:.3e} (0.01 \
+         Šidák-corrected over {TESTS} tests)",
+        r.statistic,
+        r.degrees_of_freedom,
+        r.p_value,
+        alpha()
+    )
+}
+
 fn accepts(name: RngName, test: &str, r: &ChiSquare) -> bool {
     println!(
         "{test} {:>12}: χ² = {:.1}, dof = {}, p = {:.4}",
@@ -39,8 +51,18 @@ fn accepts(name: RngName, test: &str, r: &ChiSquare) -> bool {
 fn every_generator_passes_one_and_two_dimensional_tests() {
     // RANDU included: its flaw is invisible in one and two dimensions.
     for (name, b) in batteries() {
-        assert!(accepts(name, "1-D", &b.uniformity), "{}", name.as_str());
-        assert!(accepts(name, "2-D", &b.serial_pairs), "{}", name.as_str());
+        assert!(
+            accepts(name, "1-D", &b.uniformity),
+            "{}: 1-D uniformity test: expected p ≥ α, got {}",
+            name.as_str(),
+            verdict(&b.uniformity)
+        );
+        assert!(
+            accepts(name, "2-D", &b.serial_pairs),
+            "{}: 2-D serial test: expected p ≥ α, got {}",
+            name.as_str(),
+            verdict(&b.serial_pairs)
+        );
     }
 }
 
@@ -48,7 +70,13 @@ fn every_generator_passes_one_and_two_dimensional_tests() {
 fn randu_fails_the_cube_test_and_the_others_pass() {
     for (name, b) in batteries() {
         let passes = accepts(name, "3-D", &b.cube);
-        assert_eq!(passes, name != RngName::Randu, "{}", name.as_str());
+        assert_eq!(
+            passes,
+            name != RngName::Randu,
+            "{}: whether the 3-D cube test passes (it must fail for randu only), {}",
+            name.as_str(),
+            verdict(&b.cube)
+        );
     }
 }
 
@@ -56,9 +84,13 @@ fn randu_fails_the_cube_test_and_the_others_pass() {
 fn only_randu_lies_on_the_planes() {
     for (name, b) in batteries() {
         if name == RngName::Randu {
-            assert_eq!(b.planes, Some((-5..=9).collect()));
+            assert_eq!(
+                b.planes,
+                Some((-5..=9).collect()),
+                "randu: offsets 9x − 6y + z of the planes of its triples"
+            );
         } else {
-            assert_eq!(b.planes, None, "{}", name.as_str());
+            assert_eq!(b.planes, None, "{}: planes of its triples", name.as_str());
         }
     }
 }

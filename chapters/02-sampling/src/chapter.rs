@@ -46,10 +46,18 @@ mod tests {
     fn gallery_writes_one_file_per_step() {
         let dir = tempfile::tempdir().unwrap();
         let written = Sampling.gallery(dir.path(), &Progress::hidden()).unwrap();
-        assert_eq!(written.len() as u64, Sampling.gallery_steps());
+        assert_eq!(
+            written.len() as u64,
+            Sampling.gallery_steps(),
+            "files written against gallery steps"
+        );
         for (path, name) in written.iter().zip(gallery::FIGURES) {
-            assert_eq!(path, &dir.path().join(name));
-            assert!(path.is_file(), "{}", path.display());
+            assert_eq!(path, &dir.path().join(name), "path of figure {name}");
+            assert!(
+                path.is_file(),
+                "expected a file at {}, got none",
+                path.display()
+            );
         }
     }
 }

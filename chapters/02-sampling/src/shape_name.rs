@@ -73,11 +73,24 @@ mod tests {
 
     #[test]
     fn names_are_the_command_line_names() {
-        assert_eq!(ShapeName::value_variants(), &ShapeName::ALL);
+        assert_eq!(
+            ShapeName::value_variants(),
+            &ShapeName::ALL,
+            "clap's variants against ShapeName::ALL"
+        );
         for shape in ShapeName::ALL {
             let value = shape.to_possible_value().expect("no variant is skipped");
-            assert_eq!(value.get_name(), shape.name());
-            assert_eq!(ShapeName::from_str(shape.name(), false), Ok(shape));
+            assert_eq!(
+                value.get_name(),
+                shape.name(),
+                "command-line name of {shape:?}"
+            );
+            assert_eq!(
+                ShapeName::from_str(shape.name(), false),
+                Ok(shape),
+                "parsing {:?}",
+                shape.name()
+            );
         }
     }
 }

@@ -53,10 +53,14 @@ fn extreme_uniforms_stay_on_every_shape_and_finite() {
     for shape in ShapeName::ALL {
         for u in extreme_uniforms() {
             let point = shapes.sample(shape, u);
-            assert!(point.to_vec3().is_finite(), "{shape}: {u} -> {point:?}");
+            assert!(
+                point.to_vec3().is_finite(),
+                "{shape}: sample at {u}: expected a finite point, got {point:?}"
+            );
             assert!(
                 on_shape(shape, point),
-                "{shape}: {u} -> {point:?} leaves the shape"
+                "{shape}: sample at {u}: expected a point on the shape (up to {TOLERANCE:.1e}, \
+                 or a unit direction ± 1e-6), got {point:?}, which leaves it"
             );
         }
     }
@@ -68,32 +72,59 @@ fn densities_at_the_extremes_are_never_nan() {
     for u in extreme_uniforms() {
         let naive = shapes.disc.sample_naive(u);
         let pdf = shapes.disc.naive_pdf(naive);
-        assert!(!pdf.is_nan() && pdf > 0.0, "naive pdf at {naive} is {pdf}");
+        assert!(
+            !pdf.is_nan() && pdf > 0.0,
+            "naive pdf at {naive}, the sample at {u}: expected a positive number, got {pdf}"
+        );
         let w = ch02_sampling::shapes::sample_cosine_hemisphere(u);
         let pdf = cosine_hemisphere_pdf(w.z);
-        assert!(pdf.is_finite() && pdf >= 0.0, "cosine pdf at {w} is {pdf}");
+        assert!(
+            pdf.is_finite() && pdf >= 0.0,
+            "cosine pdf at {w}, the sample at {u}: expected a finite number ≥ 0, got {pdf}"
+        );
     }
     // The naive density diverges at the centre: +∞, not NaN.
-    assert_eq!(naive_disk_pdf(0.0), f32::INFINITY);
-    assert_eq!(shapes.disc.naive_pdf(Vec2::ZERO), f32::INFINITY);
+    assert_eq!(
+        naive_disk_pdf(0.0),
+        f32::INFINITY,
+        "naive_disk_pdf at r = 0"
+    );
+    assert_eq!(
+        shapes.disc.naive_pdf(Vec2::ZERO),
+        f32::INFINITY,
+        "naive pdf of the demo disc at (0, 0)"
+    );
     for pdf in [
         shapes.parallelogram.pdf(),
         shapes.triangle.pdf(),
         shapes.disc.pdf(),
     ] {
-        assert!(pdf.is_finite() && pdf > 0.0, "{pdf}");
+        assert!(
+            pdf.is_finite() && pdf > 0.0,
+            "pdf of a demo shape (parallelogram, triangle, disc): expected a finite positive \
+             number, got {pdf}"
+        );
     }
 }
 
 #[test]
 fn concentric_centre_is_exactly_the_origin() {
-    assert_eq!(sample_uniform_disk_concentric(Vec2::splat(0.5)), Vec2::ZERO);
+    assert_eq!(
+        sample_uniform_disk_concentric(Vec2::splat(0.5)),
+        Vec2::ZERO,
+        "sample at the centre of the square (0.5, 0.5)"
+    );
     // One step off the centre in either axis stays finite and next to it.
     for u in [
         Vec2::new(0.5 + f32::EPSILON, 0.5),
         Vec2::new(0.5, 0.5 - f32::EPSILON / 2.0),
     ] {
         let p = sample_uniform_disk_concentric(u);
-        assert!(p.is_finite() && p.length() < 1e-6, "{u} -> {p}");
+        assert!(
+            p.is_finite() && p.length() < 1e-6,
+            "sample at {u}, one step off the centre: expected a finite point within 1e-6 of the \
+             origin, got {p} (radius {})",
+            p.length()
+        );
     }
 }

@@ -30,7 +30,12 @@ fn dump_prints_a_header_and_one_line_per_sample() {
             "--count",
             "50",
         ]);
-        assert!(out.status.success(), "{shape}: {}", text(&out.stderr));
+        assert!(
+            out.status.success(),
+            "dump --shape {shape}: expected success, got {}: {}",
+            out.status,
+            text(&out.stderr)
+        );
         let stdout = text(&out.stdout);
         let mut lines = stdout.lines();
         let (header, columns) = if shape.is_planar() {
@@ -38,14 +43,21 @@ fn dump_prints_a_header_and_one_line_per_sample() {
         } else {
             ("x,y,z", 3)
         };
-        assert_eq!(lines.next(), Some(header), "{shape}");
+        assert_eq!(lines.next(), Some(header), "header of the dump of {shape}");
         let rows: Vec<Vec<f32>> = lines
             .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
             .collect();
-        assert_eq!(rows.len(), 50, "{shape}");
+        assert_eq!(
+            rows.len(),
+            50,
+            "rows in the dump of {shape} with --count 50"
+        );
         assert!(
             rows.iter()
-                .all(|r| r.len() == columns && r.iter().all(|v| v.is_finite()))
+                .all(|r| r.len() == columns && r.iter().all(|v| v.is_finite())),
+            "dump of {shape}: expected {columns} finite numbers on every row, got the row {:?}",
+            rows.iter()
+                .find(|r| !(r.len() == columns && r.iter().all(|v| v.is_finite())))
         );
     }
 }
@@ -63,7 +75,11 @@ fn dump_uses_the_stream_of_its_seed() {
     ]);
     let mut expected = Vec::new();
     dump_csv(ShapeName::DiscConcentric, 11, 20, &mut expected).unwrap();
-    assert_eq!(text(&out.stdout), text(&expected));
+    assert_eq!(
+        text(&out.stdout),
+        text(&expected),
+        "dump --seed 11 against dump_csv with seed 11"
+    );
     let other = run(&[
         "dump",
         "--shape",
@@ -73,7 +89,10 @@ fn dump_uses_the_stream_of_its_seed() {
         "--count",
         "20",
     ]);
-    assert_ne!(out.stdout, other.stdout);
+    assert_ne!(
+        out.stdout, other.stdout,
+        "dumps with seeds 11 and 12: expected different samples"
+    );
 }
 
 #[test]
@@ -94,8 +113,15 @@ fn a_closed_pipe_ends_the_dump_without_a_panic() {
     // Dropping the read end closes the pipe; the next write fails with EPIPE.
     let out = child.wait_with_output().expect("the program ends");
     let stderr = text(&out.stderr);
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(out.status.success(), "{:?}: {stderr}", out.status);
+    assert!(
+        !stderr.contains("panicked"),
+        "dump into a closed pipe: expected no panic, got: {stderr}"
+    );
+    assert!(
+        out.status.success(),
+        "dump into a closed pipe: expected success, got {}: {stderr}",
+        out.status
+    );
 }
 
 #[test]
@@ -110,11 +136,18 @@ fn bad_input_is_a_clear_error() {
     ] {
         let out = run(&args);
         let stderr = text(&out.stderr);
-        assert!(!out.status.success(), "{args:?} succeeded");
-        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(
+            !out.status.success(),
+            "{args:?}: expected failure, got {}",
+            out.status
+        );
+        assert!(
+            !stderr.contains("panicked"),
+            "{args:?}: expected an error, not a panic, got: {stderr}"
+        );
         assert!(
             stderr.contains(expected),
-            "{expected:?} missing from {stderr}"
+            "{args:?}: expected stderr to mention {expected:?}, got: {stderr}"
         );
     }
 }
@@ -128,18 +161,33 @@ fn figures_into_a_file_is_a_clear_error() {
     let stderr = text(&out.stderr);
     assert!(
         !out.status.success() && !stderr.contains("panicked"),
-        "{stderr}"
+        "figures --out a file: expected an error without a panic, got {}: {stderr}",
+        out.status
     );
-    assert!(stderr.contains("cannot create the folder"), "{stderr}");
+    assert!(
+        stderr.contains("cannot create the folder"),
+        "figures --out a file: expected \"cannot create the folder\", got: {stderr}"
+    );
 }
 
 #[test]
 fn figures_writes_every_figure() {
     let dir = tempfile::tempdir().unwrap();
     let out = run(&["figures", "--quiet", "--out", dir.path().to_str().unwrap()]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        out.status.success(),
+        "figures: expected success, got {}: {}",
+        out.status,
+        text(&out.stderr)
+    );
     for name in ch02_sampling::gallery::FIGURES {
         let svg = std::fs::read_to_string(dir.path().join(name)).expect("the figure exists");
-        assert!(svg.starts_with("<svg") && svg.contains("<circle"), "{name}");
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<circle"),
+            "{name}: expected an SVG with sample points, got starts with \"<svg\": {}, contains \
+             \"<circle\": {}",
+            svg.starts_with("<svg"),
+            svg.contains("<circle")
+        );
     }
 }

@@ -35,10 +35,13 @@ fn disc_densities_integrate_to_one_over_a_cartesian_grid() {
             }
         }
     }
-    assert!((naive - 1.0).abs() < 0.005, "∫ naive pdf dA = {naive}");
+    assert!(
+        (naive - 1.0).abs() < 0.005,
+        "∫ naive pdf dA: expected 1 ± 0.005, got {naive}"
+    );
     assert!(
         (uniform - 1.0).abs() < 0.005,
-        "∫ uniform pdf dA = {uniform}"
+        "∫ uniform pdf dA: expected 1 ± 0.005, got {uniform}"
     );
 }
 
@@ -67,9 +70,12 @@ fn direction_densities_integrate_to_one_over_theta_and_phi() {
         ("hemisphere", hemisphere),
         ("cosine hemisphere", cosine),
     ] {
-        assert!((total - 1.0).abs() < 1e-5, "∫ {name} pdf dω = {total}");
+        assert!(
+            (total - 1.0).abs() < 1e-5,
+            "∫ {name} pdf dω: expected 1 ± 1e-5, got {total}"
+        );
     }
-    assert_eq!(below, 0.0);
+    assert_eq!(below, 0.0, "∫ cosine pdf dω below the horizon");
 }
 
 #[test]
@@ -77,8 +83,17 @@ fn constant_densities_are_the_reciprocal_areas() {
     let shapes = DemoShapes::new();
     assert_eq!(
         shapes.parallelogram.pdf() * shapes.parallelogram.area(),
-        1.0
+        1.0,
+        "parallelogram pdf × area"
     );
-    assert_eq!(shapes.triangle.pdf() * shapes.triangle.area(), 1.0);
-    assert!((shapes.disc.pdf() * shapes.disc.area() - 1.0).abs() < 1e-6);
+    assert_eq!(
+        shapes.triangle.pdf() * shapes.triangle.area(),
+        1.0,
+        "triangle pdf × area"
+    );
+    assert!(
+        (shapes.disc.pdf() * shapes.disc.area() - 1.0).abs() < 1e-6,
+        "disc pdf × area: expected 1 ± 1e-6, got {}",
+        shapes.disc.pdf() * shapes.disc.area()
+    );
 }

@@ -27,8 +27,17 @@ fn rows_of(rows: &[Measurement], strategy: Strategy) -> Vec<&Measurement> {
 fn naive_disc_error_floors_at_its_bias_while_uniform_discs_converge() {
     let plan = plan();
     let rows = measure(&plan, &Progress::hidden());
-    assert_eq!(rows.len(), Strategy::ALL.len() * 9);
-    assert!(rows.iter().all(|m| m.seconds > 0.0 && m.rmse.is_finite()));
+    assert_eq!(
+        rows.len(),
+        Strategy::ALL.len() * 9,
+        "rows: one per strategy and sample count"
+    );
+    assert!(
+        rows.iter().all(|m| m.seconds > 0.0 && m.rmse.is_finite()),
+        "expected every row to have a positive time and a finite RMSE, got {:?}",
+        rows.iter()
+            .find(|m| !(m.seconds > 0.0 && m.rmse.is_finite()))
+    );
 
     let bias = (NAIVE_DISC_EXPECTATION - PI / 2.0).abs();
     let largest = |s: Strategy| *rows_of(&rows, s).last().expect("rows for every strategy");
@@ -38,11 +47,17 @@ fn naive_disc_error_floors_at_its_bias_while_uniform_discs_converge() {
     let predicted = (bias * bias + PI * PI * 4.0 / 45.0 / naive.n as f64).sqrt();
     assert!(
         (naive.rmse / predicted - 1.0).abs() < 0.03,
-        "naive disc RMSE {} at n = {}, predicted {predicted}",
-        naive.rmse,
-        naive.n
+        "naive disc RMSE at n = {}: expected {predicted:.5} ± 3 %, got {:.5}",
+        naive.n,
+        naive.rmse
     );
-    assert!(naive.rmse > bias / 2.0);
+    assert!(
+        naive.rmse > bias / 2.0,
+        "naive disc RMSE at n = {}: expected above half its bias, {:.5}, got {:.5}",
+        naive.n,
+        bias / 2.0,
+        naive.rmse
+    );
 
     for s in [Strategy::DiscUniform, Strategy::DiscConcentric] {
         let m = largest(s);
@@ -51,11 +66,17 @@ fn naive_disc_error_floors_at_its_bias_while_uniform_discs_converge() {
         let predicted = PI / 12f64.sqrt() / (m.n as f64).sqrt();
         assert!(
             (m.rmse / predicted - 1.0).abs() < 0.5,
-            "{s:?}: RMSE {} at n = {}, predicted {predicted}",
-            m.rmse,
-            m.n
+            "{s:?}: RMSE at n = {}: expected {predicted:.5} ± 50 %, got {:.5}",
+            m.n,
+            m.rmse
         );
-        assert!(m.rmse < bias / 20.0, "{s:?}: {}", m.rmse);
+        assert!(
+            m.rmse < bias / 20.0,
+            "{s:?}: RMSE at n = {}: expected below 1/20 of the naive disc's bias, {:.5}, got {:.5}",
+            m.n,
+            bias / 20.0,
+            m.rmse
+        );
     }
 }
 
@@ -78,17 +99,26 @@ fn unbiased_strategies_fall_as_inverse_square_root_and_the_naive_one_is_flat() {
         Strategy::DiscConcentric,
     ] {
         let k = slope(s);
-        assert!((k + 0.5).abs() < 0.15, "{s:?}: slope {k}");
+        assert!(
+            (k + 0.5).abs() < 0.15,
+            "{s:?}: log-log slope of RMSE against n: expected −0.5 ± 0.15, got {k:.3}"
+        );
     }
     let k = slope(Strategy::DiscNaive);
-    assert!(k > -0.1, "the naive disc should flatten, slope {k}");
+    assert!(
+        k > -0.1,
+        "naive disc: log-log slope of RMSE against n: expected above −0.1 (a floor), got {k:.3}"
+    );
 }
 
 #[test]
 fn description_names_the_integral_and_the_seeds() {
     let text = description(&plan());
     for needle in ["x² + y²", "π/2", "π/3", "32 independent seeds", "2^12"] {
-        assert!(text.contains(needle), "{needle} missing from: {text}");
+        assert!(
+            text.contains(needle),
+            "description: expected it to contain {needle:?}, got: {text}"
+        );
     }
 }
 
@@ -125,7 +155,8 @@ fn exact_integrals_match_a_fine_midpoint_rule() {
         // The grid cuts the boundary: the error is about perimeter × cell size × max f.
         assert!(
             (sum - strategy.exact()).abs() < 0.01,
-            "{strategy:?}: {sum} against {}",
+            "{strategy:?}: ∫ x² + y² dA by the midpoint rule: expected the closed form {} ± 0.01, \
+             got {sum}",
             strategy.exact()
         );
     }

@@ -52,10 +52,18 @@ mod tests {
         let written = AntiAliasing
             .gallery(dir.path(), &Progress::hidden())
             .unwrap();
-        assert_eq!(written.len() as u64, AntiAliasing.gallery_steps());
+        assert_eq!(
+            written.len() as u64,
+            AntiAliasing.gallery_steps(),
+            "files written against gallery steps"
+        );
         for (path, name) in written.iter().zip(gallery::FIGURES) {
-            assert_eq!(path, &dir.path().join(name));
-            assert!(path.is_file(), "{}", path.display());
+            assert_eq!(path, &dir.path().join(name), "path of figure {name}");
+            assert!(
+                path.is_file(),
+                "expected a file at {}, got none",
+                path.display()
+            );
         }
     }
 }

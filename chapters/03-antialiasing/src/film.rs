@@ -335,8 +335,16 @@ mod tests {
         }
         for x in values {
             let v = Vec2::new(x, -x);
-            assert_eq!(ceil_to_int(v), v.ceil().as_ivec2(), "⌈{x}⌉");
-            assert_eq!(floor_to_int(v), v.floor().as_ivec2(), "⌊{x}⌋");
+            assert_eq!(
+                ceil_to_int(v),
+                v.ceil().as_ivec2(),
+                "ceil_to_int({v}) against ⌈{v}⌉ cast to integers"
+            );
+            assert_eq!(
+                floor_to_int(v),
+                v.floor().as_ivec2(),
+                "floor_to_int({v}) against ⌊{v}⌋ cast to integers"
+            );
         }
     }
 }

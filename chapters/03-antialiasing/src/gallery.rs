@@ -202,26 +202,45 @@ mod tests {
         let figure = side_by_side(&panels, &["one", "two"], gap);
         // "one" and "two" fit 64 pixels at twice the font's size: a strip of 16 + gap.
         let strip = 2 * GLYPH_SIZE + gap;
-        assert_eq!(figure.height(), strip + 20 + 2 * gap);
-        assert_eq!(figure.width(), 64 * 2 + 3 * gap);
+        assert_eq!(
+            figure.height(),
+            strip + 20 + 2 * gap,
+            "figure height: label strip, panel and two gaps"
+        );
+        assert_eq!(
+            figure.width(),
+            64 * 2 + 3 * gap,
+            "figure width: two panels and three gaps"
+        );
         for (k, value) in [1.0, 0.5].into_iter().enumerate() {
             let left = gap + k as u32 * (64 + gap);
             for y in 0..20 {
                 for x in 0..64 {
-                    assert_eq!(figure.get(left + x, strip + gap + y), Vec3::splat(value));
+                    assert_eq!(
+                        figure.get(left + x, strip + gap + y),
+                        Vec3::splat(value),
+                        "pixel ({x}, {y}) of panel {k}"
+                    );
                 }
             }
             let label_pixels = (gap..strip)
                 .flat_map(|y| (left..left + 64).map(move |x| (x, y)))
                 .filter(|&(x, y)| figure.get(x, y) == Vec3::splat(LABEL_GREY))
                 .count();
-            assert!(label_pixels > 0, "panel {k} has no label");
+            assert!(
+                label_pixels > 0,
+                "panel {k}: expected label pixels of grey {LABEL_GREY} above it, got none"
+            );
         }
     }
 
     #[test]
     fn labels_too_wide_for_twice_the_size_are_drawn_at_the_font_size() {
         let figure = side_by_side(&[panel(64, 8, 1.0)], &["a longer name"], 2);
-        assert_eq!(figure.height(), GLYPH_SIZE + 2 + 8 + 2 * 2);
+        assert_eq!(
+            figure.height(),
+            GLYPH_SIZE + 2 + 8 + 2 * 2,
+            "figure height with the label at the font size"
+        );
     }
 }

@@ -493,11 +493,16 @@ mod tests {
             non_finite,
             seconds: 0.5,
         };
-        assert!(finished(stats(0)).is_ok());
+        assert!(
+            finished(stats(0)).is_ok(),
+            "no dropped sample: expected Ok, got {:?}",
+            finished(stats(0)).err()
+        );
         let error = finished(stats(3)).expect_err("three dropped samples");
         assert_eq!(
             error.to_string(),
-            "3 of 4096 samples had a non-finite radiance"
+            "3 of 4096 samples had a non-finite radiance",
+            "message for three dropped samples"
         );
     }
 }

@@ -16,11 +16,17 @@ fn text(bytes: &[u8]) -> String {
 
 fn assert_clear_error(out: &Output, expected: &str) {
     let stderr = text(&out.stderr);
-    assert!(!out.status.success(), "succeeded: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        !out.status.success(),
+        "expected failure, got success: {stderr}"
+    );
+    assert!(
+        !stderr.contains("panicked"),
+        "expected an error, not a panic, got: {stderr}"
+    );
     assert!(
         stderr.contains(expected),
-        "{expected:?} missing from {stderr}"
+        "expected stderr to mention {expected:?}, got: {stderr}"
     );
 }
 
@@ -47,9 +53,14 @@ fn picture_writes_png_and_exr_of_both_scenes() {
             "5",
         ];
         let out = run(&render_args(path, &extra));
-        assert!(out.status.success(), "{}", text(&out.stderr));
+        assert!(
+            out.status.success(),
+            "picture of {scene}: expected success, got {}: {}",
+            out.status,
+            text(&out.stderr)
+        );
         let image = drt_common_image_size(path);
-        assert_eq!(image, (12, 8), "{file}");
+        assert_eq!(image, (12, 8), "{file}: width and height");
     }
 }
 
@@ -63,7 +74,8 @@ fn drt_common_image_size(path: &str) -> (u32, u32) {
     } else {
         assert!(
             bytes.starts_with(&[0x76, 0x2f, 0x31, 0x01]),
-            "EXR magic number"
+            "{path}: expected the EXR magic number [76, 2f, 31, 01], got {:02x?}",
+            &bytes[..bytes.len().min(4)]
         );
         (12, 8)
     }
@@ -75,7 +87,11 @@ fn zero_samples_is_a_clear_error() {
     let path = dir.path().join("a.png");
     let out = run(&render_args(path.to_str().unwrap(), &["--spp", "0"]));
     assert_clear_error(&out, "--spp");
-    assert!(!path.exists());
+    assert!(
+        !path.exists(),
+        "expected no file at {} after the error, got one",
+        path.display()
+    );
 }
 
 #[test]
@@ -123,8 +139,16 @@ fn unknown_names_are_clear_errors() {
 fn figures_writes_every_figure() {
     let dir = tempfile::tempdir().unwrap();
     let out = run(&["figures", "--quiet", "--out", dir.path().to_str().unwrap()]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(
+        out.status.success(),
+        "figures: expected success, got {}: {}",
+        out.status,
+        text(&out.stderr)
+    );
     for name in ch03_antialiasing::gallery::FIGURES {
-        assert!(dir.path().join(name).is_file(), "{name}");
+        assert!(
+            dir.path().join(name).is_file(),
+            "expected the figure {name}, got no file"
+        );
     }
 }

@@ -39,18 +39,21 @@ fn stratified_beats_uniform(spp: u32, resolution: UVec2, repetitions: u64) -> (f
     // Each measurement within its own band first: the moments describe the renders.
     assert!(
         (uniform - mu_u).abs() <= Z * var_u.sqrt(),
-        "uniform MSE {uniform} against {mu_u} ± {}",
+        "{spp} spp: uniform MSE: expected {mu_u:.4e} within {Z} standard deviations (± {:.4e}), \
+         got {uniform:.4e}",
         Z * var_u.sqrt()
     );
     assert!(
         (stratified - mu_s).abs() <= Z * var_s.sqrt(),
-        "stratified MSE {stratified} against {mu_s} ± {}",
+        "{spp} spp: stratified MSE: expected {mu_s:.4e} within {Z} standard deviations (± \
+         {:.4e}), got {stratified:.4e}",
         Z * var_s.sqrt()
     );
     let measured = uniform / stratified;
     assert!(
         measured >= guaranteed,
-        "{spp} spp: MSE ratio {measured} below the guaranteed {guaranteed}"
+        "{spp} spp: MSE of uniform over stratified: expected at least the guaranteed \
+         {guaranteed:.3}, got {measured:.3}"
     );
     (guaranteed, measured)
 }
@@ -60,16 +63,28 @@ fn stratified_beats_uniform_by_a_clear_factor_at_16_spp() {
     let (guaranteed, measured) = stratified_beats_uniform(16, UVec2::splat(64), 4);
     // The exact MSEs, c(1 − c)/n against Σ c_s(1 − c_s)/n² over the ~1.3·√n crossed strata,
     // differ by 4.0 here (about √n); the Z-bands leave a factor above 2 in MSE (1.4 in RMSE).
-    assert!(guaranteed > 2.0, "guaranteed factor {guaranteed}");
-    assert!(measured > 2.0, "measured factor {measured}");
+    assert!(
+        guaranteed > 2.0,
+        "16 spp: guaranteed MSE factor: expected above 2, got {guaranteed:.3}"
+    );
+    assert!(
+        measured > 2.0,
+        "16 spp: measured MSE factor: expected above 2, got {measured:.3}"
+    );
 }
 
 #[test]
 fn stratified_beats_uniform_by_a_growing_factor_at_256_spp() {
     // The exact MSEs differ by 16.0; the Z-bands leave more than 8 (2.8 in RMSE).
     let (guaranteed, measured) = stratified_beats_uniform(256, UVec2::splat(64), 4);
-    assert!(guaranteed > 8.0, "guaranteed factor {guaranteed}");
-    assert!(measured > 8.0, "measured factor {measured}");
+    assert!(
+        guaranteed > 8.0,
+        "256 spp: guaranteed MSE factor: expected above 8, got {guaranteed:.3}"
+    );
+    assert!(
+        measured > 8.0,
+        "256 spp: measured MSE factor: expected above 8, got {measured:.3}"
+    );
 }
 
 #[test]
@@ -87,19 +102,28 @@ fn measured_slopes_are_those_of_the_theory() {
     // Uniform: −1/2; stratified: −3/4; the centre never moves (bias, not noise).
     assert!(
         (slope("uniform") + 0.5).abs() < 0.15,
-        "uniform {}",
+        "uniform: convergence slope: expected −0.5 ± 0.15, got {:.3}",
         slope("uniform")
     );
     assert!(
         slope("stratified") < -0.65,
-        "stratified {}",
+        "stratified: convergence slope: expected below −0.65, got {:.3}",
         slope("stratified")
     );
-    assert!(slope("center").abs() < 1e-9, "center {}", slope("center"));
-    assert!(slope("halton") < -0.6, "halton {}", slope("halton"));
+    assert!(
+        slope("center").abs() < 1e-9,
+        "center: convergence slope: expected 0 ± 1e-9 (a bias, not noise), got {}",
+        slope("center")
+    );
+    assert!(
+        slope("halton") < -0.6,
+        "halton: convergence slope: expected below −0.6, got {:.3}",
+        slope("halton")
+    );
     let centre = rows.iter().find(|m| m.strategy == "center").unwrap();
     assert!(
         centre.rmse > 0.05,
-        "one ray per pixel leaves the edge aliased"
+        "center: RMSE: expected above 0.05 (one ray per pixel leaves the edge aliased), got {}",
+        centre.rmse
     );
 }

@@ -46,7 +46,7 @@ fn a_sample_reaches_every_pixel_centre_within_the_radius() {
                 assert_eq!(
                     weight,
                     if within { expected } else { 0.0 },
-                    "sample at {p}, pixel ({x}, {y})"
+                    "weight of pixel ({x}, {y}) after one sample at {p}"
                 );
             }
         }
@@ -55,9 +55,22 @@ fn a_sample_reaches_every_pixel_centre_within_the_radius() {
     let film = splatted_once(resolution, p);
     // Columns 2, 3, 4 (centres 2.5, 3.5, 4.5 within 1.5 of 3.2) and rows 2, 3 (2.5, 3.5 within 1
     // of 2.7, 1.5 is not) have weight.
-    assert!(film.sums(2, 2).weight > 0.0 && film.sums(4, 3).weight > 0.0);
-    assert_eq!(film.sums(1, 2).weight, 0.0);
-    assert_eq!(film.sums(3, 1).weight, 0.0);
+    assert!(
+        film.sums(2, 2).weight > 0.0 && film.sums(4, 3).weight > 0.0,
+        "expected weight in pixels (2, 2) and (4, 3), got {} and {}",
+        film.sums(2, 2).weight,
+        film.sums(4, 3).weight
+    );
+    assert_eq!(
+        film.sums(1, 2).weight,
+        0.0,
+        "weight of pixel (1, 2), whose centre is 1.7 from the sample in x"
+    );
+    assert_eq!(
+        film.sums(3, 1).weight,
+        0.0,
+        "weight of pixel (3, 1), whose centre is 1.2 from the sample in y"
+    );
 }
 
 #[test]
@@ -91,7 +104,11 @@ fn tiles_with_margins_merge_into_the_same_sums_as_one_tile() {
             max: UVec2::new(max.0, max.1),
         };
         let mut t = tiled.tile(rect);
-        assert!(t.rect().min.cmple(rect.min).all() && t.rect().max.cmpge(rect.max).all());
+        assert!(
+            t.rect().min.cmple(rect.min).all() && t.rect().max.cmpge(rect.max).all(),
+            "tile of {rect:?}: expected its rectangle with margins to contain it, got {:?}",
+            t.rect()
+        );
         for &(p, l) in &samples {
             if rect.contains(p.floor().as_uvec2()) {
                 tiled.add_sample(&mut t, p.floor().as_uvec2(), p, l);
@@ -107,9 +124,16 @@ fn tiles_with_margins_merge_into_the_same_sums_as_one_tile() {
             let (a, b) = (one.sums(x, y), tiled.sums(x, y));
             assert!(
                 (a.weight - b.weight).abs() < 1e-5,
-                "({x}, {y}): {a:?} {b:?}"
+                "pixel ({x}, {y}): expected the tiled weight sum within 1e-5 of one tile's, got \
+                 {b:?} against {a:?}"
             );
-            assert!((a.weighted - b.weighted).abs().max_element() < 1e-5);
+            assert!(
+                (a.weighted - b.weighted).abs().max_element() < 1e-5,
+                "pixel ({x}, {y}): expected the tiled weighted sum within 1e-5 of one tile's, got \
+                 {} against {}",
+                b.weighted,
+                a.weighted
+            );
         }
     }
 }
@@ -124,8 +148,16 @@ fn the_box_filter_is_the_plain_average_of_a_pixels_samples() {
     }
     film.merge(tile);
     let image = film.image();
-    assert!((image.get(1, 1).x - 0.6).abs() < 1e-6);
-    assert_eq!(image.get(0, 1), Vec3::ZERO);
+    assert!(
+        (image.get(1, 1).x - 0.6).abs() < 1e-6,
+        "pixel (1, 1) under the box filter: expected the average 0.6 ± 1e-6, got {}",
+        image.get(1, 1).x
+    );
+    assert_eq!(
+        image.get(0, 1),
+        Vec3::ZERO,
+        "pixel (0, 1), which no sample reached"
+    );
 }
 
 #[test]
@@ -134,11 +166,19 @@ fn resolve_divides_by_the_weight_sum() {
     sums.add(2.0, Vec3::splat(1.0));
     sums.add(-0.5, Vec3::splat(4.0));
     // (2·1 − 0.5·4) / (2 − 0.5) = 0 / 1.5.
-    assert_eq!(resolve(&sums), Vec3::ZERO);
+    assert_eq!(
+        resolve(&sums),
+        Vec3::ZERO,
+        "resolve of (2·1 − 0.5·4) / (2 − 0.5)"
+    );
     let mut sums = PixelSums::default();
     sums.add(3.0, Vec3::splat(0.5));
     sums.add(1.0, Vec3::splat(1.0));
-    assert!((resolve(&sums).x - 0.625).abs() < 1e-7);
+    assert!(
+        (resolve(&sums).x - 0.625).abs() < 1e-7,
+        "resolve of (3·0.5 + 1·1) / (3 + 1): expected 0.625 ± 1e-7, got {}",
+        resolve(&sums).x
+    );
     assert_eq!(
         resolve(&PixelSums::default()),
         Vec3::ZERO,
@@ -153,13 +193,20 @@ fn a_vanishing_weight_sum_falls_back_to_absolute_weights() {
     let mut sums = PixelSums::default();
     sums.add(1.0, Vec3::splat(1.0));
     sums.add(-1.0, Vec3::splat(0.0));
-    assert_eq!(resolve(&sums), Vec3::splat(0.5));
+    assert_eq!(
+        resolve(&sums),
+        Vec3::splat(0.5),
+        "resolve of weights 1 and −1: the average with |f|"
+    );
     // Just below the guard's threshold: still the fallback, still finite and within [0, 1].
     let mut sums = PixelSums::default();
     sums.add(1.0, Vec3::ONE);
     sums.add(-(1.0 - GUARD / 4.0), Vec3::splat(0.2));
     let v = resolve(&sums);
-    assert!(v.is_finite() && v.x > 0.2 && v.x < 1.0, "{v}");
+    assert!(
+        v.is_finite() && v.x > 0.2 && v.x < 1.0,
+        "resolve just below the guard's threshold: expected a finite value in (0.2, 1), got {v}"
+    );
 }
 
 #[test]
@@ -172,7 +219,10 @@ fn negative_lobes_never_give_a_non_finite_pixel() {
     let centre = Vec2::splat(4.5);
     let w0 = filter.evaluate(Vec2::ZERO);
     let w1 = filter.evaluate(Vec2::new(1.5, 0.0));
-    assert!(w1 < 0.0);
+    assert!(
+        w1 < 0.0,
+        "Lanczos at (1.5, 0): expected a negative weight, got {w1}"
+    );
     let copies = (w0 / -w1).round() as u32;
     let mut film = FilteredFilm::new(resolution, filter);
     let mut tile = film.tile(whole(resolution));
@@ -184,10 +234,16 @@ fn negative_lobes_never_give_a_non_finite_pixel() {
     }
     film.merge(tile);
     let sums = film.sums(4, 4);
-    assert!(sums.weight.abs() < 0.1 * sums.abs_weight, "{sums:?}");
+    assert!(
+        sums.weight.abs() < 0.1 * sums.abs_weight,
+        "pixel (4, 4): expected |Σ f| below 0.1 · Σ |f|, got {sums:?}"
+    );
     let image = film.image();
     for (i, p) in image.pixels().iter().enumerate() {
-        assert!(p.is_finite(), "pixel {i} is {p}");
-        assert!(p.abs().max_element() < 100.0, "pixel {i} is {p}");
+        assert!(p.is_finite(), "pixel {i}: expected a finite value, got {p}");
+        assert!(
+            p.abs().max_element() < 100.0,
+            "pixel {i}: expected a value within ±100, got {p}"
+        );
     }
 }

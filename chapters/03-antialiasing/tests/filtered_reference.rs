@@ -23,7 +23,11 @@ fn the_box_reference_is_the_exact_covered_fraction() {
     let exact = edge_reference(resolution);
     let by_quadrature = filtered_edge_reference(&FilterName::Box.build(), resolution);
     for (i, (q, e)) in by_quadrature.iter().zip(&exact).enumerate() {
-        assert!((q - e).abs() < 1e-9, "pixel {i}: {q} against {e}");
+        assert!(
+            (q - e).abs() < 1e-9,
+            "pixel {i}: box reference by quadrature: expected the exact coverage {e} ± 1e-9, \
+             got {q}"
+        );
     }
 }
 
@@ -36,7 +40,11 @@ fn an_edge_through_the_pixel_centre_gives_one_half_under_every_filter() {
         for degrees in [0.0, 20.0, 45.0, 71.0, 90.0, 133.0] {
             let edge = HalfPlane::through(centre, DVec2::from_angle(f64::to_radians(degrees)));
             let v = filtered_coverage(&filter.build(), &edge, resolution, 8, 7);
-            assert!((v - 0.5).abs() < F32_KERNEL, "{filter} at {degrees}°: {v}");
+            assert!(
+                (v - 0.5).abs() < F32_KERNEL,
+                "{filter}: edge through the pixel centre at {degrees}°: expected 0.5 ± \
+                 {F32_KERNEL:e}, got {v}"
+            );
         }
     }
 }
@@ -52,7 +60,9 @@ fn complementary_half_planes_sum_to_one_even_at_the_border() {
             let outside = filtered_coverage(&filter, &edge.complement(), resolution, x, y);
             assert!(
                 (inside + outside - 1.0).abs() < F32_KERNEL,
-                "{filter:?} at ({x}, {y}): {inside} + {outside}"
+                "{filter:?} at pixel ({x}, {y}): expected complementary coverages to sum to 1 ± \
+                 {F32_KERNEL:e}, got {inside} + {outside} = {}",
+                inside + outside
             );
         }
     }
@@ -75,7 +85,13 @@ fn filter_rows_converge_to_their_references_at_the_patterns_rates() {
     for filter in ["tent", "mitchell", "lanczos"] {
         let uniform = slope(&format!("uniform+{filter}"));
         let stratified = slope(&format!("stratified+{filter}"));
-        assert!((uniform + 0.5).abs() < 0.15, "uniform+{filter}: {uniform}");
-        assert!(stratified < -0.65, "stratified+{filter}: {stratified}");
+        assert!(
+            (uniform + 0.5).abs() < 0.15,
+            "uniform+{filter}: convergence slope: expected −0.5 ± 0.15, got {uniform:.3}"
+        );
+        assert!(
+            stratified < -0.65,
+            "stratified+{filter}: convergence slope: expected below −0.65, got {stratified:.3}"
+        );
     }
 }

@@ -18,10 +18,14 @@ fn every_filter_is_zero_past_its_radius() {
                 Vec2::new(-r.x * t, r.y * 0.5),
                 r * t,
             ] {
-                assert_eq!(f.evaluate(p), 0.0, "{name} at {p}");
+                assert_eq!(f.evaluate(p), 0.0, "{name} at {p}, past its radius {r}");
             }
         }
-        assert!(f.evaluate(Vec2::ZERO) > 0.0, "{name} at the centre");
+        assert!(
+            f.evaluate(Vec2::ZERO) > 0.0,
+            "{name} at the centre: expected a positive weight, got {}",
+            f.evaluate(Vec2::ZERO)
+        );
     }
 }
 
@@ -35,7 +39,7 @@ fn every_filter_is_symmetric_in_both_axes() {
                 let p = Vec2::new(i as f32 / 22.0 * r.x, j as f32 / 18.0 * r.y) * 1.05;
                 let v = f.evaluate(p);
                 for q in [Vec2::new(-p.x, p.y), Vec2::new(p.x, -p.y), -p] {
-                    assert_eq!(f.evaluate(q), v, "{name}: f{p} = {v} but f{q} differs");
+                    assert_eq!(f.evaluate(q), v, "{name}: f({q}) against f({p})");
                 }
             }
         }
@@ -61,7 +65,8 @@ fn every_filter_says_truly_whether_it_has_negative_lobes() {
         assert_eq!(
             lowest < 0.0,
             f.has_negative_lobes(),
-            "{name}: lowest weight {lowest}"
+            "{name}: whether the lowest weight, {lowest}, is negative against \
+             has_negative_lobes()"
         );
     }
 }
@@ -88,7 +93,8 @@ fn integral_matches_a_numerical_integral() {
         let relative = (numerical - exact).abs() / exact.abs();
         assert!(
             relative < 1e-4,
-            "{name}: integral() = {exact}, numerically {numerical}"
+            "{name}: integral(): expected the midpoint rule's {numerical} within 1e-4 relative, \
+             got {exact} (relative error {relative:.1e})"
         );
     }
 }
@@ -101,7 +107,10 @@ fn mitchell_and_lanczos_go_negative_between_one_and_two_pixels() {
         let lowest = (0..100)
             .map(|i| f.evaluate(Vec2::new(1.0 + i as f32 / 100.0, 0.0)))
             .fold(f32::INFINITY, f32::min);
-        assert!(lowest < -0.01, "{name}: lowest value on (1, 2) is {lowest}");
+        assert!(
+            lowest < -0.01,
+            "{name}: lowest value on (1, 2): expected below −0.01, got {lowest}"
+        );
     }
     for name in [FilterName::Box, FilterName::Tent, FilterName::Gaussian] {
         let f = name.build();
@@ -109,7 +118,11 @@ fn mitchell_and_lanczos_go_negative_between_one_and_two_pixels() {
         for i in 0..=50 {
             for j in 0..=50 {
                 let p = Vec2::new(i as f32, j as f32) / 50.0 * r;
-                assert!(f.evaluate(p) >= 0.0, "{name} at {p}");
+                assert!(
+                    f.evaluate(p) >= 0.0,
+                    "{name} at {p}: expected a weight ≥ 0, got {}",
+                    f.evaluate(p)
+                );
             }
         }
     }
@@ -122,44 +135,76 @@ fn mitchell_matches_the_published_polynomial() {
     let m = Mitchell::default();
     assert!(
         (m.kernel(0.0) - 8.0 / 9.0).abs() < 1e-6,
-        "k(0) = {}",
+        "k(0): expected 8/9 ± 1e-6, got {}",
         m.kernel(0.0)
     );
     assert!(
         (m.kernel(1.0) - 1.0 / 18.0).abs() < 1e-6,
-        "k(1) = {}",
+        "k(1): expected 1/18 ± 1e-6, got {}",
         m.kernel(1.0)
     );
-    assert!((m.kernel(0.999_99) - 1.0 / 18.0).abs() < 1e-4);
-    assert_eq!(m.kernel(2.0), 0.0);
+    assert!(
+        (m.kernel(0.999_99) - 1.0 / 18.0).abs() < 1e-4,
+        "k(0.99999): expected 1/18 ± 1e-4, where the pieces meet, got {}",
+        m.kernel(0.999_99)
+    );
+    assert_eq!(m.kernel(2.0), 0.0, "k(2)");
     // k(1.5) = (−(7/3)·3.375 + 12·2.25 − 20·1.5 + 32/3)/6 = −5/144.
     assert!(
         (m.kernel(1.5) + 5.0 / 144.0).abs() < 1e-6,
-        "k(1.5) = {}",
+        "k(1.5): expected −5/144 ± 1e-6, got {}",
         m.kernel(1.5)
     );
     // B = 1, C = 0 is the cubic B-spline: k(0) = 2/3.
-    assert!((Mitchell::new(1.0, 0.0).kernel(0.0) - 2.0 / 3.0).abs() < 1e-6);
+    assert!(
+        (Mitchell::new(1.0, 0.0).kernel(0.0) - 2.0 / 3.0).abs() < 1e-6,
+        "k(0) of the cubic B-spline (B = 1, C = 0): expected 2/3 ± 1e-6, got {}",
+        Mitchell::new(1.0, 0.0).kernel(0.0)
+    );
     let f = FilterName::Mitchell.build();
-    assert!((f.evaluate(Vec2::ZERO) - 64.0 / 81.0).abs() < 1e-6);
+    assert!(
+        (f.evaluate(Vec2::ZERO) - 64.0 / 81.0).abs() < 1e-6,
+        "Mitchell filter at the centre: expected k(0)² = 64/81 ± 1e-6, got {}",
+        f.evaluate(Vec2::ZERO)
+    );
 }
 
 #[test]
 fn box_and_tent_take_their_textbook_values() {
     let b = FilterName::Box.build();
-    assert_eq!(b.evaluate(Vec2::new(0.49, -0.3)), 1.0);
-    assert_eq!(b.evaluate(Vec2::new(0.51, 0.0)), 0.0);
+    assert_eq!(
+        b.evaluate(Vec2::new(0.49, -0.3)),
+        1.0,
+        "box at (0.49, −0.3)"
+    );
+    assert_eq!(b.evaluate(Vec2::new(0.51, 0.0)), 0.0, "box at (0.51, 0)");
     let t = FilterName::Tent.build();
-    assert!((t.evaluate(Vec2::new(0.5, 0.25)) - 0.5 * 0.75).abs() < 1e-7);
+    assert!(
+        (t.evaluate(Vec2::new(0.5, 0.25)) - 0.5 * 0.75).abs() < 1e-7,
+        "tent at (0.5, 0.25): expected 0.5 · 0.75 ± 1e-7, got {}",
+        t.evaluate(Vec2::new(0.5, 0.25))
+    );
     let g = FilterName::Gaussian.build();
     // e^{-1/2} − e^{-9/2} at one σ on one axis, times 1 − e^{-9/2} on the other.
     let floor = (-4.5_f32).exp();
     let want = ((-0.5_f32).exp() - floor) * (1.0 - floor);
-    assert!((g.evaluate(Vec2::new(0.5, 0.0)) - want).abs() < 1e-6);
+    assert!(
+        (g.evaluate(Vec2::new(0.5, 0.0)) - want).abs() < 1e-6,
+        "Gaussian at (0.5, 0): expected {want} ± 1e-6, got {}",
+        g.evaluate(Vec2::new(0.5, 0.0))
+    );
     let l = FilterName::Lanczos.build();
-    assert!((l.evaluate(Vec2::ZERO) - 1.0).abs() < 1e-7);
+    assert!(
+        (l.evaluate(Vec2::ZERO) - 1.0).abs() < 1e-7,
+        "Lanczos at the centre: expected 1 ± 1e-7, got {}",
+        l.evaluate(Vec2::ZERO)
+    );
     // Lanczos is zero at every nonzero integer inside its radius (the sinc's zeros).
     for k in [1.0, 2.0] {
-        assert!(l.evaluate(Vec2::new(k, 0.0)).abs() < 1e-6);
+        assert!(
+            l.evaluate(Vec2::new(k, 0.0)).abs() < 1e-6,
+            "Lanczos at ({k}, 0): expected 0 ± 1e-6, got {}",
+            l.evaluate(Vec2::new(k, 0.0))
+        );
     }
 }

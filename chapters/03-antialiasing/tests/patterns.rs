@@ -22,20 +22,39 @@ fn offsets_stay_in_the_pixel_at_extreme_uniforms() {
     for &a in &EXTREMES {
         for &b in &EXTREMES {
             let u = Vec2::new(a, b);
-            assert!(in_unit_square(sample_uniform(u)), "uniform {u}");
-            assert_eq!(sample_uniform(u), u);
+            assert!(
+                in_unit_square(sample_uniform(u)),
+                "uniform offset of {u}: expected it inside [0, 1)², got {}",
+                sample_uniform(u)
+            );
+            assert_eq!(
+                sample_uniform(u),
+                u,
+                "uniform offset of {u}: the uniform itself"
+            );
             for m in [1, 2, 3, 7, 16, 32] {
                 for cell in [UVec2::ZERO, UVec2::splat(m - 1), UVec2::new(m - 1, 0)] {
                     let p = sample_stratified(cell, m, u);
-                    assert!(in_unit_square(p), "stratified m={m} {cell} {u} -> {p}");
+                    assert!(
+                        in_unit_square(p),
+                        "stratified offset in cell {cell} of {m} × {m} from {u}: expected it \
+                         inside [0, 1)², got {p}"
+                    );
                 }
             }
             for index in [0, 1, 2, 3, 100, 65_535, u32::MAX] {
                 let p = sample_halton_rotated(index, u);
-                assert!(in_unit_square(p), "halton {index} {u} -> {p}");
+                assert!(
+                    in_unit_square(p),
+                    "Halton offset {index} rotated by {u}: expected it inside [0, 1)², got {p}"
+                );
                 for scrambles in [[0, 0], [u32::MAX, u32::MAX], [0, u32::MAX]] {
                     let p = sample_sobol_scrambled(index, scrambles);
-                    assert!(in_unit_square(p), "sobol {index} {scrambles:?} -> {p}");
+                    assert!(
+                        in_unit_square(p),
+                        "Sobol′ offset {index} scrambled by {scrambles:?}: expected it inside \
+                         [0, 1)², got {p}"
+                    );
                 }
             }
         }
@@ -50,7 +69,10 @@ fn every_pattern_keeps_every_sample_in_the_pixel() {
             let mut rng = stream_rng(5, &[u64::from(pixel.x), u64::from(pixel.y)]);
             for i in 0..16 {
                 let p = pattern.offset(pixel, i, &mut rng);
-                assert!(in_unit_square(p), "{name} {pixel} #{i} -> {p}");
+                assert!(
+                    in_unit_square(p),
+                    "{name} offset {i} in pixel {pixel}: expected it inside [0, 1)², got {p}"
+                );
             }
         }
     }
@@ -62,7 +84,8 @@ fn the_centre_pattern_is_the_pixel_centre() {
     for i in 0..4 {
         assert_eq!(
             Center::new(4).offset(UVec2::new(2, 3), i, &mut rng),
-            Vec2::splat(0.5)
+            Vec2::splat(0.5),
+            "centre pattern, offset {i}"
         );
     }
 }
@@ -70,9 +93,17 @@ fn the_centre_pattern_is_the_pixel_centre() {
 #[test]
 fn the_last_stratum_is_clamped_below_one() {
     // (2 + (1 − 2⁻²⁴)) / 3 rounds to 1.0 in f32 without the clamp.
-    assert_eq!((2.0 + ONE_MINUS_EPSILON) / 3.0, 1.0_f32);
+    assert_eq!(
+        (2.0 + ONE_MINUS_EPSILON) / 3.0,
+        1.0_f32,
+        "(2 + (1 − 2⁻²⁴)) / 3 in f32, the rounding the clamp is for"
+    );
     let p = sample_stratified(UVec2::splat(2), 3, Vec2::splat(ONE_MINUS_EPSILON));
-    assert_eq!(p, Vec2::splat(ONE_MINUS_EPSILON));
+    assert_eq!(
+        p,
+        Vec2::splat(ONE_MINUS_EPSILON),
+        "last stratum of 3 × 3 at the largest uniform: clamped below 1"
+    );
 }
 
 #[test]
@@ -87,7 +118,10 @@ fn stratified_puts_exactly_one_sample_in_each_stratum() {
             let cell = (p * side as f32).floor().as_uvec2();
             hits[(cell.y * side + cell.x) as usize] += 1;
         }
-        assert!(hits.iter().all(|&h| h == 1), "side {side}: {hits:?}");
+        assert!(
+            hits.iter().all(|&h| h == 1),
+            "{side} × {side} strata: expected one sample in each, got {hits:?}"
+        );
     }
 }
 
@@ -104,17 +138,25 @@ fn radical_inverse_matches_known_values() {
         2.0 / 9.0,
     ];
     for (i, &want) in base2.iter().enumerate() {
-        assert_eq!(radical_inverse(2, i as u32), want, "base 2, {i}");
+        assert_eq!(
+            radical_inverse(2, i as u32),
+            want,
+            "radical inverse of {i} in base 2"
+        );
     }
     for (i, &want) in base3.iter().enumerate() {
         let got = radical_inverse(3, i as u32);
         assert!(
             (got - want).abs() < 1e-7,
-            "base 3, {i}: {got} against {want}"
+            "radical inverse of {i} in base 3: expected {want} ± 1e-7, got {got}"
         );
     }
     // 1000 = 1111101000₂ mirrors to 0.0001011111₂ = 95/1024.
-    assert_eq!(radical_inverse(2, 1000), 95.0 / 1024.0);
+    assert_eq!(
+        radical_inverse(2, 1000),
+        95.0 / 1024.0,
+        "radical inverse of 1000 in base 2: 95/1024"
+    );
 }
 
 #[test]
@@ -123,16 +165,27 @@ fn halton_rotation_is_fixed_per_pixel_and_differs_between_pixels() {
     let mut rng = stream_rng(0, &[]);
     let a = halton.offset(UVec2::new(1, 2), 3, &mut rng);
     let mut other_rng = stream_rng(1, &[]);
-    assert_eq!(a, halton.offset(UVec2::new(1, 2), 3, &mut other_rng));
+    assert_eq!(
+        a,
+        halton.offset(UVec2::new(1, 2), 3, &mut other_rng),
+        "offset 3 of pixel (1, 2) with two different generators: the rotation is fixed per pixel"
+    );
     assert_ne!(
         halton.shift(UVec2::new(1, 2)),
-        halton.shift(UVec2::new(2, 1))
+        halton.shift(UVec2::new(2, 1)),
+        "rotations of pixels (1, 2) and (2, 1): expected them to differ"
     );
     // Without rotation, Halton point 1 is (1/2, 1/3).
     let p = sample_halton_rotated(1, Vec2::ZERO);
-    assert!((p - Vec2::new(0.5, 1.0 / 3.0)).length() < 1e-7);
+    assert!(
+        (p - Vec2::new(0.5, 1.0 / 3.0)).length() < 1e-7,
+        "Halton point 1 unrotated: expected (1/2, 1/3) ± 1e-7, got {p}"
+    );
     let q = sample_halton_rotated(1, Vec2::new(0.75, 0.0));
-    assert!((q - Vec2::new(0.25, 1.0 / 3.0)).length() < 1e-6, "{q}");
+    assert!(
+        (q - Vec2::new(0.25, 1.0 / 3.0)).length() < 1e-6,
+        "Halton point 1 rotated by (0.75, 0): expected (1/4, 1/3) ± 1e-6, got {q}"
+    );
 }
 
 /// χ² of the offsets of many pixels against the uniform density, on a 17 × 17 grid (odd, so
@@ -149,7 +202,7 @@ fn offsets_chi_square(pattern: &dyn PixelPattern) -> f64 {
             }
         }
     }
-    assert_eq!(histogram.outside(), 0);
+    assert_eq!(histogram.outside(), 0, "offsets outside the pixel");
     let total: u64 = histogram.counts().iter().sum();
     let expected = vec![total as f64 / (17.0 * 17.0); 17 * 17];
     chi_square_test(histogram.counts(), &expected)
@@ -163,8 +216,16 @@ fn uniform_and_stratified_offsets_are_uniform_over_the_pixel() {
     let alpha = sidak_alpha(0.01, 2);
     let uniform = offsets_chi_square(&Uniform::new(16));
     let stratified = offsets_chi_square(&Stratified::new(16).unwrap());
-    assert!(uniform >= alpha, "uniform: p = {uniform}");
-    assert!(stratified >= alpha, "stratified: p = {stratified}");
+    assert!(
+        uniform >= alpha,
+        "χ² of uniform offsets on a 17 × 17 grid: expected p ≥ α = {alpha:.3e} (0.01 \
+         Šidák-corrected over 2 tests), got p = {uniform:.3e}"
+    );
+    assert!(
+        stratified >= alpha,
+        "χ² of stratified offsets on a 17 × 17 grid: expected p ≥ α = {alpha:.3e} (0.01 \
+         Šidák-corrected over 2 tests), got p = {stratified:.3e}"
+    );
 }
 
 /// Each pixel's first `2^m` Sobol′ offsets put exactly one in every elementary interval of area
@@ -191,12 +252,19 @@ fn sobol_is_a_0_m_2_net_in_every_pixel() {
                 }
                 assert!(
                     hits.iter().all(|&h| h == 1),
-                    "{pixel}: 2^{m} points in {columns} × {rows} cells: {hits:?}"
+                    "pixel {pixel}: first 2^{m} points in {columns} × {rows} cells: expected one \
+                     in each, got {hits:?}"
                 );
             }
         }
         sets.push(points);
     }
-    assert_ne!(sets[0], sets[1], "two pixels share one scramble");
-    assert_ne!(sets[1], sets[2], "two pixels share one scramble");
+    assert_ne!(
+        sets[0], sets[1],
+        "pixels (0, 0) and (1, 0): expected different offsets, got the same (one scramble)"
+    );
+    assert_ne!(
+        sets[1], sets[2],
+        "pixels (1, 0) and (40, 17): expected different offsets, got the same (one scramble)"
+    );
 }

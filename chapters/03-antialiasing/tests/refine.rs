@@ -97,7 +97,7 @@ fn the_map_gives_sixteen_times_the_samples_to_the_noisy_pixels_alone() {
             assert_eq!(
                 map.factor(pixel),
                 if dense(pixel) { 16 } else { 1 },
-                "{pixel}"
+                "factor of pixel {pixel}"
             );
         }
     }
@@ -121,7 +121,8 @@ fn a_refined_edge_is_closer_to_the_exact_image_than_a_uniform_one() {
         let (uniform, refined) = (rmse(&uniform, &edge), rmse(&refined, &edge));
         assert!(
             refined < uniform,
-            "{degrees}°: refined RMSE {refined:.2e}, uniform {uniform:.2e}"
+            "edge at {degrees}°: expected the refined RMSE below the uniform one, {uniform:.2e}, \
+             got {refined:.2e}"
         );
     }
 }
@@ -132,7 +133,11 @@ fn a_uniform_map_changes_no_bit_of_the_image() {
     let pattern = Sobol::new(16, 5);
     let edge = HalfPlane::through(DVec2::new(9.1, 10.6), DVec2::from_angle(0.4));
     let [plain, refined] = uniform_and_refined(&map, &pattern, &edge);
-    assert_eq!(plain.bits(), refined.bits());
+    assert_eq!(
+        plain.bits(),
+        refined.bits(),
+        "bits of the image refined by a uniform map against the plain image"
+    );
 }
 
 #[test]
@@ -163,7 +168,10 @@ fn a_sample_of_a_refined_pixel_weighs_one_over_its_factor() {
     film.merge(tile);
     let value = film.image().get(2, 2).x;
     let want = (0.6 / 16.0 + 0.4 * 3.0) / (0.6 / 16.0 + 0.4);
-    assert!((value - want).abs() < 1e-6, "{value} against {want}");
+    assert!(
+        (value - want).abs() < 1e-6,
+        "pixel (2, 2): expected the weighted average {want} ± 1e-6, got {value}"
+    );
 }
 
 #[test]
@@ -189,6 +197,10 @@ fn the_map_averages_as_far_as_a_sample_weighs() {
                 }
             }
         }
-        assert_eq!(farthest, reach(&filter), "{name:?}");
+        assert_eq!(
+            farthest,
+            reach(&filter),
+            "{name:?}: farthest pixel a sample weighs against reach()"
+        );
     }
 }

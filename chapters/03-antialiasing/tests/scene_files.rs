@@ -51,7 +51,11 @@ fn the_chapter_ships_the_edge_spheres_and_mesh_scenes() {
         .iter()
         .filter_map(|p| p.file_stem()?.to_str().map(str::to_owned))
         .collect();
-    assert_eq!(names, ["edge", "mesh", "spheres"]);
+    assert_eq!(
+        names,
+        ["edge", "mesh", "spheres"],
+        "scenes of the scenes folder"
+    );
 }
 
 #[test]
@@ -62,7 +66,7 @@ fn no_nan_or_inf_in_any_pixel_of_any_shipped_scene() {
         for (i, p) in image.pixels().iter().enumerate() {
             assert!(
                 p.is_finite() && p.cmpge(Vec3::ZERO).all(),
-                "{}: pixel {i} is {p}",
+                "{}: pixel {i}: expected finite and non-negative, got {p}",
                 path.display()
             );
         }
@@ -71,7 +75,11 @@ fn no_nan_or_inf_in_any_pixel_of_any_shipped_scene() {
             .iter()
             .filter(|p| p.max_element() > 0.0)
             .count();
-        assert!(lit > 0, "{}: the image is black", path.display());
+        assert!(
+            lit > 0,
+            "{}: expected some lit pixels, got an all-black image",
+            path.display()
+        );
     }
 }
 
@@ -88,7 +96,12 @@ fn shipped_scenes_render_bit_identically_on_one_and_two_threads() {
                 .map(|p| p.to_array().map(f32::to_bits))
                 .collect()
         };
-        assert_eq!(bits(&one), bits(&two), "{}", path.display());
+        assert_eq!(
+            bits(&one),
+            bits(&two),
+            "{}: pixel bits on one thread against two",
+            path.display()
+        );
     }
 }
 
@@ -159,7 +172,7 @@ fn edge_scene_pixels_off_the_edge_are_exactly_black_or_white() {
     }
     assert!(
         grey > 0,
-        "no pixel the edge crosses is grey: no anti-aliasing"
+        "expected grey pixels where the edge crosses, got none: no anti-aliasing"
     );
 }
 
@@ -196,9 +209,12 @@ fov = 40.0
 "#;
 
 fn refused(from: &str, to: &str) -> String {
-    assert!(SCENE.contains(from), "{from:?} is not in the scene");
+    assert!(
+        SCENE.contains(from),
+        "expected {from:?} in the test scene, got no such text"
+    );
     match AntiAliasing::parse(Path::new("s.toml"), &SCENE.replacen(from, to, 1)) {
-        Ok(_) => panic!("{from:?} → {to:?} was accepted"),
+        Ok(_) => panic!("{from:?} → {to:?}: expected the scene to be refused, got it accepted"),
         Err(e) => e.to_string(),
     }
 }
@@ -212,26 +228,37 @@ fn assert_film_key_refused(text: &str, keys: &str, says: &str) {
         .to_string();
     assert!(
         e.starts_with("s.toml:5:") && e.contains(says),
-        "{keys}: {e}"
+        "{keys}: expected an error at s.toml:5 that says {says:?}, got \"{e}\""
     );
 }
 
 #[test]
 fn the_test_scene_is_valid() {
     let scene = AntiAliasing::parse(Path::new("s.toml"), SCENE).expect("the scene parses");
-    assert_eq!(scene.world.max_depth(), 5);
-    assert!(scene.world.lights().is_empty());
+    assert_eq!(scene.world.max_depth(), 5, "max depth of the test scene");
+    assert!(
+        scene.world.lights().is_empty(),
+        "lights of the test scene: expected none, got {}",
+        scene.world.lights().len()
+    );
 }
 
 #[test]
 fn unknown_names_of_patterns_filters_and_materials_are_refused_where_written() {
     let e = refused("\"tent\"", "\"triangle\"");
-    assert!(e.starts_with("s.toml:6:10: "), "{e}");
-    assert!(e.contains("`mitchell`"), "{e}");
+    assert!(
+        e.starts_with("s.toml:6:10: "),
+        "filter \"triangle\": expected an error at s.toml:6:10, got \"{e}\""
+    );
+    assert!(
+        e.contains("`mitchell`"),
+        "filter \"triangle\": expected the error to name `mitchell`, got \"{e}\""
+    );
     let e = refused("material = \"white\"", "material = \"snow\"");
     assert!(
         e.starts_with("s.toml:15:12: shapes[0].material (sphere): unknown material"),
-        "{e}"
+        "material \"snow\": expected an error starting \"s.toml:15:12: shapes[0].material \
+         (sphere): unknown material\", got \"{e}\""
     );
 }
 
@@ -268,7 +295,10 @@ fn unknown_keys_are_refused_in_every_table() {
         ),
     ] {
         let e = refused(from, to);
-        assert!(e.contains(expected), "{to:?}: {e}");
+        assert!(
+            e.contains(expected),
+            "{to:?}: expected the error to contain {expected:?}, got \"{e}\""
+        );
     }
 }
 
@@ -278,27 +308,39 @@ fn a_focal_length_below_the_supported_range_is_refused_at_the_focal_vector() {
     // (Its length, through a denormal square, is not quite 1e-22.)
     assert!(
         e.starts_with("s.toml:20:9: camera.focal: the focal length "),
-        "{e}"
+        "focal length 1e-22: expected an error starting \"s.toml:20:9: camera.focal: the focal \
+         length \", got \"{e}\""
     );
-    assert!(e.contains("is too small: it must be at least 1e-4"), "{e}");
+    assert!(
+        e.contains("is too small: it must be at least 1e-4"),
+        "focal length 1e-22: expected \"is too small: it must be at least 1e-4\", got \"{e}\""
+    );
     let shortest = "focal = [0.0, 0.0, -0.0001]";
     let scene = SCENE.replacen("focal = [0.0, 0.0, -1.0]", shortest, 1);
     assert!(
         AntiAliasing::parse(Path::new("s.toml"), &scene).is_ok(),
-        "{shortest}"
+        "{shortest}: expected the shortest focal length to be accepted, got {:?}",
+        AntiAliasing::parse(Path::new("s.toml"), &scene).err()
     );
 }
 
 #[test]
 fn a_non_square_stratified_count_is_refused_at_the_spp() {
     let e = refused("spp = 4", "spp = 5");
-    assert!(e.starts_with("s.toml:4:7: film.spp: stratified"), "{e}");
+    assert!(
+        e.starts_with("s.toml:4:7: film.spp: stratified"),
+        "spp = 5 with the stratified pattern: expected an error starting \"s.toml:4:7: film.spp: \
+         stratified\", got \"{e}\""
+    );
 }
 
 #[test]
 fn zero_samples_in_the_file_or_the_overrides_are_refused() {
     let e = refused("spp = 4", "spp = 0");
-    assert!(e.starts_with("s.toml:4:7: film.spp: "), "{e}");
+    assert!(
+        e.starts_with("s.toml:4:7: film.spp: "),
+        "spp = 0: expected an error starting \"s.toml:4:7: film.spp: \", got \"{e}\""
+    );
     let scene = AntiAliasing::parse(Path::new("s.toml"), SCENE).expect("the scene parses");
     for spp in [0, 2] {
         let overrides = RenderOverrides {
@@ -307,7 +349,7 @@ fn zero_samples_in_the_file_or_the_overrides_are_refused() {
         };
         assert!(
             scene.render(&overrides, &Progress::hidden()).is_err(),
-            "{spp}"
+            "spp = {spp} overriding the stratified pattern's 4: expected an error, got an image"
         );
     }
 }
@@ -315,7 +357,11 @@ fn zero_samples_in_the_file_or_the_overrides_are_refused() {
 #[test]
 fn a_camera_looking_along_its_up_vector_is_refused() {
     let e = refused("up = [0.0, 1.0, 0.0]", "up = [0.0, 0.0, -2.0]");
-    assert!(e.starts_with("s.toml:18:1: camera: "), "{e}");
+    assert!(
+        e.starts_with("s.toml:18:1: camera: "),
+        "up along the focal vector: expected an error starting \"s.toml:18:1: camera: \", got \
+         \"{e}\""
+    );
 }
 
 #[test]
@@ -332,10 +378,19 @@ fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
         .required::<FilmDescription>()
         .filter()
         .expect("a filter");
-    assert_eq!(filter.radius(), Vec2::splat(2.0));
+    assert_eq!(
+        filter.radius(),
+        Vec2::splat(2.0),
+        "radius of a Gaussian with filter_radius = 2.0"
+    );
     // The reference renderer's filter: exp(−x²/2σ²) − exp(−r²/2σ²) per axis, at the centre.
     let floor = (-2.0f32 * 2.0 / (2.0 * 0.25)).exp();
-    assert!((filter.evaluate(Vec2::ZERO) - (1.0 - floor).powi(2)).abs() < 1e-6);
+    assert!(
+        (filter.evaluate(Vec2::ZERO) - (1.0 - floor).powi(2)).abs() < 1e-6,
+        "Gaussian of σ 0.5 and radius 2 at the centre: expected (1 − e^−8)² = {} ± 1e-6, got {}",
+        (1.0 - floor).powi(2),
+        filter.evaluate(Vec2::ZERO)
+    );
     let plain = AntiAliasing::parse(Path::new("s.toml"), &gaussian).expect("the default Gaussian");
     assert_eq!(
         plain
@@ -343,7 +398,8 @@ fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
             .required::<FilmDescription>()
             .filter()
             .expect("a filter"),
-        ch03_antialiasing::filter::FilterName::Gaussian.build()
+        ch03_antialiasing::filter::FilterName::Gaussian.build(),
+        "filter of a gaussian without keys against the default Gaussian"
     );
     for (keys, says) in [
         ("filter_sigma = 0.0", "filter_sigma"),
@@ -356,7 +412,8 @@ fn a_gaussian_takes_its_sigma_and_radius_and_no_other_filter_does() {
     let e = refused("spp = 4", "spp = 4\nfilter_sigma = 0.5");
     assert!(
         e.contains("only the gaussian filter takes filter_sigma"),
-        "{e}"
+        "filter_sigma with the tent filter: expected \"only the gaussian filter takes \
+         filter_sigma\", got \"{e}\""
     );
 }
 
@@ -390,11 +447,23 @@ fn a_refined_render_is_the_same_on_one_and_two_threads_and_differs_from_a_plain_
     let plain = AntiAliasing::parse(&path, &sobol).expect("the scene parses");
     let refined = AntiAliasing::parse(&path, &refined).expect("the scene parses");
     let one = render(&refined, &tiny(Some(1)));
-    assert_eq!(one.bits(), render(&refined, &tiny(Some(2))).bits());
-    assert_ne!(one.bits(), render(&plain, &tiny(Some(1))).bits());
+    assert_eq!(
+        one.bits(),
+        render(&refined, &tiny(Some(2))).bits(),
+        "bits of the refined render on one thread against two"
+    );
+    assert_ne!(
+        one.bits(),
+        render(&plain, &tiny(Some(1))).bits(),
+        "bits of the refined render against the plain one: expected them to differ"
+    );
     assert!(
         one.pixels()
             .iter()
-            .all(|p| p.is_finite() && p.min_element() >= 0.0)
+            .all(|p| p.is_finite() && p.min_element() >= 0.0),
+        "refined render: expected finite non-negative pixels, got {:?}",
+        one.pixels()
+            .iter()
+            .find(|p| !(p.is_finite() && p.min_element() >= 0.0))
     );
 }

@@ -57,7 +57,7 @@ fn a_camera_inside_an_emissive_sphere_sees_its_radiance_everywhere_at_every_scal
                 assert_eq!(
                     *p,
                     Vec3::splat(2.0),
-                    "radius {radius:e} at {origin}: pixel {i}"
+                    "pixel {i} seen from inside a lamp of radius {radius:e} about {origin}"
                 );
             }
             radius *= 10.0;
@@ -75,9 +75,12 @@ fn a_scene_scaled_about_the_camera_renders_the_same_silhouette() {
         image.pixels().iter().map(|p| p.x).collect::<Vec<f32>>()
     };
     let unit = at_scale(1.0);
-    assert!(unit.contains(&2.0) && unit.contains(&0.0), "{unit:?}");
+    assert!(
+        unit.contains(&2.0) && unit.contains(&0.0),
+        "scale 1: expected both lamp (2) and background (0) pixels, got {unit:?}"
+    );
     for s in [1e-2, 1e2, 1e4, 2e5] {
-        assert_eq!(at_scale(s), unit, "scale {s:e}");
+        assert_eq!(at_scale(s), unit, "image at scale {s:e} against scale 1");
     }
 }
 
@@ -101,10 +104,15 @@ fn normals_of_any_length_render_as_the_unit_normal() {
     let black = unit.pixels().iter().filter(|p| **p == Vec3::ZERO).count();
     assert!(
         lit > 0 && black > 0,
-        "the floor and the disc are seen: {lit} lit, {black} black"
+        "unit normals: expected lit pixels (the floor) and black ones, got {lit} lit and {black} \
+         black"
     );
     for k in ["1e20", "1e-30", "3.4e38"] {
         let image = render(&scene_text(Vec3::ZERO, &floor(k)));
-        assert_eq!(image.pixels(), unit.pixels(), "normal scaled by {k}");
+        assert_eq!(
+            image.pixels(),
+            unit.pixels(),
+            "image with the normals scaled by {k} against the unit normals"
+        );
     }
 }

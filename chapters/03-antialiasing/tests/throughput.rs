@@ -41,15 +41,24 @@ fn renderer_and_raw_traversal_see_the_same_triangle_for_every_ray() {
                 let t_rendered = triangles[a as usize].intersect(ray).map(|c| c.t);
                 assert!(
                     a == b || t_rendered == Some(t),
-                    "pixel {i}: {a} against {b}"
+                    "pixel {i}: expected the same triangle from the renderer and the traversal (or \
+                     one hit at the same t), got {a} (t = {t_rendered:?}) and {b} (t = {t})"
                 );
             }
             _ => panic!("pixel {i}: the renderer saw {rendered:?}, the traversal {traversed:?}"),
         }
     }
     // The view holds both terrain and sky.
-    assert!(hits > rays.len() / 2, "{hits} hits");
-    assert!(misses > rays.len() / 20, "{misses} misses");
+    assert!(
+        hits > rays.len() / 2,
+        "expected more than half of the {} rays to hit the terrain, got {hits}",
+        rays.len()
+    );
+    assert!(
+        misses > rays.len() / 20,
+        "expected more than a twentieth of the {} rays to miss it, got {misses}",
+        rays.len()
+    );
 }
 
 #[test]
@@ -61,16 +70,27 @@ fn the_measurement_counts_the_same_hits_and_reports_both_throughputs() {
         runs: 1,
     };
     let found = measure(&plan, &Progress::hidden()).unwrap();
-    assert_eq!(found.triangles, 2 * 40 * 40);
-    assert_eq!(found.rays, 32 * 32 * 2);
-    assert_eq!(found.renderer_hits, found.raw_hits);
-    assert!(found.renderer_hits > 0 && found.renderer_hits < found.rays);
+    assert_eq!(found.triangles, 2 * 40 * 40, "triangles of 40 × 40 cells");
+    assert_eq!(found.rays, 32 * 32 * 2, "rays of 32 × 32 pixels at 2 spp");
+    assert_eq!(
+        found.renderer_hits, found.raw_hits,
+        "hits of the renderer against those of the raw traversal"
+    );
+    assert!(
+        found.renderer_hits > 0 && found.renderer_hits < found.rays,
+        "expected some but not all of the {} rays to hit, got {}",
+        found.rays,
+        found.renderer_hits
+    );
     let table = found.markdown();
     for row in [
         "| renderer, Mrays/s |",
         "| raw obvhs traversal, Mrays/s |",
         "| renderer / raw",
     ] {
-        assert!(table.contains(row), "{table}");
+        assert!(
+            table.contains(row),
+            "expected the table to have the row {row:?}, got: {table}"
+        );
     }
 }

@@ -132,7 +132,8 @@ fn the_blur_of_an_emitter_off_focus_has_the_predicted_diameter() {
         let tolerance = 0.015 * predicted + 0.15;
         assert!(
             (measured - predicted).abs() < tolerance,
-            "depth {depth}: measured {measured:.3} px, predicted {predicted:.3} px"
+            "depth {depth}: circle of confusion diameter: expected {predicted:.3} ± \
+             {tolerance:.3} px, got {measured:.3} px"
         );
     }
 }
@@ -142,10 +143,14 @@ fn an_emitter_on_the_focal_plane_stays_sharp_at_any_aperture() {
     let pinhole = second_moment(&image(FOCUS, (2.0 / pixels_per_unit(FOCUS)) as f32, 0.0));
     for aperture in [0.05, 0.5, 2.0] {
         let (measured, predicted) = diameters(FOCUS, aperture, 2.0);
-        assert_eq!(predicted, 0.0);
+        assert_eq!(
+            predicted, 0.0,
+            "aperture {aperture}: predicted diameter on the focal plane"
+        );
         assert!(
             measured < 0.15,
-            "aperture {aperture}: a blur of {measured:.3} px"
+            "aperture {aperture}: blur diameter on the focal plane: expected below 0.15 px, \
+             got {measured:.3} px"
         );
         let lens = second_moment(&image(
             FOCUS,
@@ -154,7 +159,9 @@ fn an_emitter_on_the_focal_plane_stays_sharp_at_any_aperture() {
         ));
         assert!(
             (lens - pinhole).abs() < 0.02 * pinhole,
-            "{lens} against the pinhole's {pinhole}"
+            "aperture {aperture}: second moment of the image: expected the pinhole's \
+             {pinhole:.4} ± 2 % ({:.4}) px², got {lens:.4} px²",
+            0.02 * pinhole
         );
     }
 }

@@ -11,6 +11,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch04_depth_of_field::lens::LensSampler;
 
 use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
 use drt_common::sampler::Dimensions;
 use glam::UVec2;
 
@@ -29,6 +30,44 @@ fn scenes_of(folder: &str) -> Vec<PathBuf> {
     scenes
 }
 
+/// Where two images' pixels first differ bit for bit, for a failure message.
+fn first_difference(expected: &[glam::Vec3], got: &[glam::Vec3], width: u32) -> String {
+    let bits = |p: &glam::Vec3| p.to_array().map(f32::to_bits);
+    let width = width as usize;
+    match expected
+        .iter()
+        .zip(got)
+        .position(|(a, b)| bits(a) != bits(b))
+    {
+        Some(i) => format!(
+            "first at pixel ({}, {}): expected {}, got {}",
+            i % width,
+            i / width,
+            expected[i],
+            got[i]
+        ),
+        None => format!("{} pixels against {}", expected.len(), got.len()),
+    }
+}
+
+/// The pixels of `image` that are not finite, for a failure message: how many, and the first.
+fn non_finite(image: &LinearImage) -> String {
+    let width = image.width() as usize;
+    let bad: Vec<usize> = (0..image.pixels().len())
+        .filter(|&i| !image.pixels()[i].is_finite())
+        .collect();
+    match bad.first() {
+        Some(&i) => format!(
+            "{} non-finite pixels, the first at ({}, {}): {}",
+            bad.len(),
+            i % width,
+            i / width,
+            image.pixels()[i]
+        ),
+        None => "no non-finite pixel".to_owned(),
+    }
+}
+
 fn tiny() -> RenderOverrides {
     RenderOverrides {
         spp: Some(4),
@@ -41,7 +80,7 @@ fn tiny() -> RenderOverrides {
 #[test]
 fn every_chapter_03_scene_renders_bit_identically_through_chapter_04() {
     let scenes = scenes_of("03-antialiasing");
-    assert_eq!(scenes.len(), 3, "{scenes:?}");
+    assert_eq!(scenes.len(), 3, "chapter 03's scenes: {scenes:?}");
     for path in scenes {
         let old = ch03_antialiasing::AntiAliasing::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let new = DepthOfField::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
@@ -58,23 +97,35 @@ fn every_chapter_03_scene_renders_bit_identically_through_chapter_04() {
                 .map(|v| v.to_array().map(f32::to_bits))
                 .collect::<Vec<_>>()
         };
-        assert_eq!(bits(old.pixels()), bits(new.pixels()), "{}", path.display());
+        assert_eq!(
+            bits(old.pixels()),
+            bits(new.pixels()),
+            "{}: pixel bits through chapter 03 (left) and chapter 04 (right), {}",
+            path.display(),
+            first_difference(old.pixels(), new.pixels(), old.width())
+        );
     }
 }
 
 #[test]
 fn the_chapter_scenes_render_to_finite_pixels_with_an_open_lens() {
     let scenes = scenes_of("04-depth-of-field");
-    assert!(!scenes.is_empty());
+    assert!(!scenes.is_empty(), "expected chapter 04 scenes, found none");
     for path in scenes {
         let scene = DepthOfField::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         assert!(
             lens(&scene.description.tables).0 > 0.0,
-            "{}",
-            path.display()
+            "{}: expected an open lens (an aperture above 0), got aperture {}",
+            path.display(),
+            lens(&scene.description.tables).0
         );
         let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
-        assert!(image.pixels().iter().all(|p| p.is_finite()));
+        assert!(
+            image.pixels().iter().all(|p| p.is_finite()),
+            "{}: expected finite pixels, got {}",
+            path.display(),
+            non_finite(&image)
+        );
     }
 }
 
@@ -95,11 +146,15 @@ fn the_lens_and_sampler_tables_are_read_with_their_defaults() {
     )
     .expect("a valid scene");
     let tables = &scene.description.tables;
-    assert_eq!(lens(tables), (0.3, LensSampler::Concentric));
+    assert_eq!(
+        lens(tables),
+        (0.3, LensSampler::Concentric),
+        "(aperture, lens sampler) with the sampler left out"
+    );
     assert_eq!(
         dimensions(tables),
         Dimensions::Stratified,
-        "the stratified pattern's"
+        "sampler dimensions left out: the stratified pattern's"
     );
     let text = with_tables(
         "[lens]\naperture = 0.3\nsampler = \"naive\"\n\n[sampler]\ndimensions = \"sobol\"\n\n",
@@ -110,7 +165,8 @@ fn the_lens_and_sampler_tables_are_read_with_their_defaults() {
             lens(&scene.description.tables).1,
             dimensions(&scene.description.tables)
         ),
-        (LensSampler::Naive, Dimensions::Sobol)
+        (LensSampler::Naive, Dimensions::Sobol),
+        "(lens sampler, sampler dimensions) as the file names them"
     );
 }
 
@@ -126,11 +182,21 @@ fn an_open_lens_needs_a_focal_length_beyond_the_ray_offsets_where_it_stands() {
         .to_string();
     let expected = "s.toml:3:9: camera.focal: the focal length 1 is too small for where it lies, \
                     900000 from the origin";
-    assert!(e.starts_with(expected), "{e}");
-    assert!(e.contains("at least 90 ("), "{e}");
+    assert!(
+        e.starts_with(expected),
+        "expected an error starting with {expected:?}, got {e:?}"
+    );
+    assert!(
+        e.contains("at least 90 ("),
+        "expected the error to contain \"at least 90 (\", got {e:?}"
+    );
     for pinhole in ["", "[lens]\naperture = 0.0\n\n"] {
         let scene = DepthOfField::parse(Path::new("s.toml"), &far(pinhole));
-        assert!(scene.is_ok(), "{pinhole:?}: {:?}", scene.err());
+        assert!(
+            scene.is_ok(),
+            "{pinhole:?}: expected the scene to load, got {:?}",
+            scene.err()
+        );
     }
 }
 
@@ -166,7 +232,10 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         let e = DepthOfField::parse(Path::new("s.toml"), &with_tables(tables))
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with(expected), "{tables:?}: {e}");
+        assert!(
+            e.starts_with(expected),
+            "{tables:?}: expected an error starting with {expected:?}, got {e:?}"
+        );
     }
     let halton = with_tables("[sampler]\ndimensions = \"stratified\"\n\n").replace(
         "spp = 4\npattern = \"stratified\"",
@@ -177,6 +246,7 @@ fn a_bad_lens_or_sampler_is_refused_at_its_line() {
         .to_string();
     assert!(
         e.starts_with("s.toml:8:14: sampler.dimensions: stratified samples need a square number"),
-        "{e}"
+        "8 halton samples with stratified dimensions: expected the refusal at 8:14 that \
+         stratified samples need a square number, got {e:?}"
     );
 }

@@ -32,12 +32,19 @@ fn sample(film: Vec2, lens: Vec2) -> CameraSample {
 #[test]
 fn a_closed_aperture_is_the_pinhole_bit_for_bit() {
     let lens = ThinLens::new(pinhole(), 0.0, LensSampler::Concentric).expect("a lens");
-    assert!(!lens.dimensions().lens, "a pinhole draws no lens point");
+    assert!(
+        !lens.dimensions().lens,
+        "a closed aperture: expected no lens dimension, got one"
+    );
     let mut rng = stream_rng(1, &[]);
     for _ in 0..1000 {
         let s = sample(rng.unit_pair() * Vec2::new(64.0, 48.0), rng.unit_pair());
         let (a, b) = (lens.generate_ray(&s), pinhole().generate_ray(&s));
-        assert_eq!((a.origin, a.direction), (b.origin, b.direction));
+        assert_eq!(
+            (a.origin, a.direction),
+            (b.origin, b.direction),
+            "(origin, direction) of the closed lens (left) and the pinhole (right) at {s:?}"
+        );
     }
 }
 
@@ -50,13 +57,18 @@ fn every_lens_sample_of_a_film_point_meets_the_focal_plane_at_its_focal_point() 
     for aperture in [0.01, 0.5, 3.0] {
         for sampler in LensSampler::ALL {
             let lens = ThinLens::new(p, aperture, sampler).expect("a lens");
-            assert!(lens.dimensions().lens);
+            assert!(
+                lens.dimensions().lens,
+                "{sampler}, aperture {aperture}: expected a lens dimension, got none"
+            );
             for _ in 0..200 {
                 let film = rng.unit_pair() * Vec2::new(64.0, 48.0);
                 let h = lens.focal_point(film);
                 assert!(
                     (h.dot(axis) - plane_offset).abs() < 1e-5,
-                    "h lies on the focal plane"
+                    "{sampler}, aperture {aperture}, film {film}: the focal point's offset along \
+                     the axis: expected the focal plane's {plane_offset} ± 1e-5, got {} (h = {h})",
+                    h.dot(axis)
                 );
                 for _ in 0..8 {
                     let ray = lens.generate_ray(&sample(film, rng.unit_pair()));
@@ -65,7 +77,10 @@ fn every_lens_sample_of_a_film_point_meets_the_focal_plane_at_its_focal_point() 
                     let crossing = ray.at(t);
                     assert!(
                         (crossing - h).length() < 1e-5 * (1.0 + h.length()),
-                        "{crossing} vs {h}"
+                        "{sampler}, aperture {aperture}, film {film}: where the ray crosses the \
+                         focal plane: expected h = {h} within {:.2e}, got {crossing} ({:.2e} away)",
+                        1e-5 * (1.0 + h.length()),
+                        (crossing - h).length()
                     );
                 }
             }
@@ -89,11 +104,15 @@ fn lens_points_fill_the_aperture_uniformly_and_the_naive_disc_does_not() {
             let offset = lens.lens_point(rng.unit_pair()) - p.origin();
             assert!(
                 offset.length() <= radius * (1.0 + 1e-5),
-                "outside the aperture: {offset}"
+                "{sampler}: distance of the lens point from the centre: expected at most the \
+                 radius {radius} (+ 1e-5 relative), got {} (offset {offset})",
+                offset.length()
             );
             assert!(
                 offset.dot(p.focal()).abs() < 1e-5,
-                "off the lens plane: {offset}"
+                "{sampler}: the lens point's offset · focal: expected 0 ± 1e-5, \
+                 got {} (offset {offset})",
+                offset.dot(p.focal())
             );
             sum += f64::from(offset.length_squared() / (radius * radius));
         }
@@ -102,7 +121,12 @@ fn lens_points_fill_the_aperture_uniformly_and_the_naive_disc_does_not() {
         assert_eq!(
             uniform,
             sampler != LensSampler::Naive,
-            "{sampler}: E[ρ²]/r² = {mean}"
+            "{sampler}: E[ρ²]/r²: expected {} 0.5 ± {bound:.1e}, got {mean:.5}",
+            if sampler == LensSampler::Naive {
+                "outside"
+            } else {
+                "within"
+            }
         );
     }
 }
@@ -118,14 +142,22 @@ fn the_centre_and_the_rim_of_the_disc_and_huge_apertures_give_finite_rays() {
                 let ray = lens.generate_ray(&sample(Vec2::new(32.0, 24.0), Vec2::new(x, y)));
                 assert!(
                     ray.origin.is_finite() && ray.direction.is_finite(),
-                    "{ray:?}"
+                    "{sampler} ({x}, {y}), aperture {aperture}: expected a finite ray, got {ray:?}"
                 );
-                assert!(ray.direction != Vec3::ZERO, "{ray:?}");
+                assert!(
+                    ray.direction != Vec3::ZERO,
+                    "{sampler} ({x}, {y}), aperture {aperture}: expected a non-zero direction, \
+                     got {ray:?}"
+                );
                 // Within the aperture, give or take the rounding of o' = o + … near |o|.
                 let offset = (ray.origin - p.origin()).length();
                 let rounding = 4.0 * f32::EPSILON * p.origin().abs().max_element();
                 let bound = aperture * (1.0 + 1e-5) + rounding;
-                assert!(offset <= bound, "{sampler} ({x}, {y}): {offset}");
+                assert!(
+                    offset <= bound,
+                    "{sampler} ({x}, {y}), aperture {aperture}: distance of the ray's origin from \
+                     the lens centre: expected at most {bound}, got {offset}"
+                );
             }
         }
     }
@@ -142,7 +174,13 @@ fn the_centre_and_the_rim_of_the_disc_and_huge_apertures_give_finite_rays() {
 fn a_negative_or_non_finite_aperture_is_refused() {
     for radius in [-1e-9, -1.0, f32::NAN, f32::INFINITY] {
         let e = ThinLens::new(pinhole(), radius, LensSampler::Concentric).unwrap_err();
-        assert!(matches!(e, LensError::Aperture { .. }), "{radius}: {e}");
-        assert!(e.to_string().contains("at least 0"), "{e}");
+        assert!(
+            matches!(e, LensError::Aperture { .. }),
+            "radius {radius}: expected an aperture error, got {e:?}"
+        );
+        assert!(
+            e.to_string().contains("at least 0"),
+            "radius {radius}: expected the error to say \"at least 0\", got \"{e}\""
+        );
     }
 }

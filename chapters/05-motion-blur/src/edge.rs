@@ -112,7 +112,8 @@ mod tests {
             let grid = numerically(x, start, end);
             assert!(
                 (exact - grid).abs() < 1e-3,
-                "{x}, {start} → {end}: {exact} against {grid}"
+                "pixel {x}, edge {start} → {end}: expected the grid's {grid:.6} ± 1e-3, got the \
+                 closed form's {exact:.6}"
             );
         }
     }
@@ -126,29 +127,55 @@ mod tests {
             let grid = variance_numerically(x, start, end);
             assert!(
                 (exact - grid).abs() < 1e-4,
-                "{x}, {start} → {end}: {exact} against {grid}"
+                "pixel {x}, edge {start} → {end}: variance: expected the grid's {grid:.6} ± 1e-4, \
+                 got the closed form's {exact:.6}"
             );
         }
         // The pixel the edge leaves first (white a quarter of the time, rising): E[c²] = 1/12.
         let leaving = moving_edge_pixel_variance(2, 2.0, 6.0);
         assert!(
             (leaving - (1.0 / 12.0 - 1.0 / 64.0)).abs() < 1e-12,
-            "{leaving}"
+            "variance of pixel 2, edge 2 → 6: expected 1/12 − 1/64 ± 1e-12, got {leaving}"
         );
         // A still edge has no spread, nor a pixel the edge never reaches.
-        assert_eq!(moving_edge_pixel_variance(3, 3.25, 3.25), 0.0);
-        assert!(moving_edge_pixel_variance(9, 2.0, 6.0) < 1e-12);
+        assert_eq!(
+            moving_edge_pixel_variance(3, 3.25, 3.25),
+            0.0,
+            "variance of pixel 3 under a still edge at 3.25"
+        );
+        assert!(
+            moving_edge_pixel_variance(9, 2.0, 6.0) < 1e-12,
+            "variance of pixel 9, which the edge 2 → 6 never reaches: expected below 1e-12, \
+             got {}",
+            moving_edge_pixel_variance(9, 2.0, 6.0)
+        );
     }
 
     #[test]
     fn a_still_edge_is_a_one_pixel_step_and_a_moving_one_a_ramp() {
-        assert_eq!(moving_edge_pixel(3, 3.25, 3.25), 0.75);
-        assert_eq!(moving_edge_pixel(1, 3.25, 3.25), 0.0);
-        assert_eq!(moving_edge_pixel(5, 3.25, 3.25), 1.0);
+        assert_eq!(
+            moving_edge_pixel(3, 3.25, 3.25),
+            0.75,
+            "pixel 3 under a still edge at 3.25"
+        );
+        assert_eq!(
+            moving_edge_pixel(1, 3.25, 3.25),
+            0.0,
+            "pixel 1 under a still edge at 3.25"
+        );
+        assert_eq!(
+            moving_edge_pixel(5, 3.25, 3.25),
+            1.0,
+            "pixel 5 under a still edge at 3.25"
+        );
         // Moving right by 4 pixels: the pixel the edge leaves first is white for its first
         // quarter of the shutter, half covered on average then (1/8); the columns after it rise
         // in steps of a quarter.
         let ramp: Vec<f64> = (2..6).map(|x| moving_edge_pixel(x, 2.0, 6.0)).collect();
-        assert_eq!(ramp, [0.125, 0.375, 0.625, 0.875]);
+        assert_eq!(
+            ramp,
+            [0.125, 0.375, 0.625, 0.875],
+            "pixels 2 to 5 under an edge moving 2 → 6"
+        );
     }
 }

@@ -20,35 +20,61 @@ fn shutter() -> Shutter {
 #[test]
 fn the_time_of_a_ray_spans_the_shutter_linearly() {
     let s = shutter();
-    assert_eq!(s.time(0.0), 0.5);
-    assert_eq!(s.time(0.25), 1.0);
-    assert_eq!(s.time(0.5), 1.5);
+    assert_eq!(s.time(0.0), 0.5, "the time at u = 0 of [0.5, 2.5]");
+    assert_eq!(s.time(0.25), 1.0, "the time at u = 0.25 of [0.5, 2.5]");
+    assert_eq!(s.time(0.5), 1.5, "the time at u = 0.5 of [0.5, 2.5]");
     let last = s.time(drt_common::rng::ONE_MINUS_EPSILON);
-    assert!(last <= 2.5 && last > 2.5 - 1e-6, "{last}");
-    assert!(s.is_open());
+    assert!(
+        last <= 2.5 && last > 2.5 - 1e-6,
+        "the time at u = 1 − 2⁻²⁴ of [0.5, 2.5]: expected in (2.5 − 1e-6, 2.5], got {last}"
+    );
+    assert!(
+        s.is_open(),
+        "a shutter over [0.5, 2.5]: expected it open, got not open"
+    );
     let instant = Shutter::instant(3.0).expect("an instant");
-    assert!(!instant.is_open());
-    assert_eq!(instant.time(0.7), 3.0);
+    assert!(
+        !instant.is_open(),
+        "an instant shutter at 3: expected not open, got open"
+    );
+    assert_eq!(
+        instant.time(0.7),
+        3.0,
+        "the time at u = 0.7 of an instant shutter at 3"
+    );
 }
 
 #[test]
 fn a_time_outside_the_shutter_is_its_nearer_end() {
     let s = shutter();
-    assert_eq!(s.fraction(0.5), 0.0);
-    assert_eq!(s.fraction(1.0), 0.25);
-    assert_eq!(s.fraction(2.5), 1.0);
-    assert_eq!(s.fraction(-100.0), 0.0);
-    assert_eq!(s.fraction(100.0), 1.0);
-    assert_eq!(Shutter::instant(1.0).expect("instant").fraction(1.0), 0.0);
-    assert_eq!(Shutter::instant(1.0).expect("instant").fraction(5.0), 0.0);
+    assert_eq!(s.fraction(0.5), 0.0, "the fraction of [0.5, 2.5] at 0.5");
+    assert_eq!(s.fraction(1.0), 0.25, "the fraction of [0.5, 2.5] at 1");
+    assert_eq!(s.fraction(2.5), 1.0, "the fraction of [0.5, 2.5] at 2.5");
+    assert_eq!(
+        s.fraction(-100.0),
+        0.0,
+        "the fraction of [0.5, 2.5] at -100"
+    );
+    assert_eq!(s.fraction(100.0), 1.0, "the fraction of [0.5, 2.5] at 100");
+    assert_eq!(
+        Shutter::instant(1.0).expect("instant").fraction(1.0),
+        0.0,
+        "the fraction of an instant shutter at 1, at 1"
+    );
+    assert_eq!(
+        Shutter::instant(1.0).expect("instant").fraction(5.0),
+        0.0,
+        "the fraction of an instant shutter at 1, at 5"
+    );
 }
 
 #[test]
 fn bad_shutters_are_refused() {
-    assert!(matches!(
-        Shutter::new(1.0, 0.5),
-        Err(ShutterError::Reversed { .. })
-    ));
+    assert!(
+        matches!(Shutter::new(1.0, 0.5), Err(ShutterError::Reversed { .. })),
+        "opening at 1, closing at 0.5: expected a reversed shutter error, got {:?}",
+        Shutter::new(1.0, 0.5)
+    );
     for (open, close) in [
         (f32::NAN, 1.0),
         (0.0, f32::NAN),
@@ -57,7 +83,8 @@ fn bad_shutters_are_refused() {
     ] {
         assert!(
             matches!(Shutter::new(open, close), Err(ShutterError::Time(_))),
-            "{open} {close}"
+            "opening at {open}, closing at {close}: expected a time error, got {:?}",
+            Shutter::new(open, close)
         );
     }
 }
@@ -71,12 +98,32 @@ fn a_moving_shape_is_at_its_keyframes_at_the_shutters_ends_and_beyond() {
     let start = unit_sphere_at(Vec3::new(-0.0, 1.0, 2.0));
     let moving = MovingPrimitive::new(start, Vec3::new(4.0, 0.0, 0.0), shutter());
     // At t0 the keyframe itself, bit for bit (its −0 stays −0).
-    assert_eq!(format!("{:?}", moving.at(0.5)), format!("{start:?}"));
-    assert_eq!(moving.at(-7.0), start);
+    assert_eq!(
+        format!("{:?}", moving.at(0.5)),
+        format!("{start:?}"),
+        "the shape at the opening (left) against its keyframe (right)"
+    );
+    assert_eq!(
+        moving.at(-7.0),
+        start,
+        "the shape before the opening (left) against its keyframe (right)"
+    );
     let end = start.translated(Vec3::new(4.0, 0.0, 0.0));
-    assert_eq!(moving.at(2.5), end);
-    assert_eq!(moving.at(9.0), end);
-    assert_eq!(moving.at(1.5), start.translated(Vec3::new(2.0, 0.0, 0.0)));
+    assert_eq!(
+        moving.at(2.5),
+        end,
+        "the shape at the closing (left) against its end (right)"
+    );
+    assert_eq!(
+        moving.at(9.0),
+        end,
+        "the shape after the closing (left) against its end (right)"
+    );
+    assert_eq!(
+        moving.at(1.5),
+        start.translated(Vec3::new(2.0, 0.0, 0.0)),
+        "the shape half-way through the shutter (left) against half-way along its motion (right)"
+    );
 }
 
 /// A mix of moving shapes: spheres, triangles, parallelograms and discs, some moving far.
@@ -114,7 +161,8 @@ fn a_moving_shapes_swept_box_holds_it_at_every_time() {
             let at = moving.at(time).bounds();
             assert!(
                 swept.contains(at.min) && swept.contains(at.max),
-                "{moving:?} at {time}"
+                "time {time}: expected the swept box {swept:?} to hold the shape's box {at:?}, \
+                 of {moving:?}"
             );
         }
     }
@@ -159,18 +207,24 @@ fn the_swept_tree_agrees_with_brute_force_on_random_rays_at_random_times() {
         let mut hits = [0, 0];
         for ray in &rays {
             let (tree, brute) = (geometry.intersect(ray), geometry.intersect_brute_force(ray));
-            assert_eq!(tree, brute, "{layout:?} {ray:?}");
+            assert_eq!(
+                tree, brute,
+                "{layout:?}: the tree's hit (left) against brute force's (right) for {ray:?}"
+            );
             assert_eq!(
                 geometry.occluded(ray),
                 brute.is_some(),
-                "{layout:?} {ray:?}"
+                "{layout:?}: occluded (left) against brute force's hit (right) for {ray:?}"
             );
             if let Some(hit) = tree {
                 hits[usize::from(hit.primitive >= 3)] += 1;
             }
         }
         // Both kinds are met often enough for the agreement to mean something.
-        assert!(hits[0] > 400 && hits[1] > 400, "{hits:?}");
+        assert!(
+            hits[0] > 400 && hits[1] > 400,
+            "{layout:?}: hits on [static, moving] shapes: expected more than 400 each, got {hits:?}"
+        );
     }
 }
 
@@ -185,10 +239,15 @@ fn a_frames_tree_finds_what_the_swept_tree_finds_at_the_frames_instant() {
             assert_eq!(
                 frame.intersect(&ray),
                 geometry.intersect(&ray),
-                "{time} {ray:?}"
+                "time {time}: the frame's hit (left) against the swept tree's (right) for {ray:?}"
             );
             // The frame's shapes are frozen: the ray's own time no longer matters to them.
-            assert_eq!(frame.intersect(&ray.with_time(0.0)), frame.intersect(&ray));
+            assert_eq!(
+                frame.intersect(&ray.with_time(0.0)),
+                frame.intersect(&ray),
+                "time {time}: the frame's hit for the ray at time 0 (left) and at {time} (right), \
+                 {ray:?}"
+            );
         }
     }
 }
@@ -198,11 +257,24 @@ fn ids_and_materials_continue_the_static_ones() {
     let sphere = unit_sphere_at(Vec3::new(0.0, 0.0, -10.0));
     let moving = vec![(MovingPrimitive::new(sphere, Vec3::X, shutter()), 7)];
     let geometry = SweptGeometry::new(fixed(), moving, BvhLayout::default());
-    assert_eq!(geometry.material_bound(), 8);
+    assert_eq!(
+        geometry.material_bound(),
+        8,
+        "the material bound with a moving shape of material 7"
+    );
     let hit = geometry.intersect(&Ray::new(Vec3::new(0.5, 0.0, -20.0), Vec3::Z).with_time(2.5));
-    assert_eq!(hit.map(|h| (h.primitive, h.material)), Some((3, 7)));
+    assert_eq!(
+        hit.map(|h| (h.primitive, h.material)),
+        Some((3, 7)),
+        "(primitive, material) of the moving sphere's hit after the 3 static shapes"
+    );
     let untraceable = Ray::new(Vec3::NAN, Vec3::Z);
-    assert!(geometry.intersect(&untraceable).is_none() && !geometry.occluded(&untraceable));
+    assert!(
+        geometry.intersect(&untraceable).is_none() && !geometry.occluded(&untraceable),
+        "a ray from a NaN origin: expected no hit and no occlusion, got {:?} and occluded = {}",
+        geometry.intersect(&untraceable),
+        geometry.occluded(&untraceable)
+    );
 }
 
 #[test]
@@ -240,15 +312,21 @@ fn rays_leaving_a_moving_surface_at_their_own_time_never_hit_it_again() {
                     assert!(
                         again.primitive != hit.primitive
                             || again.t * direction.length() > 1e-4 * scale,
-                        "self-hit at t = {} from {hit:?}",
-                        again.t
+                        "self-hit: a ray leaving primitive {} meets it again at distance {:.2e}: \
+                         expected another primitive or a distance above {:.2e}, from {hit:?}",
+                        hit.primitive,
+                        again.t * direction.length(),
+                        1e-4 * scale
                     );
                 }
                 checked += 1;
             }
         }
     }
-    assert!(checked > 8000, "{checked} rays spawned");
+    assert!(
+        checked > 8000,
+        "rays spawned: expected more than 8000, got {checked}"
+    );
 }
 
 #[test]
@@ -270,11 +348,19 @@ fn a_shape_moving_through_another_is_seen_only_while_it_sticks_out_in_front() {
     for (fraction, material, t) in [(0.0, 0, 8.0), (0.45, 1, 6.7), (0.5, 1, 6.5), (0.6, 0, 8.0)] {
         let hit = geometry.intersect(&ray.with_time(shutter().time(fraction)));
         let hit = hit.expect("a hit");
-        assert_eq!(hit.material, material, "at {fraction}");
-        assert!((hit.t - t).abs() < 1e-4, "at {fraction}: t = {}", hit.t);
+        assert_eq!(
+            hit.material, material,
+            "shutter fraction {fraction}: the material of the hit"
+        );
+        assert!(
+            (hit.t - t).abs() < 1e-4,
+            "shutter fraction {fraction}: expected a hit at t = {t} ± 1e-4, got {}",
+            hit.t
+        );
         assert_eq!(
             Some(hit),
-            geometry.intersect_brute_force(&ray.with_time(shutter().time(fraction)))
+            geometry.intersect_brute_force(&ray.with_time(shutter().time(fraction))),
+            "shutter fraction {fraction}: the tree's hit (left) against brute force's (right)"
         );
     }
 }

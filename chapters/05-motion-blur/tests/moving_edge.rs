@@ -89,7 +89,7 @@ fn chi_square(image: &LinearImage, mean: &[f64], variance: &[f64]) -> (f64, u64)
         if v < 1e-9 {
             assert!(
                 (value - m).abs() < 1e-6,
-                "pixel {x}: {value} where {m} is certain"
+                "pixel {x}, certain: expected {m} ± 1e-6, got {value}"
             );
             continue;
         }
@@ -103,7 +103,11 @@ fn assert_accepted(statistic: f64, dof: u64, what: &str) {
     let p = ChiSquared::new(dof as f64).expect("dof").sf(statistic);
     assert!(
         p > ALPHA,
-        "{what}: χ² = {statistic:.1} on {dof} pixels, p = {p:.2e}"
+        "{what}: χ² = {statistic:.2} over {dof} degrees of freedom: expected below {:.2} \
+         (α = {ALPHA}), got p = {p:.2e}",
+        ChiSquared::new(dof as f64)
+            .expect("dof")
+            .inverse_cdf(1.0 - ALPHA)
     );
 }
 
@@ -119,7 +123,9 @@ fn per_ray_matches_the_closed_form(width: u32, start: f64, end: f64, seed: u64) 
     let (statistic, dof) = chi_square(&image, &mean, &variance);
     assert!(
         dof as f64 >= (end - start).abs() - 2.0,
-        "the ramp is {dof} pixels wide"
+        "{start} → {end}: uncertain pixels: expected at least {} (the ramp's width less 2), \
+         got {dof}",
+        (end - start).abs() - 2.0
     );
     assert_accepted(statistic, dof, &format!("{start} → {end}"));
 }
@@ -182,7 +188,11 @@ fn strobed_matches_its_instants(plan: &Plan, image: &LinearImage, instants: &[f6
     let p = ChiSquared::new(f64::from(width)).expect("dof").sf(off_ramp);
     assert!(
         p < ALPHA,
-        "the strobed image passes for the smooth ramp: p = {p:.2e}"
+        "strobed, against the smooth ramp: χ² = {off_ramp:.2} over {width} degrees of \
+         freedom: expected above {:.2} (α = {ALPHA}), got p = {p:.2e}",
+        ChiSquared::new(f64::from(width))
+            .expect("dof")
+            .inverse_cdf(1.0 - ALPHA)
     );
     dof
 }
@@ -218,7 +228,11 @@ fn strobed_images_at_random_instants_average_the_edge_at_their_own_instants() {
     let mut pixels: Vec<u64> = instants.iter().map(|e| e.floor() as u64).collect();
     pixels.sort_unstable();
     pixels.dedup();
-    assert_eq!(dof, pixels.len() as u64, "one uncertain pixel per instant");
+    assert_eq!(
+        dof,
+        pixels.len() as u64,
+        "uncertain pixels: one per pixel an instant's edge lies in, edges at {instants:?}"
+    );
     // The instants are this seed's random ones, not the midpoints.
     let midpoints = (0..images).map(|k| (k as f32 + 0.5) / images as f32);
     assert!(
@@ -226,7 +240,7 @@ fn strobed_images_at_random_instants_average_the_edge_at_their_own_instants() {
             .iter()
             .zip(midpoints)
             .any(|(t, m)| (t - m).abs() > 0.01),
-        "{times:?}"
+        "seed {seed}: expected an instant more than 0.01 from its midpoint, got {times:?}"
     );
 }
 
@@ -255,7 +269,10 @@ fn standard_errors_off_the_ramp(
         let spread = moving_edge_pixel_variance(x, plan.edge.0, plan.edge.1);
         let variance = spread / f64::from(images) + (p * (1.0 - p) - spread) / f64::from(spp);
         if variance < 1e-12 {
-            assert!((m - p).abs() < 1e-6, "pixel {x}: {m} where {p} is certain");
+            assert!(
+                (m - p).abs() < 1e-6,
+                "pixel {x}, certain: expected a mean of {p} ± 1e-6, got {m}"
+            );
             continue;
         }
         worst = worst.max((m - p).abs() / (variance / seeds as f64).sqrt());
@@ -276,13 +293,16 @@ fn strobed_images_at_random_instants_average_to_the_smooth_ramp_over_seeds() {
     let random = standard_errors_off_the_ramp(&plan, (4, StrobeInstants::Random), 16, SEEDS);
     assert!(
         random < K,
-        "the mean of {SEEDS} strobed renders is {random:.2} standard errors off the ramp"
+        "the mean of {SEEDS} strobed renders at random instants: expected every pixel within \
+         {K} standard errors of the ramp, got {random:.2} at the worst"
     );
     // The same test sees the midpoints' staircase: their mean over seeds keeps its bias.
     let midpoint = standard_errors_off_the_ramp(&plan, (4, StrobeInstants::Midpoint), 16, SEEDS);
     assert!(
         midpoint > 2.0 * K,
-        "the midpoints' staircase passes for the ramp: {midpoint:.2} standard errors"
+        "the mean of {SEEDS} strobed renders at the midpoints: expected more than {} standard \
+         errors off the ramp at the worst pixel, got {midpoint:.2}",
+        2.0 * K
     );
 }
 

@@ -33,6 +33,40 @@ fn scenes_of(folder: &str) -> Vec<PathBuf> {
     scenes
 }
 
+/// Where two images' pixel bits first differ, for a failure message: the pixel and both values.
+fn first_difference(expected: &[[u32; 3]], got: &[[u32; 3]], width: u32) -> String {
+    let width = width as usize;
+    let value = |bits: [u32; 3]| glam::Vec3::from_array(bits.map(f32::from_bits));
+    match expected.iter().zip(got).position(|(a, b)| a != b) {
+        Some(i) => format!(
+            "first at pixel ({}, {}): expected {}, got {}",
+            i % width,
+            i / width,
+            value(expected[i]),
+            value(got[i])
+        ),
+        None => format!("{} pixels against {}", expected.len(), got.len()),
+    }
+}
+
+/// The pixels of `image` that are not finite, for a failure message: how many, and the first.
+fn non_finite(image: &LinearImage) -> String {
+    let width = image.width() as usize;
+    let bad: Vec<usize> = (0..image.pixels().len())
+        .filter(|&i| !image.pixels()[i].is_finite())
+        .collect();
+    match bad.first() {
+        Some(&i) => format!(
+            "{} non-finite pixels, the first at ({}, {}): {}",
+            bad.len(),
+            i % width,
+            i / width,
+            image.pixels()[i]
+        ),
+        None => "no non-finite pixel".to_owned(),
+    }
+}
+
 fn tiny() -> RenderOverrides {
     RenderOverrides {
         spp: Some(4),
@@ -51,11 +85,17 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
         let new = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         assert!(
             matches!(new.world, MotionWorld::Still(_)),
-            "{}: nothing moves",
+            "{}: expected a still world (nothing moves), got a moving one",
             path.display()
         );
         let new = new.render(&tiny(), &Progress::hidden()).expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: pixel bits through chapter 03 (left) and chapter 05 (right), {}",
+            path.display(),
+            first_difference(&old.bits(), &new.bits(), old.width())
+        );
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
@@ -64,7 +104,13 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_05() {
         let old = old.render(&tiny(), &Progress::hidden()).expect("renders");
         let new = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let new = new.render(&tiny(), &Progress::hidden()).expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: pixel bits through chapter 04 (left) and chapter 05 (right), {}",
+            path.display(),
+            first_difference(&old.bits(), &new.bits(), old.width())
+        );
         walked += 1;
     }
     assert_eq!(walked, 5, "chapter 03's three scenes and chapter 04's two");
@@ -76,7 +122,10 @@ fn shipped_path() -> PathBuf {
 
 /// The shipped scene with `from` replaced by `to` (which must occur).
 fn shipped_with(from: &str, to: &str) -> String {
-    assert!(MOVING_SCENE.contains(from), "{from:?}");
+    assert!(
+        MOVING_SCENE.contains(from),
+        "expected the shipped scene to contain {from:?}, it does not"
+    );
     MOVING_SCENE.replace(from, to)
 }
 
@@ -109,7 +158,10 @@ fn frozen_at_opening() -> String {
         !text
             .lines()
             .any(|l| tables.iter().any(|t| l.starts_with(t))),
-        "{text}"
+        "expected no shutter or motion left in the frozen scene, got the line {:?} in\n{text}",
+        text.lines()
+            .find(|l| tables.iter().any(|t| l.starts_with(t)))
+            .unwrap_or_default()
     );
     text
 }
@@ -127,33 +179,63 @@ fn a_closed_shutter_or_shapes_that_do_not_move_give_the_static_image_bit_for_bit
         .render(&tiny(), &Progress::hidden())
         .expect("renders");
     let instant = shipped_with("close = 1.0", "close = 0.0");
-    assert_eq!(render_text(&instant).bits(), frozen.bits(), "t0 = t1");
+    assert_eq!(
+        render_text(&instant).bits(),
+        frozen.bits(),
+        "t0 = t1: pixel bits (left) against the frozen scene's (right), {}",
+        first_difference(
+            &render_text(&instant).bits(),
+            &frozen.bits(),
+            frozen.width()
+        )
+    );
     let mut still = MOVING_SCENE.to_owned();
     for line in MOVING_SCENE.lines().filter(|l| l.starts_with("translate")) {
         still = still.replace(line, "translate = [0.0, 0.0, 0.0]");
     }
-    assert_eq!(render_text(&still).bits(), frozen.bits(), "zero velocity");
+    assert_eq!(
+        render_text(&still).bits(),
+        frozen.bits(),
+        "zero velocity: pixel bits (left) against the frozen scene's (right), {}",
+        first_difference(&render_text(&still).bits(), &frozen.bits(), frozen.width())
+    );
     assert_ne!(
         render_text(MOVING_SCENE).bits(),
         frozen.bits(),
-        "and the motion shows"
+        "the moving scene's pixel bits against the frozen scene's: expected the motion to show"
     );
 }
 
 #[test]
 fn the_chapter_scenes_move_and_render_to_finite_pixels() {
     let scenes = scenes_of("05-motion-blur");
-    assert!(!scenes.is_empty());
+    assert!(!scenes.is_empty(), "expected chapter 05 scenes, found none");
     for path in scenes {
         let scene = MotionBlur::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
         let MotionWorld::Moving(world) = &scene.world else {
-            panic!("{}: something moves", path.display());
+            panic!(
+                "{}: expected a moving world, got a still one",
+                path.display()
+            );
         };
-        assert!(!world.geometry().shapes().is_empty());
+        assert!(
+            !world.geometry().shapes().is_empty(),
+            "{}: expected moving shapes, got none",
+            path.display()
+        );
         let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
-        assert!(image.pixels().iter().all(|p| p.is_finite()));
+        assert!(
+            image.pixels().iter().all(|p| p.is_finite()),
+            "{}: expected finite pixels, got {}",
+            path.display(),
+            non_finite(&image)
+        );
         let strobed = render_text(&shipped_with("close = 1.0", "close = 1.0\nimages = 4"));
-        assert!(strobed.pixels().iter().all(|p| p.is_finite()));
+        assert!(
+            strobed.pixels().iter().all(|p| p.is_finite()),
+            "the shipped scene strobed with 4 images: expected finite pixels, got {}",
+            non_finite(&strobed)
+        );
     }
 }
 
@@ -165,10 +247,18 @@ fn the_shutter_names_the_strobed_instants_the_lecture_s_random_ones_by_default()
         let scene = MotionBlur::parse(&path, &text).unwrap_or_else(|e| panic!("{e}"));
         strobe_instants(&scene.description.tables)
     };
-    assert_eq!(instants_of("images = 4"), StrobeInstants::Random);
+    assert_eq!(
+        instants_of("images = 4"),
+        StrobeInstants::Random,
+        "the instants of 4 strobed images with none named"
+    );
     for instants in StrobeInstants::ALL {
         let named = format!("images = 4\ninstants = \"{}\"", instants.name());
-        assert_eq!(instants_of(&named), instants);
+        assert_eq!(
+            instants_of(&named),
+            instants,
+            "the instants of a shutter with {named:?}"
+        );
     }
     assert_eq!(
         strobe_instants(
@@ -184,8 +274,21 @@ fn the_shutter_names_the_strobed_instants_the_lecture_s_random_ones_by_default()
         let shutter = format!("close = 1.0\nimages = 4{named}");
         render_text(&shipped_with("close = 1.0", &shutter)).bits()
     };
-    assert_eq!(strobed(""), strobed("\ninstants = \"random\""));
-    assert_ne!(strobed(""), strobed("\ninstants = \"midpoint\""));
+    assert_eq!(
+        strobed(""),
+        strobed("\ninstants = \"random\""),
+        "pixel bits with no instants named (left) and with \"random\" (right), {}",
+        first_difference(
+            &strobed(""),
+            &strobed("\ninstants = \"random\""),
+            tiny().resolution.expect("a resolution").x
+        )
+    );
+    assert_ne!(
+        strobed(""),
+        strobed("\ninstants = \"midpoint\""),
+        "pixel bits with no instants named and with \"midpoint\": expected to differ"
+    );
 }
 
 #[test]
@@ -285,7 +388,7 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
         let at = format!("{}:{line}:", path.display());
         assert!(
             error.starts_with(&at) && error.contains(expected),
-            "{to:?}: {error}"
+            "{to:?}: expected an error at {at:?} containing {expected:?}, got {error:?}"
         );
     }
     // Images that divide the file's samples but not the overridden ones are refused at render.
@@ -304,6 +407,7 @@ fn bad_shutters_and_moving_shapes_are_refused_at_their_line() {
         .to_string();
     assert!(
         error.contains("4 strobed images cannot share 6 samples per pixel"),
-        "{error}"
+        "4 images at 6 spp: expected the error to say that 4 strobed images cannot share 6 \
+         samples per pixel, got {error:?}"
     );
 }

@@ -41,7 +41,10 @@ fn a_mirror_shows_a_moving_emitter_where_it_is_at_the_camera_rays_time() {
          material = \"light\"\n"
     );
     let value = pixel(&text);
-    assert!((value - 0.5).abs() <= 2.0 / 1024.0, "{value}");
+    assert!(
+        (value - 0.5).abs() <= 2.0 / 1024.0,
+        "the mirrored emitter's pixel: expected 0.5 ± 2/1024, got {value}"
+    );
 }
 
 #[test]
@@ -63,11 +66,13 @@ fn a_shadow_ray_meets_a_moving_occluder_where_it_is_at_the_camera_rays_time() {
     let lit = pixel(&scene(""));
     assert!(
         (lit - std::f32::consts::FRAC_1_PI).abs() < 1e-3,
-        "unoccluded: {lit}"
+        "the unoccluded floor: expected 1/π ± 1e-3, got {lit}"
     );
     let value = pixel(&scene(occluder));
     assert!(
         (value / lit - 0.5).abs() <= 2.0 / 1024.0,
-        "{value} of {lit}"
+        "the shadowed floor over the unoccluded: expected 0.5 ± 2/1024, got {} ({value} of \
+         {lit})",
+        value / lit
     );
 }

@@ -35,10 +35,13 @@ fn reflectance_and_transmittance_add_up_to_one_at_every_angle() {
             let t = transmittance(f64::from(cos_i), f64::from(eta_i), f64::from(eta_t));
             assert!(
                 (r + t - 1.0).abs() < 1e-5,
-                "{eta_i} → {eta_t} at cos {cos_i}: R + T = {}",
+                "{eta_i} → {eta_t} at cos θ_i = {cos_i}: R + T: expected 1 ± 1e-5, got {}",
                 r + t
             );
-            assert!((0.0..=1.0).contains(&r));
+            assert!(
+                (0.0..=1.0).contains(&r),
+                "{eta_i} → {eta_t} at cos θ_i = {cos_i}: expected R in [0, 1], got {r}"
+            );
         }
     }
 }
@@ -47,10 +50,24 @@ fn reflectance_and_transmittance_add_up_to_one_at_every_angle() {
 fn at_normal_incidence_the_reflectance_is_the_squared_index_contrast() {
     for (eta_i, eta_t) in INTERFACES {
         let expected = ((eta_i - eta_t) / (eta_i + eta_t)).powi(2);
-        assert!((fresnel_exact(1.0, eta_i, eta_t) - expected).abs() < 1e-7);
-        assert!((fresnel_schlick(1.0, eta_i, eta_t) - expected).abs() < 1e-7);
+        assert!(
+            (fresnel_exact(1.0, eta_i, eta_t) - expected).abs() < 1e-7,
+            "{eta_i} → {eta_t}: the exact R at normal incidence: expected {expected} ± 1e-7, \
+             got {}",
+            fresnel_exact(1.0, eta_i, eta_t)
+        );
+        assert!(
+            (fresnel_schlick(1.0, eta_i, eta_t) - expected).abs() < 1e-7,
+            "{eta_i} → {eta_t}: Schlick's R at normal incidence: expected {expected} ± 1e-7, \
+             got {}",
+            fresnel_schlick(1.0, eta_i, eta_t)
+        );
     }
-    assert!((fresnel_exact(1.0, 1.0, 1.5) - 0.04).abs() < 1e-7);
+    assert!(
+        (fresnel_exact(1.0, 1.0, 1.5) - 0.04).abs() < 1e-7,
+        "1 → 1.5: R at normal incidence: expected 0.04 ± 1e-7, got {}",
+        fresnel_exact(1.0, 1.0, 1.5)
+    );
 }
 
 #[test]
@@ -60,7 +77,11 @@ fn at_brewsters_angle_only_the_s_polarisation_is_reflected() {
         let theta_b = (eta_t / eta_i).atan();
         let r = fresnel_exact(theta_b.cos(), eta_i, eta_t);
         let r_s = (2.0 * theta_b).cos();
-        assert!((r - r_s * r_s / 2.0).abs() < 1e-6, "{eta_i} → {eta_t}: {r}");
+        assert!(
+            (r - r_s * r_s / 2.0).abs() < 1e-6,
+            "{eta_i} → {eta_t}: R at Brewster's angle: expected r_s²/2 = {} ± 1e-6, got {r}",
+            r_s * r_s / 2.0
+        );
         // …and it is the minimum of R_p: slightly off it, R is larger.
         for offset in [-0.02, 0.02] {
             let nearby = fresnel_exact((theta_b + offset).cos(), eta_i, eta_t);
@@ -72,7 +93,9 @@ fn at_brewsters_angle_only_the_s_polarisation_is_reflected() {
             };
             assert!(
                 nearby > rs * rs / 2.0,
-                "{eta_i} → {eta_t}: R_p is not 0 beside θ_B"
+                "{eta_i} → {eta_t}, {offset:+} rad from θ_B: expected R above r_s²/2 = {}, got \
+                 {nearby}",
+                rs * rs / 2.0
             );
         }
     }
@@ -84,17 +107,37 @@ fn at_and_past_the_critical_angle_everything_is_reflected_and_nothing_refracts()
         let sin_c = eta_t / eta_i;
         let cos_c = (1.0 - sin_c * sin_c).sqrt();
         for cos_i in [cos_c, cos_c * 0.999, cos_c * 0.5, 1e-6, 0.0] {
-            assert_eq!(fresnel_exact(cos_i, eta_i, eta_t), 1.0, "cos {cos_i}");
-            assert_eq!(fresnel_schlick(cos_i, eta_i, eta_t), 1.0, "cos {cos_i}");
+            assert_eq!(
+                fresnel_exact(cos_i, eta_i, eta_t),
+                1.0,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: the exact R past the critical angle"
+            );
+            assert_eq!(
+                fresnel_schlick(cos_i, eta_i, eta_t),
+                1.0,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: Schlick's R past the critical angle"
+            );
             let d = Vec3::new((1.0 - cos_i * cos_i).sqrt(), -cos_i, 0.0);
-            assert_eq!(refract(d, Vec3::Y, eta_i / eta_t), None, "cos {cos_i}");
+            assert_eq!(
+                refract(d, Vec3::Y, eta_i / eta_t),
+                None,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: the refracted ray past the critical angle"
+            );
         }
         // Just inside the critical angle there is a transmitted ray, finite and grazing.
         let cos_i = cos_c * 1.01;
         let d = Vec3::new((1.0 - cos_i * cos_i).sqrt(), -cos_i, 0.0);
         let t = refract(d, Vec3::Y, eta_i / eta_t).expect("a transmitted ray");
-        assert!(t.is_finite() && t.y < 0.0, "{t}");
-        assert!(fresnel_exact(cos_i, eta_i, eta_t) < 1.0);
+        assert!(
+            t.is_finite() && t.y < 0.0,
+            "{eta_i} → {eta_t} just inside the critical angle: expected a finite ray below the \
+             surface, got {t}"
+        );
+        assert!(
+            fresnel_exact(cos_i, eta_i, eta_t) < 1.0,
+            "{eta_i} → {eta_t} just inside the critical angle: expected R below 1, got {}",
+            fresnel_exact(cos_i, eta_i, eta_t)
+        );
     }
 }
 
@@ -111,19 +154,45 @@ fn the_refracted_ray_obeys_snell_in_the_plane_of_incidence_and_refracting_back_r
             let Some(t) = refract(d, n, eta_i / eta_t) else {
                 assert!(
                     eta_i > eta_t,
-                    "only leaving a denser medium reflects totally"
+                    "{eta_i} → {eta_t}, cos θ_i = {cos_i}: no refracted ray, expected only when \
+                     leaving a denser medium"
                 );
                 continue;
             };
-            assert!((t.length() - 1.0).abs() < 1e-5, "a unit direction");
-            assert!(t.dot(n) < 0.0, "beyond the surface");
-            assert!(t.dot(d.cross(n)).abs() < 1e-5, "in the plane of incidence");
+            assert!(
+                (t.length() - 1.0).abs() < 1e-5,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: |t|: expected 1 ± 1e-5, got {}",
+                t.length()
+            );
+            assert!(
+                t.dot(n) < 0.0,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: t·n: expected below 0 (beyond the \
+                 surface), got {}",
+                t.dot(n)
+            );
+            assert!(
+                t.dot(d.cross(n)).abs() < 1e-5,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: t·(d × n): expected 0 ± 1e-5 (in the plane \
+                 of incidence), got {}",
+                t.dot(d.cross(n))
+            );
             let sin_t = t.cross(n).length();
             let sin_i = d.cross(n).length();
-            assert!((eta_i * sin_i - eta_t * sin_t).abs() < 1e-5, "Snell");
+            assert!(
+                (eta_i * sin_i - eta_t * sin_t).abs() < 1e-5,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: Snell's η_i sin θ_i − η_t sin θ_t: \
+                 expected 0 ± 1e-5, got {}",
+                eta_i * sin_i - eta_t * sin_t
+            );
             let back = refract(-t, -n, eta_t / eta_i).expect("the way back is open");
             // Near the critical angle f32 loses digits: cos θ_t is the root of a small difference.
-            assert!((back + d).length() < 1e-4, "{back} against {d}");
+            assert!(
+                (back + d).length() < 1e-4,
+                "{eta_i} → {eta_t}, cos θ_i = {cos_i}: refracted back: expected −d = {} within \
+                 1e-4, got {back} ({:.2e} away)",
+                -d,
+                (back + d).length()
+            );
         }
     }
 }
@@ -143,7 +212,19 @@ fn schlicks_largest_error_is_small_only_with_the_larger_angle() {
     let leaving = worst(1.5, 1.0, &|c| fresnel_schlick(c, 1.5, 1.0));
     let r0 = 0.04f32;
     let naive = worst(1.5, 1.0, &|c| r0 + (1.0 - r0) * (1.0 - c).powi(5));
-    assert!(entering < 0.036 && leaving < 0.036, "{entering} {leaving}");
-    assert!((entering - leaving).abs() < 1e-4, "{entering} {leaving}");
-    assert!(naive > 0.5, "{naive}");
+    assert!(
+        entering < 0.036 && leaving < 0.036,
+        "Schlick's largest error: expected below 0.036 entering and leaving glass, got \
+         {entering} and {leaving}"
+    );
+    assert!(
+        (entering - leaving).abs() < 1e-4,
+        "Schlick's largest error: expected the same entering and leaving glass ± 1e-4, got \
+         {entering} and {leaving}"
+    );
+    assert!(
+        naive > 0.5,
+        "Schlick with the incident angle leaving glass: expected a largest error above 0.5, \
+         got {naive}"
+    );
 }

@@ -147,7 +147,10 @@ fn render(integrator: &impl Integrator, spp: u32, seed: u64) -> Vec<Vec<f64>> {
                     let ray = camera.generate_ray(&CameraSample::at_film(film));
                     let radiance =
                         integrator.radiance(&ray, &mut SampleStream::independent(&mut rng));
-                    assert!(radiance.is_finite(), "{radiance}");
+                    assert!(
+                        radiance.is_finite(),
+                        "pixel ({x}, {y}): expected a finite radiance, got {radiance}"
+                    );
                     f64::from(radiance.x)
                 })
                 .collect();
@@ -155,6 +158,14 @@ fn render(integrator: &impl Integrator, spp: u32, seed: u64) -> Vec<Vec<f64>> {
         }
     }
     pixels
+}
+
+/// The film position of `pixel`, one of the `pixels` of [`render`], for a failure message.
+fn position(pixels: &[Vec<f64>], pixel: &[f64]) -> String {
+    match pixels.iter().position(|p| p.as_ptr() == pixel.as_ptr()) {
+        Some(i) => format!("({}, {})", i % SIZE as usize, i / SIZE as usize),
+        None => "(unknown)".to_owned(),
+    }
 }
 
 fn mean(values: &[f64]) -> f64 {
@@ -191,7 +202,11 @@ fn the_fresnel_weighted_choice_renders_the_furnace_exactly_white() {
             Termination::Roulette,
         );
         for pixel in render(&integrator, 16, 1) {
-            assert!(pixel.iter().all(|v| (v - 1.0).abs() < 1e-6), "{pixel:?}");
+            assert!(
+                pixel.iter().all(|v| (v - 1.0).abs() < 1e-6),
+                "{}: expected every sample of a pixel 1 ± 1e-6, got {pixel:?}",
+                object.name()
+            );
         }
     }
 }
@@ -209,11 +224,29 @@ fn the_lectures_choice_renders_the_furnace_white_in_expectation() {
         let all: Vec<f64> = pixels.iter().flatten().copied().collect();
         let (m, se) = (mean(&all), standard_error(&all));
         println!("{}: ξ < ½, image mean {m:.5} ± {se:.5}", object.name());
-        assert!(se > 0.0, "the lecture's weights vary");
-        assert!((m - 1.0).abs() < 4.0 * se, "image mean {m} ± {se}");
+        assert!(
+            se > 0.0,
+            "{}: the image's standard error: expected above 0, the lecture's weights vary, got \
+             {se}",
+            object.name()
+        );
+        assert!(
+            (m - 1.0).abs() < 4.0 * se,
+            "{}: image mean: expected 1 within 4 standard errors (± {:.5}), got {m:.5} \
+             (standard error {se:.5})",
+            object.name(),
+            4.0 * se
+        );
         for pixel in &pixels {
             let (m, se) = (mean(pixel), standard_error(pixel));
-            assert!((m - 1.0).abs() <= 4.5 * se + 1e-9, "pixel mean {m} ± {se}");
+            assert!(
+                (m - 1.0).abs() <= 4.5 * se + 1e-9,
+                "{}, pixel {}: pixel mean: expected 1 within 4.5 standard errors (± {:.5}), got \
+                 {m:.5} (standard error {se:.5})",
+                object.name(),
+                position(&pixels, pixel),
+                4.5 * se + 1e-9
+            );
         }
     }
 }
@@ -225,7 +258,11 @@ fn the_ray_tree_is_white_to_its_depth_cap_and_a_small_cap_darkens_it() {
         let deep = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let deep = render(&deep, 4, 7);
         let deep_mean = mean(&deep.iter().flatten().copied().collect::<Vec<_>>());
-        assert!((deep_mean - 1.0).abs() < 2e-3, "16 bounces: {deep_mean}");
+        assert!(
+            (deep_mean - 1.0).abs() < 2e-3,
+            "{}: the ray tree's image mean to depth 16: expected 1 ± 2e-3, got {deep_mean}",
+            object.name()
+        );
         let world = furnace(object, 2);
         let shallow = GlassIntegrator::new(&world, Tracing::Both, Termination::Depth);
         let shallow = render(&shallow, 4, 7);
@@ -236,7 +273,9 @@ fn the_ray_tree_is_white_to_its_depth_cap_and_a_small_cap_darkens_it() {
         );
         assert!(
             shallow_mean < deep_mean - 0.01,
-            "2 bounces: {shallow_mean} against {deep_mean}"
+            "{}: the ray tree's image mean to depth 2: expected below depth 16's \
+             {deep_mean:.5} − 0.01, got {shallow_mean:.5}",
+            object.name()
         );
     }
 }
@@ -259,7 +298,13 @@ fn a_small_depth_cap_biases_a_path_and_roulette_does_not() {
             "{}: Fresnel choice capped at 2, mean {m:.5} ± {se:.5}",
             object.name()
         );
-        assert!(m < 1.0 - 6.0 * se && m < 0.99, "capped at 2: {m} ± {se}");
+        assert!(
+            m < 1.0 - 6.0 * se && m < 0.99,
+            "{}: the Fresnel choice capped at 2 bounces: expected an image mean below both 1 − 6 \
+             standard errors ({:.5}) and 0.99, got {m:.5} (standard error {se:.5})",
+            object.name(),
+            1.0 - 6.0 * se
+        );
     }
 }
 
@@ -286,7 +331,7 @@ fn rays_from_the_surface_and_grazing_rays_stay_white() {
             let value = integrator.radiance(&ray, &mut SampleStream::independent(&mut rng));
             assert!(
                 (value - Vec3::ONE).abs().max_element() < 1e-6,
-                "{ray:?}: {value}"
+                "{ray:?}: expected radiance 1 ± 1e-6 in every channel, got {value}"
             );
         }
     }
@@ -299,6 +344,11 @@ fn the_cubes_faces_point_outward() {
         let hit = Primitive::Parallelogram(face)
             .intersect_hit(&ray)
             .expect("a face");
-        assert!(hit.geometric_normal.dot(ray.direction) > 0.0, "{hit:?}");
+        assert!(
+            hit.geometric_normal.dot(ray.direction) > 0.0,
+            "a cube face seen from the centre: expected its normal outward (n·d above 0), got \
+             n·d = {} at {hit:?}",
+            hit.geometric_normal.dot(ray.direction)
+        );
     }
 }

@@ -11,6 +11,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use ch06_refraction::integrator::{Termination, Tracing};
 
 use drt_common::cli::Progress;
+use drt_common::output::LinearImage;
 use glam::UVec2;
 
 /// The `.toml` files of chapter `folder`'s scenes, sorted.
@@ -26,6 +27,41 @@ fn scenes_of(folder: &str) -> Vec<PathBuf> {
         .collect();
     scenes.sort();
     scenes
+}
+
+/// Where two images' pixel bits first differ, for a failure message: the pixel and both values.
+fn first_difference(expected: &LinearImage, got: &LinearImage) -> String {
+    let width = expected.width() as usize;
+    let (expected, got) = (expected.bits(), got.bits());
+    let value = |bits: [u32; 3]| glam::Vec3::from_array(bits.map(f32::from_bits));
+    match expected.iter().zip(&got).position(|(a, b)| a != b) {
+        Some(i) => format!(
+            "first at pixel ({}, {}): expected {}, got {}",
+            i % width,
+            i / width,
+            value(expected[i]),
+            value(got[i])
+        ),
+        None => format!("{} pixels against {}", expected.len(), got.len()),
+    }
+}
+
+/// The pixels of `image` that are not finite, for a failure message: how many, and the first.
+fn non_finite(image: &LinearImage) -> String {
+    let width = image.width() as usize;
+    let bad: Vec<usize> = (0..image.pixels().len())
+        .filter(|&i| !image.pixels()[i].is_finite())
+        .collect();
+    match bad.first() {
+        Some(&i) => format!(
+            "{} non-finite pixels, the first at ({}, {}): {}",
+            bad.len(),
+            i % width,
+            i / width,
+            image.pixels()[i]
+        ),
+        None => "no non-finite pixel".to_owned(),
+    }
 }
 
 fn tiny() -> RenderOverrides {
@@ -45,9 +81,19 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
         let old = ch03_antialiasing::AntiAliasing::load(&path).expect("a chapter 03 scene");
         let old = old.render(&tiny(), &hidden).expect("renders");
         let new = Refraction::load(&path).unwrap_or_else(|e| panic!("{e:#}"));
-        assert!(!needs_paths(new.world.materials()));
+        assert!(
+            !needs_paths(new.world.materials()),
+            "{}: expected no material that needs paths, got one",
+            path.display()
+        );
         let new = new.render(&tiny(), &hidden).expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: pixel bits through chapter 03 (left) and chapter 06 (right), {}",
+            path.display(),
+            first_difference(&old, &new)
+        );
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
@@ -57,7 +103,13 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
             .expect("loads")
             .render(&tiny(), &hidden)
             .expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: pixel bits through chapter 04 (left) and chapter 06 (right), {}",
+            path.display(),
+            first_difference(&old, &new)
+        );
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
@@ -67,7 +119,13 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_06() {
             .expect("loads")
             .render(&tiny(), &hidden)
             .expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: pixel bits through chapter 05 (left) and chapter 06 (right), {}",
+            path.display(),
+            first_difference(&old, &new)
+        );
         walked += 1;
     }
     assert_eq!(
@@ -87,20 +145,29 @@ fn shipped() -> String {
 #[test]
 fn the_glass_scene_is_traced_as_its_tracing_table_says_and_renders_finite_pixels() {
     let scene = Refraction::load(&shipped_path()).unwrap_or_else(|e| panic!("{e:#}"));
-    assert!(needs_paths(scene.world.materials()));
+    assert!(
+        needs_paths(scene.world.materials()),
+        "the glass scene: expected a material that needs paths, got none"
+    );
     assert_eq!(
         glass_tracer(&scene.description.tables).termination,
-        Termination::Roulette
+        Termination::Roulette,
+        "the glass scene's termination"
     );
     assert_eq!(
         glass_tracer(&scene.description.tables).tracing,
-        Tracing::Choose(ch06_refraction::choice::RayChoice::Fresnel)
+        Tracing::Choose(ch06_refraction::choice::RayChoice::Fresnel),
+        "the glass scene's tracing"
     );
     for rays in ["both", "half", "fresnel"] {
         let text = shipped().replace("rays = \"fresnel\"", &format!("rays = \"{rays}\""));
         let scene = Refraction::parse(&shipped_path(), &text).expect("a scene");
         let image = scene.render(&tiny(), &Progress::hidden()).expect("renders");
-        assert!(image.pixels().iter().all(|p| p.is_finite()), "{rays}");
+        assert!(
+            image.pixels().iter().all(|p| p.is_finite()),
+            "rays = {rays:?}: expected finite pixels, got {}",
+            non_finite(&image)
+        );
     }
     // Without [tracing], the Fresnel choice with roulette.
     let start = shipped().find("[tracing]").expect("a tracing table");
@@ -109,7 +176,9 @@ fn the_glass_scene_is_traced_as_its_tracing_table_says_and_renders_finite_pixels
     let without = Refraction::parse(&shipped_path(), &text).expect("a scene");
     assert_eq!(
         glass_tracer(&without.description.tables),
-        glass_tracer(&scene.description.tables)
+        glass_tracer(&scene.description.tables),
+        "the tracer without [tracing] (left) against the shipped scene's, the Fresnel choice \
+         with roulette (right)"
     );
 }
 
@@ -192,14 +261,17 @@ fn bad_glass_and_tracing_are_refused_at_their_line() {
         ),
     ];
     for (from, to, line, expected) in cases {
-        assert!(text.contains(from), "{from:?}");
+        assert!(
+            text.contains(from),
+            "expected the shipped scene to contain {from:?}, it does not"
+        );
         let error = Refraction::parse(&shipped_path(), &text.replacen(from, to, 1))
             .expect_err(to)
             .to_string();
         let at = format!("{}:{line}:", shipped_path().display());
         assert!(
             error.starts_with(&at) && error.contains(expected),
-            "{to:?}: {error}"
+            "{to:?}: expected an error at {at:?} containing {expected:?}, got {error:?}"
         );
     }
 }

@@ -78,7 +78,8 @@ fn the_ray_tree_through_a_slab_sums_its_internal_reflections_exactly() {
             .x;
         assert!(
             (f64::from(value) - transmitted()).abs() < 1e-5,
-            "{thickness}: {value} against {}",
+            "thickness {thickness}: the ray tree's radiance through the slab: expected \
+             2η/(η² + 1) = {:.6} ± 1e-5, got {value}",
             transmitted()
         );
     }
@@ -100,12 +101,21 @@ fn the_fresnel_choice_through_a_slab_reaches_the_light_as_often_as_it_transmits(
             let value = integrator
                 .radiance(&ray, &mut SampleStream::independent(&mut rng))
                 .x;
-            assert!(value == 0.0 || value == 1.0, "{value}");
+            assert!(
+                value == 0.0 || value == 1.0,
+                "thickness {thickness}: expected a path's radiance 0 or 1, got {value}"
+            );
             lit += u64::from(value == 1.0);
         }
         let binomial = Binomial::new(transmitted(), n).expect("a binomial");
         let (below, above) = (binomial.cdf(lit), binomial.sf(lit.saturating_sub(1)));
-        assert!(below > 5e-4 && above > 5e-4, "{thickness}: {lit} of {n}");
+        assert!(
+            below > 5e-4 && above > 5e-4,
+            "thickness {thickness}: paths reaching the light: expected both tails of \
+             Binomial({n}, {:.5}) above 5e-4 (two-sided α = 0.001), got {lit} of {n}, \
+             P(X ≤ {lit}) = {below:.2e}, P(X ≥ {lit}) = {above:.2e}",
+            transmitted()
+        );
     }
 }
 
@@ -175,7 +185,15 @@ fn glass_of_index_one_is_invisible() {
         .zip(&without)
         .filter(|(a, b)| (**a - **b).abs().max_element() > 1e-6)
         .count();
-    assert_eq!(differing, 0, "of 256 pixels");
+    assert_eq!(
+        differing,
+        0,
+        "pixels of 256 that differ by more than 1e-6 with the η = 1 sphere and without it, the \
+         first (with, without): {:?}",
+        with.iter()
+            .zip(&without)
+            .find(|(a, b)| (**a - **b).abs().max_element() > 1e-6)
+    );
 }
 
 #[test]
@@ -204,5 +222,8 @@ fn radiance_crossing_a_boundary_is_not_scaled_by_the_squared_ratio_of_indices() 
     let value = integrator
         .radiance(&ray, &mut SampleStream::independent(&mut rng))
         .x;
-    assert!((value - 0.96).abs() < 1e-6, "{value}");
+    assert!(
+        (value - 0.96).abs() < 1e-6,
+        "the emitter seen through the glass ball: expected T = 0.96 ± 1e-6, got {value}"
+    );
 }

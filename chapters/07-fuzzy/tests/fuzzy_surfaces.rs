@@ -189,7 +189,9 @@ fn onward_bits(onward: Option<Onward>) -> Option<[u32; 6]> {
 fn onward(surface: Surface<Option<Onward>>) -> Option<Onward> {
     match surface {
         Surface::Onward(onward) => onward,
-        Surface::Shaded => panic!("glass is never shaded"),
+        Surface::Shaded => {
+            panic!("glass is never shaded: expected rays onward, got Surface::Shaded")
+        }
     }
 }
 
@@ -197,11 +199,12 @@ fn onward(surface: Surface<Option<Onward>>) -> Option<Onward> {
 fn assert_sane((direction, weight): Onward, what: &str) {
     assert!(
         direction.is_finite() && (direction.length() - 1.0).abs() < 1e-5,
-        "{what}: direction {direction}"
+        "{what}: expected a finite unit direction (length 1 ± 1e-5), got {direction} of length {}",
+        direction.length()
     );
     assert!(
         weight.is_finite() && weight.cmpge(Vec3::ZERO).all(),
-        "{what}: weight {weight}"
+        "{what}: expected a finite non-negative weight, got {weight}"
     );
 }
 
@@ -228,7 +231,9 @@ fn assert_binomial(count: u64, n: u64, p: f64, what: &str) {
     let sd = (mean * (1.0 - p)).sqrt();
     assert!(
         (count as f64 - mean).abs() <= 4.0 * sd,
-        "{what}: {count} of {n}, expected {mean:.1} ± {sd:.1} (p = {p:.5})"
+        "{what}: expected {mean:.1} of {n} within 4 standard deviations (± {:.1}, p = {p:.5}), \
+         got {count}",
+        4.0 * sd
     );
 }
 
@@ -240,12 +245,27 @@ const THETA: [f64; 4] = [0.0, 45.0, 80.0, 89.0];
 fn the_lectures_closed_form_has_the_values_it_should() {
     // The closed form itself: no loss inside the disc's reach, half the disc at grazing, and
     // the segment of a chord at distance ½ from the centre.
-    assert_eq!(lost_fraction(1.0, 0.0), 0.0);
-    assert_eq!(lost_fraction(1.0, 45f64.to_radians() - 1e-9), 0.0);
-    assert!((lost_fraction(1.0, (PI / 2.0) - 1e-12) - 0.5).abs() < 1e-9);
+    assert_eq!(
+        lost_fraction(1.0, 0.0),
+        0.0,
+        "lost fraction at g = 1, θ = 0°"
+    );
+    assert_eq!(
+        lost_fraction(1.0, 45f64.to_radians() - 1e-9),
+        0.0,
+        "lost fraction at g = 1, just below θ = 45°"
+    );
+    assert!(
+        (lost_fraction(1.0, (PI / 2.0) - 1e-12) - 0.5).abs() < 1e-9,
+        "lost fraction at g = 1, grazing: expected 0.5 ± 1e-9, got {}",
+        lost_fraction(1.0, (PI / 2.0) - 1e-12)
+    );
     let half = lost_fraction(2.0, 45f64.to_radians());
     let segment = (1.0 / 3.0) - 3f64.sqrt() / (4.0 * PI);
-    assert!((half - segment).abs() < 1e-12, "{half} against {segment}");
+    assert!(
+        (half - segment).abs() < 1e-12,
+        "lost fraction at g = 2, θ = 45°: expected the segment {segment} ± 1e-12, got {half}"
+    );
     // The chapter's own formula, which its furnace figures plot, says the same.
     for g in [0.1, 0.25, 0.5, 1.0, 2.0, 10.0] {
         for degrees in [0.0, 10.0, 45.0, 60.0, 80.0, 89.0, 89.999] {
@@ -254,7 +274,9 @@ fn the_lectures_closed_form_has_the_values_it_should() {
             let lost = lost_fraction(g, theta);
             assert!(
                 (kept + lost - 1.0).abs() < 1e-12,
-                "{g} {degrees}: {kept} {lost}"
+                "g = {g}, θ = {degrees}°: expected kept + lost = 1 ± 1e-12, got {kept} + {lost} = \
+                 {}",
+                kept + lost
             );
         }
     }
@@ -281,16 +303,28 @@ fn a_fuzzy_mirror_loses_the_closed_form_fraction_below_the_surface() {
                 assert_eq!(
                     stream.dimension(),
                     2,
-                    "one disc sample, a dimension of its own"
+                    "the stream's dimension: one disc sample, a dimension of its own"
                 );
                 // Lost exactly when the disc sample it drew sends the ideal below the plane.
                 let ideal = reflect(d, Vec3::Z).normalize_or_zero();
                 let perturbed = perturb(ideal, g, xi);
-                assert_eq!(followed.is_none(), perturbed.z <= 0.0, "{g} {theta}");
+                assert_eq!(
+                    followed.is_none(),
+                    perturbed.z <= 0.0,
+                    "g = {g}, θ = {theta}°: lost (left) exactly when the disc sends the ideal \
+                     below the plane (right), to {perturbed}"
+                );
                 match followed {
                     Some((direction, weight)) => {
-                        assert_eq!(direction, perturbed);
-                        assert_eq!(weight, Vec3::splat(0.8));
+                        assert_eq!(
+                            direction, perturbed,
+                            "g = {g}, θ = {theta}°: the direction is the perturbed ideal"
+                        );
+                        assert_eq!(
+                            weight,
+                            Vec3::splat(0.8),
+                            "g = {g}, θ = {theta}°: the weight is the reflectance"
+                        );
                     }
                     None => lost += 1,
                 }
@@ -335,7 +369,11 @@ fn frosted_glass_loses_the_closed_form_fraction_on_each_branch() {
             let d = arriving_at(theta, from_above);
             let interface = Interface::at(&plane_hit(), d, 1.5);
             let split = glass().split(&plane_hit(), d);
-            assert!(split.refracted.is_some(), "below the critical angle");
+            assert!(
+                split.refracted.is_some(),
+                "θ_i = {theta}°, from above {from_above}: expected a refracted ray below the \
+                 critical angle, got none"
+            );
             let mut rng = stream_rng(11, &[i as u64, j as u64]);
             let (mut reflections, mut refractions) = ([0u64; 2], [0u64; 2]);
             for _ in 0..n {
@@ -353,8 +391,16 @@ fn frosted_glass_loses_the_closed_form_fraction_on_each_branch() {
                     Some((direction, _)) => {
                         let cos = direction.dot(interface.normal);
                         match branch {
-                            Branch::Reflect => assert!(cos > 0.0, "{direction}"),
-                            Branch::Refract => assert!(cos < 0.0, "{direction}"),
+                            Branch::Reflect => assert!(
+                                cos > 0.0,
+                                "g = {g}, θ_i = {theta}°: expected the reflection above the \
+                                 surface (cos > 0), got {direction}, cos {cos}"
+                            ),
+                            Branch::Refract => assert!(
+                                cos < 0.0,
+                                "g = {g}, θ_i = {theta}°: expected the refraction below the \
+                                 surface (cos < 0), got {direction}, cos {cos}"
+                            ),
                         }
                     }
                 }
@@ -400,11 +446,24 @@ fn resampling_never_loses_a_ray_and_keeps_the_first_draw_when_it_was_on_its_side
                 let mut stream = SampleStream::independent(&mut rng);
                 let (direction, _) = resample
                     .follow(&plane_hit(), d, &mut stream)
-                    .unwrap_or_else(|| panic!("mirror g = {g}, θ = {theta}°: lost"));
-                assert_eq!(stream.dimension(), 2, "resampled draws are not dimensions");
-                assert!(direction.z > 0.0 && direction.is_finite(), "{direction}");
+                    .unwrap_or_else(|| {
+                        panic!("mirror g = {g}, θ = {theta}°: expected a resampled ray, got none")
+                    });
+                assert_eq!(
+                    stream.dimension(),
+                    2,
+                    "the stream's dimension: resampled draws are not dimensions"
+                );
+                assert!(
+                    direction.z > 0.0 && direction.is_finite(),
+                    "mirror g = {g}, θ = {theta}°: expected a finite direction above the surface, \
+                     got {direction}"
+                );
                 if let Some((kept, _)) = first {
-                    assert_eq!(direction, kept);
+                    assert_eq!(
+                        direction, kept,
+                        "mirror g = {g}, θ = {theta}°: resampling keeps a first draw on its side"
+                    );
                 }
             }
         }
@@ -424,11 +483,21 @@ fn resampling_never_loses_a_ray_and_keeps_the_first_draw_when_it_was_on_its_side
                 let mut stream = SampleStream::independent(&mut rng);
                 let (direction, _) = surface
                     .follow(&plane_hit(), d, RayChoice::Half, &mut stream)
-                    .unwrap_or_else(|| panic!("glass g = {g}, θ = {theta}°: lost"));
+                    .unwrap_or_else(|| {
+                        panic!("glass g = {g}, θ = {theta}°: expected a resampled ray, got none")
+                    });
                 let cos = direction.dot(interface.normal);
                 match branch {
-                    Branch::Reflect => assert!(cos > 0.0, "{direction}"),
-                    Branch::Refract => assert!(cos < 0.0, "{direction}"),
+                    Branch::Reflect => assert!(
+                        cos > 0.0,
+                        "glass g = {g}, θ = {theta}°: expected the reflection above the surface \
+                         (cos > 0), got {direction}, cos {cos}"
+                    ),
+                    Branch::Refract => assert!(
+                        cos < 0.0,
+                        "glass g = {g}, θ = {theta}°: expected the refraction below the surface \
+                         (cos < 0), got {direction}, cos {cos}"
+                    ),
                 }
             }
         }
@@ -456,13 +525,27 @@ fn a_fuzzy_mirror_of_no_fuzz_is_chapter_03s_mirror_bit_for_bit() {
             let mut used = fresh.clone();
             let mut stream = SampleStream::independent(&mut used);
             let got = surface.follow(&hit, d, &mut stream);
-            assert_eq!(stream.dimension(), 1, "no fuzz draws no dimension");
+            assert_eq!(
+                stream.dimension(),
+                1,
+                "the stream's dimension: no fuzz draws no dimension"
+            );
             let mut scatter_rng = fresh.clone();
             let want = mirror
                 .scatter(&hit.oriented_towards(-d), -d, &mut scatter_rng)
                 .map(|s| (s.direction, s.weight));
-            assert_eq!(onward_bits(got), onward_bits(want), "{shape:?} {hit:?} {d}");
-            assert!(used == fresh && scatter_rng == fresh, "nothing drawn");
+            assert_eq!(
+                onward_bits(got),
+                onward_bits(want),
+                "{shape:?}, {wrong_side:?}: the fuzzy mirror's bits (left) against chapter 03's \
+                 (right), at {hit:?} from {d}"
+            );
+            assert!(
+                used == fresh && scatter_rng == fresh,
+                "expected nothing drawn, got draws by the fuzzy mirror: {}, by chapter 03's: {}",
+                used != fresh,
+                scatter_rng != fresh
+            );
             if got.is_some() {
                 followed += 1;
             } else {
@@ -470,10 +553,14 @@ fn a_fuzzy_mirror_of_no_fuzz_is_chapter_03s_mirror_bit_for_bit() {
             }
         }
     }
-    assert!(followed > 10_000, "{followed}");
+    assert!(
+        followed > 10_000,
+        "rays followed: expected more than 10000 of 12000, got {followed}"
+    );
     assert!(
         ended > 10,
-        "interpolated normals send some below the surface: {ended}"
+        "rays ended: expected more than 10 (interpolated normals send some below the surface), \
+         got {ended}"
     );
 }
 
@@ -514,34 +601,62 @@ fn frosted_glass_of_no_fuzz_is_chapter_06s_dielectric_bit_for_bit() {
                 assert_eq!(
                     onward_bits(got),
                     onward_bits(sampled),
-                    "{shape:?} {choice:?}"
+                    "{shape:?} {choice:?} {wrong_side:?}: frosted glass's bits (left) against the \
+                     dielectric's sample (right)"
                 );
-                assert_eq!(onward_bits(got), onward_bits(want), "{shape:?} {choice:?}");
+                assert_eq!(
+                    onward_bits(got),
+                    onward_bits(want),
+                    "{shape:?} {choice:?} {wrong_side:?}: frosted glass's bits (left) against \
+                     chapter 06's glass (right)"
+                );
                 assert_eq!(
                     (got_dimension, want_dimension),
                     (2, 2),
-                    "the choice's ξ alone"
+                    "the stream's dimensions, frosted glass and chapter 06's: the choice's ξ alone"
                 );
-                assert!(a == b, "the same draws");
+                assert!(
+                    a == b,
+                    "{shape:?} {choice:?} {wrong_side:?}: expected frosted glass to draw what \
+                     chapter 06's glass draws, got other draws"
+                );
             }
             // The ray tree's two branches too, with nothing drawn.
             let fresh = stream_rng(5, &[i]);
             let (mut a, mut b) = (fresh.clone(), fresh.clone());
             let mut stream = SampleStream::independent(&mut a);
             let got = surface.branches(&hit, d, &mut stream);
-            assert_eq!(stream.dimension(), 1);
+            assert_eq!(
+                stream.dimension(),
+                1,
+                "the ray tree's stream dimension: nothing drawn"
+            );
             let Surface::Onward(want) = GlassMaterial::from(dielectric).branches(
                 &hit,
                 d,
                 &mut SampleStream::independent(&mut b),
             ) else {
-                panic!("glass is never shaded");
+                panic!("glass is never shaded: expected rays onward, got Surface::Shaded");
             };
-            assert_eq!(got.map(onward_bits), want.map(onward_bits));
-            assert!(a == fresh && b == fresh);
+            assert_eq!(
+                got.map(onward_bits),
+                want.map(onward_bits),
+                "{shape:?} {wrong_side:?}: the ray tree's branches, frosted glass (left) against \
+                 chapter 06's (right)"
+            );
+            assert!(
+                a == fresh && b == fresh,
+                "the ray tree: expected nothing drawn, got draws by frosted glass: {}, by chapter \
+                 06's glass: {}",
+                a != fresh,
+                b != fresh
+            );
         }
     }
-    assert!(reflected_totally > 100, "{reflected_totally}");
+    assert!(
+        reflected_totally > 100,
+        "hits reflected totally: expected more than 100 of 6000, got {reflected_totally}"
+    );
 }
 
 /// Two balls, one a mirror (material 0) and one glass (1), on a Lambertian plane (2), lit by a
@@ -637,20 +752,37 @@ fn a_world_of_no_fuzz_renders_as_chapter_06_bit_for_bit() {
                 let (want, seen) = camera_rays(&chapter06, world06.geometry());
                 assert!(
                     seen.iter().all(|&n| n > 20),
-                    "each material is seen: {seen:?}"
+                    "camera rays per material: expected more than 20 each, got {seen:?}"
                 );
-                assert!(want.iter().all(|v| v.is_finite()));
+                assert!(
+                    want.iter().all(|v| v.is_finite()),
+                    "chapter 06's radiance: expected finite values, got {} that are not",
+                    want.iter().filter(|v| !v.is_finite()).count()
+                );
                 let chapter07 = GlassIntegrator::new(&world07, tracing, termination);
                 let (got, _) = camera_rays(&chapter07, world07.geometry());
                 let what = format!("{wrong_side:?} {tracing:?} {termination:?}");
-                assert_eq!(radiance_bits(&got), radiance_bits(&want), "{what}");
+                assert_eq!(
+                    radiance_bits(&got),
+                    radiance_bits(&want),
+                    "{what}: chapter 07's radiance bits (left) against chapter 06's (right)"
+                );
                 let plain = FuzzyIntegrator::new(chapter07);
                 let (got, _) = camera_rays(&plain, world07.geometry());
-                assert_eq!(radiance_bits(&got), radiance_bits(&want), "{what}");
+                assert_eq!(
+                    radiance_bits(&got),
+                    radiance_bits(&want),
+                    "{what}: the fuzzy integrator's radiance bits (left) against chapter 06's \
+                     (right)"
+                );
                 if let Tracing::Choose(choice) = tracing {
                     let one = FuzzyIntegrator::splitting(chapter07, choice, 1);
                     let (got, _) = camera_rays(&one, world07.geometry());
-                    assert_eq!(radiance_bits(&got), radiance_bits(&want), "{what}");
+                    assert_eq!(
+                        radiance_bits(&got),
+                        radiance_bits(&want),
+                        "{what}: split into 1, radiance bits (left) against chapter 06's (right)"
+                    );
                 }
             }
         }
@@ -686,8 +818,16 @@ fn a_perturbed_refraction_never_leaves_on_the_reflection_side_nor_a_reflection_c
             assert_sane(onward, "glass");
             let cos = onward.0.dot(normal);
             match branch {
-                Branch::Reflect => assert!(cos > 0.0, "reflection crossed: {hit:?} {d} {g}"),
-                Branch::Refract => assert!(cos < 0.0, "refraction reflected: {hit:?} {d} {g}"),
+                Branch::Reflect => assert!(
+                    cos > 0.0,
+                    "g = {g}: expected the reflection above the surface (cos > 0), got cos {cos}: \
+                     {hit:?} {d}"
+                ),
+                Branch::Refract => assert!(
+                    cos < 0.0,
+                    "g = {g}: expected the refraction below the surface (cos < 0), got cos {cos}: \
+                     {hit:?} {d}"
+                ),
             }
             match branch {
                 Branch::Reflect => reflections += 1,
@@ -699,11 +839,21 @@ fn a_perturbed_refraction_never_leaves_on_the_reflection_side_nor_a_reflection_c
             surface.branches(&hit, d, &mut SampleStream::independent(&mut rng));
         if let Some(onward) = reflected {
             assert_sane(onward, "glass tree");
-            assert!(onward.0.dot(normal) > 0.0, "{hit:?} {d} {g}");
+            assert!(
+                onward.0.dot(normal) > 0.0,
+                "g = {g}: expected the tree's reflection above the surface (cos > 0), got cos {}: \
+                 {hit:?} {d}",
+                onward.0.dot(normal)
+            );
         }
         if let Some(onward) = refracted {
             assert_sane(onward, "glass tree");
-            assert!(onward.0.dot(normal) < 0.0, "{hit:?} {d} {g}");
+            assert!(
+                onward.0.dot(normal) < 0.0,
+                "g = {g}: expected the tree's refraction below the surface (cos < 0), got cos {}: \
+                 {hit:?} {d}",
+                onward.0.dot(normal)
+            );
         }
         // The mirror: above the geometric surface on the side the ray came from.
         let surface = FuzzyMirror {
@@ -714,12 +864,18 @@ fn a_perturbed_refraction_never_leaves_on_the_reflection_side_nor_a_reflection_c
         let above = hit.oriented_towards(-d).geometric_normal;
         if let Some(onward) = surface.follow(&hit, d, &mut SampleStream::independent(&mut rng)) {
             assert_sane(onward, "mirror");
-            assert!(onward.0.dot(above) > 0.0, "{hit:?} {d} {g}");
+            assert!(
+                onward.0.dot(above) > 0.0,
+                "g = {g}: expected the mirror's direction above the surface (cos > 0), got cos {}: \
+                 {hit:?} {d}",
+                onward.0.dot(above)
+            );
         }
     }
     assert!(
         reflections > 1000 && refractions > 1000,
-        "{reflections} {refractions}"
+        "expected more than 1000 reflections and 1000 refractions, got {reflections} and \
+         {refractions}"
     );
 }
 
@@ -728,7 +884,11 @@ fn frosted_glass_past_the_critical_angle_always_reflects_perturbed_on_the_inside
     // Leaving glass at 60° from inside, past the critical 41.8°: R = 1, no refracted ray.
     let d = arriving_at(60.0, false);
     let split = glass().split(&plane_hit(), d);
-    assert_eq!((split.refracted, split.reflectance), (None, 1.0));
+    assert_eq!(
+        (split.refracted, split.reflectance),
+        (None, 1.0),
+        "(refracted ray, reflectance) leaving glass at 60°"
+    );
     let n = 20_000u64;
     for (i, &g) in [0.1f32, 0.5, 1.0, 2.0].iter().enumerate() {
         for wrong_side in WRONG_SIDES {
@@ -745,8 +905,15 @@ fn frosted_glass_past_the_critical_angle_always_reflects_perturbed_on_the_inside
                     None => lost += 1,
                     Some((direction, weight)) => {
                         assert_sane((direction, weight), "total internal reflection");
-                        assert_eq!(weight, Vec3::ONE, "R = 1, chosen with probability 1");
-                        assert!(direction.z < 0.0, "on the inside: {direction}");
+                        assert_eq!(
+                            weight,
+                            Vec3::ONE,
+                            "the Fresnel choice's weight: R = 1, chosen with probability 1"
+                        );
+                        assert!(
+                            direction.z < 0.0,
+                            "expected the reflection on the inside (z < 0), got {direction}"
+                        );
                         moved += u64::from((direction - split.reflected).length() > 1e-6);
                     }
                 }
@@ -756,26 +923,54 @@ fn frosted_glass_past_the_critical_angle_always_reflects_perturbed_on_the_inside
                 match surface.follow(&plane_hit(), d, RayChoice::Half, stream) {
                     None => {}
                     Some((direction, weight)) => {
-                        assert!(xi < 0.5, "only the reflection carries light");
-                        assert_eq!(weight, Vec3::splat(2.0));
-                        assert!(direction.z < 0.0 && direction.is_finite(), "{direction}");
+                        assert!(
+                            xi < 0.5,
+                            "expected light only for ξ < 0.5, the reflection, got ξ = {xi} with \
+                             weight {weight}"
+                        );
+                        assert_eq!(
+                            weight,
+                            Vec3::splat(2.0),
+                            "the lecture's choice weighs the reflection 2R"
+                        );
+                        assert!(
+                            direction.z < 0.0 && direction.is_finite(),
+                            "the lecture's choice: expected a finite reflection on the inside \
+                             (z < 0), got {direction}"
+                        );
                     }
                 }
                 // The tree: the reflection alone, with all the light.
                 let stream = &mut SampleStream::independent(&mut rng);
                 let [reflected, refracted] = surface.branches(&plane_hit(), d, stream);
-                assert_eq!(refracted, None);
+                assert_eq!(
+                    refracted, None,
+                    "the ray tree's refraction past the critical angle"
+                );
                 if let Some((direction, weight)) = reflected {
-                    assert_eq!(weight, Vec3::ONE);
-                    assert!(direction.z < 0.0 && direction.is_finite(), "{direction}");
+                    assert_eq!(
+                        weight,
+                        Vec3::ONE,
+                        "the ray tree's reflection carries all the light"
+                    );
+                    assert!(
+                        direction.z < 0.0 && direction.is_finite(),
+                        "the ray tree: expected a finite reflection on the inside (z < 0), got \
+                         {direction}"
+                    );
                 } else {
-                    assert_eq!(wrong_side, WrongSide::Ignore, "resampling loses nothing");
+                    assert_eq!(
+                        wrong_side,
+                        WrongSide::Ignore,
+                        "the rule that lost the tree's reflection: resampling loses nothing"
+                    );
                 }
             }
             let kept = n - lost;
             assert!(
                 moved == kept,
-                "every reflection is perturbed: {moved} of {kept}"
+                "g = {g}, {wrong_side:?}: expected all {kept} reflections kept perturbed, got \
+                 {moved}"
             );
             let p = match wrong_side {
                 WrongSide::Ignore => lost_fraction(f64::from(g), 60f64.to_radians()),
@@ -803,17 +998,23 @@ fn a_fuzz_must_be_finite_non_negative_and_at_most_the_largest() {
         f32::MAX,
     ] {
         let error = Fuzz::new(g).expect_err("refused");
-        assert!(error.g.to_bits() == g.to_bits(), "{error:?}");
+        assert!(
+            error.g.to_bits() == g.to_bits(),
+            "the refused g: expected {g} (bits {:#010x}), got {} (bits {:#010x})",
+            g.to_bits(),
+            error.g,
+            error.g.to_bits()
+        );
         assert!(
             error
                 .to_string()
                 .contains("finite, non-negative and at most"),
-            "{error}"
+            "g = {g}: expected \"finite, non-negative and at most\" in the error, got \"{error}\""
         );
     }
-    assert_eq!(fuzz(0.0).g(), 0.0);
-    assert_eq!(fuzz(10.0).g(), 10.0);
-    assert_eq!(fuzz(MAX_FUZZ).g(), MAX_FUZZ);
+    assert_eq!(fuzz(0.0).g(), 0.0, "the g of a fuzz of 0");
+    assert_eq!(fuzz(10.0).g(), 10.0, "the g of a fuzz of 10");
+    assert_eq!(fuzz(MAX_FUZZ).g(), MAX_FUZZ, "the g of the largest fuzz");
     assert_eq!(
         Fuzz::new(-0.1).expect_err("refused").to_string(),
         "the fuzz g must be finite, non-negative and at most 1000, not -0.1"
@@ -830,7 +1031,11 @@ fn the_largest_fuzz_still_perturbs_to_unit_directions() {
     let draws = (0..1000).map(|_| rng.unit_pair()).collect::<Vec<_>>();
     for xi in corners.into_iter().chain(draws) {
         let d = perturb(ideal, MAX_FUZZ, xi);
-        assert!((d.length() - 1.0).abs() < 1e-5, "ξ = {xi}: {d}");
+        assert!(
+            (d.length() - 1.0).abs() < 1e-5,
+            "ξ = {xi}: expected a unit direction (length 1 ± 1e-5), got {d} of length {}",
+            d.length()
+        );
     }
 }
 
@@ -862,7 +1067,12 @@ fn large_fuzz_and_grazing_rays_give_finite_unit_directions_or_none() {
                         let stream = &mut SampleStream::independent(&mut rng);
                         if let Some(onward) = fuzzy_mirror.follow(&plane_hit(), d, stream) {
                             assert_sane(onward, &what);
-                            assert!(onward.0.dot(above) > 0.0, "{what}: {onward:?}");
+                            assert!(
+                                onward.0.dot(above) > 0.0,
+                                "{what}: expected the fuzzy mirror's direction above the surface \
+                                 (cos > 0), got {onward:?}, cos {}",
+                                onward.0.dot(above)
+                            );
                         }
                         for choice in CHOICES {
                             let (branch, _) = choose(choice, reflectance, peek(&rng));
@@ -871,8 +1081,16 @@ fn large_fuzz_and_grazing_rays_give_finite_unit_directions_or_none() {
                                 assert_sane(onward, &what);
                                 let cos = onward.0.dot(normal);
                                 match branch {
-                                    Branch::Reflect => assert!(cos > 0.0, "{what}: {onward:?}"),
-                                    Branch::Refract => assert!(cos < 0.0, "{what}: {onward:?}"),
+                                    Branch::Reflect => assert!(
+                                        cos > 0.0,
+                                        "{what}, {choice:?}: expected the reflection above the \
+                                         surface (cos > 0), got {onward:?}, cos {cos}"
+                                    ),
+                                    Branch::Refract => assert!(
+                                        cos < 0.0,
+                                        "{what}, {choice:?}: expected the refraction below the \
+                                         surface (cos < 0), got {onward:?}, cos {cos}"
+                                    ),
                                 }
                             }
                         }
@@ -880,11 +1098,21 @@ fn large_fuzz_and_grazing_rays_give_finite_unit_directions_or_none() {
                         let [reflected, refracted] = frosted.branches(&plane_hit(), d, stream);
                         if let Some(onward) = reflected {
                             assert_sane(onward, &what);
-                            assert!(onward.0.dot(normal) > 0.0, "{what}: {onward:?}");
+                            assert!(
+                                onward.0.dot(normal) > 0.0,
+                                "{what}: expected the tree's reflection above the surface \
+                                 (cos > 0), got {onward:?}, cos {}",
+                                onward.0.dot(normal)
+                            );
                         }
                         if let Some(onward) = refracted {
                             assert_sane(onward, &what);
-                            assert!(onward.0.dot(normal) < 0.0, "{what}: {onward:?}");
+                            assert!(
+                                onward.0.dot(normal) < 0.0,
+                                "{what}: expected the tree's refraction below the surface \
+                                 (cos < 0), got {onward:?}, cos {}",
+                                onward.0.dot(normal)
+                            );
                         }
                     }
                 }
@@ -893,7 +1121,12 @@ fn large_fuzz_and_grazing_rays_give_finite_unit_directions_or_none() {
                     let stream = &mut SampleStream::independent(&mut rng);
                     if let Some(onward) = metal.follow(&plane_hit(), d, stream) {
                         assert_sane(onward, &what);
-                        assert!(onward.0.dot(above) > 0.0, "{what}: {onward:?}");
+                        assert!(
+                            onward.0.dot(above) > 0.0,
+                            "{what}: expected the rough metal's direction above the surface \
+                             (cos > 0), got {onward:?}, cos {}",
+                            onward.0.dot(above)
+                        );
                     }
                 }
             }
@@ -915,7 +1148,11 @@ fn exactly_tangent_rays_are_handled_by_the_conventions_of_chapter_06() {
         wrong_side: WrongSide::Resample,
     };
     let stream = &mut SampleStream::independent(&mut rng);
-    assert_eq!(smooth.follow(&plane_hit(), d, stream), None);
+    assert_eq!(
+        smooth.follow(&plane_hit(), d, stream),
+        None,
+        "a tangent ray on a mirror of no fuzz ends there"
+    );
     for g in [0.5f32, 1.0, 10.0] {
         let resampled = FuzzyMirror {
             mirror,
@@ -930,12 +1167,24 @@ fn exactly_tangent_rays_are_handled_by_the_conventions_of_chapter_06() {
         for _ in 0..1000 {
             let stream = &mut SampleStream::independent(&mut rng);
             let (direction, _) = resampled.follow(&plane_hit(), d, stream).expect("kept");
-            assert!(direction.z > 0.0 && direction.is_finite(), "{direction}");
+            assert!(
+                direction.z > 0.0 && direction.is_finite(),
+                "g = {g}: expected the resampled mirror's direction finite and above the plane \
+                 (z > 0), got {direction}"
+            );
             let stream = &mut SampleStream::independent(&mut rng);
             let followed = frosted.follow(&plane_hit(), d, RayChoice::Fresnel, stream);
             let (direction, weight) = followed.expect("reflected");
-            assert_eq!(weight, Vec3::ONE);
-            assert!(direction.z < 0.0 && direction.is_finite(), "{direction}");
+            assert_eq!(
+                weight,
+                Vec3::ONE,
+                "g = {g}: frosted glass reflects the tangent ray with R = 1"
+            );
+            assert!(
+                direction.z < 0.0 && direction.is_finite(),
+                "g = {g}: expected frosted glass to reflect the tangent ray finite into the glass \
+                 (z < 0), got {direction}"
+            );
         }
     }
 }
@@ -956,12 +1205,25 @@ fn samples_at_the_corners_of_the_unit_square_stay_finite() {
             for choice in CHOICES {
                 for xi in corners {
                     if let Some((direction, weight)) = glass().sample(&plane_hit(), d, choice, xi) {
-                        assert!(direction.is_finite() && weight.is_finite(), "{d} {xi}");
+                        assert!(
+                            direction.is_finite() && weight.is_finite(),
+                            "{choice:?} from {d}, ξ = {xi}: expected a finite direction and \
+                             weight, got {direction} and {weight}"
+                        );
                         for g in [1.0f32, 3.0, 10.0] {
                             for &square in &squares {
                                 let perturbed = perturb(direction, g, square);
-                                assert!(perturbed.is_finite(), "{d} {g} {square}");
-                                assert!((perturbed.length() - 1.0).abs() < 1e-5);
+                                assert!(
+                                    perturbed.is_finite(),
+                                    "g = {g}, ξ = {square}: expected a finite perturbation of \
+                                     {direction}, got {perturbed}"
+                                );
+                                assert!(
+                                    (perturbed.length() - 1.0).abs() < 1e-5,
+                                    "g = {g}, ξ = {square}: expected a unit perturbation of \
+                                     {direction} (length 1 ± 1e-5), got length {}",
+                                    perturbed.length()
+                                );
                                 let _ = on_its_side(perturbed, Vec3::Z, true);
                             }
                         }
@@ -973,8 +1235,17 @@ fn samples_at_the_corners_of_the_unit_square_stay_finite() {
                 let ggx = Ggx::matched_to_disc(g).expect("a roughness");
                 for &square in &squares {
                     if let Some((wi, w)) = sample_reflection_about(&ggx, Vec3::Z, wo, square) {
-                        assert!(wi.is_finite() && (wi.length() - 1.0).abs() < 1e-5, "{wi}");
-                        assert!(wi.z > 0.0 && (0.0..=1.0).contains(&w), "{wi} {w}");
+                        assert!(
+                            wi.is_finite() && (wi.length() - 1.0).abs() < 1e-5,
+                            "GGX g = {g}, ξ = {square}: expected a finite unit direction (length \
+                             1 ± 1e-5), got {wi} of length {}",
+                            wi.length()
+                        );
+                        assert!(
+                            wi.z > 0.0 && (0.0..=1.0).contains(&w),
+                            "GGX g = {g}, ξ = {square}: expected a direction above the surface \
+                             and a weight in [0, 1], got {wi} and {w}"
+                        );
                     }
                 }
             }
@@ -1005,18 +1276,30 @@ fn the_ggx_metal_weighs_at_most_its_reflectance_and_reflects_above_the_surface()
         let above = hit.oriented_towards(-d).geometric_normal;
         let mut stream = SampleStream::independent(&mut rng);
         let followed = metal.follow(&hit, d, &mut stream);
-        assert_eq!(stream.dimension(), 2, "one 2-D sample");
+        assert_eq!(
+            stream.dimension(),
+            2,
+            "the stream's dimension: one 2-D sample"
+        );
         if let Some((direction, weight)) = followed {
             assert_sane((direction, weight), "rough metal");
-            assert!(direction.dot(above) > 0.0, "{hit:?} {d}: {direction}");
+            assert!(
+                direction.dot(above) > 0.0,
+                "expected a reflection above the surface (cos > 0), got {direction}, cos {}: \
+                 {hit:?} {d}",
+                direction.dot(above)
+            );
             assert!(
                 weight.cmple(reflectance).all(),
-                "{weight} above {reflectance}"
+                "expected a weight of at most the reflectance {reflectance}, got {weight}"
             );
             kept += 1;
         }
     }
-    assert!(kept > 15_000, "{kept}");
+    assert!(
+        kept > 15_000,
+        "rays reflected: expected more than 15000 of 21000, got {kept}"
+    );
     // Grazing, from either side: finite, or nothing.
     for cos_i in [1e-3f32, 1e-6, 0.0] {
         for from_above in [true, false] {
@@ -1028,8 +1311,17 @@ fn the_ggx_metal_weighs_at_most_its_reflectance_and_reflects_above_the_surface()
                     let stream = &mut SampleStream::independent(&mut rng);
                     if let Some((direction, weight)) = metal.follow(&plane_hit(), d, stream) {
                         assert_sane((direction, weight), "grazing rough metal");
-                        assert!(direction.dot(above) > 0.0, "{direction}");
-                        assert!(weight.cmple(reflectance).all(), "{weight}");
+                        assert!(
+                            direction.dot(above) > 0.0,
+                            "cos θ = {cos_i}, from above {from_above}: expected a reflection \
+                             above the surface (cos > 0), got {direction}, cos {}",
+                            direction.dot(above)
+                        );
+                        assert!(
+                            weight.cmple(reflectance).all(),
+                            "cos θ = {cos_i}, from above {from_above}: expected a weight of at \
+                             most the reflectance {reflectance}, got {weight}"
+                        );
                     }
                 }
             }
@@ -1073,7 +1365,11 @@ fn floor_rays(seed: u64) -> Vec<(Ray, f32, StreamRng)> {
                 let film = Vec2::new(x as f32 + rng.unit_f32(), y as f32 + rng.unit_f32());
                 let ray = camera.generate_ray(&CameraSample::at_film(film));
                 let cos = -ray.direction.normalize().y;
-                assert!(cos > 0.0, "every ray meets the floor");
+                assert!(
+                    cos > 0.0,
+                    "expected every camera ray to head down to the floor (cos > 0), got cos \
+                     {cos} for {ray:?}"
+                );
                 rays.push((ray, cos, rng));
             }
         }
@@ -1103,7 +1399,11 @@ fn splitting_with_resampling_sees_exactly_half_of_the_sky_on_every_ray() {
             for (ray, _, rng) in &rays {
                 let mut rng = rng.clone();
                 let value = split.radiance(ray, &mut SampleStream::independent(&mut rng));
-                assert_eq!(value, Vec3::splat(0.5), "{n} {termination:?} {ray:?}");
+                assert_eq!(
+                    value,
+                    Vec3::splat(0.5),
+                    "the radiance split {n} ways with {termination:?}, for {ray:?}"
+                );
             }
         }
     }
@@ -1115,7 +1415,11 @@ fn splitting_with_resampling_sees_exactly_half_of_the_sky_on_every_ray() {
     for (ray, _, rng) in &rays {
         let mut rng = rng.clone();
         let value = capped.radiance(ray, &mut SampleStream::independent(&mut rng));
-        assert_eq!(value, Vec3::splat(0.5), "unsplit, capped: {ray:?}");
+        assert_eq!(
+            value,
+            Vec3::splat(0.5),
+            "the radiance unsplit with the depth cap, for {ray:?}"
+        );
     }
 }
 
@@ -1140,7 +1444,10 @@ fn splitting_with_the_lectures_rule_is_unbiased() {
         for (ray, cos, rng) in &rays {
             let mut rng = rng.clone();
             let value = split.radiance(ray, &mut SampleStream::independent(&mut rng));
-            assert!(value.x == value.y && value.y == value.z && value.is_finite());
+            assert!(
+                value.x == value.y && value.y == value.z && value.is_finite(),
+                "n = {n}: expected a finite grey radiance, got {value}"
+            );
             values.push(f64::from(value.x));
             let theta = f64::from(*cos).clamp(0.0, 1.0).acos();
             expected += 0.5 * (1.0 - lost_fraction(f64::from(g), theta));
@@ -1149,9 +1456,14 @@ fn splitting_with_the_lectures_rule_is_unbiased() {
         let (mean, se) = mean_and_standard_error(&values);
         assert!(
             (mean - expected).abs() <= 4.0 * se,
-            "n = {n}: {mean} ± {se} against {expected}"
+            "n = {n}: expected the closed form's mean {expected:.5} within 4 standard errors \
+             (± {:.5}), got {mean:.5} (standard error {se:.5})",
+            4.0 * se
         );
-        assert!(expected < 0.45, "the floor loses light: {expected}");
+        assert!(
+            expected < 0.45,
+            "the closed form's mean: expected below 0.45 (the floor loses light), got {expected}"
+        );
         results.push((n, mean, se));
     }
     let (_, unsplit, unsplit_se) = results[0];
@@ -1159,12 +1471,15 @@ fn splitting_with_the_lectures_rule_is_unbiased() {
         let bound = 4.0 * (se * se + unsplit_se * unsplit_se).sqrt();
         assert!(
             (mean - unsplit).abs() <= bound,
-            "n = {n}: {mean} against {unsplit} (bound {bound})"
+            "n = {n}: expected the unsplit mean {unsplit:.5} within 4 combined standard errors \
+             (± {bound:.5}), got {mean:.5}"
         );
     }
     let (_, _, split8_se) = results[2];
     assert!(
         split8_se < 0.5 * unsplit_se,
-        "{split8_se} against {unsplit_se}"
+        "standard error split 8 ways: expected below half the unsplit {unsplit_se:.2e} \
+         ({:.2e}), got {split8_se:.2e}",
+        0.5 * unsplit_se
     );
 }

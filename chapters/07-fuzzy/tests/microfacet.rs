@@ -5,12 +5,25 @@
 
 use ch07_fuzzy::microfacet::{Ggx, sample_reflection_about};
 use drt_common::rng::{ONE_MINUS_EPSILON, UnitInterval, stream_rng};
-use drt_common::stats::{chi_square_test, sidak_alpha};
+use drt_common::stats::{ChiSquare, chi_square_test, sidak_alpha};
 use glam::{Vec2, Vec3};
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
 
 fn ggx(alpha: f32) -> Ggx {
     Ggx::new(alpha).expect("a valid roughness")
+}
+
+/// What a χ² test at significance `alpha` expected and got: the statistic, the critical value it
+/// must stay below, and the p-value.
+fn chi_square_message(test: &ChiSquare, alpha: f64) -> String {
+    use statrs::distribution::{ChiSquared, ContinuousCDF};
+    let critical = ChiSquared::new(test.degrees_of_freedom as f64)
+        .map_or(f64::NAN, |d| d.inverse_cdf(1.0 - alpha));
+    format!(
+        "χ² = {:.2} over {} degrees of freedom: expected below {critical:.2} (α = {alpha:.2e}), \
+         got p = {:.2e} ({} cells pooled)",
+        test.statistic, test.degrees_of_freedom, test.p_value, test.pooled_cells
+    )
 }
 
 /// The unit direction at polar angle `theta` and azimuth `phi` (radians) about +z.
@@ -118,23 +131,46 @@ fn d_and_lambda_are_the_closed_forms_of_ggx_and_smith() {
                 |got: f32, want: f64| (f64::from(got) - want).abs() <= 1e-5 * want.max(1e-6);
             assert!(
                 close(g.distribution(w), d),
-                "α {alpha}, {degrees}°: D {} vs {d}",
+                "α = {alpha}, {degrees}°: expected D = {d} ± {:.1e} (relative 1e-5), got {}",
+                1e-5 * d.max(1e-6),
                 g.distribution(w)
             );
             assert!(
                 close(g.lambda(w), lambda),
-                "α {alpha}, {degrees}°: Λ {} vs {lambda}",
+                "α = {alpha}, {degrees}°: expected Λ = {lambda} ± {:.1e} (relative 1e-5), got {}",
+                1e-5 * lambda.max(1e-6),
                 g.lambda(w)
             );
-            assert!(close(g.masking(w), 1.0 / (1.0 + lambda)));
+            assert!(
+                close(g.masking(w), 1.0 / (1.0 + lambda)),
+                "α = {alpha}, {degrees}°: expected G1 = 1/(1 + Λ) = {} (relative 1e-5), got {}",
+                1.0 / (1.0 + lambda),
+                g.masking(w)
+            );
         }
         // At the normal: D = 1/(πα²), nothing masked.
-        assert!((f64::from(g.distribution(Vec3::Z)) * PI * a * a - 1.0).abs() < 1e-6);
-        assert_eq!((g.lambda(Vec3::Z), g.masking(Vec3::Z)), (0.0, 1.0));
+        assert!(
+            (f64::from(g.distribution(Vec3::Z)) * PI * a * a - 1.0).abs() < 1e-6,
+            "α = {alpha}: expected D·πα² = 1 ± 1e-6 at the normal, got {}",
+            f64::from(g.distribution(Vec3::Z)) * PI * a * a
+        );
+        assert_eq!(
+            (g.lambda(Vec3::Z), g.masking(Vec3::Z)),
+            (0.0, 1.0),
+            "α = {alpha}: (Λ, G1) at the normal"
+        );
         // Below and in the surface: no normals, nothing seen.
         for below in [Vec3::X, Vec3::new(0.6, 0.0, -0.8), -Vec3::Z] {
-            assert_eq!((g.distribution(below), g.masking(below)), (0.0, 0.0));
-            assert_eq!(g.lambda(below), f32::MAX, "the grazing limit, saturated");
+            assert_eq!(
+                (g.distribution(below), g.masking(below)),
+                (0.0, 0.0),
+                "α = {alpha}, {below}: (D, G1) in or below the surface"
+            );
+            assert_eq!(
+                g.lambda(below),
+                f32::MAX,
+                "α = {alpha}, {below}: Λ at the grazing limit, saturated"
+            );
         }
     }
 }
@@ -150,27 +186,51 @@ fn g2_is_height_correlated_and_the_brdf_is_reciprocal() {
         let g2 = f64::from(g.masking_shadowing(wo, wi));
         assert!(
             (g2 - 1.0 / (1.0 + lo + li)).abs() < 1e-6,
-            "G2 = 1/(1 + Λo + Λi)"
+            "{wo} → {wi}: expected G2 = 1/(1 + Λo + Λi) = {} ± 1e-6, got {g2}",
+            1.0 / (1.0 + lo + li)
         );
         // The separable product G1·G1 = 1/((1 + Λo)(1 + Λi)) is smaller by the factor
         // 1 + ΛoΛi/(1 + Λo + Λi): a code that used it would fail here.
         let separable = f64::from(g.masking(wo)) * f64::from(g.masking(wi));
         let factor = 1.0 + lo * li / (1.0 + lo + li);
-        assert!((g2 / separable - factor).abs() < 1e-5 * factor);
+        assert!(
+            (g2 / separable - factor).abs() < 1e-5 * factor,
+            "{wo} → {wi}: expected G2/(G1·G1) = {factor} ± {:.1e} (relative 1e-5), got {}",
+            1e-5 * factor,
+            g2 / separable
+        );
         // f = reflected_cosine / cos θ_i is symmetric in its two directions.
         let f_oi = f64::from(g.reflected_cosine(wo, wi)) / f64::from(wi.z);
         let f_io = f64::from(g.reflected_cosine(wi, wo)) / f64::from(wo.z);
         assert!(
             (f_oi - f_io).abs() <= 1e-5 * f_oi.max(1e-12),
-            "{f_oi} vs {f_io}"
+            "{wo} → {wi}: expected f(wo, wi) = f(wi, wo) = {f_io} ± {:.1e} (relative 1e-5), got \
+             {f_oi}",
+            1e-5 * f_oi.max(1e-12)
         );
     }
     // Nothing reflects into or from below the surface.
     let (up, down) = (outgoing(30.0), Vec3::new(0.5, 0.0, -0.866));
-    assert_eq!(g.reflected_cosine(up, down), 0.0);
-    assert_eq!(g.reflected_cosine(down, up), 0.0);
-    assert_eq!(g.reflected_cosine(up, Vec3::X), 0.0);
-    assert_eq!(g.masking_shadowing(up, down), 0.0);
+    assert_eq!(
+        g.reflected_cosine(up, down),
+        0.0,
+        "the reflected cosine into the surface"
+    );
+    assert_eq!(
+        g.reflected_cosine(down, up),
+        0.0,
+        "the reflected cosine from below the surface"
+    );
+    assert_eq!(
+        g.reflected_cosine(up, Vec3::X),
+        0.0,
+        "the reflected cosine into the tangent plane"
+    );
+    assert_eq!(
+        g.masking_shadowing(up, down),
+        0.0,
+        "G2 with wi below the surface"
+    );
 }
 
 #[test]
@@ -197,7 +257,10 @@ fn d_is_normalised_over_the_projected_hemisphere() {
             "∫ D cos θ dω, α = {alpha}: {fine} (halving changed it by {:.1e})",
             fine - coarse
         );
-        assert!((fine - 1.0).abs() < 1e-3, "α = {alpha}: {fine}");
+        assert!(
+            (fine - 1.0).abs() < 1e-3,
+            "α = {alpha}: expected ∫ D cos θ dω = 1 ± 1e-3, got {fine}"
+        );
     }
     // (b) With the substitution tan θ = α tan(πv/2), where the exact D makes the integrand
     // sin(πv)/4: 200 cells in v are low by π²/(24·200²) ≈ 1e-5, so 1e-4 leaves room only for
@@ -215,7 +278,10 @@ fn d_is_normalised_over_the_projected_hemisphere() {
             }
         }
         let integral = sum * TAU / (cells * phis) as f64;
-        assert!((integral - 1.0).abs() < 1e-4, "α = {alpha}: {integral}");
+        assert!(
+            (integral - 1.0).abs() < 1e-4,
+            "α = {alpha}: expected ∫ D cos θ dω = 1 ± 1e-4, got {integral}"
+        );
     }
 }
 
@@ -243,7 +309,10 @@ fn the_mean_weight_is_the_albedo_of_the_brdf() {
         );
         assert!(
             (mean - albedo).abs() <= 4.0 * se + quadrature_error,
-            "α = {alpha}, θo = {degrees}°: {mean} ± {se} vs {albedo} ± {quadrature_error}"
+            "α = {alpha}, θo = {degrees}°: expected the albedo {albedo:.5} within 4 standard \
+             errors plus the quadrature's error (± {:.2e}), got the mean weight {mean:.5} \
+             (standard error {se:.1e}, quadrature error {quadrature_error:.1e})",
+            4.0 * se + quadrature_error
         );
     }
 }
@@ -293,7 +362,8 @@ fn the_visible_normals_follow_their_density() {
         let bound = (total - total_coarse).abs() + 1e-6;
         assert!(
             (total - 1.0).abs() <= bound,
-            "α = {alpha}, θo = {degrees}°: the VNDF integrates to {total} ± {bound}"
+            "α = {alpha}, θo = {degrees}°: expected the VNDF to integrate to 1 ± {bound:.1e}, got \
+             {total}"
         );
 
         let mut rng = stream_rng(200 + k as u64, &[0]);
@@ -309,7 +379,8 @@ fn the_visible_normals_follow_their_density() {
         eprintln!("α = {alpha}, θo = {degrees}°: VNDF total {total:.6} ± {bound:.1e}, {test:?}");
         assert!(
             test.accepts(level),
-            "α = {alpha}, θo = {degrees}°: {test:?}"
+            "α = {alpha}, θo = {degrees}°: {}",
+            chi_square_message(&test, level)
         );
     }
 }
@@ -324,7 +395,13 @@ fn energy_is_lost_at_high_roughness_and_returns_at_the_horizon() {
     let decreasing = |label: &str, estimates: &[(f64, f64)]| {
         for pair in estimates.windows(2) {
             let ((a, sa), (b, sb)) = (pair[0], pair[1]);
-            assert!(a - b > 4.0 * sa.hypot(sb), "{label}: {estimates:?}");
+            assert!(
+                a - b > 4.0 * sa.hypot(sb),
+                "{label}: expected {a:.5} above {b:.5} by more than 4 combined standard errors \
+                 ({:.2e}), got a difference of {:.2e}; all: {estimates:?}",
+                4.0 * sa.hypot(sb),
+                a - b
+            );
         }
     };
     // Every weight is G2/G1 ∈ [0, 1], so the albedo is at most 1; as α → 0 the masking vanishes
@@ -333,7 +410,9 @@ fn energy_is_lost_at_high_roughness_and_returns_at_the_horizon() {
         let (mean, se) = estimate(1e-3, degrees, 300 + k as u64);
         assert!(
             mean - 4.0 * se > 0.999 && mean <= 1.0,
-            "θo = {degrees}°: {mean} ± {se}"
+            "α = 1e-3, θo = {degrees}°: expected an albedo of at most 1 and above 0.999 by 4 \
+             standard errors, got {mean:.5} (standard error {se:.1e}, lower bound {:.5})",
+            mean - 4.0 * se
         );
     }
     // It falls with α, here at normal incidence and at θo = 45°.
@@ -353,7 +432,9 @@ fn energy_is_lost_at_high_roughness_and_returns_at_the_horizon() {
     let exact = 1.0 - std::f64::consts::LN_2;
     assert!(
         (mean - exact).abs() <= 4.0 * se,
-        "α = 1 at normal incidence: {mean} ± {se} vs {exact}"
+        "α = 1 at normal incidence: expected 1 − ln 2 = {exact:.5} within 4 standard errors \
+         (± {:.5}), got {mean:.5} (standard error {se:.1e})",
+        4.0 * se
     );
     // For a smooth surface it falls toward grazing, as more of the lobe is masked or cut off by
     // the horizon ...
@@ -375,11 +456,16 @@ fn energy_is_lost_at_high_roughness_and_returns_at_the_horizon() {
         eprintln!("α = {alpha}: 80° {near:.5} ± {se_near:.1e}, 89.99° {far:.5} ± {se_far:.1e}");
         assert!(
             far - 4.0 * se_far > 0.99,
-            "α = {alpha} at 89.99°: {far} ± {se_far}"
+            "α = {alpha} at 89.99°: expected an albedo above 0.99 by 4 standard errors, got \
+             {far:.5} (standard error {se_far:.1e}, lower bound {:.5})",
+            far - 4.0 * se_far
         );
         assert!(
             far - near > 4.0 * se_near.hypot(se_far),
-            "α = {alpha}: 80° {near} ± {se_near}, 89.99° {far} ± {se_far}"
+            "α = {alpha}: expected the albedo at 89.99°, {far:.5}, above that at 80°, {near:.5}, \
+             by more than 4 combined standard errors ({:.2e}), got a difference of {:.2e}",
+            4.0 * se_near.hypot(se_far),
+            far - near
         );
     }
 }
@@ -390,7 +476,8 @@ fn the_matched_roughness_has_the_disc_s_median_angle() {
     let want = ((0.2f64 / SQRT_2).atan() / 2.0).tan();
     assert!(
         (f64::from(alpha) - want).abs() <= 1e-7 * want,
-        "{alpha} vs {want}"
+        "the α matched to g = 0.2: expected {want} ± {:.1e} (relative 1e-7), got {alpha}",
+        1e-7 * want
     );
     // At normal incidence the mirror direction is +z; the fraction of reflected directions
     // within atan(g/√2) of it must be ½ within 4 binomial standard errors 4·√(¼/n). A sample
@@ -412,14 +499,24 @@ fn the_matched_roughness_has_the_disc_s_median_angle() {
         let fraction = inside as f64 / n as f64;
         assert!(
             (fraction - 0.5).abs() <= 4.0 * (0.25 / n as f64).sqrt(),
-            "g = {g}: {fraction} of the directions within the median"
+            "g = {g}: expected half the directions within the median angle, ± {:.4} (4 binomial \
+             standard errors), got {fraction:.4}",
+            4.0 * (0.25 / n as f64).sqrt()
         );
     }
     for g in [0.0f32, -0.1, f32::NAN, f32::INFINITY] {
-        assert!(Ggx::matched_to_disc(g).is_none(), "g = {g}");
+        assert!(
+            Ggx::matched_to_disc(g).is_none(),
+            "g = {g}: expected no matched roughness, got α = {:?}",
+            Ggx::matched_to_disc(g).map(|ggx| ggx.alpha())
+        );
     }
     // However wide the disc, the matched lobe stays below α = 1 (a 45° median half-angle).
-    assert!(Ggx::matched_to_disc(1e30).expect("g > 0").alpha() <= 1.0);
+    assert!(
+        Ggx::matched_to_disc(1e30).expect("g > 0").alpha() <= 1.0,
+        "g = 1e30: expected a matched α of at most 1, got {}",
+        Ggx::matched_to_disc(1e30).expect("g > 0").alpha()
+    );
 }
 
 #[test]
@@ -432,9 +529,17 @@ fn hard_cases_stay_finite_unit_and_in_range() {
         f32::INFINITY,
         f32::NEG_INFINITY,
     ] {
-        assert!(Ggx::new(bad).is_none(), "α = {bad}");
+        assert!(
+            Ggx::new(bad).is_none(),
+            "α = {bad}: expected no roughness, got α = {:?}",
+            Ggx::new(bad).map(|g| g.alpha())
+        );
     }
-    assert_eq!(Ggx::new(0.25).map(|g| g.alpha()), Some(0.25));
+    assert_eq!(
+        Ggx::new(0.25).map(|g| g.alpha()),
+        Some(0.25),
+        "the α of a roughness of 0.25"
+    );
     let corners = [0.0f32, 0.5, ONE_MINUS_EPSILON];
     let xis: Vec<Vec2> = corners
         .iter()
@@ -453,33 +558,55 @@ fn hard_cases_stay_finite_unit_and_in_range() {
         let g = ggx(alpha);
         for &wo in &grazing {
             for v in [g.distribution(wo), g.lambda(wo), g.masking(wo)] {
-                assert!(v.is_finite() && v >= 0.0, "α = {alpha}, {wo}: {v}");
+                assert!(
+                    v.is_finite() && v >= 0.0,
+                    "α = {alpha}, {wo}: expected D, Λ and G1 finite and non-negative, got {v}"
+                );
             }
             for &wi in &grazing {
                 let f = g.reflected_cosine(wo, wi);
                 let g2 = g.masking_shadowing(wo, wi);
-                assert!(f.is_finite() && f >= 0.0, "α = {alpha}, {wo} → {wi}: {f}");
-                assert!((0.0..=1.0).contains(&g2), "α = {alpha}, {wo} → {wi}: {g2}");
+                assert!(
+                    f.is_finite() && f >= 0.0,
+                    "α = {alpha}, {wo} → {wi}: expected a finite non-negative reflected cosine, \
+                     got {f}"
+                );
+                assert!(
+                    (0.0..=1.0).contains(&g2),
+                    "α = {alpha}, {wo} → {wi}: expected G2 in [0, 1], got {g2}"
+                );
             }
             for &xi in &xis {
                 let h = g.sample_visible_normal(wo, xi);
                 assert!(
                     h.is_finite() && h.z >= 0.0 && (h.length() - 1.0).abs() < 1e-6,
-                    "α = {alpha}, {wo}, ξ {xi}: normal {h}"
+                    "α = {alpha}, {wo}, ξ {xi}: expected a finite unit normal (length 1 ± 1e-6) \
+                     above the surface, got {h} of length {}",
+                    h.length()
                 );
                 match g.sample_reflection(wo, xi) {
                     Some((wi, w)) => {
-                        assert!(wo.z > 0.0, "a sample for wo in or below the surface");
+                        assert!(
+                            wo.z > 0.0,
+                            "α = {alpha}, ξ {xi}: expected no sample for wo = {wo} in or below \
+                             the surface, got {wi} with weight {w}"
+                        );
                         assert!(
                             wi.is_finite() && wi.z > 0.0 && (wi.length() - 1.0).abs() < 1e-6,
-                            "α = {alpha}, {wo}, ξ {xi}: {wi}"
+                            "α = {alpha}, {wo}, ξ {xi}: expected a finite unit direction (length \
+                             1 ± 1e-6) above the surface, got {wi} of length {}",
+                            wi.length()
                         );
-                        assert!((0.0..=1.0).contains(&w), "α = {alpha}, {wo}, ξ {xi}: {w}");
+                        assert!(
+                            (0.0..=1.0).contains(&w),
+                            "α = {alpha}, {wo}, ξ {xi}: expected a weight in [0, 1], got {w}"
+                        );
                     }
                     // A near-mirror reflects every wo that is not grazing.
                     None => assert!(
                         wo.z <= 0.0 || alpha > 1e-4 || wo.z < 1e-3,
-                        "α = {alpha}, {wo}, ξ {xi}: no sample"
+                        "α = {alpha}, {wo}, ξ {xi}: expected a sample of a near-mirror for a wo \
+                         that is not grazing, got none"
                     ),
                 }
             }
@@ -494,10 +621,16 @@ fn hard_cases_stay_finite_unit_and_in_range() {
         .expect("the mirror direction is above the surface");
     assert!(
         wi.z > 0.0 && (wi - Vec3::new(-wo.x, -wo.y, wo.z)).length() < 1e-3,
-        "{wi}"
+        "expected a direction above the surface within 1e-3 of the mirror direction {}, got {wi} \
+         at {:.1e}",
+        Vec3::new(-wo.x, -wo.y, wo.z),
+        (wi - Vec3::new(-wo.x, -wo.y, wo.z)).length()
     );
     let ratio = g.masking_shadowing(wo, wi) / g.masking(wo);
-    assert!((w - ratio).abs() < 1e-5, "{w} vs G2/G1 = {ratio}");
+    assert!(
+        (w - ratio).abs() < 1e-5,
+        "expected the weight G2/G1 = {ratio} ± 1e-5, got {w}"
+    );
 }
 
 #[test]
@@ -515,17 +648,35 @@ fn sampling_about_a_tilted_normal_is_the_local_sampling_rotated() {
         match (sample_reflection_about(&g, normal, wo, xi), local) {
             (Some((wi, w)), Some((local_wi, local_w))) => {
                 some += 1;
-                assert!((wi - to_world(local_wi)).length() < 1e-6 && w == local_w);
-                assert!(wi.dot(normal) > 0.0 && (wi.length() - 1.0).abs() < 1e-5);
+                assert!(
+                    (wi - to_world(local_wi)).length() < 1e-6 && w == local_w,
+                    "{wo}, ξ {xi}: expected the local sample rotated, {} (± 1e-6) with weight \
+                     {local_w}, got {wi} with weight {w}",
+                    to_world(local_wi)
+                );
+                assert!(
+                    wi.dot(normal) > 0.0 && (wi.length() - 1.0).abs() < 1e-5,
+                    "{wo}, ξ {xi}: expected a unit direction (length 1 ± 1e-5) above the tilted \
+                     surface, got {wi}, cos {} and length {}",
+                    wi.dot(normal),
+                    wi.length()
+                );
             }
             (None, None) => none += 1,
-            (world, local) => panic!("{wo}, ξ {xi}: world {world:?}, local {local:?}"),
+            (world, local) => panic!(
+                "{wo}, ξ {xi}: expected a sample from both or from neither, got world {world:?}, \
+                 local {local:?}"
+            ),
         }
     }
     assert!(
         some > 0 && none > 0,
-        "{some} samples, {none} below the surface"
+        "expected some samples and some below the surface, got {some} samples and {none} below"
     );
     // From the wrong side of the surface, nothing.
-    assert!(sample_reflection_about(&g, normal, -normal, Vec2::splat(0.3)).is_none());
+    assert!(
+        sample_reflection_about(&g, normal, -normal, Vec2::splat(0.3)).is_none(),
+        "from the wrong side: expected no sample, got {:?}",
+        sample_reflection_about(&g, normal, -normal, Vec2::splat(0.3))
+    );
 }

@@ -83,13 +83,16 @@ fn materials(scene: &Scene<Fuzzy>) -> &[FuzzyMaterial] {
 fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
     for name in ["metals.toml", "frosted.toml"] {
         let scene = Fuzzy::load(&shipped_path(name)).unwrap_or_else(|e| panic!("{name}: {e:#}"));
-        assert!(needs_paths(scene.world.materials()), "{name}");
+        assert!(
+            needs_paths(scene.world.materials()),
+            "{name}: expected materials that need the path tracer, got none"
+        );
         assert_eq!(
             build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .perturbations,
             1,
-            "{name}"
+            "{name}: perturbations"
         );
         assert_eq!(
             build_tracer(&scene.description.tables)
@@ -97,31 +100,55 @@ fn the_chapters_scenes_render_finite_pixels_alike_on_one_thread_and_two() {
                 .glass
                 .tracing,
             Tracing::Choose(RayChoice::Fresnel),
-            "{name}"
+            "{name}: the tracing"
         );
         assert_eq!(
             build_tracer(&scene.description.tables)
                 .expect("a tracer")
                 .glass
                 .termination,
-            Termination::Roulette
+            Termination::Roulette,
+            "{name}: the termination"
         );
         let fuzzy = materials(&scene).iter().filter(|m| m.is_fuzzy()).count();
         assert_eq!(fuzzy, 3, "{name}: three of the four balls blur");
         for material in materials(&scene) {
             match material {
-                FuzzyMaterial::FuzzyMirror(m) => assert_eq!(m.wrong_side, WrongSide::Ignore),
-                FuzzyMaterial::FuzzyGlass(m) => assert_eq!(m.wrong_side, WrongSide::Ignore),
+                FuzzyMaterial::FuzzyMirror(m) => assert_eq!(
+                    m.wrong_side,
+                    WrongSide::Ignore,
+                    "{name}: a fuzzy mirror's wrong-side rule"
+                ),
+                FuzzyMaterial::FuzzyGlass(m) => assert_eq!(
+                    m.wrong_side,
+                    WrongSide::Ignore,
+                    "{name}: a frosted glass's wrong-side rule"
+                ),
                 _ => {}
             }
         }
         let hidden = Progress::hidden();
         let one = scene.render(&tiny(Some(1)), &hidden).expect("renders");
         let two = scene.render(&tiny(Some(2)), &hidden).expect("renders");
-        assert_eq!((one.width(), one.pixels().len()), (24, 24 * 12), "{name}");
-        assert!(one.pixels().iter().all(|p| p.is_finite()), "{name}");
-        assert!(one.pixels().iter().any(|p| p.max_element() > 0.0), "{name}");
-        assert_eq!(one.bits(), two.bits(), "{name}");
+        assert_eq!(
+            (one.width(), one.pixels().len()),
+            (24, 24 * 12),
+            "{name}: (width, pixel count)"
+        );
+        assert!(
+            one.pixels().iter().all(|p| p.is_finite()),
+            "{name}: expected finite pixels, got {} that are not",
+            one.pixels().iter().filter(|p| !p.is_finite()).count()
+        );
+        assert!(
+            one.pixels().iter().any(|p| p.max_element() > 0.0),
+            "{name}: expected some light, got a black image"
+        );
+        assert_eq!(
+            one.bits(),
+            two.bits(),
+            "{name}: one thread (left) against two (right)"
+        );
     }
 }
 
@@ -137,17 +164,28 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
         ("rays = \"fresnel\"", "termination = \"depth\""),
     ];
     for (from, to) in variants {
-        assert!(frosted.contains(from), "{from}");
+        assert!(
+            frosted.contains(from),
+            "frosted.toml: expected the text {from:?}, not found"
+        );
         let text = frosted.replacen(from, to, 1);
         let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &text).expect("a scene");
         let image = render(&scene);
-        assert!(image.pixels().iter().all(|p| p.is_finite()), "{to}");
+        assert!(
+            image.pixels().iter().all(|p| p.is_finite()),
+            "{to}: expected finite pixels, got {} that are not",
+            image.pixels().iter().filter(|p| !p.is_finite()).count()
+        );
     }
     let resample = frosted.replacen("wrong_side = \"ignore\"", "wrong_side = \"resample\"", 1);
     let scene = Fuzzy::parse(&shipped_path("frosted.toml"), &resample).expect("a scene");
     for material in materials(&scene) {
         if let FuzzyMaterial::FuzzyGlass(m) = material {
-            assert_eq!(m.wrong_side, WrongSide::Resample);
+            assert_eq!(
+                m.wrong_side,
+                WrongSide::Resample,
+                "a frosted glass's wrong-side rule after the edit"
+            );
         }
     }
     let split = frosted.replacen("perturbations = 1 ", "perturbations = 4 ", 1);
@@ -156,7 +194,8 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
         build_tracer(&scene.description.tables)
             .expect("a tracer")
             .perturbations,
-        4
+        4,
+        "perturbations after the edit"
     );
     // Without [tracing] at all: the Fresnel choice, roulette, the lecture's rule, no splitting.
     let metals = shipped("metals.toml");
@@ -167,9 +206,14 @@ fn the_chapters_scenes_render_finite_pixels_with_every_way_of_tracing_them() {
     let with = Fuzzy::load(&shipped_path("metals.toml")).expect("a scene");
     assert_eq!(
         build_tracer(&without.description.tables).expect("a tracer"),
-        build_tracer(&with.description.tables).expect("a tracer")
+        build_tracer(&with.description.tables).expect("a tracer"),
+        "the tracer without [tracing] (left) against metals.toml's (right)"
     );
-    assert_eq!(render(&without).bits(), render(&with).bits());
+    assert_eq!(
+        render(&without).bits(),
+        render(&with).bits(),
+        "the image without [tracing] (left) against metals.toml's (right)"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -183,8 +227,12 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         let scene = Fuzzy::load(path).unwrap_or_else(|e| panic!("{}: {e:#}", path.display()));
         assert!(
             !materials(&scene).iter().any(FuzzyMaterial::is_fuzzy),
-            "{}",
-            path.display()
+            "{}: expected no fuzzy material, got {}",
+            path.display(),
+            materials(&scene)
+                .iter()
+                .filter(|m| FuzzyMaterial::is_fuzzy(m))
+                .count()
         );
         let image = scene.render(&overrides, &hidden).expect("renders");
         (scene, image)
@@ -194,22 +242,41 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         let old = ch03_antialiasing::AntiAliasing::load(&path).expect("a chapter 03 scene");
         let old = old.render(&overrides, &hidden).expect("renders");
         let (scene, new) = ours(&path);
-        assert!(!needs_paths(scene.world.materials()), "{}", path.display());
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert!(
+            !needs_paths(scene.world.materials()),
+            "{}: expected no material that needs the path tracer, got one",
+            path.display()
+        );
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: chapter 03's image (left) against chapter 07's (right)",
+            path.display()
+        );
         walked += 1;
     }
     for path in scenes_of("04-depth-of-field") {
         let old = ch04_depth_of_field::DepthOfField::load(&path).expect("a chapter 04 scene");
         let old = old.render(&overrides, &hidden).expect("renders");
         let (_, new) = ours(&path);
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: chapter 04's image (left) against chapter 07's (right)",
+            path.display()
+        );
         walked += 1;
     }
     for path in scenes_of("05-motion-blur") {
         let old = ch05_motion_blur::MotionBlur::load(&path).expect("a chapter 05 scene");
         let old = old.render(&overrides, &hidden).expect("renders");
         let (_, new) = ours(&path);
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: chapter 05's image (left) against chapter 07's (right)",
+            path.display()
+        );
         walked += 1;
     }
     for path in scenes_of("06-refraction") {
@@ -218,7 +285,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
         assert_eq!(
             needs_paths(scene.world.materials()),
             needs_paths(old.world.materials()),
-            "{}",
+            "{}: needs the path tracer, chapter 07 (left) against chapter 06 (right)",
             path.display()
         );
         assert_eq!(
@@ -226,16 +293,21 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_07() {
                 .expect("a tracer")
                 .glass,
             glass_tracer(&old.description.tables),
-            "{}",
+            "{}: the glass tracer, chapter 07 (left) against chapter 06 (right)",
             path.display()
         );
         let old = old.render(&overrides, &hidden).expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{}: chapter 06's image (left) against chapter 07's (right)",
+            path.display()
+        );
         walked += 1;
     }
     assert_eq!(
         walked, 7,
-        "three scenes of chapter 03, two of 04, one each of 05 and 06"
+        "scenes walked: three of chapter 03, two of 04, one each of 05 and 06"
     );
 }
 
@@ -250,7 +322,10 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
     let spheres = earlier("03-antialiasing", "spheres.toml");
     let text = std::fs::read_to_string(&spheres).expect("the scene");
     let chrome = "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]";
-    assert!(text.contains(chrome));
+    assert!(
+        text.contains(chrome),
+        "spheres.toml: expected the text {chrome:?}, not found"
+    );
     let old = ch03_antialiasing::AntiAliasing::load(&spheres).expect("a chapter 03 scene");
     let old = old.render(&overrides, &hidden).expect("renders");
     for written in [
@@ -261,7 +336,10 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
     ] {
         let scene = Fuzzy::parse(&spheres, &text.replacen(chrome, &written, 1))
             .unwrap_or_else(|e| panic!("{written}: {e:#}"));
-        assert!(!needs_paths(scene.world.materials()), "{written}");
+        assert!(
+            !needs_paths(scene.world.materials()),
+            "{written:?}: expected no material that needs the path tracer, got one"
+        );
         let mirrors = materials(&scene)
             .iter()
             .filter(|m| {
@@ -273,14 +351,22 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
             .count();
         assert_eq!(mirrors, 1, "{written}: chapter 03's mirror");
         let new = scene.render(&overrides, &hidden).expect("renders");
-        assert_eq!(old.bits(), new.bits(), "{written}");
+        assert_eq!(
+            old.bits(),
+            new.bits(),
+            "{written:?}: chapter 03's image (left) against chapter 07's (right)"
+        );
     }
     // Chapter 06's glass balls: traced as chapter 06 traces them, the same image.
     let glass = earlier("06-refraction", "glass.toml");
     let text = std::fs::read_to_string(&glass).expect("the scene");
     let old = ch06_refraction::Refraction::load(&glass).expect("a chapter 06 scene");
     let old = old.render(&overrides, &hidden).expect("renders");
-    assert_eq!(text.matches("type = \"dielectric\"").count(), 2);
+    assert_eq!(
+        text.matches("type = \"dielectric\"").count(),
+        2,
+        "dielectrics in glass.toml"
+    );
     let text = text.replace("type = \"dielectric\"", "type = \"dielectric\"\nfuzz = 0");
     let scene = Fuzzy::parse(&glass, &text).unwrap_or_else(|e| panic!("{e:#}"));
     let smooth = materials(&scene)
@@ -288,7 +374,11 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
         .filter(|m| matches!(m, FuzzyMaterial::Smooth(GlassMaterial::Dielectric(_))))
         .count();
     assert_eq!(smooth, 2, "chapter 06's glass");
-    assert_eq!(old.bits(), render(&scene).bits());
+    assert_eq!(
+        old.bits(),
+        render(&scene).bits(),
+        "glass.toml with fuzz = 0: chapter 06's image (left) against chapter 07's (right)"
+    );
     // The chapter's own scenes: the polished ball and the clear one, written with fuzz = 0.
     for (name, from) in [
         (
@@ -301,7 +391,10 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
         ),
     ] {
         let text = shipped(name);
-        assert!(text.contains(from), "{from}");
+        assert!(
+            text.contains(from),
+            "{name}: expected the text {from:?}, not found"
+        );
         let zero = text.replacen(from, &format!("fuzz = 0\n{from}"), 1);
         let scene = Fuzzy::parse(&shipped_path(name), &zero).unwrap_or_else(|e| panic!("{e:#}"));
         let original = Fuzzy::load(&shipped_path(name)).expect("a scene");
@@ -310,7 +403,11 @@ fn a_fuzz_of_zero_renders_bit_identically_to_no_fuzz() {
             materials(&original),
             "{name}: the same materials"
         );
-        assert_eq!(render(&scene).bits(), render(&original).bits(), "{name}");
+        assert_eq!(
+            render(&scene).bits(),
+            render(&original).bits(),
+            "{name}: the image with fuzz = 0 (left) against without (right)"
+        );
     }
 }
 
@@ -331,18 +428,21 @@ fn assert_located(error: &str, path: &Path, line: usize, expected: &[&str], what
     let at = format!("{}:{line}:", path.display());
     let rest = error
         .strip_prefix(&at)
-        .unwrap_or_else(|| panic!("{what}: not at {at}: {error}"));
+        .unwrap_or_else(|| panic!("{what}: expected the error to start with {at}, got {error}"));
     let (column, _) = rest
         .split_once(':')
-        .unwrap_or_else(|| panic!("{what}: {error}"));
+        .unwrap_or_else(|| panic!("{what}: expected a column after {at}, got {error}"));
     let column: usize = column
         .parse()
-        .unwrap_or_else(|_| panic!("{what}: no column: {error}"));
-    assert!(column >= 1, "{what}: {error}");
+        .unwrap_or_else(|_| panic!("{what}: expected a column number after {at}, got {error}"));
+    assert!(
+        column >= 1,
+        "{what}: expected a column of at least 1, got {column} in {error}"
+    );
     for part in expected {
         assert!(
             error.contains(part),
-            "{what}: {part:?} missing from {error}"
+            "{what}: expected {part:?} in the error, got {error}"
         );
     }
 }
@@ -555,7 +655,12 @@ const BAD: &[Bad] = &[
 fn bad_fuzz_microfacets_and_tracing_are_refused_at_their_line() {
     for bad in BAD {
         let original = shipped(bad.scene);
-        assert!(original.contains(bad.from), "{:?}", bad.from);
+        assert!(
+            original.contains(bad.from),
+            "{}: expected the text {:?}, not found",
+            bad.scene,
+            bad.from
+        );
         let text = original.replacen(bad.from, bad.to, 1);
         let path = shipped_path(bad.scene);
         let error = Fuzzy::parse(&path, &text).expect_err(bad.to).to_string();
@@ -591,7 +696,8 @@ fn splitting_the_ray_tree_is_refused_with_the_reason() {
             .expect("a tracer")
             .glass
             .tracing,
-        Tracing::Both
+        Tracing::Both,
+        "the tracing with rays = \"both\" and one perturbation"
     );
 }
 
@@ -657,7 +763,10 @@ fn the_program_refuses_bad_fuzz_with_the_line_and_writes_nothing() {
     let spheres =
         std::fs::read_to_string(earlier("03-antialiasing", "spheres.toml")).expect("the scene");
     let chrome = "type = \"mirror\"\nreflectance = [0.9, 0.9, 0.9]";
-    assert!(spheres.contains(chrome));
+    assert!(
+        spheres.contains(chrome),
+        "spheres.toml: expected the text {chrome:?}, not found"
+    );
     let good = spheres.replacen(chrome, &format!("{chrome}\nfuzz = 0.2"), 1);
     let cases = [
         ("good", good.clone(), None),
@@ -695,18 +804,42 @@ fn the_program_refuses_bad_fuzz_with_the_line_and_writes_nothing() {
         ];
         let out = run(&args);
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(!stderr.contains("panicked"), "{name}: {stderr}");
+        assert!(
+            !stderr.contains("panicked"),
+            "{name}: expected no panic, got {stderr}"
+        );
         match refusal {
             None => {
-                assert!(out.status.success(), "{name}: {stderr}");
-                assert!(image.exists(), "{name}: the image is written");
+                assert!(
+                    out.status.success(),
+                    "{name}: expected success, got {} with {stderr}",
+                    out.status
+                );
+                assert!(
+                    image.exists(),
+                    "{name}: expected the image written at {}, got none",
+                    image.display()
+                );
             }
             Some(message) => {
-                assert!(!out.status.success(), "{name}: succeeded");
-                assert!(stderr.contains(message), "{name}: {stderr}");
+                assert!(
+                    !out.status.success(),
+                    "{name}: expected a refusal, got success with {stderr}"
+                );
+                assert!(
+                    stderr.contains(message),
+                    "{name}: expected {message:?} in the error, got {stderr}"
+                );
                 let at = format!("{}:", scene.display());
-                assert!(stderr.contains(&at), "{name}: no file and line: {stderr}");
-                assert!(!image.exists(), "{name}: nothing is written");
+                assert!(
+                    stderr.contains(&at),
+                    "{name}: expected the file and line {at:?} in the error, got {stderr}"
+                );
+                assert!(
+                    !image.exists(),
+                    "{name}: expected nothing written, got {}",
+                    image.display()
+                );
             }
         }
     }

@@ -41,7 +41,7 @@ use drt_common::light::{Light, LightSample};
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
 use drt_common::sampler::SampleStream;
 use drt_common::shapes::{Disc, Parallelogram, Sphere, Triangle};
-use drt_common::stats::{chi_square_test, sidak_alpha};
+use drt_common::stats::{ChiSquare, chi_square_test, sidak_alpha};
 use glam::{DVec3, Vec2, Vec3};
 use statrs::distribution::{ContinuousCDF, Normal};
 
@@ -64,6 +64,19 @@ fn sigmas(tests: usize) -> f64 {
     let single = 2.0 * normal.sf(4.0);
     let each = sidak_alpha(single, u32::try_from(tests).expect("a count"));
     normal.inverse_cdf(1.0 - each / 2.0)
+}
+
+/// What a χ² test at significance `alpha` expected and got: the statistic, the critical value it
+/// must stay below, and the p-value.
+fn chi_square_message(test: &ChiSquare, alpha: f64) -> String {
+    use statrs::distribution::ChiSquared;
+    let critical = ChiSquared::new(test.degrees_of_freedom as f64)
+        .map_or(f64::NAN, |d| d.inverse_cdf(1.0 - alpha));
+    format!(
+        "χ² = {:.2} over {} degrees of freedom: expected below {critical:.2} (α = {alpha:.2e}), \
+         got p = {:.2e} ({} cells pooled)",
+        test.statistic, test.degrees_of_freedom, test.p_value, test.pooled_cells
+    )
 }
 
 /// The mean of a set of values, its standard error, the sample variance and the standard error
@@ -93,7 +106,11 @@ fn estimate(values: &[f64]) -> Estimate {
 /// The allowance for the f32 arithmetic of the light's samples, relative to the closed form, for
 /// the smallest cosine `cos_min` at either end (see the module's documentation).
 fn f32_allowance(cos_min: f64) -> f64 {
-    assert!(cos_min > 0.0, "the light must be above both horizons");
+    assert!(
+        cos_min > 0.0,
+        "the light must be above both horizons: expected the smallest cosine above 0, got \
+         {cos_min}"
+    );
     128.0 * U / cos_min + 1e-12
 }
 
@@ -110,13 +127,17 @@ fn assert_estimate(what: &str, est: &Estimate, exact: f64, k: f64, allowance: f6
     );
     assert!(
         error.abs() <= bound,
-        "{what}: {} ± {} (se) against {exact}: off by {error:e}, beyond {k:.2}·se + {allowance:e}",
+        "{what}: expected {exact:.6e} within {k:.2} standard errors plus the f32 allowance \
+         (± {bound:.2e}, allowance {allowance:.1e}), got {:.6e} (standard error {:.2e}, off by \
+         {error:+.2e})",
         est.mean,
         est.se
     );
     assert!(
         k * est.se <= power * exact.abs(),
-        "{what}: {k:.2}·se = {} is more than {power} of {exact}: the test has no power",
+        "{what}: the test has no power: expected {k:.2} standard errors at most {power} of \
+         {exact:.6e} ({:.2e}), got {:.2e}",
+        power * exact.abs(),
         k * est.se
     );
 }
@@ -135,11 +156,26 @@ fn one_sided(shape: AreaShape) -> AreaLight {
 /// What every sample must be: a positive finite density, a finite point, a unit direction, the
 /// light's radiance.
 fn check_sample(s: &LightSample, light: &AreaLight) {
-    assert!(s.pdf.is_finite() && s.pdf > 0.0, "{s:?}");
-    assert!(s.point.is_finite() && s.direction.is_finite(), "{s:?}");
+    assert!(
+        s.pdf.is_finite() && s.pdf > 0.0,
+        "expected a positive finite density, got {} in {s:?}",
+        s.pdf
+    );
+    assert!(
+        s.point.is_finite() && s.direction.is_finite(),
+        "expected a finite point and direction, got {s:?}"
+    );
     // Normalising in f32 leaves the length within a few u of 1.
-    assert!((s.direction.length() - 1.0).abs() < 1e-5, "{s:?}");
-    assert_eq!(s.radiance, light.radiance());
+    assert!(
+        (s.direction.length() - 1.0).abs() < 1e-5,
+        "expected a unit direction (length 1 ± 1e-5), got length {} in {s:?}",
+        s.direction.length()
+    );
+    assert_eq!(
+        s.radiance,
+        light.radiance(),
+        "the sample's radiance (left) against the light's (right)"
+    );
 }
 
 /// `count` samples of `light` toward `x`, each checked, from the stream `ids`.
@@ -398,7 +434,13 @@ fn points_in_front(
             };
             let x = xd.as_vec3();
             let xd = x.as_dvec3();
-            assert!(polygon.height(xd) > 1e-3 * s, "{x} is not in front");
+            assert!(
+                polygon.height(xd) > 1e-3 * s,
+                "expected {x} in front of the light, more than {:.1e} above its plane, got a \
+                 height of {:.1e}",
+                1e-3 * s,
+                polygon.height(xd)
+            );
             let directions = polygon.directions(xd);
             let n = if kind == Kind::Grazing {
                 let delta = 0.003 * 10f64.powf(rng.unit_f64());
@@ -467,8 +509,16 @@ fn lamberts_formula_and_the_solid_angle_as_implemented_here_reproduce_known_valu
         ];
         let e = lambert(&vertices, DVec3::new(0.0, 0.0, c), -DVec3::Z, radiance);
         let exact = corner_rectangle(a, b, c, radiance);
-        assert!(e > 0.0);
-        assert!((e - exact).abs() <= 1e-12 * exact, "{e} against {exact}");
+        assert!(
+            e > 0.0,
+            "rectangle {a} × {b} at height {c}: expected a positive irradiance, got {e}"
+        );
+        assert!(
+            (e - exact).abs() <= 1e-12 * exact,
+            "rectangle {a} × {b} at height {c}: expected Hottel's {exact} ± {:.1e} (relative \
+             1e-12), got {e}",
+            1e-12 * exact
+        );
     }
     // The on-axis disc lies between the regular polygons inscribed in and circumscribed about it.
     for h in [0.1, 1.0, 3.0] {
@@ -490,13 +540,26 @@ fn lamberts_formula_and_the_solid_angle_as_implemented_here_reproduce_known_valu
             radiance,
         );
         let disc = PI * radiance / (1.0 + h * h);
-        assert!(inner < disc && disc < outer, "{inner} < {disc} < {outer}");
-        assert!(outer - inner < 1e-4 * disc, "{inner} < {disc} < {outer}");
+        assert!(
+            inner < disc && disc < outer,
+            "h = {h}: expected the disc's {disc} between the inscribed polygon's {inner} and the \
+             circumscribed one's {outer}"
+        );
+        assert!(
+            outer - inner < 1e-4 * disc,
+            "h = {h}: expected the polygons less than {:.1e} (1e-4 of the disc's) apart, got \
+             {inner} and {outer}, {:.1e} apart",
+            1e-4 * disc,
+            outer - inner
+        );
     }
     // An octant's triangle fills an eighth of the sphere; a cube's face, seen from its centre, a
     // sixth.
     let octant = solid_angle(DVec3::X, DVec3::Y, DVec3::Z);
-    assert!((octant - PI / 2.0).abs() < 1e-14, "{octant}");
+    assert!(
+        (octant - PI / 2.0).abs() < 1e-14,
+        "an octant's solid angle: expected π/2 ± 1e-14, got {octant}"
+    );
     let corners = [
         DVec3::new(-1.0, -1.0, 1.0),
         DVec3::new(1.0, -1.0, 1.0),
@@ -505,7 +568,10 @@ fn lamberts_formula_and_the_solid_angle_as_implemented_here_reproduce_known_valu
     ];
     let face = solid_angle(corners[0], corners[1], corners[2])
         + solid_angle(corners[0], corners[2], corners[3]);
-    assert!((face - 2.0 * PI / 3.0).abs() < 1e-14, "{face}");
+    assert!(
+        (face - 2.0 * PI / 3.0).abs() < 1e-14,
+        "a cube's face from its centre: expected 2π/3 ± 1e-14, got {face}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -538,7 +604,10 @@ fn polygon_lights_match_lamberts_formula_at_general_grazing_and_near_plane_point
         {
             let xd = x.as_dvec3();
             let exact = polygon.lambert(xd, n);
-            assert!(exact > 0.0, "{name} at {x}: {exact}");
+            assert!(
+                exact > 0.0,
+                "{name} at {x}: expected a positive closed form, got {exact}"
+            );
             // Near the plane cos θ_y = h/|x − y| spreads the values over an order of magnitude
             // or more: four times the samples keep the test's power.
             let count = if kind == Kind::NearPlane {
@@ -552,7 +621,12 @@ fn polygon_lights_match_lamberts_formula_at_general_grazing_and_near_plane_point
                     // The direction points at the sample's point (to the f32 placement of both,
                     // 30u/0.1 at most, and a few u of normalisation).
                     let toward = (s.point.as_dvec3() - xd).normalize();
-                    assert!((s.direction.as_dvec3() - toward).length() < 1e-5, "{s:?}");
+                    assert!(
+                        (s.direction.as_dvec3() - toward).length() < 1e-5,
+                        "expected the direction toward the sample's point, {toward} ± 1e-5, got \
+                         {} in {s:?}",
+                        s.direction
+                    );
                     irradiance_value(Some(s), n)
                 })
                 .collect();
@@ -680,12 +754,12 @@ fn assert_on_sphere(sphere: &Sphere, x: Vec3, s: &LightSample) {
     let tolerance = 16.0 * U * (xd.length() + (y - xd).length() + c.length() + r);
     assert!(
         ((y - c).length() - r).abs() <= tolerance,
-        "{s:?} is {} from the centre, not {r}",
+        "expected a point on the sphere, {r} ± {tolerance:.1e} from the centre, got {} in {s:?}",
         (y - c).length()
     );
     assert!(
         (y - c).dot(xd - y) >= -tolerance * (xd - y).length(),
-        "{s:?} is on the far side"
+        "expected a point on the side facing {x}, got {s:?} on the far side"
     );
 }
 
@@ -750,9 +824,12 @@ fn sphere_irradiance_is_pi_l_sin2_alpha_cos_omega_for_area_and_cone_sampling() {
                 );
                 assert!(
                     area.variance - cone.variance > bound,
-                    "cone sampling's variance {} is not below area sampling's {} by {bound}",
+                    "at d = {ratio} r: expected cone sampling's variance {:.4e} below area \
+                     sampling's {:.4e} by more than {k:.2} combined standard errors \
+                     ({bound:.2e}), got a difference of {:.2e}",
                     cone.variance,
-                    area.variance
+                    area.variance,
+                    area.variance - cone.variance
                 );
             }
         }
@@ -775,12 +852,22 @@ fn cone_sampling_draws_every_direction_with_the_density_one_over_the_cones_solid
                 // placement of the point, as above, over the distance to it).
                 let axis = (sphere.centre().as_dvec3() - p.x.as_dvec3()).normalize();
                 let angle = axis.dot(s.direction.as_dvec3()).clamp(-1.0, 1.0).acos();
-                assert!(angle <= p.alpha + 1e-4, "{angle} beyond α = {}", p.alpha);
+                assert!(
+                    angle <= p.alpha + 1e-4,
+                    "at d = {ratio} r: expected a direction within α = {} (+ 1e-4) of the \
+                     centre's, got {angle}",
+                    p.alpha
+                );
                 s.pdf
             })
             .collect();
         // The density depends on x alone: every sample has the same.
-        assert!(pdfs.iter().all(|&q| q == pdfs[0]), "at d = {ratio} r");
+        assert!(
+            pdfs.iter().all(|&q| q == pdfs[0]),
+            "at d = {ratio} r: expected every density equal to the first, {}, got {} that differ",
+            pdfs[0],
+            pdfs.iter().filter(|&&q| q != pdfs[0]).count()
+        );
         // Computed in f32 with about a dozen roundings of at most u, d² − r² amplifying those of
         // d² by d²/(d² − r²) ≤ 3.3 (from 1.2 r) but entering only through 1 + cos α: 64u.
         // From 1.001 r, d² − r² is 2·10⁻³ d²: the amplification is 500 and the allowance
@@ -794,7 +881,9 @@ fn cone_sampling_draws_every_direction_with_the_density_one_over_the_cones_solid
         );
         assert!(
             error.abs() <= allowance,
-            "at d = {ratio} r: {} against {exact}",
+            "at d = {ratio} r: expected the density {exact:.7e} ± {:.1e} (relative \
+             {allowance:.1e}), got {} (relative error {error:+.1e})",
+            allowance * exact,
             pdfs[0]
         );
     }
@@ -853,7 +942,9 @@ fn mean_inverse_density_is_the_solid_angle_of_a_triangle_and_of_a_sphere() {
             let value = inverse(s);
             assert!(
                 (value - exact).abs() <= 64.0 * U * exact,
-                "{value} against {exact}"
+                "cone sampling at d = {ratio} r: expected 1/p = the solid angle {exact} ± {:.1e} \
+                 (relative 64u), got {value}",
+                64.0 * U * exact
             );
         }
     }
@@ -977,7 +1068,7 @@ fn a_shrinking_square_converges_to_the_point_light_of_the_same_intensity() {
         );
         assert!(
             r.abs() <= limit.mean_bound(),
-            "s = {s}: {r} beyond {}",
+            "s = {s}: expected Lambert's E/E_point − 1 within ± {:.3e}, got {r:.6e}",
             limit.mean_bound()
         );
         lambert_differences.push((r, leading));
@@ -993,7 +1084,10 @@ fn a_shrinking_square_converges_to_the_point_light_of_the_same_intensity() {
                 let ratio = value / point;
                 assert!(
                     ratio >= lo - allowance * hi && ratio <= hi + allowance * hi,
-                    "s = {s}: a sample {ratio} times the point light's, outside [{lo}, {hi}]"
+                    "s = {s}: expected a sample between {} and {} times the point light's \
+                     ([{lo}, {hi}] widened by the f32 allowance), got {ratio}",
+                    lo - allowance * hi,
+                    hi + allowance * hi
                 );
                 spread = spread.max((ratio - 1.0).abs());
                 value
@@ -1019,19 +1113,32 @@ fn a_shrinking_square_converges_to_the_point_light_of_the_same_intensity() {
         );
         assert!(
             difference.abs() <= bound,
-            "s = {s}: {difference} beyond {bound}"
+            "s = {s}: expected the sampled E/E_point − 1 within ± {bound:.2e}, got \
+             {difference:.3e}"
         );
         sample_differences.push(difference.abs());
         spreads.push(spread);
     }
     for pair in lambert_differences.windows(2) {
-        assert!(pair[1].0.abs() < pair[0].0.abs(), "{lambert_differences:?}");
+        assert!(
+            pair[1].0.abs() < pair[0].0.abs(),
+            "expected Lambert's |E/E_point − 1| to shrink with the square, sides {sizes:?}, got \
+             (difference, leading term) {lambert_differences:?}"
+        );
     }
     for pair in sample_differences.windows(2) {
-        assert!(pair[1] < pair[0], "{sample_differences:?}");
+        assert!(
+            pair[1] < pair[0],
+            "expected the sampled |E/E_point − 1| to shrink with the square, sides {sizes:?}, got \
+             {sample_differences:?}"
+        );
     }
     for pair in spreads.windows(2) {
-        assert!(pair[1] < pair[0], "{spreads:?}");
+        assert!(
+            pair[1] < pair[0],
+            "expected the largest sample deviation to shrink with the square, sides {sizes:?}, \
+             got {spreads:?}"
+        );
     }
     // The leading term is the difference's: at s/d = 10⁻³ the next, O((s/d)⁴), is a 10⁻⁶ part of
     // it times a coefficient ratio; 1 % allows that ratio to be 10⁴. Lambert's f64 value is good
@@ -1039,7 +1146,9 @@ fn a_shrinking_square_converges_to_the_point_light_of_the_same_intensity() {
     let (r, leading) = lambert_differences[2];
     assert!(
         (r / leading - 1.0).abs() < 0.01,
-        "E/E_point − 1 = {r} against the leading term {leading}"
+        "s = 0.001: expected E/E_point − 1 within 1 % of the leading term {leading:.6e}, got \
+         {r:.6e} ({:+.2e} of it)",
+        r / leading - 1.0
     );
 }
 
@@ -1069,11 +1178,15 @@ fn a_one_sided_light_sends_nothing_behind_it_and_a_two_sided_one_what_its_mirror
             + uniform(-1.5, 1.5) * s * polygon.e2;
         let x = xd.as_vec3();
         let xd = x.as_dvec3();
-        assert!(polygon.height(xd) < 0.0);
+        assert!(
+            polygon.height(xd) < 0.0,
+            "point {j}: expected a point behind the light, got a height of {}",
+            polygon.height(xd)
+        );
         // Behind a one-sided light: never a sample.
         assert!(
             draw(&front_only, x, 5_000, [6, 0, j]).all(|s| s.is_none()),
-            "a sample behind the one-sided light, at {x}"
+            "at {x}: expected no sample behind the one-sided light, got one"
         );
         if j >= mirror_points as u64 {
             continue;
@@ -1112,14 +1225,17 @@ fn a_one_sided_light_sends_nothing_behind_it_and_a_two_sided_one_what_its_mirror
             k * behind.se.hypot(front.se) + 2.0 * allowance + (exact - mirror_exact).abs();
         assert!(
             (behind.mean - front.mean).abs() <= combined,
-            "behind {} against its mirror image {}",
+            "point {j}: expected the irradiance behind, {:.6e}, within ± {combined:.2e} of its \
+             mirror image's, {:.6e}, got a difference of {:.2e}",
             behind.mean,
-            front.mean
+            front.mean,
+            behind.mean - front.mean
         );
         // In front, the two-sided light is the one-sided light, sample for sample.
         assert!(
             draw(&both, mirror, 2_000, [6, 3, j]).eq(draw(&front_only, mirror, 2_000, [6, 3, j])),
-            "two-sided and one-sided lights differ in front, at {mirror}"
+            "at {mirror}: expected the two-sided light's samples in front to be the one-sided \
+             light's, got others"
         );
     }
     // The disc on its axis, behind.
@@ -1136,7 +1252,10 @@ fn a_one_sided_light_sends_nothing_behind_it_and_a_two_sided_one_what_its_mirror
     for (i, ratio) in disc_heights.into_iter().enumerate() {
         let x = (centre - ratio * r * normal).as_vec3();
         let h = -normal.dot(x.as_dvec3() - centre);
-        assert!(draw(&front_only, x, 5_000, [6, 4, i as u64]).all(|s| s.is_none()));
+        assert!(
+            draw(&front_only, x, 5_000, [6, 4, i as u64]).all(|s| s.is_none()),
+            "the disc at h = {ratio} r: expected no sample behind the one-sided disc, got one"
+        );
         let exact = PI * f64::from(L) * r * r / (r * r + h * h);
         let est = irradiance(&both, x, normal, 100_000, [6, 5, i as u64]);
         let cos_min = h / (h * h + r * r).sqrt();
@@ -1280,7 +1399,10 @@ fn shading_points_on_a_light_or_in_its_plane_get_no_sample_or_a_finite_one() {
                 some += usize::from(sample.is_some());
                 for n in receivers {
                     let value = irradiance_value(sample, n);
-                    assert!(value.is_finite(), "{name}: {sample:?} gives {value}");
+                    assert!(
+                        value.is_finite(),
+                        "{name}: expected a finite irradiance, got {value} from {sample:?}"
+                    );
                 }
             }
             println!("{name} (two-sided: {two_sided}): {some} of 20000 samples");
@@ -1301,7 +1423,8 @@ fn shading_points_on_a_light_or_in_its_plane_get_no_sample_or_a_finite_one() {
             assert!(
                 draw(&light, x, 5_000, [7, 100 + j as u64, u64::from(two_sided)])
                     .all(|s| s.is_none()),
-                "a sample of the square seen edge-on from {x}"
+                "from {x}, two-sided {two_sided}: expected no sample of the square seen edge-on, \
+                 got one"
             );
         }
     }
@@ -1379,12 +1502,17 @@ fn a_light_below_the_receivers_horizon_contributes_nothing() {
         let mut values = Vec::new();
         for s in draw(&light, x, 5_000, [8, 0, j as u64]) {
             let s = s.expect("the light faces the point: it sends a sample");
-            assert!(below.dot(s.direction.as_dvec3()) < 0.0, "{kind:?}: {s:?}");
+            assert!(
+                below.dot(s.direction.as_dvec3()) < 0.0,
+                "{kind:?} point {j}: expected every direction below the turned receiver's \
+                 horizon, got cos {} for {s:?}",
+                below.dot(s.direction.as_dvec3())
+            );
             values.push(irradiance_value(Some(s), below));
         }
         assert!(
             values.iter().all(|&v| v == 0.0),
-            "{kind:?} point {j}: the light behind the surface adds {}",
+            "{kind:?} point {j}: expected the light behind the surface to add nothing, got {}",
             values.iter().sum::<f64>()
         );
     }
@@ -1407,15 +1535,21 @@ fn area_lights_refuse_a_bad_radiance_no_samples_and_no_area() {
                 new(shape.clone(), radiance, 1),
                 Err(AreaLightError::Radiance(_))
             ),
-            "{radiance}"
+            "radiance {radiance}: expected a radiance error, got {:?}",
+            new(shape.clone(), radiance, 1)
         );
     }
     assert!(
         new(shape.clone(), Vec3::ZERO, 1).is_ok(),
-        "a black light is a light"
+        "a black light is a light: expected it accepted, got {:?}",
+        new(shape.clone(), Vec3::ZERO, 1)
     );
     let light = new(shape.clone(), Vec3::ONE, 7).expect("a valid light");
-    assert_eq!(light.sample_count(), 7);
+    assert_eq!(
+        light.sample_count(),
+        7,
+        "the light's samples per shading point"
+    );
     assert_eq!(
         new(shape.clone(), Vec3::ONE, 0),
         Err(AreaLightError::NoSamples)
@@ -1426,13 +1560,26 @@ fn area_lights_refuse_a_bad_radiance_no_samples_and_no_area() {
     for shape in [AreaShape::Disc(disc), AreaShape::Sphere(sphere)] {
         assert!(
             matches!(new(shape.clone(), Vec3::ONE, 1), Err(AreaLightError::NoArea(a)) if a == 0.0),
-            "{shape:?}"
+            "{shape:?}: expected an error of no area (0), got {:?}",
+            new(shape.clone(), Vec3::ONE, 1)
         );
     }
     // A degenerate triangle or parallelogram is refused before it can be a light.
-    assert!(Triangle::new(Vec3::ZERO, Vec3::X, 2.0 * Vec3::X).is_err());
-    assert!(Triangle::new(Vec3::ZERO, Vec3::ZERO, Vec3::Y).is_err());
-    assert!(Parallelogram::new(Vec3::ZERO, Vec3::X, -3.0 * Vec3::X).is_err());
+    assert!(
+        Triangle::new(Vec3::ZERO, Vec3::X, 2.0 * Vec3::X).is_err(),
+        "a triangle of collinear corners: expected refused, got {:?}",
+        Triangle::new(Vec3::ZERO, Vec3::X, 2.0 * Vec3::X)
+    );
+    assert!(
+        Triangle::new(Vec3::ZERO, Vec3::ZERO, Vec3::Y).is_err(),
+        "a triangle with two corners alike: expected refused, got {:?}",
+        Triangle::new(Vec3::ZERO, Vec3::ZERO, Vec3::Y)
+    );
+    assert!(
+        Parallelogram::new(Vec3::ZERO, Vec3::X, -3.0 * Vec3::X).is_err(),
+        "a parallelogram of collinear corners: expected refused, got {:?}",
+        Parallelogram::new(Vec3::ZERO, Vec3::X, -3.0 * Vec3::X)
+    );
     assert_eq!(TriangleSet::new(vec![]), Err(NoTriangles));
 }
 
@@ -1493,9 +1640,11 @@ fn light_sampling_and_cosine_hemisphere_sampling_agree_with_each_other_and_with_
             k * by_light.se.hypot(by_hemisphere.se) + light_allowance + hemisphere_allowance;
         assert!(
             (by_light.mean - by_hemisphere.mean).abs() <= bound,
-            "{kind:?} point {j}: light {} against hemisphere {}",
+            "{kind:?} point {j}: expected light sampling's {:.6e} within ± {bound:.2e} of \
+             hemisphere sampling's {:.6e}, got a difference of {:.2e}",
             by_light.mean,
-            by_hemisphere.mean
+            by_hemisphere.mean,
+            by_light.mean - by_hemisphere.mean
         );
     }
 }
@@ -1556,7 +1705,9 @@ fn a_mesh_lights_points_fall_in_its_triangles_in_proportion_to_their_areas() {
         let [v0, v1, v2] = [0, 1, 2].map(|i| polygon.vertices[i]);
         assert!(
             polygon.normal.dot(y - v0).abs() < 1e-5,
-            "{y} off triangle {index}"
+            "expected the point in the plane of triangle {index} (± 1e-5), got {y} at {:.1e} \
+             from it",
+            polygon.normal.dot(y - v0)
         );
         let (e1, e2, q) = (v1 - v0, v2 - v0, y - v0);
         let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
@@ -1566,7 +1717,8 @@ fn a_mesh_lights_points_fall_in_its_triangles_in_proportion_to_their_areas() {
         let tolerance = 1e-5 / polygon.size;
         assert!(
             b1 >= -tolerance && b2 >= -tolerance && b1 + b2 <= 1.0 + tolerance,
-            "{y} outside triangle {index}: ({b1}, {b2})"
+            "expected the point inside triangle {index} (barycentrics ± {tolerance:.1e}), got \
+             {y} at ({b1}, {b2})"
         );
         counts[index] += 1;
     }
@@ -1577,7 +1729,11 @@ fn a_mesh_lights_points_fall_in_its_triangles_in_proportion_to_their_areas() {
         "χ² = {:.2} with {} degrees of freedom, p = {:.3}",
         test.statistic, test.degrees_of_freedom, test.p_value
     );
-    assert!(test.accepts(1e-3), "{test:?}");
+    assert!(
+        test.accepts(1e-3),
+        "points per triangle against their areas: {}",
+        chi_square_message(&test, 1e-3)
+    );
 }
 
 #[test]
@@ -1622,7 +1778,9 @@ fn a_planar_mesh_light_matches_lamberts_formula_summed_over_its_triangles() {
         let whole = hexagon.lambert(xd, n);
         assert!(
             (exact - whole).abs() <= 1e-5 * whole,
-            "{exact} against {whole}"
+            "point {j}: expected the hexagon's {whole} ± {:.1e} (relative 1e-5), got the \
+             triangles' sum {exact}",
+            1e-5 * whole
         );
         let cos_min = pieces
             .iter()

@@ -29,13 +29,17 @@ fn every_variant_renders_the_same_through_its_earliest_chapter() {
             .unwrap_or_else(|e| panic!("{name} through chapter 08: {e:#}"));
         let earliest = render_through(*chapter, description, &overrides)
             .unwrap_or_else(|e| panic!("{name} through chapter {chapter:02}: {e:#}"));
-        assert_eq!(newest.bits(), earliest.bits(), "{name}");
+        assert_eq!(
+            newest.bits(),
+            earliest.bits(),
+            "{name}: chapter 08's image (left) against chapter {chapter:02}'s (right)"
+        );
         if *chapter < 8 {
             // An earlier chapter must refuse what it cannot render, so the variant really
             // switched the feature off rather than letting it be ignored.
             assert!(
                 render_through(*chapter, &variants[0].2, &overrides).is_err(),
-                "chapter {chapter:02} refuses the full capstone"
+                "expected chapter {chapter:02} to refuse the full capstone, got an image"
             );
         }
         // Each variant switches something off that shows.

@@ -91,8 +91,16 @@ fn half_width() -> f32 {
 fn the_umbra_gets_no_light_and_the_far_side_all_of_it() {
     // 1 % of the penumbra's half-width outside it on each side: every ray is blocked, or none.
     let margin = 0.01 * half_width();
-    assert_eq!(unblocked(-half_width() - margin, 1), 0, "in the umbra");
-    assert_eq!(unblocked(half_width() + margin, 2), N, "in full light");
+    assert_eq!(
+        unblocked(-half_width() - margin, 1),
+        0,
+        "shadow rays through of {N}, in the umbra"
+    );
+    assert_eq!(
+        unblocked(half_width() + margin, 2),
+        N,
+        "shadow rays through of {N}, in full light"
+    );
 }
 
 #[test]
@@ -108,8 +116,10 @@ fn inside_the_penumbra_the_light_in_view_grows_linearly_with_x() {
         let sigma = (n * p * (1.0 - p)).sqrt();
         assert!(
             (through - n * p).abs() <= 4.4 * sigma,
-            "x = {x}: {through} of {n} through, expected {:.1} ± {sigma:.1}",
-            n * p
+            "x = {x}: expected {:.1} of {n} rays through within 4.4 standard deviations \
+             (± {:.1}), got {through}",
+            n * p,
+            4.4 * sigma
         );
     }
 }

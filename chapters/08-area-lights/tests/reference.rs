@@ -43,13 +43,21 @@ fn fresh(seed: u64) -> LinearImage {
 #[test]
 fn the_shipped_reference_is_the_box_rendered_today() {
     let shipped = reference::load().expect("the shipped reference");
-    assert_eq!(shipped.info.half_spp, HALF_SPP);
-    assert_eq!(shipped.info.seeds, SEEDS);
-    assert!(shipped.info.own_rmse.is_finite() && shipped.info.own_rmse < 1e-3);
+    assert_eq!(
+        shipped.info.half_spp, HALF_SPP,
+        "the shipped reference's half_spp"
+    );
+    assert_eq!(shipped.info.seeds, SEEDS, "the shipped reference's seeds");
+    assert!(
+        shipped.info.own_rmse.is_finite() && shipped.info.own_rmse < 1e-3,
+        "the shipped reference's own RMSE: expected finite and below 1e-3, got {}",
+        shipped.info.own_rmse
+    );
     let fresh = fresh(77);
     assert_eq!(
         (fresh.width(), fresh.height()),
-        (shipped.image.width(), shipped.image.height())
+        (shipped.image.width(), shipped.image.height()),
+        "(width, height) of a fresh render (left) against the reference (right)"
     );
     // The blocks' differences are nearly independent (the filter couples only their rims) and,
     // 256 of them, nearly normal: their mean over its standard error is a t statistic, which
@@ -65,7 +73,8 @@ fn the_shipped_reference_is_the_box_rendered_today() {
     let t = mean / (variance / n).sqrt();
     assert!(
         t.abs() < 4.0,
-        "a fresh render differs from the reference by {mean:.2e} per pixel (t = {t:.2})"
+        "a fresh render against the reference: expected |t| below 4, got t = {t:.2} (a mean \
+         difference of {mean:.2e} per pixel)"
     );
 }
 
@@ -113,7 +122,8 @@ fn no_block_away_from_the_light_moves_from_the_reference() {
     println!("fresh renders against the reference: S = {statistic:.3}, bound {bound:.3}");
     assert!(
         statistic < bound,
-        "the blocks away from the light disagree with the reference: S = {statistic:.3} ≥ {bound:.3}"
+        "the blocks away from the light against the reference: expected S below {bound:.3} \
+         (F's upper quantile at 1e-4), got S = {statistic:.3}"
     );
     // The same renders with a band of blocks (32 pixel columns, an eighth of the image) 2 %
     // darker: a change that moves the image's mean by about a quarter of a percent.
@@ -130,7 +140,8 @@ fn no_block_away_from_the_light_moves_from_the_reference() {
     println!("with a band 2 % darker: S = {statistic:.3}, bound {bound:.3}");
     assert!(
         statistic > bound,
-        "a band 2 % darker went unseen: S = {statistic:.3} < {bound:.3}"
+        "a band 2 % darker: expected S above {bound:.3} (F's upper quantile at 1e-4), got \
+         S = {statistic:.3}"
     );
 }
 
@@ -144,15 +155,22 @@ fn the_pixels_away_from_the_light_exclude_every_pixel_that_sees_it() {
         .iter()
         .filter(|p| p.max_element() > 2.0)
         .count();
-    assert!(bright > 100, "the light is seen by {bright} pixels");
+    assert!(
+        bright > 100,
+        "pixels brighter than 2, the light's: expected more than 100, got {bright}"
+    );
     for (pixel, away) in shipped.image.pixels().iter().zip(&away) {
-        assert!(!(*away && pixel.max_element() > 2.0));
+        assert!(
+            !(*away && pixel.max_element() > 2.0),
+            "expected every pixel brighter than 2 left out, got {pixel} kept"
+        );
     }
     // The light and a margin of the filter's radius around it: a small part of the image.
     let kept = away.iter().filter(|a| **a).count();
     assert!(
         kept > away.len() * 9 / 10,
-        "{kept} of {} pixels kept",
+        "pixels away from the light: expected more than {} of {}, got {kept}",
+        away.len() * 9 / 10,
         away.len()
     );
 }

@@ -50,8 +50,14 @@ fn ours(path: &Path) -> LinearImage {
             .lights()
             .iter()
             .all(|l| matches!(l, SceneLight::Point(_))),
-        "{}: an earlier scene has point lights only",
-        path.display()
+        "{}: expected point lights only in an earlier scene, got {} that are not",
+        path.display(),
+        scene
+            .world
+            .lights()
+            .iter()
+            .filter(|l| !matches!(l, SceneLight::Point(_)))
+            .count()
     );
     scene
         .render(&tiny(Some(2)), &Progress::hidden())
@@ -63,7 +69,12 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
     let (overrides, hidden) = (tiny(Some(2)), Progress::hidden());
     let mut walked = 0;
     let mut check = |path: &Path, old: LinearImage| {
-        assert_eq!(old.bits(), ours(path).bits(), "{}", path.display());
+        assert_eq!(
+            old.bits(),
+            ours(path).bits(),
+            "{}: the earlier chapter's image (left) against chapter 08's (right)",
+            path.display()
+        );
         walked += 1;
     };
     for path in scenes_of("03-antialiasing") {
@@ -93,7 +104,7 @@ fn every_earlier_scene_renders_bit_identically_through_chapter_08() {
     }
     assert_eq!(
         walked, 9,
-        "three scenes of chapter 03, two of 04, one each of 05 and 06, two of 07"
+        "scenes walked: three of chapter 03, two of 04, one each of 05 and 06, two of 07"
     );
 }
 
@@ -106,8 +117,16 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
     let two = scene
         .render(&tiny(Some(2)), &Progress::hidden())
         .expect("renders");
-    assert_eq!(one.bits(), two.bits());
-    assert!(one.pixels().iter().all(|p| p.is_finite()));
+    assert_eq!(
+        one.bits(),
+        two.bits(),
+        "the Cornell box on one thread (left) against two (right)"
+    );
+    assert!(
+        one.pixels().iter().all(|p| p.is_finite()),
+        "the Cornell box: expected finite pixels, got {} that are not",
+        one.pixels().iter().filter(|p| !p.is_finite()).count()
+    );
     // The light, seen from below, is brighter than anything it lights (its radiance is 18.4 in
     // red; a white wall returns at most 0.89·E/π): the brightest pixels are the light's, in the
     // top quarter of a square image, and nothing below it comes near.
@@ -120,7 +139,11 @@ fn the_cornell_box_renders_the_same_on_any_number_of_threads_and_shows_its_light
     let red = |y: usize| image.pixels()[y * 32..(y + 1) * 32].iter().map(|p| p.x);
     let top = (0..8).flat_map(red).fold(0.0, f32::max);
     let below = (8..32).flat_map(red).fold(0.0, f32::max);
-    assert!(top > 5.0 && below < 2.0, "{top} against {below}");
+    assert!(
+        top > 5.0 && below < 2.0,
+        "the brightest red: expected above 5 in the top quarter and below 2 beneath it, got \
+         {top} and {below}"
+    );
 }
 
 #[test]
@@ -128,15 +151,23 @@ fn the_capstone_uses_every_chapter_and_renders_finite() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/capstone.toml");
     let scene = AreaLights::load(&path).expect("the capstone");
     let tables = &scene.description.tables;
-    assert!(lens(tables).0 > 0.0, "depth of field");
+    assert!(
+        lens(tables).0 > 0.0,
+        "depth of field: expected an aperture above 0, got {}",
+        lens(tables).0
+    );
     let shutter = shutter(tables).expect("a shutter");
     assert!(
         matches!(scene.world, MotionWorld::Moving(_)) && shutter.close() > shutter.open(),
-        "motion blur"
+        "motion blur: expected a moving world and a shutter that closes after it opens, got \
+         moving {} and a shutter from {} to {}",
+        matches!(scene.world, MotionWorld::Moving(_)),
+        shutter.open(),
+        shutter.close()
     );
     assert!(
         needs_paths(scene.world.materials()),
-        "glass and fuzzy surfaces"
+        "glass and fuzzy surfaces: expected materials that need the path tracer, got none"
     );
     let world = &scene.world;
     assert!(
@@ -144,23 +175,39 @@ fn the_capstone_uses_every_chapter_and_renders_finite() {
             .lights()
             .iter()
             .all(|l| matches!(l, SceneLight::Area(_))),
-        "area lights"
+        "expected area lights only, got {} that are not",
+        world
+            .lights()
+            .iter()
+            .filter(|l| !matches!(l, SceneLight::Area(_)))
+            .count()
     );
     let fuzzy = world.materials().iter().filter(|m| {
         use ch07_fuzzy::material::Fuzzy;
         m.is_fuzzy()
     });
-    assert_eq!(fuzzy.count(), 2, "a brushed metal and a frosted glass");
+    assert_eq!(
+        fuzzy.count(),
+        2,
+        "fuzzy materials: a brushed metal and a frosted glass"
+    );
     let image = scene
         .render(&tiny(Some(2)), &Progress::hidden())
         .expect("renders");
     // Finite (Mitchell–Netravali's negative lobes may take a pixel a little below 0).
-    assert!(image.pixels().iter().all(|p| p.is_finite()));
+    assert!(
+        image.pixels().iter().all(|p| p.is_finite()),
+        "the capstone: expected finite pixels, got {} that are not",
+        image.pixels().iter().filter(|p| !p.is_finite()).count()
+    );
 }
 
 /// The Cornell box with `from` replaced by `to`, which must occur.
 fn edited(from: &str, to: &str) -> String {
-    assert!(CORNELL_SCENE.contains(from), "{from}");
+    assert!(
+        CORNELL_SCENE.contains(from),
+        "the Cornell box: expected the text {from:?}, not found"
+    );
     CORNELL_SCENE.replacen(from, to, 1)
 }
 
@@ -251,9 +298,18 @@ fn bad_area_lights_are_refused_at_their_line_naming_the_key() {
             .expect_err("refused")
             .to_string();
         let expected = format!("cornell-box.toml:{}:", line_of(&text, at));
-        assert!(error.starts_with(&expected), "{to}: {error}");
-        assert!(error.contains(&format!(" {path}: ")), "{to}: {error}");
-        assert!(error.contains(says), "{to}: {error}");
+        assert!(
+            error.starts_with(&expected),
+            "{to}: expected the error to start with {expected}, got {error}"
+        );
+        assert!(
+            error.contains(&format!(" {path}: ")),
+            "{to}: expected the key {path:?} in the error, got {error}"
+        );
+        assert!(
+            error.contains(says),
+            "{to}: expected {says:?} in the error, got {error}"
+        );
     }
 }
 
@@ -271,9 +327,12 @@ fn a_mesh_light_without_triangles_is_refused() {
         .to_string();
     assert!(
         error.contains("at least one triangle") || error.contains("no faces"),
-        "{error}"
+        "expected \"at least one triangle\" or \"no faces\" in the error, got {error}"
     );
-    assert!(error.contains("lights[0].path (mesh)"), "{error}");
+    assert!(
+        error.contains("lights[0].path (mesh)"),
+        "expected \"lights[0].path (mesh)\" in the error, got {error}"
+    );
 }
 
 #[test]
@@ -311,6 +370,10 @@ two_sided = {two_sided}
             .render(&tiny(Some(1)), &Progress::hidden())
             .expect("renders");
         let centre = image.pixels()[8 * 24 + 12];
-        assert_eq!(centre, glam::Vec3::splat(seen), "two-sided {two_sided}");
+        assert_eq!(
+            centre,
+            glam::Vec3::splat(seen),
+            "the centre pixel, two-sided {two_sided}"
+        );
     }
 }

@@ -122,6 +122,9 @@ mod tests {
     #[test]
     fn a_bad_seed_is_an_error_not_a_panic() {
         let err = run_battery(RngName::Randu, 8).unwrap_err();
-        assert!(matches!(err, BatteryError::Seed(_)), "{err}");
+        assert!(
+            matches!(err, BatteryError::Seed(_)),
+            "randu seed 8: expected a seed error, got \"{err}\""
+        );
     }
 }

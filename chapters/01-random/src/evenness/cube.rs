@@ -51,7 +51,7 @@ mod tests {
     #[test]
     fn counts_every_triple_once() {
         let counts = cube_counts(&mut Lcg64::new(3), 500, 5);
-        assert_eq!(counts.len(), 125);
-        assert_eq!(counts.iter().sum::<u64>(), 500);
+        assert_eq!(counts.len(), 125, "cells of a 5 × 5 × 5 grid");
+        assert_eq!(counts.iter().sum::<u64>(), 500, "triples counted of 500");
     }
 }

@@ -82,7 +82,8 @@ mod tests {
             let (warnock, exact) = (l2_star_discrepancy(&points), exact_l2_star(&points));
             assert!(
                 (warnock - exact).abs() < 1e-12,
-                "n = {n}: {warnock} against {exact}"
+                "n = {n}: Warnock's formula: expected {exact} (exact integration) ± 1e-12, got \
+                 {warnock}"
             );
         }
     }
@@ -91,8 +92,16 @@ mod tests {
     fn a_point_at_the_origin_has_the_closed_form() {
         // One point at 0 lies in every box: T² = ∫∫ (1 − xy)² = 1 − 1/2 + 1/9.
         let t = l2_star_discrepancy(&[[0.0, 0.0]]);
-        assert!((t - (1.0 - 0.5 + 1.0 / 9.0_f64).sqrt()).abs() < 1e-15);
-        assert!((l2_star_discrepancy(&[]) - 1.0 / 3.0).abs() < 1e-15);
+        assert!(
+            (t - (1.0 - 0.5 + 1.0 / 9.0_f64).sqrt()).abs() < 1e-15,
+            "one point at the origin: expected T = √(1 − 1/2 + 1/9) = {} ± 1e-15, got {t}",
+            (1.0 - 0.5 + 1.0 / 9.0_f64).sqrt()
+        );
+        assert!(
+            (l2_star_discrepancy(&[]) - 1.0 / 3.0).abs() < 1e-15,
+            "no points: expected T = 1/3 ± 1e-15, got {}",
+            l2_star_discrepancy(&[])
+        );
     }
 
     #[test]
@@ -104,6 +113,11 @@ mod tests {
             .map(|_| [rng.unit_f64(), rng.unit_f64()])
             .collect();
         let t = l2_star_discrepancy(&points);
-        assert!(t < 10.0 * random_l2_star_discrepancy(4096), "T = {t}");
+        assert!(
+            t < 10.0 * random_l2_star_discrepancy(4096),
+            "4096 MT19937 pairs: expected T below {:.5} (10 × the RMS of random points, α = 0.01), \
+             got {t:.5}",
+            10.0 * random_l2_star_discrepancy(4096)
+        );
     }
 }

@@ -70,28 +70,56 @@ mod tests {
     fn randu_triples_lie_on_exactly_fifteen_planes() {
         let triples = consecutive_triples(&mut Randu::new(1).unwrap(), 100_000);
         let planes = distinct_planes(&triples).expect("every offset is an integer");
-        assert_eq!(planes, (-5..=9).collect::<Vec<i64>>());
+        assert_eq!(
+            planes,
+            (-5..=9).collect::<Vec<i64>>(),
+            "offsets 9x − 6y + z of the planes of 100000 RANDU triples"
+        );
     }
 
     #[test]
     fn mersenne_twister_triples_lie_on_no_such_planes() {
         let triples = consecutive_triples(&mut Mt19937::new(1), 1000);
-        assert_eq!(distinct_planes(&triples), None);
+        assert_eq!(
+            distinct_planes(&triples),
+            None,
+            "planes of 1000 MT19937 triples"
+        );
     }
 
     #[test]
     fn offsets_of_the_cube_corners() {
-        assert_eq!(randu_plane_offset([1.0, 0.0, 0.0]), 9.0);
-        assert_eq!(randu_plane_offset([0.0, 1.0, 0.0]), -6.0);
-        assert_eq!(randu_plane_offset([0.5, 0.5, 0.5]), 2.0);
+        assert_eq!(
+            randu_plane_offset([1.0, 0.0, 0.0]),
+            9.0,
+            "offset of (1, 0, 0)"
+        );
+        assert_eq!(
+            randu_plane_offset([0.0, 1.0, 0.0]),
+            -6.0,
+            "offset of (0, 1, 0)"
+        );
+        assert_eq!(
+            randu_plane_offset([0.5, 0.5, 0.5]),
+            2.0,
+            "offset of (0.5, 0.5, 0.5)"
+        );
     }
 
     #[test]
     fn edge_on_view_is_orthonormal() {
         // The two directions are orthogonal unit vectors: lengths and angles are kept.
         let (a, b) = edge_on_view([9.0, -6.0, 1.0]);
-        assert!((a - 118f64.sqrt()).abs() < 1e-12 && b.abs() < 1e-12);
+        assert!(
+            (a - 118f64.sqrt()).abs() < 1e-12 && b.abs() < 1e-12,
+            "edge_on_view([9, -6, 1]): expected (√118, 0) = ({}, 0) ± 1e-12, got ({a}, {b})",
+            118f64.sqrt()
+        );
         let (a, b) = edge_on_view([2.0, 3.0, 0.0]);
-        assert!(a.abs() < 1e-12 && (b - 13f64.sqrt()).abs() < 1e-12);
+        assert!(
+            a.abs() < 1e-12 && (b - 13f64.sqrt()).abs() < 1e-12,
+            "edge_on_view([2, 3, 0]): expected (0, √13) = (0, {}) ± 1e-12, got ({a}, {b})",
+            13f64.sqrt()
+        );
     }
 }

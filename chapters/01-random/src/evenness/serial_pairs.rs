@@ -57,8 +57,8 @@ mod tests {
     #[test]
     fn counts_every_pair_once() {
         let counts = serial_pair_counts(&mut Lcg64::new(5), 1000, 7);
-        assert_eq!(counts.len(), 49);
-        assert_eq!(counts.iter().sum::<u64>(), 1000);
+        assert_eq!(counts.len(), 49, "cells of a 7 × 7 grid");
+        assert_eq!(counts.iter().sum::<u64>(), 1000, "pairs counted of 1000");
     }
 
     #[test]
@@ -83,12 +83,18 @@ mod tests {
         }
         let mut twice = Twice(Lcg64::new(9), None);
         let counts = serial_pair_counts(&mut twice, 1000, 4);
-        assert_eq!((0..4).map(|i| counts[i * 4 + i]).sum::<u64>(), 1000);
+        assert_eq!(
+            (0..4).map(|i| counts[i * 4 + i]).sum::<u64>(),
+            1000,
+            "pairs on the diagonal of 1000, each number repeated"
+        );
         let mut twice = Twice(Lcg64::new(9), None);
         assert!(
             !serial_pair_test(&mut twice, 10_000, 8)
                 .unwrap()
-                .accepts(1e-6)
+                .accepts(1e-6),
+            "serial test of each number twice: expected p below 1e-6, got {:?}",
+            serial_pair_test(&mut Twice(Lcg64::new(9), None), 10_000, 8)
         );
     }
 }

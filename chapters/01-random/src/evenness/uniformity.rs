@@ -58,14 +58,26 @@ mod tests {
 
     #[test]
     fn bins_split_the_interval_evenly() {
-        assert_eq!(uniform_bin(0.0, 10), 0);
-        assert_eq!(uniform_bin(0.099_999, 10), 0);
-        assert_eq!(uniform_bin(0.1, 10), 1);
-        assert_eq!(uniform_bin(0.55, 10), 5);
-        assert_eq!(uniform_bin(1.0 - f64::EPSILON, 10), 9);
-        assert_eq!(uniform_bin(1.0 - f64::EPSILON / 2.0, 1009), 1008);
-        assert_eq!(uniform_bin(1.0, 10), 9);
-        assert_eq!(uniform_bin(0.75, 4), 3);
+        assert_eq!(uniform_bin(0.0, 10), 0, "bin of 0 among 10");
+        assert_eq!(uniform_bin(0.099_999, 10), 0, "bin of 0.099999 among 10");
+        assert_eq!(uniform_bin(0.1, 10), 1, "bin of 0.1 among 10");
+        assert_eq!(uniform_bin(0.55, 10), 5, "bin of 0.55 among 10");
+        assert_eq!(
+            uniform_bin(1.0 - f64::EPSILON, 10),
+            9,
+            "bin of 1 − ε among 10"
+        );
+        assert_eq!(
+            uniform_bin(1.0 - f64::EPSILON / 2.0, 1009),
+            1008,
+            "bin of 1 − ε/2 among 1009"
+        );
+        assert_eq!(
+            uniform_bin(1.0, 10),
+            9,
+            "bin of 1 among 10: the last, not past it"
+        );
+        assert_eq!(uniform_bin(0.75, 4), 3, "bin of 0.75 among 4");
     }
 
     #[test]
@@ -85,11 +97,13 @@ mod tests {
             }
         }
         let counts = uniformity_counts(&mut Constant, 100, 4);
-        assert_eq!(counts, [0, 0, 100, 0]);
+        assert_eq!(counts, [0, 0, 100, 0], "counts of a constant 0.5 in 4 bins");
         assert!(
             !uniformity_test(&mut Constant, 1000, 10)
                 .unwrap()
-                .accepts(0.01)
+                .accepts(0.01),
+            "uniformity test of a constant: expected p below 0.01, got {:?}",
+            uniformity_test(&mut Constant, 1000, 10)
         );
     }
 }

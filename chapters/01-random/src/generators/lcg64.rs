@@ -54,8 +54,12 @@ mod tests {
     fn first_output_is_the_high_half_of_a_times_seed_plus_c() {
         let mut g = Lcg64::new(1);
         let x1 = MULTIPLIER.wrapping_add(INCREMENT);
-        assert_eq!(g.next_raw(), (x1 >> 32) as u32);
-        assert_eq!(g.state, x1);
+        assert_eq!(
+            g.next_raw(),
+            (x1 >> 32) as u32,
+            "first output from seed 1: the high half of a + c"
+        );
+        assert_eq!(g.state, x1, "state after one step from seed 1: a + c");
     }
 
     #[test]
@@ -68,11 +72,24 @@ mod tests {
                 g.state & 0xff
             })
             .collect();
-        assert!((0..256).all(|i| low[i] == low[i + 256]), "period 256");
-        assert!((0..128).any(|i| low[i] != low[i + 128]), "not 128");
+        assert!(
+            (0..256).all(|i| low[i] == low[i + 256]),
+            "low 8 bits of the state: expected period 256, got low[i] ≠ low[i + 256] at i = {}",
+            (0..256)
+                .position(|i| low[i] != low[i + 256])
+                .unwrap_or_default()
+        );
+        assert!(
+            (0..128).any(|i| low[i] != low[i + 128]),
+            "low 8 bits of the state: expected period 256, got period 128 (low[i] = low[i + 128] \
+             for every i < 128)"
+        );
         assert!(
             low.windows(2).all(|w| w[0] % 2 != w[1] % 2),
-            "bit 0 alternates"
+            "bit 0 of the state: expected it to alternate, got the same bit twice from step {}",
+            low.windows(2)
+                .position(|w| w[0] % 2 == w[1] % 2)
+                .unwrap_or_default()
         );
     }
 }

@@ -106,9 +106,17 @@ mod tests {
     #[test]
     fn seed_one_gives_the_powers_of_the_multiplier() {
         let mut g = Minstd::new(1).unwrap();
-        assert_eq!(g.next_raw(), 16_807);
-        assert_eq!(g.next_raw(), 282_475_249);
-        assert_eq!(g.next_raw(), 1_622_650_073);
+        assert_eq!(g.next_raw(), 16_807, "first output from seed 1: a");
+        assert_eq!(
+            g.next_raw(),
+            282_475_249,
+            "second output from seed 1: a² mod m"
+        );
+        assert_eq!(
+            g.next_raw(),
+            1_622_650_073,
+            "third output from seed 1: a³ mod m"
+        );
     }
 
     #[test]
@@ -116,11 +124,19 @@ mod tests {
         // Park & Miller 1988: from seed 1, x_10000 = 1043618065.
         let mut g = Minstd::new(1).unwrap();
         let x = (0..10_000).map(|_| g.next_raw()).last();
-        assert_eq!(x, Some(1_043_618_065));
+        assert_eq!(
+            x,
+            Some(1_043_618_065),
+            "x_10000 from seed 1 with a = 16807 (Park & Miller 1988)"
+        );
         // The 1993 revision's check value (C++ std::minstd_rand): 399268537.
         let mut g = Minstd::revised(1).unwrap();
         let x = (0..10_000).map(|_| g.next_raw()).last();
-        assert_eq!(x, Some(399_268_537));
+        assert_eq!(
+            x,
+            Some(399_268_537),
+            "x_10000 from seed 1 with a = 48271 (the 1993 revision)"
+        );
     }
 
     #[test]
@@ -129,11 +145,23 @@ mod tests {
         // a^((m − 1)/q) ≠ 1 for every prime q dividing m − 1.
         let m = u64::from(MODULUS);
         let primes = [2, 3, 7, 11, 31, 151, 331];
-        assert_eq!(m - 1, 2 * 9 * 7 * 11 * 31 * 151 * 331);
+        assert_eq!(
+            m - 1,
+            2 * 9 * 7 * 11 * 31 * 151 * 331,
+            "2^31 − 2 against its factorization"
+        );
         for a in [MULTIPLIER_1988, MULTIPLIER_1993] {
-            assert_eq!(pow_mod(u64::from(a), m - 1, m), 1);
+            assert_eq!(
+                pow_mod(u64::from(a), m - 1, m),
+                1,
+                "a^(m − 1) mod m for a = {a} (Fermat)"
+            );
             for q in primes {
-                assert_ne!(pow_mod(u64::from(a), (m - 1) / q, m), 1, "a = {a}, q = {q}");
+                assert_ne!(
+                    pow_mod(u64::from(a), (m - 1) / q, m),
+                    1,
+                    "a^((m − 1)/q) mod m for a = {a}, q = {q}: expected anything but 1"
+                );
             }
         }
     }
@@ -142,10 +170,18 @@ mod tests {
     fn seeds_outside_the_residues_are_refused() {
         for seed in [0, u64::from(MODULUS), u64::from(MODULUS) + 1, u64::MAX] {
             let err = Minstd::new(seed).unwrap_err();
-            assert_eq!(err.seed, seed);
-            assert!(err.to_string().contains("1 ≤ seed < 2^31 − 1"), "{err}");
+            assert_eq!(err.seed, seed, "seed carried by the error");
+            assert!(
+                err.to_string().contains("1 ≤ seed < 2^31 − 1"),
+                "seed {seed}: expected the error to name the rule \"1 ≤ seed < 2^31 − 1\", got \
+                 \"{err}\""
+            );
         }
-        assert!(Minstd::new(u64::from(MODULUS) - 1).is_ok());
+        assert!(
+            Minstd::new(u64::from(MODULUS) - 1).is_ok(),
+            "seed 2^31 − 2, the largest valid: expected a generator, got {:?}",
+            Minstd::new(u64::from(MODULUS) - 1).err()
+        );
     }
 
     #[test]
@@ -153,6 +189,10 @@ mod tests {
         let mut a = Minstd::new(42).unwrap();
         let mut b = a.clone();
         let raw = a.next_raw();
-        assert_eq!(rand_core::Rng::next_u32(&mut b), raw << 1);
+        assert_eq!(
+            rand_core::Rng::next_u32(&mut b),
+            raw << 1,
+            "next_u32 against the raw 31-bit state shifted left by one"
+        );
     }
 }

@@ -118,24 +118,24 @@ mod tests {
     #[test]
     fn tempering_of_one_bit_worked_by_hand() {
         // 1 → (≫11) 1 → (≪7 & B) 0x81 → (≪15 & C) 0x0040_0081 → (≫18) 0x0040_0091.
-        assert_eq!(temper(0), 0);
-        assert_eq!(temper(1), 0x0040_0091);
+        assert_eq!(temper(0), 0, "temper(0)");
+        assert_eq!(temper(1), 0x0040_0091, "temper(1), worked by hand above");
     }
 
     #[test]
     fn reference_outputs_for_the_default_seed() {
         // Matsumoto & Nishimura's reference code; the C++ standard requires the 10000th.
         let mut g = Mt19937::new(Mt19937::DEFAULT_SEED);
-        assert_eq!(g.next_raw(), 3_499_211_612);
+        assert_eq!(g.next_raw(), 3_499_211_612, "first output from seed 5489");
         let x = (1..10_000).map(|_| g.next_raw()).last();
-        assert_eq!(x, Some(4_123_659_995));
+        assert_eq!(x, Some(4_123_659_995), "10000th output from seed 5489");
     }
 
     #[test]
     fn seeding_follows_init_genrand() {
         let g = Mt19937::new(Mt19937::DEFAULT_SEED);
-        assert_eq!(g.state[0], 5489);
+        assert_eq!(g.state[0], 5489, "state[0]: the seed itself");
         // 1812433253 · (5489 ⊕ (5489 >> 30)) + 1 mod 2^32, and 5489 >> 30 = 0.
-        assert_eq!(g.state[1], 1_301_868_182);
+        assert_eq!(g.state[1], 1_301_868_182, "state[1] from init_genrand");
     }
 }

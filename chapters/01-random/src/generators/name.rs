@@ -102,7 +102,12 @@ mod tests {
     #[test]
     fn names_round_trip_through_clap() {
         for name in RngName::ALL {
-            assert_eq!(RngName::from_str(name.as_str(), false), Ok(name));
+            assert_eq!(
+                RngName::from_str(name.as_str(), false),
+                Ok(name),
+                "parsing {:?}",
+                name.as_str()
+            );
         }
     }
 
@@ -113,8 +118,9 @@ mod tests {
                 let seed = name.seed_from_bits(bits);
                 assert!(
                     name.build(seed).is_ok(),
-                    "{} from {bits}: {seed}",
-                    name.as_str()
+                    "{} seed {seed} from bits {bits}: expected a generator, got {:?}",
+                    name.as_str(),
+                    name.build(seed).err()
                 );
             }
         }
@@ -125,9 +131,17 @@ mod tests {
         let err = RngName::Mt19937.build(1 << 32).unwrap_err();
         assert!(
             err.to_string()
-                .starts_with("mt19937 needs a seed that fits in 32 bits")
+                .starts_with("mt19937 needs a seed that fits in 32 bits"),
+            "mt19937 seed 2^32: expected the error to start with \"mt19937 needs a seed that fits \
+             in 32 bits\", got \"{err}\""
         );
-        assert!(RngName::Randu.build(4).is_err());
-        assert!(RngName::Minstd1993.build(0).is_err());
+        assert!(
+            RngName::Randu.build(4).is_err(),
+            "randu seed 4 (even): expected an error, got a generator"
+        );
+        assert!(
+            RngName::Minstd1993.build(0).is_err(),
+            "minstd1993 seed 0: expected an error, got a generator"
+        );
     }
 }

@@ -94,17 +94,22 @@ mod tests {
                 0x83d2_f293,
                 0xbfa4_784b,
                 0xcbed_606e
-            ]
+            ],
+            "first six outputs of pcg32_srandom(42, 54)"
         );
     }
 
     #[test]
     fn rotation_uses_the_top_five_bits() {
-        assert_eq!(xsh_rr(0), 0);
+        assert_eq!(xsh_rr(0), 0, "xsh_rr of state 0");
         // Top five bits 0b00001: the xorshifted word (1 << 32 >> 27 = 32) rotates right by one.
         let state = 1u64 << 59;
         let xorshifted = (((state >> 18) ^ state) >> 27) as u32;
-        assert_eq!(xsh_rr(state), xorshifted.rotate_right(1));
-        assert_eq!(xsh_rr(1 << 32), 32);
+        assert_eq!(
+            xsh_rr(state),
+            xorshifted.rotate_right(1),
+            "xsh_rr of state 2^59: rotation by one"
+        );
+        assert_eq!(xsh_rr(1 << 32), 32, "xsh_rr of state 2^32: no rotation");
     }
 }

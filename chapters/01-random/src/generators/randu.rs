@@ -63,12 +63,26 @@ impl_try_rng!(Randu);
 mod tests {
     use super::*;
 
+    /// For failure messages: the index of the first even output among the first `count`.
+    fn first_even_output(seed: u64, count: usize) -> Option<usize> {
+        let mut g = Randu::new(seed).ok()?;
+        (0..count).position(|_| g.next_raw() % 2 == 0)
+    }
+
     #[test]
     fn seed_one_gives_the_powers_of_65539() {
         let mut g = Randu::new(1).unwrap();
-        assert_eq!(g.next_raw(), 65_539);
-        assert_eq!(g.next_raw(), 393_225);
-        assert_eq!(g.next_raw(), 1_769_499);
+        assert_eq!(g.next_raw(), 65_539, "first output from seed 1: 65539");
+        assert_eq!(
+            g.next_raw(),
+            393_225,
+            "second output from seed 1: 65539² mod 2^31"
+        );
+        assert_eq!(
+            g.next_raw(),
+            1_769_499,
+            "third output from seed 1: 65539³ mod 2^31"
+        );
     }
 
     #[test]
@@ -81,21 +95,40 @@ mod tests {
             }
             a == 1
         };
-        assert!(order_divides(29));
-        assert!(!order_divides(28));
+        assert!(
+            order_divides(29),
+            "65539^(2^29) mod 2^31: expected 1, got {}",
+            (0..29).fold(MULTIPLIER, |a, _| a.wrapping_mul(a) & MASK)
+        );
+        assert!(
+            !order_divides(28),
+            "65539^(2^28) mod 2^31: expected anything but 1, got 1 (a period of 2^28 at most)"
+        );
     }
 
     #[test]
     fn every_output_is_odd() {
         let mut g = Randu::new(12_345).unwrap();
-        assert!((0..10_000).all(|_| g.next_raw() % 2 == 1));
+        assert!(
+            (0..10_000).all(|_| g.next_raw() % 2 == 1),
+            "seed 12345: expected every output to be odd, got an even one at output {}",
+            first_even_output(12_345, 10_000).unwrap_or_default()
+        );
     }
 
     #[test]
     fn even_or_large_seeds_are_refused() {
         for seed in [0, 2, 1 << 31, (1 << 31) + 1, u64::MAX] {
-            assert_eq!(Randu::new(seed).unwrap_err().seed, seed);
+            assert_eq!(
+                Randu::new(seed).unwrap_err().seed,
+                seed,
+                "seed carried by the error"
+            );
         }
-        assert!(Randu::new(u64::from(MASK)).is_ok());
+        assert!(
+            Randu::new(u64::from(MASK)).is_ok(),
+            "seed 2^31 − 1, the largest valid: expected a generator, got {:?}",
+            Randu::new(u64::from(MASK)).err()
+        );
     }
 }

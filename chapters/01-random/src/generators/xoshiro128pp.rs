@@ -69,7 +69,11 @@ mod tests {
 
     #[test]
     fn all_zero_state_is_refused() {
-        assert_eq!(Xoshiro128PlusPlus::from_state([0; 4]), None);
+        assert_eq!(
+            Xoshiro128PlusPlus::from_state([0; 4]),
+            None,
+            "generator from the all-zero state"
+        );
     }
 
     #[test]
@@ -90,7 +94,8 @@ mod tests {
                 1_355_841_295,
                 495_546_011,
                 621_204_420
-            ]
+            ],
+            "first ten outputs from the state [1, 2, 3, 4]"
         );
     }
 }

@@ -56,11 +56,15 @@ mod tests {
 
     #[test]
     fn cosine_pdf_vanishes_at_and_below_the_horizon() {
-        assert_eq!(cosine_hemisphere_pdf(0.0), 0.0);
-        assert_eq!(cosine_hemisphere_pdf(-0.0), 0.0);
-        assert_eq!(cosine_hemisphere_pdf(-0.5), 0.0);
-        assert_eq!(cosine_hemisphere_pdf(f32::NAN), 0.0);
-        assert_eq!(cosine_hemisphere_pdf(1.0), FRAC_1_PI);
+        assert_eq!(cosine_hemisphere_pdf(0.0), 0.0, "pdf at cos θ = 0");
+        assert_eq!(cosine_hemisphere_pdf(-0.0), 0.0, "pdf at cos θ = −0");
+        assert_eq!(cosine_hemisphere_pdf(-0.5), 0.0, "pdf at cos θ = −0.5");
+        assert_eq!(cosine_hemisphere_pdf(f32::NAN), 0.0, "pdf at cos θ = NaN");
+        assert_eq!(
+            cosine_hemisphere_pdf(1.0),
+            FRAC_1_PI,
+            "pdf at cos θ = 1: 1/π"
+        );
     }
 
     #[test]
@@ -70,11 +74,16 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let w = sample_cosine_hemisphere(u);
-                assert!((w.length() - 1.0).abs() < 1e-6 && w.z >= 0.0, "{u} -> {w}");
+                assert!(
+                    (w.length() - 1.0).abs() < 1e-6 && w.z >= 0.0,
+                    "{u} -> {w}: expected length 1 ± 1e-6 and z ≥ 0, got length {}",
+                    w.length()
+                );
                 let back = invert_cosine_hemisphere_sample(w);
                 assert!(
                     (back - u).abs().max_element() < 1e-5,
-                    "{u} -> {w} -> {back}"
+                    "{u} -> {w} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
                 );
             }
         }
@@ -84,8 +93,15 @@ mod tests {
     fn horizon_sample_is_finite_with_zero_pdf() {
         // The rim of the concentric square lifts to the horizon.
         let w = sample_cosine_hemisphere(Vec2::new(super::super::ONE_MINUS_EPSILON, 0.5));
-        assert!(w.is_finite() && w.z >= 0.0 && w.z < 1e-3, "{w}");
-        assert!(cosine_hemisphere_pdf(w.z).is_finite());
-        assert_eq!(cosine_hemisphere_pdf(Vec3::X.z), 0.0);
+        assert!(
+            w.is_finite() && w.z >= 0.0 && w.z < 1e-3,
+            "sample at the rim: expected a finite direction with 0 ≤ z < 1e-3, got {w}"
+        );
+        assert!(
+            cosine_hemisphere_pdf(w.z).is_finite(),
+            "pdf at the rim sample {w}: expected a finite value, got {}",
+            cosine_hemisphere_pdf(w.z)
+        );
+        assert_eq!(cosine_hemisphere_pdf(Vec3::X.z), 0.0, "pdf on the horizon");
     }
 }

@@ -48,11 +48,16 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let w = sample_uniform_hemisphere(u);
-                assert!((w.length() - 1.0).abs() < 1e-6 && w.z >= 0.0, "{u} -> {w}");
+                assert!(
+                    (w.length() - 1.0).abs() < 1e-6 && w.z >= 0.0,
+                    "{u} -> {w}: expected length 1 ± 1e-6 and z ≥ 0, got length {}",
+                    w.length()
+                );
                 let back = invert_uniform_hemisphere_sample(w);
                 assert!(
                     (back - u).abs().max_element() < 1e-5,
-                    "{u} -> {w} -> {back}"
+                    "{u} -> {w} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
                 );
             }
         }

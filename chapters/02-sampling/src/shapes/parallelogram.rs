@@ -91,17 +91,29 @@ mod tests {
     #[test]
     fn area_and_density_of_the_demo_parallelogram() {
         let p = demo();
-        assert_eq!(p.area(), 2.0);
-        assert_eq!(p.pdf(), 0.5);
+        assert_eq!(p.area(), 2.0, "area of the demo parallelogram");
+        assert_eq!(p.pdf(), 0.5, "pdf of the demo parallelogram: 1/area");
     }
 
     #[test]
     fn unit_square_corners_map_to_the_corners() {
         let p = demo();
-        assert_eq!(p.sample(Vec2::ZERO), Vec2::ZERO);
-        assert_eq!(p.sample(Vec2::X), Vec2::new(2.0, 0.0));
-        assert_eq!(p.sample(Vec2::Y), Vec2::new(1.0, 1.0));
-        assert_eq!(p.sample(Vec2::ONE), Vec2::new(3.0, 1.0));
+        assert_eq!(p.sample(Vec2::ZERO), Vec2::ZERO, "sample at (0, 0): p0");
+        assert_eq!(
+            p.sample(Vec2::X),
+            Vec2::new(2.0, 0.0),
+            "sample at (1, 0): p0 + e1"
+        );
+        assert_eq!(
+            p.sample(Vec2::Y),
+            Vec2::new(1.0, 1.0),
+            "sample at (0, 1): p0 + e2"
+        );
+        assert_eq!(
+            p.sample(Vec2::ONE),
+            Vec2::new(3.0, 1.0),
+            "sample at (1, 1): p0 + e1 + e2"
+        );
     }
 
     #[test]
@@ -117,7 +129,11 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let back = p.invert(p.sample(u));
-                assert!((back - u).abs().max_element() < 1e-5, "{u} -> {back}");
+                assert!(
+                    (back - u).abs().max_element() < 1e-5,
+                    "{u} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
+                );
             }
         }
     }
@@ -125,17 +141,31 @@ mod tests {
     #[test]
     fn degenerate_parallelograms_are_errors() {
         let collinear = Parallelogram::new(Vec2::ZERO, Vec2::ONE, Vec2::splat(2.0));
-        assert!(matches!(
-            collinear,
-            Err(ShapeError::Degenerate { area: 0.0 })
-        ));
+        assert!(
+            matches!(collinear, Err(ShapeError::Degenerate { area: 0.0 })),
+            "collinear edges: expected Err(Degenerate {{ area: 0.0 }}), got {collinear:?}"
+        );
         let tiny = Parallelogram::new(Vec2::ZERO, Vec2::new(1e-20, 0.0), Vec2::new(0.0, 1e-20));
-        assert!(matches!(tiny, Err(ShapeError::Degenerate { .. })));
+        assert!(
+            matches!(tiny, Err(ShapeError::Degenerate { .. })),
+            "edges of length 1e-20: expected Err(Degenerate {{ .. }}), got {tiny:?}"
+        );
         let nan = Parallelogram::new(Vec2::ZERO, Vec2::new(f32::NAN, 0.0), Vec2::Y);
-        assert_eq!(nan, Err(ShapeError::NotFinite { what: "p1" }));
+        assert_eq!(
+            nan,
+            Err(ShapeError::NotFinite { what: "p1" }),
+            "a NaN coordinate in p1"
+        );
         let huge = Parallelogram::new(Vec2::ZERO, Vec2::new(1e30, 0.0), Vec2::new(0.0, 1e30));
-        assert_eq!(huge, Err(ShapeError::NotFinite { what: "area" }));
+        assert_eq!(
+            huge,
+            Err(ShapeError::NotFinite { what: "area" }),
+            "edges of length 1e30, whose area overflows"
+        );
         let message = collinear.unwrap_err().to_string();
-        assert!(message.contains("degenerate"), "{message}");
+        assert!(
+            message.contains("degenerate"),
+            "expected the error to say \"degenerate\", got \"{message}\""
+        );
     }
 }

@@ -51,11 +51,16 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let w = sample_uniform_sphere(u);
-                assert!((w.length() - 1.0).abs() < 1e-6, "{u} -> {w}");
+                assert!(
+                    (w.length() - 1.0).abs() < 1e-6,
+                    "{u} -> {w}: expected length 1 ± 1e-6, got {}",
+                    w.length()
+                );
                 let back = invert_uniform_sphere_sample(w);
                 assert!(
                     (back - u).abs().max_element() < 1e-5,
-                    "{u} -> {w} -> {back}"
+                    "{u} -> {w} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
                 );
             }
         }
@@ -63,8 +68,15 @@ mod tests {
 
     #[test]
     fn poles_are_reached_without_nan() {
-        assert_eq!(sample_uniform_sphere(Vec2::ZERO), Vec3::Z);
+        assert_eq!(
+            sample_uniform_sphere(Vec2::ZERO),
+            Vec3::Z,
+            "sample at (0, 0): the north pole"
+        );
         let south = sample_uniform_sphere(Vec2::new(0.0, super::super::ONE_MINUS_EPSILON));
-        assert!(south.is_finite() && south.z < -0.999_999, "{south}");
+        assert!(
+            south.is_finite() && south.z < -0.999_999,
+            "sample at (0, 1 − ε): expected the south pole, finite with z < −0.999999, got {south}"
+        );
     }
 }

@@ -97,11 +97,13 @@ mod tests {
     fn fold_keeps_the_lower_half_and_reflects_the_upper_half() {
         assert_eq!(
             sample_uniform_triangle(Vec2::new(0.25, 0.5)),
-            Vec2::new(0.25, 0.5)
+            Vec2::new(0.25, 0.5),
+            "(0.25, 0.5), below the diagonal: kept"
         );
         assert_eq!(
             sample_uniform_triangle(Vec2::new(0.75, 0.5)),
-            Vec2::new(0.25, 0.5)
+            Vec2::new(0.25, 0.5),
+            "(0.75, 0.5), above the diagonal: reflected"
         );
     }
 
@@ -110,16 +112,25 @@ mod tests {
         // ξ1 + ξ2 = 1 exactly, and the smallest step past it: both must land on the triangle,
         // the first on its edge p1 p2 (u + v = 1).
         let on_edge = sample_uniform_triangle(Vec2::new(0.75, 0.25));
-        assert_eq!(on_edge.x + on_edge.y, 1.0);
+        assert_eq!(
+            on_edge.x + on_edge.y,
+            1.0,
+            "u + v of the fold of (0.75, 0.25), which is {on_edge}"
+        );
         let past = sample_uniform_triangle(Vec2::new(0.75, 0.25 + f32::EPSILON / 4.0));
         assert!(
             past.min_element() >= 0.0 && past.x + past.y <= 1.0,
-            "{past}"
+            "fold just past the diagonal: expected u, v ≥ 0 and u + v ≤ 1, got {past} (u + v = {})",
+            past.x + past.y
         );
         let t = Triangle::new(Vec2::ZERO, Vec2::new(2.0, 0.0), Vec2::new(1.0, 1.0)).unwrap();
         let p = t.sample(Vec2::new(0.75, 0.25));
         // The edge p1 p2 is x + y = 2.
-        assert!((p.x + p.y - 2.0).abs() <= 2.0 * f32::EPSILON, "{p}");
+        assert!(
+            (p.x + p.y - 2.0).abs() <= 2.0 * f32::EPSILON,
+            "sample on the edge p1 p2: expected x + y = 2 ± 2ε, got {p} (x + y = {})",
+            p.x + p.y
+        );
     }
 
     #[test]
@@ -130,7 +141,11 @@ mod tests {
                 let u = Vec2::new(i as f32, j as f32) / n as f32;
                 let b =
                     sample_uniform_triangle(u.min(Vec2::splat(super::super::ONE_MINUS_EPSILON)));
-                assert!(b.min_element() >= 0.0 && b.x + b.y <= 1.0, "{u} -> {b}");
+                assert!(
+                    b.min_element() >= 0.0 && b.x + b.y <= 1.0,
+                    "{u} -> {b}: expected u, v ≥ 0 and u + v ≤ 1, got u + v = {}",
+                    b.x + b.y
+                );
             }
         }
     }
@@ -138,11 +153,22 @@ mod tests {
     #[test]
     fn area_density_and_degenerate_triangles() {
         let t = Triangle::new(Vec2::ZERO, Vec2::new(2.0, 0.0), Vec2::new(1.0, 1.0)).unwrap();
-        assert_eq!(t.area(), 1.0);
-        assert_eq!(t.pdf(), 1.0);
+        assert_eq!(t.area(), 1.0, "area of the triangle (0, 0), (2, 0), (1, 1)");
+        assert_eq!(
+            t.pdf(),
+            1.0,
+            "pdf of the triangle (0, 0), (2, 0), (1, 1): 1/area"
+        );
         let flat = Triangle::new(Vec2::ZERO, Vec2::X, Vec2::new(3.0, 0.0));
-        assert!(matches!(flat, Err(ShapeError::Degenerate { area: 0.0 })));
+        assert!(
+            matches!(flat, Err(ShapeError::Degenerate { area: 0.0 })),
+            "collinear vertices: expected Err(Degenerate {{ area: 0.0 }}), got {flat:?}"
+        );
         let inf = Triangle::new(Vec2::ZERO, Vec2::X, Vec2::new(0.0, f32::INFINITY));
-        assert_eq!(inf, Err(ShapeError::NotFinite { what: "p2" }));
+        assert_eq!(
+            inf,
+            Err(ShapeError::NotFinite { what: "p2" }),
+            "an infinite coordinate in p2"
+        );
     }
 }

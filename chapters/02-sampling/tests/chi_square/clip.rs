@@ -62,11 +62,27 @@ pub fn clipped_area(polygon: &[(f64, f64)], lo: [f64; 2], hi: [f64; 2]) -> f64 {
 #[test]
 fn clipping_gives_exact_areas() {
     let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
-    assert_eq!(clipped_area(&square, [0.5, -1.0], [2.0, 2.0]), 0.5);
-    assert_eq!(clipped_area(&square, [2.0, 0.0], [3.0, 1.0]), 0.0);
+    assert_eq!(
+        clipped_area(&square, [0.5, -1.0], [2.0, 2.0]),
+        0.5,
+        "area of the unit square right of x = 0.5"
+    );
+    assert_eq!(
+        clipped_area(&square, [2.0, 0.0], [3.0, 1.0]),
+        0.0,
+        "area of the unit square inside [2, 3] × [0, 1], beside it"
+    );
     let triangle = [(0.0, 0.0), (2.0, 0.0), (1.0, 1.0)];
     // The unit square [0,1]² holds the part of the triangle left of x = 1: area 1/2.
-    assert!((clipped_area(&triangle, [0.0, 0.0], [1.0, 1.0]) - 0.5).abs() < 1e-15);
+    assert!(
+        (clipped_area(&triangle, [0.0, 0.0], [1.0, 1.0]) - 0.5).abs() < 1e-15,
+        "area of the triangle inside [0, 1]²: expected 0.5 ± 1e-15, got {}",
+        clipped_area(&triangle, [0.0, 0.0], [1.0, 1.0])
+    );
     // Below y = 1/2 the triangle keeps 1 − (1/2)² = 3/4 of its area.
-    assert!((clipped_area(&triangle, [-1.0, 0.0], [3.0, 0.5]) - 0.75).abs() < 1e-15);
+    assert!(
+        (clipped_area(&triangle, [-1.0, 0.0], [3.0, 0.5]) - 0.75).abs() < 1e-15,
+        "area of the triangle below y = 0.5: expected 0.75 ± 1e-15, got {}",
+        clipped_area(&triangle, [-1.0, 0.0], [3.0, 0.5])
+    );
 }

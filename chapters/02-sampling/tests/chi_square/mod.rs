@@ -64,11 +64,12 @@ fn assert_accepts(name: &str, hist: &Histogram2d, expected: &[f64]) {
     let result = chi_square(name, hist, expected);
     assert!(
         result.accepts(alpha()),
-        "{name} does not follow its density: χ² = {:.1} with {} dof, p = {:.3e} < α' = {:.3e}",
+        "{name} against its density: χ² = {:.1} over {} degrees of freedom: expected p ≥ α' = \
+         {:.3e} (0.01 Šidák-corrected over {FAMILY} tests), got p = {:.3e}",
         result.statistic,
         result.degrees_of_freedom,
-        result.p_value,
-        alpha()
+        alpha(),
+        result.p_value
     );
 }
 
@@ -193,9 +194,12 @@ fn naive_disc_fails_uniformity() {
     );
     assert!(
         result.p_value < alpha(),
-        "the naive disc passed as uniform: p = {:.3e} ≥ α' = {:.3e}",
-        result.p_value,
-        alpha()
+        "disc-naive against uniform: χ² = {:.1} over {} degrees of freedom: expected p below \
+         α' = {:.3e}, got p = {:.3e}",
+        result.statistic,
+        result.degrees_of_freedom,
+        alpha(),
+        result.p_value
     );
 }
 

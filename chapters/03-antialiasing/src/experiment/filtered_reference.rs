@@ -170,15 +170,31 @@ mod tests {
 
     #[test]
     fn cuts_step_by_half_pixels_and_stop_at_the_image() {
-        assert_eq!(cuts(2.5, 1.0, 10.0), vec![1.5, 2.0, 2.5, 3.0, 3.5]);
-        assert_eq!(cuts(0.5, 1.5, 10.0), vec![0.0, 0.5, 1.0, 1.5, 2.0]);
-        assert_eq!(cuts(9.5, 1.0, 10.0), vec![8.5, 9.0, 9.5, 10.0]);
+        assert_eq!(
+            cuts(2.5, 1.0, 10.0),
+            vec![1.5, 2.0, 2.5, 3.0, 3.5],
+            "cuts(2.5, 1.0, 10.0)"
+        );
+        assert_eq!(
+            cuts(0.5, 1.5, 10.0),
+            vec![0.0, 0.5, 1.0, 1.5, 2.0],
+            "cuts(0.5, 1.5, 10.0): stopped at 0"
+        );
+        assert_eq!(
+            cuts(9.5, 1.0, 10.0),
+            vec![8.5, 9.0, 9.5, 10.0],
+            "cuts(9.5, 1.0, 10.0): stopped at 10"
+        );
     }
 
     #[test]
     fn the_rule_integrates_a_degree_15_polynomial_exactly() {
         let exact = (2f64.powi(16) - 1.0) / 16.0;
         let got = integrate(1.0, 2.0, |x| x.powi(15));
-        assert!((got - exact).abs() < 1e-12 * exact, "{got} against {exact}");
+        assert!(
+            (got - exact).abs() < 1e-12 * exact,
+            "∫ x^15 dx over [1, 2]: expected {exact} ± {:.1e} (relative 1e-12), got {got}",
+            1e-12 * exact
+        );
     }
 }

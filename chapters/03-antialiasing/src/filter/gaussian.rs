@@ -129,8 +129,16 @@ mod tests {
             (2.0, 0.995_322_265_0),
             (3.5, 0.999_999_256_9),
         ] {
-            assert!((erf(x) - expected).abs() < 1e-9, "erf({x}) = {}", erf(x));
-            assert!((erf(-x) + expected).abs() < 1e-9);
+            assert!(
+                (erf(x) - expected).abs() < 1e-9,
+                "erf({x}): expected {expected} ± 1e-9, got {}",
+                erf(x)
+            );
+            assert!(
+                (erf(-x) + expected).abs() < 1e-9,
+                "erf(−{x}): expected −{expected} ± 1e-9, got {}",
+                erf(-x)
+            );
         }
     }
 }

@@ -181,9 +181,18 @@ mod tests {
 
     #[test]
     fn names_are_the_command_line_names() {
-        assert_eq!(FilterName::value_variants(), &FilterName::ALL);
+        assert_eq!(
+            FilterName::value_variants(),
+            &FilterName::ALL,
+            "clap's variants against FilterName::ALL"
+        );
         for f in FilterName::ALL {
-            assert_eq!(FilterName::from_str(f.name(), false), Ok(f));
+            assert_eq!(
+                FilterName::from_str(f.name(), false),
+                Ok(f),
+                "parsing {:?}",
+                f.name()
+            );
         }
     }
 }

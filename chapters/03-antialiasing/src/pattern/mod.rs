@@ -156,9 +156,18 @@ mod tests {
 
     #[test]
     fn names_are_the_command_line_names() {
-        assert_eq!(PatternName::value_variants(), &PatternName::ALL);
+        assert_eq!(
+            PatternName::value_variants(),
+            &PatternName::ALL,
+            "clap's variants against PatternName::ALL"
+        );
         for p in PatternName::ALL {
-            assert_eq!(PatternName::from_str(p.name(), false), Ok(p));
+            assert_eq!(
+                PatternName::from_str(p.name(), false),
+                Ok(p),
+                "parsing {:?}",
+                p.name()
+            );
         }
     }
 
@@ -166,7 +175,8 @@ mod tests {
     fn zero_samples_and_non_square_stratified_are_errors() {
         assert_eq!(
             PatternName::Uniform.build(0, 1),
-            Err(PatternError::NoSamples)
+            Err(PatternError::NoSamples),
+            "uniform pattern with 0 samples per pixel"
         );
         let err = PatternName::Stratified.build(10, 1).unwrap_err();
         assert_eq!(
@@ -175,9 +185,17 @@ mod tests {
                 spp: 10,
                 below: 9,
                 above: 16
-            }
+            },
+            "stratified pattern with 10 samples per pixel"
         );
-        assert!(err.to_string().contains("square"), "{err}");
-        assert!(PatternName::Stratified.build(16, 1).is_ok());
+        assert!(
+            err.to_string().contains("square"),
+            "expected the error to say \"square\", got \"{err}\""
+        );
+        assert!(
+            PatternName::Stratified.build(16, 1).is_ok(),
+            "stratified pattern with 16 samples per pixel: expected a pattern, got {:?}",
+            PatternName::Stratified.build(16, 1).err()
+        );
     }
 }

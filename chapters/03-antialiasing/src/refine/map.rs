@@ -122,7 +122,8 @@ mod tests {
         let a = image(8, 8, |x, y| Vec3::splat((x * y) as f32));
         assert_eq!(
             SampleMap::from_pilots(&a, &a, 2, 16),
-            SampleMap::uniform(UVec2::splat(8))
+            SampleMap::uniform(UVec2::splat(8)),
+            "map of two equal pilots against the uniform map"
         );
     }
 
@@ -136,7 +137,7 @@ mod tests {
             assert_eq!(
                 SampleMap::from_pilots(&a, &b, reach, 16),
                 SampleMap::uniform(UVec2::new(9, 7)),
-                "reach {reach}"
+                "map of equally noisy pilots at reach {reach} against the uniform map"
             );
         }
     }
@@ -154,10 +155,19 @@ mod tests {
             for x in 0..21_u32 {
                 let near = x.abs_diff(10) <= 1 && y.abs_diff(10) <= 1;
                 let factor = map.factor(UVec2::new(x, y));
-                assert_eq!(factor, if near { 16 } else { 1 }, "pixel ({x}, {y})");
+                assert_eq!(
+                    factor,
+                    if near { 16 } else { 1 },
+                    "factor of pixel ({x}, {y})"
+                );
             }
         }
-        assert!((map.mean_factor() - (1.0 + 9.0 * 15.0 / 441.0)).abs() < 1e-12);
+        assert!(
+            (map.mean_factor() - (1.0 + 9.0 * 15.0 / 441.0)).abs() < 1e-12,
+            "mean factor: expected 1 + 9 · 15/441 = {} ± 1e-12, got {}",
+            1.0 + 9.0 * 15.0 / 441.0,
+            map.mean_factor()
+        );
     }
 
     #[test]
@@ -169,9 +179,13 @@ mod tests {
         let map = SampleMap::from_pilots(&a, &b, 0, 64);
         let factors: Vec<u32> = (0..4).map(|x| map.factor(UVec2::new(x, 0))).collect();
         // 3v ≤ 4v: 1; 13v > 4v and 13v ≤ 16v: 4.
-        assert_eq!(factors, [1, 1, 1, 4]);
+        assert_eq!(factors, [1, 1, 1, 4], "factors of the 1 × 4 image");
         // At most `most`.
         let capped = SampleMap::from_pilots(&a, &b, 0, 1);
-        assert_eq!(capped.factor(UVec2::new(3, 0)), 1);
+        assert_eq!(
+            capped.factor(UVec2::new(3, 0)),
+            1,
+            "factor of pixel (3, 0) with at most 1"
+        );
     }
 }

@@ -63,10 +63,22 @@ mod tests {
     fn the_reach_of_each_filter() {
         let reaches = FilterName::ALL.map(|name| reach(&name.build()));
         // Box 1/2, tent 1, Gaussian 3/2, Mitchell 2, Lanczos 3.
-        assert_eq!(reaches, [0, 1, 1, 2, 3]);
+        assert_eq!(
+            reaches,
+            [0, 1, 1, 2, 3],
+            "reaches of the filters of FilterName::ALL"
+        );
         // The Cornell box's Gaussian, radius 2; and a radius just past a half-integer.
-        assert_eq!(reach(&Gaussian::new(Vec2::splat(2.0), 0.5)), 2);
-        assert_eq!(reach(&Gaussian::new(Vec2::new(1.0, 1.51), 0.5)), 2);
+        assert_eq!(
+            reach(&Gaussian::new(Vec2::splat(2.0), 0.5)),
+            2,
+            "reach of a Gaussian of radius 2"
+        );
+        assert_eq!(
+            reach(&Gaussian::new(Vec2::new(1.0, 1.51), 0.5)),
+            2,
+            "reach of a Gaussian of radius (1, 1.51)"
+        );
     }
 
     #[test]
@@ -80,7 +92,7 @@ mod tests {
             (256, 16),
             (200, 9),
         ] {
-            assert_eq!(pilot_spp(spp), pilot, "{spp}");
+            assert_eq!(pilot_spp(spp), pilot, "pilot samples per pixel for {spp}");
         }
     }
 }

@@ -53,8 +53,12 @@ mod tests {
         let map = SampleMap::from_pilots(&a, &b, 0, 16);
         let refined = Refined::new(Sobol::new(4, 1), &map);
         // The base count is what a stratified sampler checks for a square and the limits count.
-        assert_eq!(refined.samples_per_pixel(), 4);
+        assert_eq!(refined.samples_per_pixel(), 4, "base samples per pixel");
         let counts = [0, 1, 2].map(|x| refined.samples_in(UVec2::new(x, 0)));
-        assert_eq!(counts, [4, 64, 4]);
+        assert_eq!(
+            counts,
+            [4, 64, 4],
+            "samples in pixels (0, 0), (1, 0), (2, 0)"
+        );
     }
 }

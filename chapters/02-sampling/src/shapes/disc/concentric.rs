@@ -69,10 +69,15 @@ mod tests {
 
     #[test]
     fn centre_of_the_square_maps_to_the_centre_without_nan() {
-        assert_eq!(sample_uniform_disk_concentric(Vec2::splat(0.5)), Vec2::ZERO);
+        assert_eq!(
+            sample_uniform_disk_concentric(Vec2::splat(0.5)),
+            Vec2::ZERO,
+            "sample at the centre of the square"
+        );
         assert_eq!(
             invert_uniform_disk_concentric_sample(Vec2::ZERO),
-            Vec2::splat(0.5)
+            Vec2::splat(0.5),
+            "inverse at the centre of the disc"
         );
     }
 
@@ -86,7 +91,8 @@ mod tests {
                 let back = invert_uniform_disk_concentric_sample(p);
                 assert!(
                     (back - u).abs().max_element() < 1e-5,
-                    "{u} -> {p} -> {back}"
+                    "{u} -> {p} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
                 );
             }
         }
@@ -104,7 +110,11 @@ mod tests {
                 Vec2::new(0.25 + t / 2.0, 0.25),
             ] {
                 let p = sample_uniform_disk_concentric(u);
-                assert!((p.length() - 0.5).abs() < 1e-6, "{u} -> {p}");
+                assert!(
+                    (p.length() - 0.5).abs() < 1e-6,
+                    "{u} -> {p}: expected radius 0.5 ± 1e-6, got {}",
+                    p.length()
+                );
             }
         }
     }

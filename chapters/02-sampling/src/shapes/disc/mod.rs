@@ -132,36 +132,56 @@ mod tests {
 
     #[test]
     fn degenerate_discs_are_errors() {
-        assert!(matches!(
-            Disc::new(Vec2::ZERO, 0.0),
-            Err(ShapeError::Degenerate { area: 0.0 })
-        ));
-        assert!(matches!(
-            Disc::new(Vec2::ZERO, 1e-30),
-            Err(ShapeError::Degenerate { .. })
-        ));
+        assert!(
+            matches!(
+                Disc::new(Vec2::ZERO, 0.0),
+                Err(ShapeError::Degenerate { area: 0.0 })
+            ),
+            "radius 0: expected Err(Degenerate {{ area: 0.0 }}), got {:?}",
+            Disc::new(Vec2::ZERO, 0.0)
+        );
+        assert!(
+            matches!(
+                Disc::new(Vec2::ZERO, 1e-30),
+                Err(ShapeError::Degenerate { .. })
+            ),
+            "radius 1e-30: expected Err(Degenerate {{ .. }}), got {:?}",
+            Disc::new(Vec2::ZERO, 1e-30)
+        );
         assert_eq!(
             Disc::new(Vec2::ZERO, -1.0),
-            Err(ShapeError::NegativeRadius { radius: -1.0 })
+            Err(ShapeError::NegativeRadius { radius: -1.0 }),
+            "radius −1"
         );
         assert_eq!(
             Disc::new(Vec2::ZERO, f32::NAN),
-            Err(ShapeError::NotFinite { what: "radius" })
+            Err(ShapeError::NotFinite { what: "radius" }),
+            "radius NaN"
         );
         assert_eq!(
             Disc::new(Vec2::new(0.0, f32::INFINITY), 1.0),
-            Err(ShapeError::NotFinite { what: "centre" })
+            Err(ShapeError::NotFinite { what: "centre" }),
+            "an infinite coordinate in the centre"
         );
         assert_eq!(
             Disc::new(Vec2::ZERO, 1e20),
-            Err(ShapeError::NotFinite { what: "area" })
+            Err(ShapeError::NotFinite { what: "area" }),
+            "radius 1e20, whose area overflows"
         );
     }
 
     #[test]
     fn unit_disc_is_the_checked_unit_disc() {
-        assert_eq!(Disc::unit(), Disc::new(Vec2::ZERO, 1.0).unwrap());
-        assert_eq!(Disc::unit().pdf(), std::f32::consts::FRAC_1_PI);
+        assert_eq!(
+            Disc::unit(),
+            Disc::new(Vec2::ZERO, 1.0).unwrap(),
+            "Disc::unit() against Disc::new(0, 1)"
+        );
+        assert_eq!(
+            Disc::unit().pdf(),
+            std::f32::consts::FRAC_1_PI,
+            "pdf of the unit disc: 1/π"
+        );
     }
 
     #[test]
@@ -170,16 +190,32 @@ mod tests {
         let u = Vec2::new(0.3, 0.8);
         assert_eq!(
             d.sample_uniform(u),
-            d.centre() + 2.0 * sample_uniform_disk_polar(u)
+            d.centre() + 2.0 * sample_uniform_disk_polar(u),
+            "sample_uniform against centre + R · the unit polar sample"
         );
-        assert_eq!(d.sample_naive(u), d.centre() + 2.0 * sample_disk_naive(u));
+        assert_eq!(
+            d.sample_naive(u),
+            d.centre() + 2.0 * sample_disk_naive(u),
+            "sample_naive against centre + R · the unit naive sample"
+        );
         assert_eq!(
             d.sample_concentric(u),
-            d.centre() + 2.0 * sample_uniform_disk_concentric(u)
+            d.centre() + 2.0 * sample_uniform_disk_concentric(u),
+            "sample_concentric against centre + R · the unit concentric sample"
         );
         // 1/(2πR·r) at r = 1 on a disc of radius 2: 1/(4π).
         let p = d.centre() + Vec2::new(0.0, 1.0);
-        assert!((d.naive_pdf(p) - 0.25 * std::f32::consts::FRAC_1_PI).abs() < 1e-7);
-        assert!((d.pdf() - 0.25 * std::f32::consts::FRAC_1_PI).abs() < 1e-7);
+        assert!(
+            (d.naive_pdf(p) - 0.25 * std::f32::consts::FRAC_1_PI).abs() < 1e-7,
+            "naive pdf at r = 1 on a disc of radius 2: expected 1/(4π) = {} ± 1e-7, got {}",
+            0.25 * std::f32::consts::FRAC_1_PI,
+            d.naive_pdf(p)
+        );
+        assert!(
+            (d.pdf() - 0.25 * std::f32::consts::FRAC_1_PI).abs() < 1e-7,
+            "uniform pdf on a disc of radius 2: expected 1/(4π) = {} ± 1e-7, got {}",
+            0.25 * std::f32::consts::FRAC_1_PI,
+            d.pdf()
+        );
     }
 }

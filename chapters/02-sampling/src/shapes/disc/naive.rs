@@ -52,9 +52,14 @@ mod tests {
 
     #[test]
     fn naive_pdf_is_infinite_at_the_centre_and_zero_outside() {
-        assert_eq!(naive_disk_pdf(0.0), f32::INFINITY);
-        assert_eq!(naive_disk_pdf(1.5), 0.0);
-        assert!((naive_disk_pdf(0.5) - 1.0 / PI).abs() < 1e-7);
+        assert_eq!(naive_disk_pdf(0.0), f32::INFINITY, "naive pdf at r = 0");
+        assert_eq!(naive_disk_pdf(1.5), 0.0, "naive pdf at r = 1.5, outside");
+        assert!(
+            (naive_disk_pdf(0.5) - 1.0 / PI).abs() < 1e-7,
+            "naive pdf at r = 0.5: expected 1/(2π · 0.5) = {} ± 1e-7, got {}",
+            1.0 / PI,
+            naive_disk_pdf(0.5)
+        );
     }
 
     #[test]
@@ -64,7 +69,11 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let back = invert_disk_naive_sample(sample_disk_naive(u));
-                assert!((back - u).abs().max_element() < 1e-5, "{u} -> {back}");
+                assert!(
+                    (back - u).abs().max_element() < 1e-5,
+                    "{u} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
+                );
             }
         }
     }

@@ -49,7 +49,11 @@ mod tests {
             for i in 0..n {
                 let u = Vec2::new((i as f32 + 0.5) / n as f32, (j as f32 + 0.5) / n as f32);
                 let back = invert_uniform_disk_polar_sample(sample_uniform_disk_polar(u));
-                assert!((back - u).abs().max_element() < 1e-5, "{u} -> {back}");
+                assert!(
+                    (back - u).abs().max_element() < 1e-5,
+                    "{u} -> {back}: expected the inverse to give back {u} ± 1e-5, off by {}",
+                    (back - u).abs().max_element()
+                );
             }
         }
     }
@@ -58,6 +62,10 @@ mod tests {
     fn half_the_radius_encloses_a_quarter_of_the_samples() {
         // ξ2 = 1/4 is the radius 1/2: the quarter of the area that the naive map fills with half.
         let p = sample_uniform_disk_polar(Vec2::new(0.0, 0.25));
-        assert!((p.length() - 0.5).abs() < 1e-7, "{p}");
+        assert!(
+            (p.length() - 0.5).abs() < 1e-7,
+            "sample at ξ2 = 1/4: expected radius 0.5 ± 1e-7, got {p} (radius {})",
+            p.length()
+        );
     }
 }
