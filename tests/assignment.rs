@@ -573,3 +573,82 @@ fn status_outside_a_hand_out_says_where_to_run_it() {
         "{err}"
     );
 }
+
+#[test]
+fn the_regions_tests_are_kept_with_update_and_a_stale_list_is_refused() {
+    let dir = fixture(false);
+    let target = dir.path().join("target");
+    let ws = dir.path().join("ws");
+    let check_with = |extra: &[&str]| {
+        let mut args = vec![
+            "--chapter",
+            "01",
+            "--check",
+            "--target-dir",
+            target.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        drt(&ws, &args)
+    };
+    let run = check_with(&["--update"]);
+    assert!(run.status.success(), "{}", text(&run.stdout));
+    let kept = ws.join("chapters/01-demo/regions.toml");
+    let file = fs::read_to_string(&kept).unwrap();
+    assert!(
+        file.contains("function = \"answer\"")
+            && file.contains("tests = [\"tests::answer_is_42\"]"),
+        "{file}"
+    );
+    let run = check_with(&[]);
+    let stdout = text(&run.stdout);
+    assert!(run.status.success(), "{stdout}");
+    assert!(
+        stdout.contains("regions.toml  matches the tests"),
+        "{stdout}"
+    );
+    fs::write(&kept, file.replace("tests::answer_is_42", "tests::renamed")).unwrap();
+    let run = check_with(&[]);
+    let stdout = text(&run.stdout);
+    assert!(!run.status.success(), "a stale list passed: {stdout}");
+    assert!(
+        stdout.contains(
+            "VIOLATED: the regions' tests have changed: run the check again with --update"
+        ),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn status_says_which_written_functions_pass_their_tests() {
+    let dir = fixture(false);
+    let ws = dir.path().join("ws");
+    fs::write(
+        ws.join("chapters/01-demo/regions.toml"),
+        "[[regions]]\nfunction = \"answer\"\nfile = \"chapters/01-demo/src/lib.rs\"\n\
+         tests = [\"tests::answer_is_42\"]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("copy");
+    let run = drt(&ws, &["--chapter", "01", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let lib = out.join("chapters/01-demo/src/lib.rs");
+    let stubbed = fs::read_to_string(&lib).unwrap();
+    let todo = stubbed
+        .lines()
+        .find(|l| l.contains("todo!("))
+        .unwrap()
+        .to_owned();
+    let status_with = |body: &str| {
+        fs::write(&lib, stubbed.replace(&todo, body)).unwrap();
+        text(&drt(&out, &["status"]).stdout)
+    };
+    let said = status_with("    6 * 6");
+    assert!(said.contains("  failing 1 of 1 tests answer  ("), "{said}");
+    assert!(
+        said.contains("  first failure: tests::answer_is_42\n"),
+        "{said}"
+    );
+    let said = status_with("    6 * 7");
+    assert!(said.contains("  done      answer  ("), "{said}");
+    assert!(said.contains("  done: every test passes\n"), "{said}");
+}

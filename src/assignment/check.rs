@@ -26,6 +26,7 @@ use std::time::Instant;
 use anyhow::{Context, bail};
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
+use super::coverage::{COVERAGE_FILE, Coverage, RegionTests, failed_tests};
 use super::markers::{Hints, STUB_SWITCH, switch_all, switch_value};
 use super::readme::plural;
 use super::workspace::{Chapter, library_packages};
@@ -42,6 +43,9 @@ pub struct Places {
     pub out: Option<PathBuf>,
     /// Cargo's target folder, reused across steps and runs.
     pub target_dir: PathBuf,
+    /// Whether to write each chapter's kept coverage from what is measured, instead of
+    /// comparing the two.
+    pub update: bool,
 }
 
 /// Runs every step for every chapter, printing one line per step and a summary.
@@ -66,7 +70,7 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
         target_dir: places.target_dir.clone(),
     };
     let mut log = Log::default();
-    let checked = check_chapters(&cargo, &copy, chapters, &mut log);
+    let checked = check_chapters(&cargo, places, &copy, chapters, &mut log);
     // The copy keeps the solutions (for `--out`), and the target folder none of its crates.
     let restored = chapters
         .iter()
@@ -101,6 +105,7 @@ pub fn run(places: &Places, chapters: &[Chapter]) -> anyhow::Result<()> {
 /// It leaves the chapters switchable.
 fn check_chapters(
     cargo: &Cargo,
+    places: &Places,
     copy: &Path,
     chapters: &[Chapter],
     log: &mut Log,
@@ -130,14 +135,20 @@ fn check_chapters(
     log.record(&step, "builds", built.seconds, verdict);
     if built.success {
         for chapter in chapters {
-            check_chapter(cargo, chapter, log)?;
+            check_chapter(cargo, places, chapter, log)?;
         }
     }
     Ok(())
 }
 
-/// The runs of one chapter's tests on the switchable build.
-fn check_chapter(cargo: &Cargo, chapter: &Chapter, log: &mut Log) -> anyhow::Result<()> {
+/// The runs of one chapter's tests on the switchable build, and its regions' tests against the
+/// kept ones.
+fn check_chapter(
+    cargo: &Cargo,
+    places: &Places,
+    chapter: &Chapter,
+    log: &mut Log,
+) -> anyhow::Result<()> {
     let package = chapter.package.as_str();
     let count = chapter.region_count();
 
@@ -157,6 +168,7 @@ fn check_chapter(cargo: &Cargo, chapter: &Chapter, log: &mut Log) -> anyhow::Res
     }
     log.record(&step, "tests pass", tests.seconds, None);
 
+    let mut measured = Coverage::default();
     let mut number = 0;
     for file in &chapter.files {
         for region in &file.regions {
@@ -172,7 +184,40 @@ fn check_chapter(cargo: &Cargo, chapter: &Chapter, log: &mut Log) -> anyhow::Res
             let why = "the tests pass with this region stubbed: no test covers it";
             let verdict = tests.success.then_some((why, &tests));
             log.record(&step, "tests fail", tests.seconds, verdict);
+            measured.regions.push(RegionTests {
+                function: region.function.clone(),
+                file: file.path.display().to_string().replace('\\', "/"),
+                tests: failed_tests(&tests.output),
+            });
         }
+    }
+    keep_coverage(places, chapter, &measured, log)
+}
+
+/// Writes the measured coverage of `chapter` (with `--update`), or compares it with the kept one.
+fn keep_coverage(
+    places: &Places,
+    chapter: &Chapter,
+    measured: &Coverage,
+    log: &mut Log,
+) -> anyhow::Result<()> {
+    let path = places.root.join(&chapter.folder).join(COVERAGE_FILE);
+    let kept = chapter.folder.join(COVERAGE_FILE);
+    let step = format!("{}  {}", chapter.package, kept.display());
+    if places.update {
+        std::fs::write(&path, measured.to_toml(chapter)?)
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        log.note(&step, "written");
+        return Ok(());
+    }
+    match Coverage::kept(&places.root, chapter)? {
+        None => log.note(&step, "none kept"),
+        Some(kept) if kept == *measured => log.note(&step, "matches the tests"),
+        Some(_) => log.violated(
+            &step,
+            "the regions' tests have changed: run the check again with --update and keep the \
+             file",
+        ),
     }
     Ok(())
 }
@@ -185,6 +230,18 @@ struct Log {
 }
 
 impl Log {
+    /// Prints a line that is not a requirement.
+    fn note(&self, step: &str, what: &str) {
+        println!("{step}  {what}");
+    }
+
+    /// Records a violated requirement that no cargo run shows.
+    fn violated(&mut self, step: &str, why: &str) {
+        self.steps += 1;
+        println!("{step}  VIOLATED: {why}");
+        self.violations.push(format!("{step}: {why}"));
+    }
+
     /// Prints the line of a step; `violated` holds the reason and the run that shows it.
     fn record(&mut self, step: &str, expected: &str, seconds: f64, violated: Option<(&str, &Run)>) {
         self.steps += 1;
@@ -255,7 +312,8 @@ impl Cargo {
         match mode {
             Mode::Check => command.args(["check", "--all-targets"]),
             Mode::Build => command.args(["test", "--no-run"]),
-            Mode::Run(_) => command.arg("test"),
+            // Every test binary runs, so that a region's failing tests are all seen.
+            Mode::Run(_) => command.args(["test", "--no-fail-fast"]),
         };
         command.arg("--quiet");
         for package in packages {

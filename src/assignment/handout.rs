@@ -8,6 +8,7 @@ use std::process::Command;
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 
+use super::coverage::{Coverage, failed_tests};
 use super::markers::{Hints, stub_lines};
 use super::workspace::{Chapter, read};
 
@@ -41,24 +42,37 @@ pub struct HandoutRegion {
     /// The stub's `todo!` line, without indentation: the function is still to write while the
     /// file holds it.
     pub stub: String,
+    /// The tests that fail while the function is a stub (its chapter's `regions.toml`); none
+    /// when the workspace keeps none.
+    #[serde(default)]
+    pub tests: Vec<String>,
 }
 
 impl Handout {
-    /// The hand-out of `chapters`, every region stubbed with `hints`.
-    #[must_use]
-    pub fn of(chapters: &[Chapter], hints: Hints) -> Self {
+    /// The hand-out of `chapters` of the workspace at `root`, every region stubbed with
+    /// `hints`, with the tests the workspace keeps for each.
+    ///
+    /// # Errors
+    /// When a chapter's kept tests cannot be read.
+    pub fn of(root: &Path, chapters: &[Chapter], hints: Hints) -> anyhow::Result<Self> {
         let mut regions = Vec::new();
         for chapter in chapters {
+            let coverage = Coverage::kept(root, chapter)?.unwrap_or_default();
             for file in &chapter.files {
                 let stubbed = super::markers::stub(&file.text, &file.regions, hints);
                 let lines: Vec<&str> = stubbed.lines().collect();
                 for (region, line) in file.regions.iter().zip(stub_lines(&file.regions, hints)) {
                     // The `todo!` follows the hint's comment lines.
                     let todo = line + hints.lines(region).len();
+                    let path = file.path.display().to_string().replace('\\', "/");
+                    let tests = coverage
+                        .tests_of(&region.function, &path)
+                        .unwrap_or_default();
                     regions.push(HandoutRegion {
                         package: chapter.package.clone(),
                         function: region.function.clone(),
-                        file: file.path.display().to_string().replace('\\', "/"),
+                        tests: tests.to_vec(),
+                        file: path,
                         line,
                         stub: lines
                             .get(todo - 1)
@@ -67,10 +81,10 @@ impl Handout {
                 }
             }
         }
-        Self {
+        Ok(Self {
             stubbed: chapters.iter().map(|c| c.number.clone()).collect(),
             regions,
-        }
+        })
     }
 
     /// The marker's text.
@@ -112,6 +126,8 @@ pub struct TestRun {
     /// The first failing test and the first lines of its message, or the compiler's first
     /// error when the package does not build.
     pub first_failure: Option<(String, Vec<String>)>,
+    /// Every failing test's name.
+    pub failed_names: Vec<String>,
     /// Whether the package built.
     pub built: bool,
 }
@@ -123,6 +139,7 @@ pub fn parse_test_output(output: &str) -> TestRun {
         passed: 0,
         failed: 0,
         first_failure: None,
+        failed_names: failed_tests(output),
         built: !output
             .lines()
             .any(|l| l.starts_with("error: could not compile")),
@@ -195,6 +212,11 @@ pub fn status(root: &Path) -> anyhow::Result<()> {
             .collect();
         let written = to_write.iter().filter(|t| !**t).count();
         let run = run_tests(root, package)?;
+        let states: Vec<String> = regions
+            .iter()
+            .zip(&to_write)
+            .map(|(region, to_do)| state(region, *to_do, &run))
+            .collect();
         println!(
             "{package}: {written} of {} functions written; tests: {}",
             regions.len(),
@@ -204,10 +226,9 @@ pub fn status(root: &Path) -> anyhow::Result<()> {
                 "the package does not compile".to_owned()
             }
         );
-        for (region, to_do) in regions.iter().zip(&to_write) {
-            let state = if *to_do { "to write" } else { "written " };
+        for (region, state) in regions.iter().zip(&states) {
             println!(
-                "  {state}  {}  ({}:{})",
+                "  {state:<9} {}  ({}:{})",
                 region.function, region.file, region.line
             );
         }
@@ -223,6 +244,25 @@ pub fn status(root: &Path) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// What is known of `region`: still to write (`to_do`), or written and, when the hand-out knows
+/// its tests, whether they pass in `run`.
+fn state(region: &HandoutRegion, to_do: bool, run: &TestRun) -> String {
+    if to_do {
+        return "to write".to_owned();
+    }
+    if region.tests.is_empty() || !run.built {
+        return "written".to_owned();
+    }
+    let failing = (region.tests.iter())
+        .filter(|t| run.failed_names.contains(t))
+        .count();
+    if failing == 0 {
+        "done".to_owned()
+    } else {
+        format!("failing {failing} of {} tests", region.tests.len())
+    }
 }
 
 /// Runs the tests of `package` in the hand-out at `root`.

@@ -8,6 +8,7 @@
 
 mod check;
 mod copy;
+mod coverage;
 mod handout;
 mod markers;
 mod readme;
@@ -59,6 +60,10 @@ pub struct Args {
     /// [default: <workspace>/target/assignment-check].
     #[arg(long, requires = "check")]
     target_dir: Option<PathBuf>,
+    /// With `--check`: write each chapter's `regions.toml` (the tests that fail when each region
+    /// alone is a stub) from what the check measures, instead of comparing the two.
+    #[arg(long, requires = "check")]
+    update: bool,
 }
 
 /// What a student runs in a hand-out.
@@ -99,6 +104,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             root,
             out,
             target_dir,
+            update: args.update,
         };
         return check::run(&places, &chapters);
     }
@@ -127,7 +133,7 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
     }
     student_book::copy_figures(root, out)?;
     let marker = out.join(HANDOUT_MARKER);
-    std::fs::write(&marker, Handout::of(chapters, hints).to_toml()?)
+    std::fs::write(&marker, Handout::of(root, chapters, hints)?.to_toml()?)
         .with_context(|| format!("cannot write {}", marker.display()))?;
     // The copy's README is the student's; the workspace's own stays beside it.
     let readme = out.join("README.md");

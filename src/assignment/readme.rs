@@ -123,6 +123,7 @@ mod tests {
         Chapter {
             number: "01".into(),
             package: "ch01-demo".into(),
+            folder: PathBuf::from("chapters/01-demo"),
             files: vec![MarkedFile {
                 path,
                 text: text.into(),

@@ -255,6 +255,7 @@ pub fn also(r: f32) -> f32 {
         Chapter {
             number: "01".into(),
             package: "ch01-demo".into(),
+            folder: PathBuf::from("chapters/01-demo"),
             files: vec![MarkedFile {
                 regions: parse_regions(&path, LIB).unwrap(),
                 path,

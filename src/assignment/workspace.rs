@@ -76,6 +76,8 @@ pub struct Chapter {
     pub number: String,
     /// The package name from the chapter's `Cargo.toml`.
     pub package: String,
+    /// The chapter's folder, relative to the workspace (`chapters/02-sampling`).
+    pub folder: PathBuf,
     /// The source files with regions, sorted by path.
     pub files: Vec<MarkedFile>,
 }
@@ -203,6 +205,7 @@ fn load_chapter(root: &Path, number: String, folder: &str) -> anyhow::Result<Cha
     let chapter = Chapter {
         number,
         package,
+        folder: dir,
         files,
     };
     if chapter.region_count() == 0 {
