@@ -202,6 +202,16 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     let marker = fs::read_to_string(out.join("ASSIGNMENT.toml")).unwrap();
     assert!(marker.contains("stubbed = [\"01\"]"), "{marker}");
     assert!(marker.contains("function = \"answer\""), "{marker}");
+    // GitHub Classroom grades each function on its own step.
+    let workflow = fs::read_to_string(out.join(".github/workflows/classroom.yml")).unwrap();
+    assert!(
+        workflow.contains("command: 'cargo test --locked --no-fail-fast -p ch01-demo'"),
+        "{workflow}"
+    );
+    assert!(
+        workflow.contains("runners: region-1,region-2\n"),
+        "{workflow}"
+    );
     let readme = fs::read_to_string(out.join("README.md")).unwrap();
     assert!(
         readme.contains("- `answer` in `chapters/01-demo/src/lib.rs:6`\n"),

@@ -7,6 +7,7 @@
 //! one test fail.
 
 mod check;
+mod classroom;
 mod copy;
 mod coverage;
 mod handout;
@@ -132,9 +133,17 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
         write_chapter(out, chapter, Stubs::All(hints))?;
     }
     student_book::copy_figures(root, out)?;
+    let handout = Handout::of(root, chapters, hints)?;
     let marker = out.join(HANDOUT_MARKER);
-    std::fs::write(&marker, Handout::of(root, chapters, hints)?.to_toml()?)
+    std::fs::write(&marker, handout.to_toml()?)
         .with_context(|| format!("cannot write {}", marker.display()))?;
+    let workflow = out.join(classroom::WORKFLOW);
+    if let Some(folder) = workflow.parent() {
+        std::fs::create_dir_all(folder)
+            .with_context(|| format!("cannot create {}", folder.display()))?;
+    }
+    std::fs::write(&workflow, classroom::workflow(&handout))
+        .with_context(|| format!("cannot write {}", workflow.display()))?;
     // The copy's README is the student's; the workspace's own stays beside it.
     let readme = out.join("README.md");
     if readme.is_file() {

@@ -57,7 +57,9 @@ pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
         "\n## Handing in\n\nHand in this folder as your course says (an archive of it, or a \
          push to the course's repository). Change only the bodies of the functions above: keep \
          their names and signatures, and leave the tests and their snapshots as they are, since \
-         your work is tested with the course's own.\n\n\
+         your work is tested with the course's own. On GitHub Classroom, every push runs \
+         `.github/workflows/classroom.yml`: one point per function, when the tests that fail \
+         while it is a stub pass.\n\n\
          ## Every chapter's figures\n\n    cargo run --release -- gallery\n\nwrites them all \
          into `out/`, one folder per chapter.\n\n\
          ## The book\n\n    cargo run --release -- book\n\nbuilds this copy's edition of the \
