@@ -662,3 +662,125 @@ fn status_says_which_written_functions_pass_their_tests() {
     assert!(said.contains("  done      answer  ("), "{said}");
     assert!(said.contains("  done: every test passes\n"), "{said}");
 }
+
+/// A chapter of two functions, each covered by its own test.
+const TWO_REGIONS: &str = "\
+//! A demo chapter.
+
+/// The answer.
+#[must_use]
+pub fn answer() -> u32 {
+    // SOLUTION: multiply six by seven
+    6 * 7
+    // END SOLUTION
+}
+
+/// Twice `x`.
+#[must_use]
+pub fn twice(x: u32) -> u32 {
+    // SOLUTION: add x to itself
+    x + x
+    // END SOLUTION
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn answer_is_42() {
+        assert_eq!(super::answer(), 42);
+    }
+
+    #[test]
+    fn twice_doubles() {
+        assert_eq!(super::twice(4), 8);
+    }
+}
+";
+
+const TWO_REGIONS_TESTS: &str = "[[regions]]\nfunction = \"answer\"\n\
+    file = \"chapters/01-demo/src/lib.rs\"\ntests = [\"tests::answer_is_42\"]\n\n\
+    [[regions]]\nfunction = \"twice\"\nfile = \"chapters/01-demo/src/lib.rs\"\n\
+    tests = [\"tests::twice_doubles\"]\n";
+
+#[test]
+fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() {
+    let dir = fixture(false);
+    let ws = dir.path().join("ws");
+    let lib = "chapters/01-demo/src/lib.rs";
+    fs::write(ws.join(lib), TWO_REGIONS).unwrap();
+    fs::write(ws.join("chapters/01-demo/regions.toml"), TWO_REGIONS_TESTS).unwrap();
+    let fresh = dir.path().join("fresh");
+    let run = drt(&ws, &["--chapter", "01", "--out", fresh.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let handed_out = fs::read_to_string(fresh.join(lib)).unwrap();
+    let todo: Vec<String> = handed_out
+        .lines()
+        .filter(|l| l.contains("todo!("))
+        .map(str::to_owned)
+        .collect();
+    // Each submission is the hand-out with the two bodies written as given.
+    let submission = |name: &str, answer: &str, twice: &str, tests_edited: bool| {
+        let folder = dir.path().join(name);
+        let mut text = handed_out
+            .replacen(&todo[0], answer, 1)
+            .replacen(&todo[1], twice, 1);
+        if tests_edited {
+            text = text.replace("assert_eq!(super::answer(), 42)", "assert!(true)");
+        }
+        fs::create_dir_all(folder.join("chapters/01-demo/src")).unwrap();
+        fs::write(folder.join(lib), text).unwrap();
+        folder
+    };
+    let wrong = submission("wrong", "    6 * 6", "    x + x", false);
+    let broken = submission("broken", "    \"six\" * 7", "    x + x", false);
+    let panics = submission("panics", "    panic!(\"no\")", "    x + x", false);
+    let cheats = submission("cheats", &todo[0], "    x + x", true);
+    let loops = submission("loops", "    loop {}", "    x + x", false);
+    let out = dir.path().join("grades");
+    let target = dir.path().join("target");
+    let mut args = vec![
+        "grade",
+        "--chapter",
+        "01",
+        "--out",
+        out.to_str().unwrap(),
+        "--timeout",
+        "20",
+        "--target-dir",
+        target.to_str().unwrap(),
+    ];
+    let folders = [&ws, &fresh, &wrong, &broken, &panics, &cheats, &loops];
+    let names: Vec<&str> = folders.iter().map(|f| f.to_str().unwrap()).collect();
+    args.extend(names);
+    let before = fs::read_to_string(wrong.join(lib)).unwrap();
+    // `grade` runs in the reference workspace; the workspace itself is the reference's
+    // submission, and scores every point.
+    let run = drt(&ws, &args);
+    let said = text(&run.stdout);
+    assert!(run.status.success(), "{said}\n{}", text(&run.stderr));
+    let class = fs::read_to_string(out.join("class.csv")).unwrap();
+    assert_eq!(
+        class,
+        "submission,score,max_score,answer,twice\nws,2,2,1,1\nfresh,0,2,0,0\nwrong,1,2,0,1\n\
+         broken,1,2,0,1\npanics,1,2,0,1\ncheats,1,2,0,1\nloops,0,2,0,0\n",
+        "{said}"
+    );
+    let broken_results = fs::read_to_string(out.join("broken/results.json")).unwrap();
+    assert!(
+        broken_results.contains("does not compile"),
+        "{broken_results}"
+    );
+    let wrong_results = fs::read_to_string(out.join("wrong/results.json")).unwrap();
+    assert!(
+        wrong_results.contains("failing: tests::answer_is_42")
+            && wrong_results.contains("\"max_score\": 1.0"),
+        "{wrong_results}"
+    );
+    let loops_results = fs::read_to_string(out.join("loops/results.json")).unwrap();
+    assert!(
+        loops_results.contains("did not finish within 20 s"),
+        "{loops_results}"
+    );
+    // A submission is only read.
+    assert_eq!(fs::read_to_string(wrong.join(lib)).unwrap(), before);
+}

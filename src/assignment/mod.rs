@@ -10,6 +10,7 @@ mod check;
 mod classroom;
 mod copy;
 mod coverage;
+mod grade;
 mod handout;
 mod markers;
 mod readme;
@@ -33,7 +34,7 @@ use self::workspace::{Chapter, check_root, select_chapters};
 pub struct Args {
     /// What to do in a hand-out instead of writing one.
     #[command(subcommand)]
-    command: Option<HandoutCommand>,
+    command: Option<AssignmentCommand>,
     /// The chapter whose solution regions become stubs: its number (`01`) or `all`.
     #[arg(long, required = true)]
     chapter: Option<String>,
@@ -67,12 +68,38 @@ pub struct Args {
     update: bool,
 }
 
-/// What a student runs in a hand-out.
+/// The commands of `drt assignment` besides writing or checking a copy.
 #[derive(Debug, clap::Subcommand)]
-enum HandoutCommand {
+enum AssignmentCommand {
     /// In a hand-out: which functions are still to write, and how the chapter's tests fare,
     /// with the first failure's message (runs `cargo test -p <chapter>`).
     Status,
+    /// Grade submissions in the instructor's workspace: each submission's bodies of the
+    /// chapter's functions, grafted into a clean copy of this workspace and tested by its own
+    /// tests, one point per function. This runs the students' code: its tests run under limits
+    /// (wall and CPU time, memory, file size) in a temporary copy, and a submission is only read.
+    Grade {
+        /// The chapter to grade: its number (`02`).
+        #[arg(long)]
+        chapter: String,
+        /// The folder of the results: `NAME/results.json` (Gradescope's format) per submission,
+        /// and `class.csv`.
+        #[arg(long)]
+        out: PathBuf,
+        /// The submissions: folders, each a hand-out with the student's work.
+        #[arg(required = true)]
+        submissions: Vec<PathBuf>,
+        /// Seconds a submission's build, and then its tests, may take.
+        #[arg(long, default_value_t = 600)]
+        timeout: u64,
+        /// GiB of memory each test process may use.
+        #[arg(long, default_value_t = 8)]
+        memory: u64,
+        /// Cargo's target folder, shared by every submission
+        /// [default: <workspace>/target/assignment-grade].
+        #[arg(long)]
+        target_dir: Option<PathBuf>,
+    },
 }
 
 /// Writes the student copy, or runs the check, as `args` says.
@@ -81,9 +108,41 @@ enum HandoutCommand {
 /// When the workspace or the chapter cannot be found, a marker is wrong, the copy cannot be
 /// written, or (with `--check`) a requirement is violated.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    if let Some(HandoutCommand::Status) = args.command {
-        let here = std::env::current_dir().context("cannot read the current folder")?;
-        return handout::status(&find_root(&here)?);
+    let here = || std::env::current_dir().context("cannot read the current folder");
+    match args.command {
+        Some(AssignmentCommand::Status) => return handout::status(&find_root(&here()?)?),
+        Some(AssignmentCommand::Grade {
+            chapter,
+            out,
+            submissions,
+            timeout,
+            memory,
+            target_dir,
+        }) => {
+            let root = find_root(&here()?)?;
+            let mut chosen = select_chapters(&root, &chapter)?;
+            if chosen.len() != 1 {
+                anyhow::bail!("grade one chapter at a time: --chapter 02, not {chapter}");
+            }
+            let places = grade::Places {
+                target_dir: match target_dir {
+                    Some(dir) => absolute(&dir)?,
+                    None => root.join("target").join("assignment-grade"),
+                },
+                out: absolute(&out)?,
+                root,
+            };
+            let submissions: Vec<PathBuf> = submissions
+                .iter()
+                .map(|s| absolute(s))
+                .collect::<anyhow::Result<_>>()?;
+            let limits = grade::Limits {
+                seconds: timeout,
+                memory_gib: memory,
+            };
+            return grade::run(&places, &chosen.remove(0), &submissions, limits);
+        }
+        None => {}
     }
     let chapter = args.chapter.as_deref().context("--chapter is required")?;
     let root = match &args.workspace {

@@ -1,0 +1,531 @@
+//! `drt assignment grade`: the autograder. For each submission it takes only the bodies of the
+//! chosen chapter's functions, grafts them into a clean copy of the reference (the workspace it
+//! runs in, solutions everywhere else), runs the reference's own tests of the chapter there and
+//! scores each function: a point when every test that fails while it is a stub (its chapter's
+//! `regions.toml`) passes. A body that does not compile scores 0 with the compiler's message,
+//! and the others are graded with it stubbed out.
+//!
+//! Grading runs a student's code. The tests run under limits (wall time, CPU time, memory, file
+//! size), in a temporary copy; a submission is only read.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, bail};
+use serde::Serialize;
+
+use super::copy::copy_workspace;
+use super::coverage::{Coverage, failed_tests};
+use super::markers::Region;
+use super::workspace::{Chapter, MarkedFile, read};
+
+/// The limits a submission's tests run under.
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    /// Wall-clock seconds for the whole test run.
+    pub seconds: u64,
+    /// Memory (address space) of each test process, in GiB.
+    pub memory_gib: u64,
+}
+
+/// Where grading works and writes.
+#[derive(Debug, Clone)]
+pub struct Places {
+    /// The reference workspace.
+    pub root: PathBuf,
+    /// The folder of the results.
+    pub out: PathBuf,
+    /// Cargo's target folder, shared by every submission.
+    pub target_dir: PathBuf,
+}
+
+/// What a submission holds for one function.
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Written {
+    /// The lines of its body that take the region's place.
+    Body(Vec<String>),
+    /// Nothing to graft, and why.
+    Missing(String),
+}
+
+/// One function's grade.
+#[derive(Debug, Clone, Serialize)]
+struct Graded {
+    name: String,
+    score: f64,
+    max_score: f64,
+    output: String,
+}
+
+/// A submission's grade, in Gradescope's format.
+#[derive(Debug, Clone, Serialize)]
+struct Results {
+    score: f64,
+    output: String,
+    tests: Vec<Graded>,
+}
+
+/// Grades every submission in `submissions` for `chapter`, writing `out/NAME/results.json` and
+/// `out/class.csv`, and prints a table.
+///
+/// # Errors
+/// When a submission is not a folder, the reference cannot be copied, cargo cannot be run, or a
+/// result cannot be written. A submission that does not build, loops or panics is graded, not
+/// an error.
+pub fn run(
+    places: &Places,
+    chapter: &Chapter,
+    submissions: &[PathBuf],
+    limits: Limits,
+) -> anyhow::Result<()> {
+    let coverage = Coverage::kept(&places.root, chapter)?.unwrap_or_default();
+    std::fs::create_dir_all(&places.out)
+        .with_context(|| format!("cannot create {}", places.out.display()))?;
+    let functions: Vec<String> = regions(chapter).map(|(_, r)| r.function.clone()).collect();
+    let mut class = format!("submission,score,max_score,{}\n", functions.join(","));
+    for submission in submissions {
+        if !submission.is_dir() {
+            bail!("{} is not a folder of a submission", submission.display());
+        }
+        let name = submission.file_name().map_or_else(
+            || "submission".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        let results = grade_one(places, chapter, &coverage, submission, limits)?;
+        let folder = places.out.join(&name);
+        std::fs::create_dir_all(&folder)
+            .with_context(|| format!("cannot create {}", folder.display()))?;
+        let json = serde_json::to_string_pretty(&results).context("cannot write the results")?;
+        let path = folder.join("results.json");
+        std::fs::write(&path, json).with_context(|| format!("cannot write {}", path.display()))?;
+        let marks: Vec<String> = results.tests.iter().map(|t| t.score.to_string()).collect();
+        let _ = writeln!(
+            class,
+            "{name},{},{},{}",
+            results.score,
+            results.tests.len(),
+            marks.join(",")
+        );
+        println!(
+            "{name}  {}/{}  {}",
+            results.score,
+            results.tests.len(),
+            results
+                .tests
+                .iter()
+                .map(|t| if t.score > 0.0 { "+" } else { "-" })
+                .collect::<String>()
+        );
+    }
+    let path = places.out.join("class.csv");
+    std::fs::write(&path, class).with_context(|| format!("cannot write {}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// Every region of `chapter` with its file.
+fn regions(chapter: &Chapter) -> impl Iterator<Item = (&MarkedFile, &Region)> {
+    chapter
+        .files
+        .iter()
+        .flat_map(|file| file.regions.iter().map(move |r| (file, r)))
+}
+
+/// Grades one submission.
+fn grade_one(
+    places: &Places,
+    chapter: &Chapter,
+    coverage: &Coverage,
+    submission: &Path,
+    limits: Limits,
+) -> anyhow::Result<Results> {
+    let mut notes = Vec::new();
+    let mut written = Vec::new();
+    for (file, region) in regions(chapter) {
+        let theirs = read(&submission.join(&file.path)).unwrap_or_default();
+        let (body, note) = extract(&file.text, region, &theirs);
+        if let Some(note) = note {
+            notes.push(format!(
+                "{} in {}: {note}",
+                region.function,
+                file.path.display()
+            ));
+        }
+        written.push(body);
+    }
+    let copy = tempfile::tempdir().context("cannot create a temporary folder")?;
+    copy_workspace(&places.root, copy.path())?;
+    // A body that does not compile is stubbed out, so that the others are still graded.
+    let mut broken: Vec<Option<String>> = vec![None; written.len()];
+    let outcome = loop {
+        let spans = graft(copy.path(), chapter, &written, &broken)?;
+        let build = cargo(places, copy.path(), chapter, true, limits)?;
+        if !build.finished {
+            break Outcome::TimedOut;
+        }
+        if build.success {
+            let tests = cargo(places, copy.path(), chapter, false, limits)?;
+            break if tests.finished {
+                Outcome::Ran(tests.output)
+            } else {
+                Outcome::TimedOut
+            };
+        }
+        match blamed(&build.output, &spans) {
+            Some(index) if broken[index].is_none() => {
+                broken[index] = Some(first_error(&build.output));
+            }
+            _ => break Outcome::DoesNotBuild(first_error(&build.output)),
+        }
+    };
+    let mut tests = Vec::new();
+    for (index, (file, region)) in regions(chapter).enumerate() {
+        let path = file.path.display().to_string().replace('\\', "/");
+        let (score, output) = match (&written[index], &broken[index], &outcome) {
+            (Written::Missing(why), _, _) => (0.0, why.clone()),
+            (_, Some(error), _) => (0.0, format!("does not compile:\n{error}")),
+            (_, _, Outcome::TimedOut) => (
+                0.0,
+                format!(
+                    "the tests did not finish within {} s (or ran out of their limits)",
+                    limits.seconds
+                ),
+            ),
+            (_, _, Outcome::DoesNotBuild(error)) => {
+                (0.0, format!("the chapter does not build:\n{error}"))
+            }
+            (_, _, Outcome::Ran(output)) => {
+                let failed = failed_tests(output);
+                let own = coverage
+                    .tests_of(&region.function, &path)
+                    .unwrap_or_default();
+                let failing: Vec<&String> = if own.is_empty() {
+                    failed.iter().collect()
+                } else {
+                    own.iter().filter(|t| failed.contains(t)).collect()
+                };
+                if failing.is_empty() {
+                    (1.0, "its tests pass".to_owned())
+                } else {
+                    let names: Vec<&str> = failing.iter().map(|s| s.as_str()).collect();
+                    (
+                        0.0,
+                        format!(
+                            "failing: {}\n{}",
+                            names.join(", "),
+                            message_of(output, failing[0])
+                        ),
+                    )
+                }
+            }
+        };
+        tests.push(Graded {
+            name: format!("{} ({path})", region.function),
+            score,
+            max_score: 1.0,
+            output,
+        });
+    }
+    let output = if notes.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "ignored (only the functions' bodies are graded):\n{}",
+            notes.join("\n")
+        )
+    };
+    Ok(Results {
+        score: tests.iter().map(|t| t.score).sum(),
+        output,
+        tests,
+    })
+}
+
+/// How a submission's build and run ended.
+enum Outcome {
+    /// The tests ran; their output.
+    Ran(String),
+    /// The build or the tests ran out of time.
+    TimedOut,
+    /// The chapter does not build, for a reason no one body is blamed for.
+    DoesNotBuild(String),
+}
+
+/// The body a submission holds for `region` of the reference file `reference`, and a note when
+/// it edited the function before the region (which is ignored).
+fn extract(reference: &str, region: &Region, theirs: &str) -> (Written, Option<String>) {
+    let ours: Vec<&str> = reference.lines().collect();
+    let signature = |line: &str| {
+        line.contains(&format!("fn {}(", region.function))
+            || line.contains(&format!("fn {}<", region.function))
+    };
+    let marker = region.open_line - 1;
+    let Some(fn_line) = ours[..marker].iter().rposition(|l| signature(l)) else {
+        return (
+            Written::Missing(format!("no `fn {}` in the reference", region.function)),
+            None,
+        );
+    };
+    let nth = ours[..fn_line].iter().filter(|l| signature(l)).count();
+    let prefix = &ours[fn_line + 1..marker];
+    let closing = ours.get(region.end_line).copied().unwrap_or("}");
+    let lines: Vec<&str> = theirs.lines().collect();
+    let Some(their_fn) = lines
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| signature(l))
+        .nth(nth)
+        .map(|(i, _)| i)
+    else {
+        let why = format!("no `fn {}` in the submission's file", region.function);
+        return (Written::Missing(why), None);
+    };
+    let start = their_fn + 1 + prefix.len();
+    let same_prefix = lines.get(their_fn + 1..start).is_some_and(|theirs| {
+        theirs
+            .iter()
+            .map(|l| l.trim_end())
+            .eq(prefix.iter().map(|l| l.trim_end()))
+    });
+    let note = (!same_prefix).then(|| "edits before the body's graded part".to_owned());
+    let Some(end) = lines
+        .iter()
+        .skip(start)
+        .position(|l| l.trim_end() == closing.trim_end())
+        .map(|i| start + i)
+    else {
+        let why = format!("cannot find the end of `fn {}`", region.function);
+        return (Written::Missing(why), note);
+    };
+    let body = lines[start..end].iter().map(|l| (*l).to_owned()).collect();
+    (Written::Body(body), note)
+}
+
+/// Writes the chapter's marked files into `copy` with each region's lines replaced by the
+/// submission's body (or a stub, for a body missing or `broken`); returns each region's file and
+/// line range in the copy.
+fn graft(
+    copy: &Path,
+    chapter: &Chapter,
+    written: &[Written],
+    broken: &[Option<String>],
+) -> anyhow::Result<Vec<(PathBuf, usize, usize)>> {
+    let mut spans = Vec::new();
+    let mut index = 0;
+    for file in &chapter.files {
+        let mut out = String::new();
+        let mut line_number = 0;
+        for (n, line) in file.text.lines().enumerate() {
+            let number = n + 1;
+            match file
+                .regions
+                .iter()
+                .find(|r| (r.open_line..=r.end_line).contains(&number))
+            {
+                Some(region) if region.open_line == number => {
+                    let stub = vec![format!("{}todo!(\"not graded\")", region.indent)];
+                    let body = match (&written[index], &broken[index]) {
+                        (Written::Body(body), None) => body,
+                        _ => &stub,
+                    };
+                    spans.push((file.path.clone(), line_number + 1, line_number + body.len()));
+                    for l in body {
+                        out.push_str(l);
+                        out.push('\n');
+                    }
+                    line_number += body.len();
+                    index += 1;
+                }
+                Some(_) => {}
+                None => {
+                    out.push_str(line);
+                    out.push('\n');
+                    line_number += 1;
+                }
+            }
+        }
+        let path = copy.join(&file.path);
+        std::fs::write(&path, out).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(spans)
+}
+
+/// The region a build's first error lies in, by its ` --> file:line:column`.
+fn blamed(output: &str, spans: &[(PathBuf, usize, usize)]) -> Option<usize> {
+    let location = output
+        .lines()
+        .skip_while(|l| !l.starts_with("error"))
+        .find_map(|l| l.trim_start().strip_prefix("--> "))?;
+    let mut parts = location.rsplitn(3, ':');
+    let (_column, line, file) = (parts.next()?, parts.next()?, parts.next()?);
+    let line: usize = line.parse().ok()?;
+    spans.iter().position(|(path, first, last)| {
+        Path::new(file).ends_with(path) && (*first..=*last).contains(&line)
+    })
+}
+
+/// The compiler's first error, a few lines of it.
+fn first_error(output: &str) -> String {
+    let lines: Vec<&str> = output
+        .lines()
+        .skip_while(|l| !l.starts_with("error"))
+        .take(8)
+        .collect();
+    lines.join("\n")
+}
+
+/// The first lines of the failure message of `test` in `output`.
+fn message_of(output: &str, test: &str) -> String {
+    let header = format!("---- {test} stdout ----");
+    let lines: Vec<&str> = output
+        .lines()
+        .skip_while(|l| *l != header)
+        .skip(1)
+        .skip_while(|l| !l.contains("panicked at"))
+        .skip(1)
+        .take_while(|l| !l.is_empty() && !l.starts_with("note:"))
+        .take(6)
+        .collect();
+    lines.join("\n")
+}
+
+/// How one cargo run ended.
+struct CargoRun {
+    finished: bool,
+    success: bool,
+    output: String,
+}
+
+/// Builds (`build_only`) or runs the chapter's tests in `copy`, the run under `limits`.
+fn cargo(
+    places: &Places,
+    copy: &Path,
+    chapter: &Chapter,
+    build_only: bool,
+    limits: Limits,
+) -> anyhow::Result<CargoRun> {
+    let cargo = std::env::var_os("CARGO")
+        .map_or_else(|| "cargo".to_owned(), |c| c.to_string_lossy().into_owned());
+    let mode = if build_only {
+        "--no-run"
+    } else {
+        "--no-fail-fast"
+    };
+    // Only the tests' own run is limited in memory and processor time: the compiler needs more.
+    let ulimits = if build_only {
+        String::new()
+    } else {
+        format!(
+            "ulimit -v {}; ulimit -t {}; ulimit -f {}; ",
+            limits.memory_gib * 1024 * 1024,
+            limits.seconds,
+            1024 * 1024
+        )
+    };
+    let script = format!(
+        "{ulimits}exec \"$0\" test --quiet {mode} -p {}",
+        chapter.package
+    );
+    let mut command = Command::new("sh");
+    command
+        .args(["-c", &script, &cargo])
+        .current_dir(copy)
+        .env("CARGO_TARGET_DIR", &places.target_dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    #[cfg(unix)]
+    std::os::unix::process::CommandExt::process_group(&mut command, 0);
+    let mut child = command.spawn().context("cannot run cargo")?;
+    let (stdout, stderr) = (child.stdout.take(), child.stderr.take());
+    let readers = [stdout.map(read_all), stderr.map(read_all)];
+    let deadline = Instant::now() + Duration::from_secs(limits.seconds);
+    let status = loop {
+        if let Some(status) = child.try_wait().context("cannot wait for cargo")? {
+            break Some(status);
+        }
+        if Instant::now() > deadline {
+            // The whole group: cargo and the test binaries it started.
+            let _ = Command::new("kill")
+                .args(["-9", &format!("-{}", child.id())])
+                .status();
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let mut output = String::new();
+    for reader in readers.into_iter().flatten() {
+        output.push_str(&reader.join().unwrap_or_default());
+    }
+    Ok(CargoRun {
+        finished: status.is_some(),
+        success: status.is_some_and(|s| s.success()),
+        output,
+    })
+}
+
+/// Reads a child's pipe to the end on a thread of its own.
+fn read_all(mut pipe: impl std::io::Read + Send + 'static) -> std::thread::JoinHandle<String> {
+    std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        let _ = pipe.read_to_end(&mut bytes);
+        String::from_utf8_lossy(&bytes).into_owned()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::assignment::markers::parse_regions;
+
+    const REFERENCE: &str = "\
+fn answer() -> u32 {
+    let six = 6;
+    // SOLUTION: multiply
+    six * 7
+    // END SOLUTION
+}
+
+fn answer_too() -> u32 {
+    // SOLUTION: again
+    42
+    // END SOLUTION
+}
+";
+
+    #[test]
+    fn the_body_after_the_unchanged_prefix_is_taken_up_to_the_closing_brace() {
+        let regions = parse_regions(Path::new("lib.rs"), REFERENCE).unwrap();
+        let theirs = "fn answer() -> u32 {\n    let six = 6;\n    let x = six;\n    x * 7\n}\n";
+        assert_eq!(
+            extract(REFERENCE, &regions[0], theirs),
+            (
+                Written::Body(vec!["    let x = six;".into(), "    x * 7".into()]),
+                None
+            )
+        );
+        let edited = "fn answer() -> u32 {\n    let six = 5;\n    six * 7\n}\n";
+        let (body, note) = extract(REFERENCE, &regions[0], edited);
+        assert_eq!(body, Written::Body(vec!["    six * 7".into()]));
+        assert_eq!(note.as_deref(), Some("edits before the body's graded part"));
+        let (body, _) = extract(REFERENCE, &regions[1], "fn other() {}\n");
+        assert!(matches!(body, Written::Missing(why) if why.contains("no `fn answer_too`")));
+    }
+
+    #[test]
+    fn a_build_error_is_blamed_on_the_region_it_lies_in() {
+        let output = "error[E0308]: mismatched types\n  --> chapters/01-demo/src/lib.rs:12:5\n";
+        let spans = vec![
+            (PathBuf::from("chapters/01-demo/src/lib.rs"), 3, 4),
+            (PathBuf::from("chapters/01-demo/src/lib.rs"), 10, 13),
+        ];
+        assert_eq!(blamed(output, &spans), Some(1));
+        assert_eq!(blamed("error: linker failed\n", &spans), None);
+    }
+}
