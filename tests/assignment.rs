@@ -784,3 +784,45 @@ fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() 
     // A submission is only read.
     assert_eq!(fs::read_to_string(wrong.join(lib)).unwrap(), before);
 }
+
+#[test]
+fn a_hand_out_leaves_the_held_back_tests_and_their_names_out() {
+    let dir = fixture(false);
+    let ws = dir.path().join("ws");
+    let tests = ws.join("chapters/01-demo/tests");
+    fs::create_dir_all(&tests).unwrap();
+    fs::write(
+        tests.join("main.rs"),
+        "mod held_back; // held back from hand-outs\nmod visible;\n",
+    )
+    .unwrap();
+    fs::write(tests.join("held_back.rs"), "#[test]\nfn secret() {}\n").unwrap();
+    fs::write(tests.join("visible.rs"), "#[test]\nfn seen() {}\n").unwrap();
+    fs::write(
+        ws.join("chapters/01-demo/regions.toml"),
+        "[[regions]]\nfunction = \"answer\"\nfile = \"chapters/01-demo/src/lib.rs\"\n\
+         tests = [\"held_back::secret\", \"tests::answer_is_42\"]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("copy");
+    let run = drt(&ws, &["--chapter", "01", "--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let copied = out.join("chapters/01-demo/tests");
+    assert!(
+        !copied.join("held_back.rs").exists(),
+        "the held-back module was copied"
+    );
+    assert_eq!(
+        fs::read_to_string(copied.join("main.rs")).unwrap(),
+        "mod visible;\n"
+    );
+    assert!(copied.join("visible.rs").is_file());
+    let marker = fs::read_to_string(out.join("ASSIGNMENT.toml")).unwrap();
+    assert!(
+        marker.contains("tests = [\"tests::answer_is_42\"]"),
+        "{marker}"
+    );
+    assert!(!marker.contains("secret"), "{marker}");
+    let workflow = fs::read_to_string(out.join(".github/workflows/classroom.yml")).unwrap();
+    assert!(!workflow.contains("secret"), "{workflow}");
+}

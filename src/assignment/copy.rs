@@ -122,6 +122,51 @@ fn keep_modified(from: &Path, to: &Path) -> anyhow::Result<()> {
         .with_context(|| format!("cannot set the modification time of {}", to.display()))
 }
 
+/// The test module a chapter keeps from hand-outs: `tests/held_back.rs`, declared in
+/// `tests/main.rs` by a line that starts `mod held_back;`.
+pub const HELD_BACK: &str = "held_back";
+
+/// Removes every chapter's held-back tests from the copy at `out`: the module's file and the
+/// line that declares it. The grader and the check run them; a student never sees them.
+///
+/// # Errors
+/// When a file cannot be read, written or removed.
+pub fn leave_out_held_back(out: &Path) -> anyhow::Result<()> {
+    let chapters = out.join("chapters");
+    let Ok(entries) = fs::read_dir(&chapters) else {
+        return Ok(());
+    };
+    for entry in entries {
+        let tests = entry
+            .with_context(|| format!("cannot list {}", chapters.display()))?
+            .path()
+            .join("tests");
+        let module = tests.join(format!("{HELD_BACK}.rs"));
+        if module.is_file() {
+            fs::remove_file(&module)
+                .with_context(|| format!("cannot remove {}", module.display()))?;
+        }
+        let main = tests.join("main.rs");
+        if main.is_file() {
+            let text = fs::read_to_string(&main)
+                .with_context(|| format!("cannot read {}", main.display()))?;
+            let declaration = format!("mod {HELD_BACK};");
+            if text
+                .lines()
+                .any(|l| l.trim_start().starts_with(&declaration))
+            {
+                let kept: String = text
+                    .split_inclusive('\n')
+                    .filter(|l| !l.trim_start().starts_with(&declaration))
+                    .collect();
+                fs::write(&main, kept)
+                    .with_context(|| format!("cannot write {}", main.display()))?;
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Which solution regions of a chapter a copy shows as stubs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stubs {

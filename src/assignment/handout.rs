@@ -8,6 +8,7 @@ use std::process::Command;
 use anyhow::{Context, bail};
 use serde::{Deserialize, Serialize};
 
+use super::copy::HELD_BACK;
 use super::coverage::{Coverage, failed_tests};
 use super::markers::{Hints, stub_lines};
 use super::workspace::{Chapter, read};
@@ -65,13 +66,18 @@ impl Handout {
                     // The `todo!` follows the hint's comment lines.
                     let todo = line + hints.lines(region).len();
                     let path = file.path.display().to_string().replace('\\', "/");
-                    let tests = coverage
-                        .tests_of(&region.function, &path)
-                        .unwrap_or_default();
+                    // The held-back tests' names stay with the instructor too.
+                    let held_back = format!("{HELD_BACK}::");
+                    let tests: Vec<String> = (coverage.tests_of(&region.function, &path))
+                        .unwrap_or_default()
+                        .iter()
+                        .filter(|t| !t.starts_with(&held_back))
+                        .cloned()
+                        .collect();
                     regions.push(HandoutRegion {
                         package: chapter.package.clone(),
                         function: region.function.clone(),
-                        tests: tests.to_vec(),
+                        tests,
                         file: path,
                         line,
                         stub: lines

@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 
-use self::copy::{Stubs, copy_workspace, write_chapter};
+use self::copy::{Stubs, copy_workspace, leave_out_held_back, write_chapter};
 pub use self::handout::HANDOUT_MARKER;
 use self::handout::Handout;
 use self::markers::Hints;
@@ -188,6 +188,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 /// student's.
 fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyhow::Result<()> {
     copy_workspace(root, out)?;
+    leave_out_held_back(out)?;
     for chapter in chapters {
         write_chapter(out, chapter, Stubs::All(hints))?;
     }
