@@ -73,14 +73,29 @@ impl Coverage {
 }
 
 /// The names of the tests that failed in `output`, the text of a `cargo test` run, sorted and
-/// each once.
+/// each once: from the list each test binary ends with (`failures:`, then a name a line), which
+/// names every failed test, also one whose message went elsewhere (a panic on a worker thread is
+/// printed under the test that started the thread pool) and so has no section of its own.
 #[must_use]
 pub fn failed_tests(output: &str) -> Vec<String> {
-    let mut names: Vec<String> = output
-        .lines()
-        .filter_map(|line| line.strip_prefix("---- ")?.strip_suffix(" stdout ----"))
-        .map(str::to_owned)
-        .collect();
+    let mut names = Vec::new();
+    let mut in_list = false;
+    for line in output.lines() {
+        if line == "failures:" {
+            in_list = true;
+            continue;
+        }
+        if in_list {
+            match line.strip_prefix("    ") {
+                Some(name) if !name.is_empty() && !name.contains(char::is_whitespace) => {
+                    names.push(name.to_owned());
+                }
+                // The blank line after the first `failures:`, before the messages.
+                None if line.is_empty() && names.is_empty() => {}
+                _ => in_list = false,
+            }
+        }
+    }
     names.sort();
     names.dedup();
     names
@@ -91,10 +106,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn failed_tests_are_read_from_their_output_headers() {
+    fn failed_tests_are_read_from_the_list_each_binary_ends_with() {
+        // `c::three` failed with its message printed under another test: no section of its own.
         let output = "failures:\n\n---- b::two stdout ----\npanicked\n\n---- a::one stdout ----\n\
-                      \nfailures:\n    a::one\n    b::two\n";
-        assert_eq!(failed_tests(output), ["a::one", "b::two"]);
+                      \nfailures:\n    a::one\n    b::two\n    c::three\n\ntest result: FAILED. 0 \
+                      passed; 3 failed\n";
+        assert_eq!(failed_tests(output), ["a::one", "b::two", "c::three"]);
         assert!(failed_tests("test result: ok. 3 passed").is_empty());
     }
 }
