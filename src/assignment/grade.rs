@@ -385,7 +385,9 @@ fn message_of(output: &str, test: &str) -> String {
         .skip(1)
         .skip_while(|l| !l.contains("panicked at"))
         .skip(1)
-        .take_while(|l| !l.is_empty() && !l.starts_with("note:"))
+        .take_while(|l| {
+            !l.is_empty() && !l.starts_with("note:") && !l.starts_with("stack backtrace")
+        })
         .take(6)
         .collect();
     lines.join("\n")
@@ -433,6 +435,8 @@ fn cargo(
         .args(["-c", &script, &cargo])
         .current_dir(copy)
         .env("CARGO_TARGET_DIR", &places.target_dir)
+        // A failure's message, not the frames of the panic.
+        .env("RUST_BACKTRACE", "0")
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());

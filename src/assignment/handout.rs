@@ -277,6 +277,7 @@ fn run_tests(root: &Path, package: &str) -> anyhow::Result<TestRun> {
     let out = Command::new(cargo)
         .current_dir(root)
         .args(["test", "--no-fail-fast", "-p", package])
+        .env("RUST_BACKTRACE", "0")
         .output()
         .context("cannot run cargo")?;
     let text = format!(
