@@ -3,5 +3,6 @@
 
 mod cli;
 mod evenness;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod reference_crates;
 mod snapshots;

@@ -6,4 +6,5 @@ mod chi_square;
 mod cli;
 mod densities;
 mod experiment;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod snapshots;

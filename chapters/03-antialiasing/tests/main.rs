@@ -7,6 +7,7 @@ mod experiment;
 mod film;
 mod filtered_reference;
 mod filters;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod patterns;
 mod pinhole;
 mod refine;

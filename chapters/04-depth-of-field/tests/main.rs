@@ -2,6 +2,7 @@
 //! linked once instead of once per file.
 
 mod circle_of_confusion;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod scene_files;
 mod snapshots;
 mod thin_lens;

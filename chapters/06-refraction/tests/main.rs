@@ -5,6 +5,7 @@ mod choice;
 mod dielectric;
 mod fresnel;
 mod furnace;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod scene_files;
 mod slab_and_invisible_glass;
 mod snapshots;

@@ -2,6 +2,7 @@
 //! linked once instead of once per file.
 
 mod fuzzy_surfaces;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod microfacet;
 mod perturbation;
 mod scene_files;

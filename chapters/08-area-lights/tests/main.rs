@@ -3,6 +3,7 @@
 
 mod closed_forms;
 mod feature_cost;
+mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod penumbra;
 mod reference;
 mod scene_files;
