@@ -440,8 +440,6 @@ fn cargo(
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());
-    #[cfg(unix)]
-    std::os::unix::process::CommandExt::process_group(&mut command, 0);
     let mut child = command.spawn().context("cannot run cargo")?;
     let (stdout, stderr) = (child.stdout.take(), child.stderr.take());
     let readers = [stdout.map(read_all), stderr.map(read_all)];
@@ -451,10 +449,7 @@ fn cargo(
             break Some(status);
         }
         if Instant::now() > deadline {
-            // The whole group: cargo and the test binaries it started.
-            let _ = Command::new("kill")
-                .args(["-9", &format!("-{}", child.id())])
-                .status();
+            // Cargo itself; a test binary it started ends at its processor-time limit.
             let _ = child.kill();
             let _ = child.wait();
             break None;
