@@ -254,11 +254,40 @@ fn generated_names(text: &str) -> Vec<String> {
         .collect()
 }
 
+/// The mdBook program: `$MDBOOK`, or `mdbook` on the path.
+pub fn mdbook() -> OsString {
+    TOOLS[0].command()
+}
+
+/// Builds the book of the workspace (or hand-out) at `root` with mdBook, refusing a build that
+/// logs an error or a warning (mdBook logs a missing include or figure and still succeeds).
+///
+/// # Errors
+/// When mdBook cannot be run, fails, or warns.
+pub fn build_with_mdbook(root: &Path) -> anyhow::Result<()> {
+    let out = Command::new(mdbook())
+        .current_dir(root)
+        .args(["build", "book"])
+        .output()
+        .with_context(|| format!("cannot run {}", mdbook().to_string_lossy()))?;
+    let log = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    if !out.status.success() || log.contains("ERROR") || log.contains("WARN") {
+        bail!(
+            "mdBook did not build the book in {} cleanly:\n{log}",
+            root.display()
+        );
+    }
+    Ok(())
+}
+
 /// Builds the book with mdBook (or serves it), refusing a build that warns.
 fn run_mdbook(root: &Path, serve: bool) -> anyhow::Result<()> {
-    let mdbook = TOOLS[0].command();
     if serve {
-        let status = Command::new(mdbook)
+        let status = Command::new(mdbook())
             .current_dir(root)
             .args(["serve", "book", "--open"])
             .status()
@@ -268,19 +297,7 @@ fn run_mdbook(root: &Path, serve: bool) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    let out = Command::new(mdbook)
-        .current_dir(root)
-        .args(["build", "book"])
-        .output()
-        .context("cannot run mdBook")?;
-    let log = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    if !out.status.success() || log.contains("ERROR") || log.contains("WARN") {
-        bail!("mdBook did not build the book cleanly:\n{log}");
-    }
+    build_with_mdbook(root)?;
     println!(
         "built the book into {}; the interactive figures need it served (--serve)",
         root.join("book/book/index.html").display()

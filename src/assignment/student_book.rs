@@ -3,7 +3,6 @@
 //! is then searched for the lines that would give a solution away.
 
 use std::collections::HashSet;
-use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -12,6 +11,7 @@ use anyhow::{Context, bail};
 
 use super::readme::plural;
 use super::workspace::{Chapter, files_with_extension, read};
+use crate::book::{build_with_mdbook, mdbook};
 
 /// The book's folder in a workspace.
 const BOOK: &str = "book";
@@ -46,11 +46,6 @@ pub struct Leak {
     pub line: SolutionLine,
 }
 
-/// The mdBook program: `$MDBOOK`, or `mdbook` on the path.
-fn mdbook() -> OsString {
-    std::env::var_os("MDBOOK").unwrap_or_else(|| "mdbook".into())
-}
-
 /// Checks, before anything is written, that the student's book can be built: mdBook runs and
 /// the workspace's figures are there to copy.
 ///
@@ -82,16 +77,8 @@ pub fn check_prerequisites(root: &Path) -> anyhow::Result<()> {
 /// When a file cannot be read, mdBook fails or warns, or a page shows a solution line (each one
 /// named).
 pub fn write(copy: &Path, chapters: &[Chapter]) -> anyhow::Result<(PathBuf, usize)> {
+    build_with_mdbook(copy)?;
     let book = copy.join(BOOK);
-    let output = Command::new(mdbook())
-        .arg("build")
-        .arg(&book)
-        .output()
-        .with_context(|| format!("cannot run {}", mdbook().to_string_lossy()))?;
-    let log = String::from_utf8_lossy(&output.stderr);
-    if !output.status.success() || log.contains("WARN") || log.contains("ERROR") {
-        bail!("mdBook did not build the student's book cleanly:\n{log}");
-    }
     let lines = solution_lines(chapters, &source_lines(copy)?);
     let built = book.join(BUILT);
     let mut leaks = Vec::new();
