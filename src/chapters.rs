@@ -73,8 +73,13 @@ mod tests {
 
     #[test]
     fn chapters_are_chosen_by_number_or_crate_name_in_lecture_order() {
-        let chosen = select(&["8".into(), "ch03-antialiasing".into(), "03".into()]).unwrap();
-        assert_eq!(names(&chosen), ["ch03-antialiasing", "ch08-area-lights"]);
+        // The last chapter by its crate name and the first by its number twice, out of order:
+        // a week's copy of the workspace holds fewer chapters, so none is named here.
+        let (first, last) = (CHAPTERS[0], CHAPTERS[CHAPTERS.len() - 1]);
+        let chosen = select(&[last.crate_name().into(), "1".into(), "01".into()]).unwrap();
+        let mut expected = vec![first.crate_name(), last.crate_name()];
+        expected.dedup();
+        assert_eq!(names(&chosen), expected);
         assert_eq!(select(&[]).unwrap().len(), CHAPTERS.len());
     }
 

@@ -10,34 +10,13 @@ mod report;
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
+use clap::{FromArgMatches, Subcommand};
 
-/// Distribution ray tracing, step by step.
-#[derive(Debug, Parser)]
-#[command(name = "drt", version, about)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
+use crate::chapters::CHAPTERS;
 
+/// The jobs that span the whole workspace, beside the chapters' own subcommands.
 #[derive(Debug, Subcommand)]
-enum Command {
-    /// Chapter 01: random numbers, speed against evenness.
-    Random(ch01_random::Args),
-    /// Chapter 02: sampling shapes, naive against uniform.
-    Sampling(ch02_sampling::Args),
-    /// Chapter 03: anti-aliasing with pixel filters.
-    Antialiasing(ch03_antialiasing::Args),
-    /// Chapter 04: depth of field with the thin lens.
-    DepthOfField(ch04_depth_of_field::Args),
-    /// Chapter 05: motion blur over the shutter interval.
-    MotionBlur(ch05_motion_blur::Args),
-    /// Chapter 06: reflection and refraction, with a random choice of ray.
-    Refraction(ch06_refraction::Args),
-    /// Chapter 07: fuzzy reflection and refraction.
-    Fuzzy(ch07_fuzzy::Args),
-    /// Chapter 08: area lights and soft shadows.
-    AreaLights(ch08_area_lights::Args),
+enum Job {
     /// Write every chapter's figures into a folder.
     Gallery {
         /// The folder that receives one sub-folder per chapter.
@@ -64,7 +43,7 @@ enum Command {
         #[arg(long = "chapter", value_name = "CHAPTER")]
         chapters: Vec<String>,
     },
-    /// Render a scene file (the newest chapter's format: chapter 08's) into an image.
+    /// Render a scene file, in the newest chapter's format, into an image.
     Render(drt_common::cli::SceneRenderArgs),
     /// Write a student copy with a chapter's solution regions stubbed, or check that each is tested.
     Assignment(assignment::Args),
@@ -73,29 +52,67 @@ enum Command {
     Book(book::Args),
 }
 
+/// `drt`: one subcommand per chapter, in lecture order, then the jobs.
+fn command() -> clap::Command {
+    let chapters = CHAPTERS.iter().map(|chapter| chapter.command());
+    let drt = clap::Command::new("drt")
+        .subcommand_required(true)
+        .subcommands(chapters);
+    // After the jobs, whose own doc would otherwise describe the command.
+    Job::augment_subcommands(drt)
+        .version(env!("CARGO_PKG_VERSION"))
+        .about(env!("CARGO_PKG_DESCRIPTION"))
+}
+
 fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
-    drt_common::cli::exit_code(match cli.command {
-        Command::Random(args) => ch01_random::run(args),
-        Command::Sampling(args) => ch02_sampling::run(args),
-        Command::Antialiasing(args) => ch03_antialiasing::run(args),
-        Command::DepthOfField(args) => ch04_depth_of_field::run(args),
-        Command::MotionBlur(args) => ch05_motion_blur::run(args),
-        Command::Refraction(args) => ch06_refraction::run(args),
-        Command::Fuzzy(args) => ch07_fuzzy::run(args),
-        Command::AreaLights(args) => ch08_area_lights::run(args),
-        Command::Gallery {
+    let matches = command().get_matches();
+    let chapter = matches.subcommand().and_then(|(name, arguments)| {
+        let chapter = CHAPTERS
+            .iter()
+            .find(|chapter| chapter.command().get_name() == name)?;
+        Some((chapter, arguments))
+    });
+    drt_common::cli::exit_code(match chapter {
+        Some((chapter, arguments)) => chapter.run_command(arguments),
+        None => match Job::from_arg_matches(&matches) {
+            Ok(job) => run(job),
+            Err(error) => error.exit(),
+        },
+    })
+}
+
+/// Runs one of the workspace's jobs.
+fn run(job: Job) -> anyhow::Result<()> {
+    match job {
+        Job::Gallery {
             out,
             quiet,
             chapters,
         } => gallery::run(&out, quiet, &chapters),
-        Command::Report {
+        Job::Report {
             out,
             quiet,
             chapters,
         } => report::run(&out, quiet, &chapters),
-        Command::Render(args) => render::run(args),
-        Command::Assignment(args) => assignment::run(args),
-        Command::Book(args) => book::run(&args),
-    })
+        Job::Render(args) => render::run(args),
+        Job::Assignment(args) => assignment::run(args),
+        Job::Book(args) => book::run(&args),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_chapter_and_job_is_a_subcommand_of_its_own_name() {
+        let command = super::command();
+        command.clone().debug_assert();
+        let names: Vec<&str> = command.get_subcommands().map(|s| s.get_name()).collect();
+        let chapters = super::CHAPTERS.len();
+        assert_eq!(names[..chapters].first(), Some(&"random"), "{names:?}");
+        assert_eq!(
+            &names[chapters..],
+            ["gallery", "report", "render", "assignment", "book"],
+            "{names:?}"
+        );
+    }
 }

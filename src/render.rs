@@ -1,17 +1,27 @@
 //! `drt render SCENE.toml`: a scene file rendered into a PNG or EXR image.
 //!
-//! It reads the newest chapter's scene format (chapter 08's: chapter 03's with a lens, a sampler,
-//! a shutter, moving shapes, glass, fuzzy surfaces and area lights; see the book's appendix on
-//! the scene format). The same
-//! file, overrides and seed give a bit-identical image on any number of threads; the image is
-//! written atomically, so a failed render leaves no file.
+//! It reads the newest chapter's scene format (in the workspace, chapter 08's: chapter 03's with
+//! a lens, a sampler, a shutter, moving shapes, glass, fuzzy surfaces and area lights; see the
+//! book's appendix on the scene format). The same file, overrides and seed give a bit-identical
+//! image on any number of threads; the image is written atomically, so a failed render leaves no
+//! file.
 
-use drt_common::cli::{SceneRenderArgs, render_scene_file};
+use anyhow::Context;
+use drt_common::cli::SceneRenderArgs;
 
-/// The newest chapter's format.
-pub type NewestFormat = ch08_area_lights::AreaLights;
+use crate::chapters::CHAPTERS;
 
-/// Renders the scene of `args` and writes its image.
+/// Renders the scene of `args` in the newest chapter's format and writes its image.
+///
+/// # Errors
+/// When no chapter reads scene files, or as the chapter's render fails.
 pub fn run(args: SceneRenderArgs) -> anyhow::Result<()> {
-    render_scene_file::<NewestFormat>(args)
+    let newest = CHAPTERS
+        .iter()
+        .rev()
+        .find_map(|chapter| chapter.scene_renderer())
+        .context(
+            "no chapter of this workspace reads scene files yet: chapter 03 is the first that does",
+        )?;
+    newest(args)
 }

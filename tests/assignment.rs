@@ -108,7 +108,7 @@ fn text(bytes: &[u8]) -> String {
 }
 
 /// A file of the fixture that the copy takes unchanged.
-const MANIFEST_PATH: &str = "chapters/01-demo/Cargo.toml";
+const MANIFEST_PATH: &str = "Cargo.toml";
 
 /// A time long past, for that file.
 fn old() -> SystemTime {
@@ -187,6 +187,9 @@ fn stubbed_copy_has_todo_and_no_solution_and_no_build_output() {
     // A file copied unchanged keeps its time, so cargo may take its build as up to date.
     let modified = |path: &Path| fs::metadata(path).unwrap().modified().unwrap();
     assert_eq!(modified(&out.join(MANIFEST_PATH)), old());
+    // What the stubs leave unused is no warning until the bodies are written.
+    let manifest = fs::read_to_string(out.join("chapters/01-demo/Cargo.toml")).unwrap();
+    assert!(manifest.ends_with("[lints.rust]\ndead_code = \"allow\"\nunused_imports = \"allow\"\nunused_variables = \"allow\"\n"), "{manifest}");
     for left_out in [
         "target",
         ".git",
@@ -498,17 +501,20 @@ fn the_student_book_is_built_with_the_figures_and_refused_when_a_page_shows_a_so
         "# Page\n\nWrite `let answer = 6 * 7;` and `a < b`.\n",
     )
     .unwrap();
+    // A page that copies a solution line is found in the copy before any book is built, and
+    // the copy is taken back.
     let out = dir.path().join("leaky");
     let run = drt_book(&root, &out, &mdbook);
     let stderr = text(&run.stderr);
     assert!(!run.status.success(), "{}", text(&run.stdout));
     assert!(
         stderr.contains(
-            "the student's book shows 1 solution line:\n  index.html shows \
+            "the copy holds 1 solution line:\n  book/src/page.md holds \
              `let answer = 6 * 7;` of answer"
         ),
         "{stderr}"
     );
+    assert!(!out.exists(), "a copy that leaks is left behind");
 }
 
 #[test]
@@ -825,4 +831,118 @@ fn a_hand_out_leaves_the_held_back_tests_and_their_names_out() {
     assert!(!marker.contains("secret"), "{marker}");
     let workflow = fs::read_to_string(out.join(".github/workflows/classroom.yml")).unwrap();
     assert!(!workflow.contains("secret"), "{workflow}");
+}
+
+const LATER: &str = "\
+//! A chapter after 01, which a week-01 hand-out must not hold.
+
+/// Three times `x`.
+#[must_use]
+pub fn thrice(x: u32) -> u32 {
+    // SOLUTION: three of x
+    x.wrapping_mul(3).wrapping_add(0)
+    // END SOLUTION
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn thrice_triples() {
+        assert_eq!(super::thrice(2), 6);
+    }
+}
+";
+
+#[test]
+fn a_week_s_hand_out_holds_no_later_chapter_and_builds() {
+    let dir = fixture(false);
+    let root = dir.path().join("ws");
+    let later = root.join("chapters/02-later");
+    fs::create_dir_all(later.join("src")).unwrap();
+    let manifest = "[package]\nname = \"ch02-later\"\nversion = \"0.1.0\"\nedition = \"2024\"\n";
+    fs::write(later.join("Cargo.toml"), manifest).unwrap();
+    fs::write(later.join("src/lib.rs"), LATER).unwrap();
+    let book = root.join("book/src");
+    let summary = "# Summary\n\n- [01](ch01-demo.md)\n- [02](ch02-later.md)\n- [Appendix](appendix.md)\n\
+                   - [Other](other.md)\n";
+    fs::write(book.join("SUMMARY.md"), summary).unwrap();
+    fs::write(book.join("ch01-demo.md"), "# 01\n").unwrap();
+    fs::write(book.join("ch02-later.md"), "# 02\n").unwrap();
+    fs::write(
+        book.join("appendix.md"),
+        "Both: ch01-demo and ch02-later.\n",
+    )
+    .unwrap();
+    fs::write(book.join("other.md"), "Only chapters/01-demo.\n").unwrap();
+    let generated = book.join("generated");
+    for figure in [
+        "gallery/ch01-demo/a.svg",
+        "gallery/ch02-later/b.svg",
+        "report/ch02-later.md",
+    ] {
+        fs::create_dir_all(generated.join(figure).parent().unwrap()).unwrap();
+        fs::write(generated.join(figure), "<svg/>").unwrap();
+    }
+    let report = "# Report\n\n## Demo (ch01-demo)\n\n| a |\n\n## Later (ch02-later)\n\n| b |\n";
+    fs::write(generated.join("report/report.md"), report).unwrap();
+    let lock = Command::new(env!("CARGO"))
+        .args(["generate-lockfile", "--offline"])
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    assert!(lock.status.success(), "{}", text(&lock.stderr));
+
+    let out = dir.path().join("week01");
+    let run = drt(&root, &["--chapter", "01", "--out", out.to_str().unwrap()]);
+    let stdout = text(&run.stdout);
+    assert!(run.status.success(), "{stdout}{}", text(&run.stderr));
+    assert!(
+        stdout.contains("chapter 02 left out; no file of it holds any of the 1 solution line"),
+        "{stdout}"
+    );
+    for gone in [
+        "chapters/02-later",
+        "book/src/ch02-later.md",
+        "book/src/appendix.md",
+        "book/src/generated/gallery/ch02-later",
+        "book/src/generated/report/ch02-later.md",
+    ] {
+        assert!(!out.join(gone).exists(), "{gone} is in the week's copy");
+    }
+    for kept in [
+        "book/src/other.md",
+        "book/src/generated/gallery/ch01-demo/a.svg",
+    ] {
+        assert!(
+            out.join(kept).exists(),
+            "{kept} is missing from the week's copy"
+        );
+    }
+    let summary = fs::read_to_string(out.join("book/src/SUMMARY.md")).unwrap();
+    assert_eq!(
+        summary,
+        "# Summary\n\n- [01](ch01-demo.md)\n- [Other](other.md)\n"
+    );
+    let report = fs::read_to_string(out.join("book/src/generated/report/report.md")).unwrap();
+    assert_eq!(report, "# Report\n\n## Demo (ch01-demo)\n\n| a |\n");
+    let lock = fs::read_to_string(out.join("Cargo.lock")).unwrap();
+    assert!(
+        lock.contains("\"ch01-demo\"") && !lock.contains("ch02-later"),
+        "{lock}"
+    );
+
+    // The copy builds as it is, its lock file unchanged, and only the week's stub fails.
+    let test = Command::new(env!("CARGO"))
+        .args(["test", "--offline", "--locked", "--workspace"])
+        .env("CARGO_TARGET_DIR", dir.path().join("target"))
+        .current_dir(&out)
+        .output()
+        .unwrap();
+    let said = format!("{}{}", text(&test.stdout), text(&test.stderr));
+    assert!(!test.status.success(), "{said}");
+    assert!(
+        said.contains("test tests::answer_is_42 ... FAILED"),
+        "{said}"
+    );
+    assert!(!said.contains("warning"), "{said}");
 }

@@ -8,4 +8,5 @@ mod book_command;
 mod cli;
 mod jobs;
 mod render;
+mod render_motion_blur;
 mod scene_mutations;

@@ -56,7 +56,7 @@ fn shipped(name: &str) -> PathBuf {
 }
 
 /// A temporary folder holding `scene.toml`: [`SCENE`] with `from` replaced by `to`.
-fn scene_with(from: &str, to: &str) -> tempfile::TempDir {
+pub fn scene_with(from: &str, to: &str) -> tempfile::TempDir {
     assert!(SCENE.contains(from), "{from:?} is not in the scene");
     let dir = tempfile::tempdir().expect("a temporary folder");
     std::fs::write(dir.path().join("scene.toml"), SCENE.replacen(from, to, 1))
@@ -83,7 +83,7 @@ fn outputs(dir: &Path) -> Vec<PathBuf> {
 
 /// The scene in `dir` fails to render with a message containing each of `expected`, and leaves
 /// no image (or temporary file) behind.
-fn assert_refused(dir: &Path, args: &[&str], expected: &[&str]) {
+pub fn assert_refused(dir: &Path, args: &[&str], expected: &[&str]) {
     let out = drt(dir, &[&["scene.toml"], args].concat());
     let err = stderr(&out);
     assert!(
@@ -499,48 +499,5 @@ fn obj_indices_and_normals_are_checked_at_their_line() {
     ] {
         std::fs::write(dir.path().join("m.obj"), format!("{corners}{records}")).expect("written");
         assert_refused(dir.path(), &[], &["shapes[0].path (mesh)", expected]);
-    }
-}
-
-/// Chapter 05's additions, through `drt render`: each refused at its line with a non-zero exit,
-/// leaving no file.
-#[test]
-fn bad_shutters_and_moving_shapes_are_refused_by_drt_render() {
-    let moving = "[[moving]]\ntranslate = [1.0, 0.0, 0.0]\n[moving.shape]\ntype = \"sphere\"\n\
-                  centre = [0.0, 0.0, -3.0]\nradius = 0.5\nmaterial = \"white\"\n\n";
-    let nan_velocity = format!("{}[[lights]]", moving.replace("[1.0,", "[nan,"));
-    let plane = moving
-        .replace(
-            "type = \"sphere\"\ncentre",
-            "type = \"plane\"\nnormal = [0.0, 1.0, 0.0]\npoint",
-        )
-        .replace("radius = 0.5\n", "");
-    let moving_plane = format!("{plane}[[lights]]");
-    let cases: [(&str, &str, &[&str]); 5] = [
-        (
-            "[film]",
-            "[shutter]\nopen = 1.0\nclose = 0.5\n\n[film]",
-            &["scene.toml:", "closes at 0.5 before it opens at 1"],
-        ),
-        (
-            "[film]",
-            "[shutter]\nopen = nan\nclose = 0.5\n\n[film]",
-            &["scene.toml:", "opening time NaN"],
-        ),
-        (
-            "[film]",
-            "[shutter]\nopen = 0.0\nclose = 1.0\nimages = 3\n\n[film]",
-            &["scene.toml:", "3 strobed images cannot share"],
-        ),
-        ("[[lights]]", &nan_velocity, &["scene.toml:", "finite"]),
-        (
-            "[[lights]]",
-            &moving_plane,
-            &["scene.toml:", "a plane is unbounded and cannot move"],
-        ),
-    ];
-    for (from, to, expected) in cases {
-        let dir = scene_with(from, to);
-        assert_refused(dir.path(), &[], expected);
     }
 }

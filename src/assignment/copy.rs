@@ -167,6 +167,65 @@ pub fn leave_out_held_back(out: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The lints that a chapter's stubs would set off until the student writes the bodies: the
+/// arguments the bodies use, the imports and the helpers only they call.
+const LEFT_UNUSED_BY_STUBS: &[&str] = &["unused_variables", "unused_imports", "dead_code"];
+
+/// Lets the stubbed chapter at `folder` of the copy at `out` build without warnings: its
+/// manifest allows [`LEFT_UNUSED_BY_STUBS`], with the workspace's other lints (the `[lints]`
+/// that `workspace = true` takes) written out beside them, as cargo wants them in one place.
+///
+/// # Errors
+/// When a manifest cannot be read, parsed or written.
+pub fn allow_what_stubs_leave_unused(out: &Path, folder: &Path) -> anyhow::Result<()> {
+    let path = out.join(folder).join("Cargo.toml");
+    let text =
+        fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let root = out.join("Cargo.toml");
+    let workspace: toml::Table = fs::read_to_string(&root)
+        .with_context(|| format!("cannot read {}", root.display()))?
+        .parse()
+        .with_context(|| format!("{} is not TOML", root.display()))?;
+    let lines: Vec<&str> = text.lines().collect();
+    let inherits = lines
+        .windows(2)
+        .position(|w| w[0].trim() == "[lints]" && w[1].replace(' ', "") == "workspace=true");
+    let mut lints = match inherits {
+        Some(_) => workspace
+            .get("workspace")
+            .and_then(|w| w.get("lints"))
+            .and_then(toml::Value::as_table)
+            .cloned()
+            .unwrap_or_default(),
+        None if text.contains("[lints") => bail!(
+            "{} has lints of its own; a stubbed chapter needs `[lints] workspace = true` or none",
+            path.display()
+        ),
+        None => toml::Table::new(),
+    };
+    let rust = lints
+        .entry("rust")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    if let Some(rust) = rust.as_table_mut() {
+        for lint in LEFT_UNUSED_BY_STUBS {
+            rust.insert((*lint).to_owned(), toml::Value::String("allow".to_owned()));
+        }
+    }
+    let mut table = toml::Table::new();
+    table.insert("lints".to_owned(), toml::Value::Table(lints));
+    let written = format!(
+        "# The workspace's lints, but for what the stubs leave unused until their bodies are \
+         written.\n{}",
+        toml::to_string(&table).context("the lints do not serialize")?
+    );
+    let kept: Vec<&str> = match inherits {
+        Some(at) => [&lines[..at], &lines[at + 2..]].concat(),
+        None => lines,
+    };
+    let manifest = format!("{}\n\n{written}", kept.join("\n").trim_end());
+    fs::write(&path, manifest).with_context(|| format!("cannot write {}", path.display()))
+}
+
 /// Which solution regions of a chapter a copy shows as stubs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stubs {

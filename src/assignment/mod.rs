@@ -15,6 +15,7 @@ mod handout;
 mod markers;
 mod readme;
 mod student_book;
+mod week;
 mod workspace;
 
 use std::path::{Path, PathBuf};
@@ -155,6 +156,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let chapters = select_chapters(&root, chapter)?;
     let out = args.out.as_deref().map(absolute).transpose()?;
+    // A week's copy holds no chapter after its own; `all` is every chapter, for self-study.
+    let later: Vec<Chapter> = if chapter == "all" {
+        Vec::new()
+    } else {
+        let week = chapters
+            .last()
+            .map(|c| c.number.clone())
+            .unwrap_or_default();
+        select_chapters(&root, "all")?
+            .into_iter()
+            .filter(|c| c.number > week)
+            .collect()
+    };
     if args.check {
         let target_dir = match &args.target_dir {
             Some(dir) => absolute(dir)?,
@@ -172,7 +186,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.book {
         student_book::check_prerequisites(&root)?;
     }
-    generate(&root, &chapters, &out, args.hints)?;
+    copy::check_out_is_free(&out)?;
+    let existed = out.exists();
+    if let Err(error) = generate(&root, &chapters, &later, &out, args.hints) {
+        // Nothing half-written stays: a copy that failed is no hand-out.
+        remove_written(&out, existed);
+        return Err(error);
+    }
     if args.book {
         let (built, lines) = student_book::write(&out, &chapters)?;
         println!(
@@ -184,15 +204,24 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the copy with every region of `chapters` stubbed with `hints`, and its README, the
-/// student's.
-fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyhow::Result<()> {
+/// Writes the copy with every region of `chapters` stubbed with `hints` and without the
+/// chapters of `later`, and its README, the student's; then checks that no file of it holds a
+/// line of their solutions.
+fn generate(
+    root: &Path,
+    chapters: &[Chapter],
+    later: &[Chapter],
+    out: &Path,
+    hints: Hints,
+) -> anyhow::Result<()> {
     copy_workspace(root, out)?;
     leave_out_held_back(out)?;
     for chapter in chapters {
         write_chapter(out, chapter, Stubs::All(hints))?;
+        copy::allow_what_stubs_leave_unused(out, &chapter.folder)?;
     }
     student_book::copy_figures(root, out)?;
+    week::cut(out, later)?;
     let handout = Handout::of(root, chapters, hints)?;
     let marker = out.join(HANDOUT_MARKER);
     std::fs::write(&marker, handout.to_toml()?)
@@ -218,8 +247,32 @@ fn generate(root: &Path, chapters: &[Chapter], out: &Path, hints: Hints) -> anyh
     }
     std::fs::write(&readme, readme::assignment_readme(chapters, hints))
         .with_context(|| format!("cannot write {}", readme.display()))?;
+    let hidden: Vec<Chapter> = chapters.iter().chain(later).cloned().collect();
+    let looked_for = week::check_no_leaks(root, out, &hidden, later)?;
     println!("{}", readme::summary(chapters, &out.display().to_string()));
+    println!(
+        "{}; no file of it holds any of the {looked_for} solution {} looked for",
+        week::held(chapters, later),
+        readme::plural(looked_for, "line")
+    );
     Ok(())
+}
+
+/// Removes what a failed [`generate`] wrote into `out`: the folder itself when it did not exist
+/// before (`existed`), else its entries.
+fn remove_written(out: &Path, existed: bool) {
+    if !existed {
+        let _ = std::fs::remove_dir_all(out);
+    } else if let Ok(entries) = std::fs::read_dir(out) {
+        for entry in entries.flatten() {
+            let path = entry.path();
+            let _ = if path.is_dir() {
+                std::fs::remove_dir_all(&path)
+            } else {
+                std::fs::remove_file(&path)
+            };
+        }
+    }
 }
 
 fn absolute(path: &Path) -> anyhow::Result<PathBuf> {

@@ -18,7 +18,7 @@ const BOOK: &str = "book";
 /// What mdBook builds, inside the book's folder.
 const BUILT: &str = "book";
 /// The figures and the report that the book shows, made by `drt book`.
-const GENERATED: &str = "book/src/generated";
+pub const GENERATED: &str = "book/src/generated";
 /// What the student's book leaves out of the figures: the interactive figures' WebAssembly
 /// module, compiled from the solutions. Its pages keep the static figures.
 const COMPILED_SOLUTIONS: &str = "interactive";

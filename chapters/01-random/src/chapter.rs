@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::chapter::{Chapter, Experiment};
+use clap::ArgMatches;
+use drt_common::chapter::{Chapter, Experiment, run_parsed, subcommand};
 use drt_common::cli::Progress;
 
 use crate::{experiment, gallery};
@@ -29,5 +30,16 @@ impl Chapter for Random {
 
     fn experiment(&self, progress: &Progress) -> anyhow::Result<Experiment> {
         Ok(experiment::run(progress))
+    }
+
+    fn command(&self) -> clap::Command {
+        subcommand::<crate::Args>(
+            "random",
+            "Chapter 01: random numbers, speed against evenness",
+        )
+    }
+
+    fn run_command(&self, matches: &ArgMatches) -> anyhow::Result<()> {
+        run_parsed(matches, crate::run)
     }
 }

@@ -2,7 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::chapter::{Chapter, Experiment};
+use clap::ArgMatches;
+use drt_common::chapter::{Chapter, Experiment, run_parsed, subcommand};
 use drt_common::cli::Progress;
 
 use crate::experiment::{self, Plan};
@@ -35,6 +36,17 @@ impl Chapter for Sampling {
             measurements: experiment::measure(&plan, progress),
             notes: String::new(),
         })
+    }
+
+    fn command(&self) -> clap::Command {
+        subcommand::<crate::Args>(
+            "sampling",
+            "Chapter 02: sampling shapes, naive against uniform",
+        )
+    }
+
+    fn run_command(&self, matches: &ArgMatches) -> anyhow::Result<()> {
+        run_parsed(matches, crate::run)
     }
 }
 

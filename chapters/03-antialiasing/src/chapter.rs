@@ -2,8 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::Progress;
+use clap::ArgMatches;
+use drt_common::chapter::{Chapter, Experiment, SceneRenderer, run_parsed, subcommand};
+use drt_common::cli::{Progress, render_scene_file};
 
 use crate::experiment::throughput::{self, ThroughputPlan};
 use crate::experiment::{self, Plan};
@@ -39,6 +40,21 @@ impl Chapter for AntiAliasing {
             measurements,
             notes: throughput.markdown(),
         })
+    }
+
+    fn command(&self) -> clap::Command {
+        subcommand::<crate::Args>(
+            "antialiasing",
+            "Chapter 03: anti-aliasing with pixel filters",
+        )
+    }
+
+    fn run_command(&self, matches: &ArgMatches) -> anyhow::Result<()> {
+        run_parsed(matches, crate::run)
+    }
+
+    fn scene_renderer(&self) -> Option<SceneRenderer> {
+        Some(render_scene_file::<Self>)
     }
 }
 

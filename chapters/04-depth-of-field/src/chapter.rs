@@ -4,8 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::{ChapterArgs, Progress};
+use clap::ArgMatches;
+use drt_common::chapter::{Chapter, Experiment, SceneRenderer, run_parsed, subcommand};
+use drt_common::cli::{ChapterArgs, Progress, render_scene_file};
 
 use crate::experiment::{self, Plan};
 use crate::gallery;
@@ -52,5 +53,20 @@ impl Chapter for DepthOfField {
             measurements: experiment::measure(&plan, progress)?,
             notes: String::new(),
         })
+    }
+
+    fn command(&self) -> clap::Command {
+        subcommand::<crate::Args>(
+            "depth-of-field",
+            "Chapter 04: depth of field with the thin lens",
+        )
+    }
+
+    fn run_command(&self, matches: &ArgMatches) -> anyhow::Result<()> {
+        run_parsed(matches, crate::run)
+    }
+
+    fn scene_renderer(&self) -> Option<SceneRenderer> {
+        Some(render_scene_file::<Self>)
     }
 }

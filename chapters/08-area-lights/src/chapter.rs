@@ -2,8 +2,9 @@
 
 use std::path::{Path, PathBuf};
 
-use drt_common::chapter::{Chapter, Experiment};
-use drt_common::cli::Progress;
+use clap::ArgMatches;
+use drt_common::chapter::{Chapter, Experiment, SceneRenderer, run_parsed, subcommand};
+use drt_common::cli::{Progress, render_scene_file};
 
 use crate::experiment::{self, Plan};
 use crate::{gallery, reference};
@@ -38,5 +39,17 @@ impl Chapter for AreaLights {
             notes: experiment::notes(&plan, &rows)?,
             measurements: rows.into_iter().map(|row| row.measurement).collect(),
         })
+    }
+
+    fn command(&self) -> clap::Command {
+        subcommand::<crate::Args>("area-lights", "Chapter 08: area lights and soft shadows")
+    }
+
+    fn run_command(&self, matches: &ArgMatches) -> anyhow::Result<()> {
+        run_parsed(matches, crate::run)
+    }
+
+    fn scene_renderer(&self) -> Option<SceneRenderer> {
+        Some(render_scene_file::<Self>)
     }
 }

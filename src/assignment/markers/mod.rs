@@ -274,14 +274,15 @@ fn close(
     })
 }
 
-/// Two regions, one with a hint of two lines and one whose hint needs escaping.
+/// Two regions, one with a hint of two lines and one whose hint needs escaping. The first is not
+/// the chapter's solution (a copy would hold it): it sorts (ξ1, ξ2) instead of folding them.
 #[cfg(test)]
 const TRIANGLE: &str = "\
 /// Samples a triangle.
 pub fn sample_triangle(p0: Vec2, p1: Vec2, p2: Vec2, u: Vec2) -> Vec2 {
     // SOLUTION: fold (ξ1, ξ2) back when ξ1 + ξ2 > 1 (use 1 − ξ1, 1 − ξ2),
     // then evaluate p(u, v) = (1 − u − v)·p0 + u·p1 + v·p2.
-    let (u, v) = if u.x + u.y > 1.0 { (1.0 - u.x, 1.0 - u.y) } else { (u.x, u.y) };
+    let (u, v) = if u.x < u.y { (u.x, u.y - u.x) } else { (u.y, u.x - u.y) };
     (1.0 - u - v) * p0 + u * p1 + v * p2
     // END SOLUTION
 }
