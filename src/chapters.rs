@@ -15,8 +15,8 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch08_area_lights::AreaLights,
 ];
 
-/// The chapters that `names` choose, in lecture order: each name is a chapter's number (`03` or
-/// `3`) or its crate name (`ch03-antialiasing`); no names choose every chapter.
+/// The chapters that `names` choose, in lecture order: each name is a chapter's number (`01` or
+/// `1`) or its crate name (`ch01-random`); no names choose every chapter.
 ///
 /// # Errors
 /// When a name chooses no chapter.
@@ -73,8 +73,8 @@ mod tests {
 
     #[test]
     fn chapters_are_chosen_by_number_or_crate_name_in_lecture_order() {
-        // The last chapter by its crate name and the first by its number twice, out of order:
-        // a week's copy of the workspace holds fewer chapters, so none is named here.
+        // The last chapter by its crate name and the first by its number twice, out of order;
+        // none is named, as a week's copy holds fewer.
         let (first, last) = (CHAPTERS[0], CHAPTERS[CHAPTERS.len() - 1]);
         let chosen = select(&[last.crate_name().into(), "1".into(), "01".into()]).unwrap();
         let mut expected = vec![first.crate_name(), last.crate_name()];
@@ -85,7 +85,8 @@ mod tests {
 
     #[test]
     fn a_name_that_chooses_nothing_is_refused_with_the_known_names() {
-        for bad in ["09", "ch03", "antialiasing", ""] {
+        // No later chapter is named: a week's copy leaves out every line of this file that does.
+        for bad in ["09", "ch01", "antialiasing", ""] {
             let message = select(&[bad.into()]).err().unwrap().to_string();
             assert!(message.contains("ch01-random"), "{bad}: {message}");
         }

@@ -946,3 +946,81 @@ fn a_week_s_hand_out_holds_no_later_chapter_and_builds() {
     );
     assert!(!said.contains("warning"), "{said}");
 }
+
+#[test]
+fn a_week_carries_the_student_s_earlier_chapters_over_once_their_tests_pass() {
+    let dir = fixture(false);
+    let root = dir.path().join("ws");
+    let later = root.join("chapters/02-later");
+    fs::create_dir_all(later.join("src")).unwrap();
+    let manifest = "[package]\nname = \"ch02-later\"\nversion = \"0.1.0\"\nedition = \"2024\"\n";
+    fs::write(later.join("Cargo.toml"), manifest).unwrap();
+    fs::write(later.join("src/lib.rs"), LATER).unwrap();
+    let week01 = dir.path().join("week01");
+    let run = drt(
+        &root,
+        &["--chapter", "01", "--out", week01.to_str().unwrap()],
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let lib = week01.join("chapters/01-demo/src/lib.rs");
+    let stubbed = fs::read_to_string(&lib).unwrap();
+    let stub = "    todo!(\"multiply \\\"six\\\" by seven\")";
+    assert!(stubbed.contains(stub), "{stubbed}");
+    let target = dir.path().join("target");
+    let next_week = |name: &str, from: &Path| {
+        let out = dir.path().join(name);
+        let args = [
+            "--chapter",
+            "02",
+            "--from",
+            from.to_str().unwrap(),
+            "--target-dir",
+            target.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        (drt(&root, &args), out)
+    };
+
+    // A body that fails its test is not carried over, and no copy is left.
+    fs::write(&lib, stubbed.replace(stub, "    40 + 1")).unwrap();
+    let (run, out) = next_week("wrong", &week01);
+    let stderr = text(&run.stderr);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        stderr.contains(
+            "chapter 01 (ch01-demo) cannot be carried over: its tests fail: \
+                         tests::answer_is_42"
+        ),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "a refused copy is left behind");
+
+    // The student's own body, once it passes, replaces the reference's solution.
+    fs::write(&lib, stubbed.replace(stub, "    40 + 2")).unwrap();
+    let (run, out) = next_week("week02", &week01);
+    let stdout = text(&run.stdout);
+    assert!(run.status.success(), "{stdout}{}", text(&run.stderr));
+    assert!(
+        stdout.contains("carried over the student's chapters 01 from"),
+        "{stdout}"
+    );
+    let carried = fs::read_to_string(out.join("chapters/01-demo/src/lib.rs")).unwrap();
+    assert!(
+        carried.contains("    40 + 2\n") && !carried.contains("6 * 7"),
+        "{carried}"
+    );
+    let stubbed_later = fs::read_to_string(out.join("chapters/02-later/src/lib.rs")).unwrap();
+    assert!(
+        stubbed_later.contains("todo!(\"three of x\")"),
+        "{stubbed_later}"
+    );
+
+    // Only a hand-out can be carried from.
+    let (run, _) = next_week("nothing", &root);
+    assert!(
+        text(&run.stderr).contains("not a hand-out"),
+        "{}",
+        text(&run.stderr)
+    );
+}

@@ -1,6 +1,7 @@
 //! The `drt` command as a user meets it: subcommands, outputs that others can check, and bad input
 //! that ends with a message and a non-zero exit, never a panic.
 
+use std::path::Path;
 use std::process::{Command, Output};
 
 fn drt(args: &[&str]) -> Output {
@@ -201,8 +202,16 @@ fn every_scene_chapter_renders_a_scene_file_of_its_own_with_the_same_options() {
         ("fuzzy", "07-fuzzy/scenes/metals.toml"),
         ("area-lights", "08-area-lights/scenes/cornell-box.toml"),
     ];
-    for (chapter, scene) in chapters {
-        let scene = format!("{}/chapters/{scene}", env!("CARGO_MANIFEST_DIR"));
+    let root = env!("CARGO_MANIFEST_DIR");
+    // A week's hand-out holds the chapters up to its own; the workspace holds every one.
+    let held = chapters.iter().filter(|(_, scene)| {
+        Path::new(root)
+            .join("chapters")
+            .join(&scene[..scene.find('/').unwrap()])
+            .is_dir()
+    });
+    for &(chapter, scene) in held {
+        let scene = format!("{root}/chapters/{scene}");
         let out = dir.path().join(format!("{chapter}.png"));
         let args = [
             chapter, "render", &scene, "--spp", "1", "--seed", "3", "--width", "8", "--height",

@@ -429,8 +429,13 @@ fn run(case: &Case, shipped: &Shipped) -> Result<(), String> {
 #[test]
 fn every_mutation_of_every_shipped_scene_and_mesh_ends_in_an_image_or_a_placed_error() {
     let scenes = shipped_scenes();
+    // Chapter 03's scenes, of the first format, are among them (a week's hand-out before it
+    // has none, and leaves this file out).
+    let first = Path::new(env!("CARGO_MANIFEST_DIR")).join("chapters/03-antialiasing/scenes");
     assert!(
-        scenes.len() >= 3 && scenes.iter().any(|s| !s.meshes.is_empty()),
+        scenes.len() >= 3
+            && scenes.iter().any(|s| !s.meshes.is_empty())
+            && scenes.iter().any(|s| s.folder == first),
         "the shipped scenes and their meshes are found"
     );
     let cases = cases(&scenes);

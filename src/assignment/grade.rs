@@ -43,7 +43,7 @@ pub struct Places {
 
 /// What a submission holds for one function.
 #[derive(Debug, Clone, PartialEq, Eq)]
-enum Written {
+pub(super) enum Written {
     /// The lines of its body that take the region's place.
     Body(Vec<String>),
     /// Nothing to graft, and why.
@@ -126,7 +126,7 @@ pub fn run(
 }
 
 /// Every region of `chapter` with its file.
-fn regions(chapter: &Chapter) -> impl Iterator<Item = (&MarkedFile, &Region)> {
+pub(super) fn regions(chapter: &Chapter) -> impl Iterator<Item = (&MarkedFile, &Region)> {
     chapter
         .files
         .iter()
@@ -161,12 +161,12 @@ fn grade_one(
     let mut broken: Vec<Option<String>> = vec![None; written.len()];
     let outcome = loop {
         let spans = graft(copy.path(), chapter, &written, &broken)?;
-        let build = cargo(places, copy.path(), chapter, true, limits)?;
+        let build = cargo(&places.target_dir, copy.path(), chapter, true, limits)?;
         if !build.finished {
             break Outcome::TimedOut;
         }
         if build.success {
-            let tests = cargo(places, copy.path(), chapter, false, limits)?;
+            let tests = cargo(&places.target_dir, copy.path(), chapter, false, limits)?;
             break if tests.finished {
                 Outcome::Ran(tests.output)
             } else {
@@ -255,7 +255,7 @@ enum Outcome {
 
 /// The body a submission holds for `region` of the reference file `reference`, and a note when
 /// it edited the function before the region (which is ignored).
-fn extract(reference: &str, region: &Region, theirs: &str) -> (Written, Option<String>) {
+pub(super) fn extract(reference: &str, region: &Region, theirs: &str) -> (Written, Option<String>) {
     let ours: Vec<&str> = reference.lines().collect();
     let signature = |line: &str| {
         line.contains(&format!("fn {}(", region.function))
@@ -306,7 +306,7 @@ fn extract(reference: &str, region: &Region, theirs: &str) -> (Written, Option<S
 /// Writes the chapter's marked files into `copy` with each region's lines replaced by the
 /// submission's body (or a stub, for a body missing or `broken`); returns each region's file and
 /// line range in the copy.
-fn graft(
+pub(super) fn graft(
     copy: &Path,
     chapter: &Chapter,
     written: &[Written],
@@ -367,7 +367,7 @@ fn blamed(output: &str, spans: &[(PathBuf, usize, usize)]) -> Option<usize> {
 }
 
 /// The compiler's first error, a few lines of it.
-fn first_error(output: &str) -> String {
+pub(super) fn first_error(output: &str) -> String {
     let lines: Vec<&str> = output
         .lines()
         .skip_while(|l| !l.starts_with("error"))
@@ -394,15 +394,18 @@ fn message_of(output: &str, test: &str) -> String {
 }
 
 /// How one cargo run ended.
-struct CargoRun {
-    finished: bool,
-    success: bool,
-    output: String,
+pub(super) struct CargoRun {
+    /// Whether it ended within its time.
+    pub finished: bool,
+    /// Whether it ended with success.
+    pub success: bool,
+    /// Its standard output and error.
+    pub output: String,
 }
 
 /// Builds (`build_only`) or runs the chapter's tests in `copy`, the run under `limits`.
-fn cargo(
-    places: &Places,
+pub(super) fn cargo(
+    target_dir: &Path,
     copy: &Path,
     chapter: &Chapter,
     build_only: bool,
@@ -434,7 +437,7 @@ fn cargo(
     command
         .args(["-c", &script, &cargo])
         .current_dir(copy)
-        .env("CARGO_TARGET_DIR", &places.target_dir)
+        .env("CARGO_TARGET_DIR", target_dir)
         // A failure's message, not the frames of the panic.
         .env("RUST_BACKTRACE", "0")
         .stdin(Stdio::null())

@@ -6,6 +6,7 @@
 //! `--check` proves, rustlings style, that the solutions pass and that every stub makes at least
 //! one test fail.
 
+mod carry;
 mod check;
 mod classroom;
 mod copy;
@@ -59,9 +60,14 @@ pub struct Args {
     /// The workspace to copy [default: the one around the current folder].
     #[arg(long)]
     workspace: Option<PathBuf>,
-    /// Cargo's target folder for `--check`, reused across steps and runs
-    /// [default: <workspace>/target/assignment-check].
-    #[arg(long, requires = "check")]
+    /// A week's copy only: the student's copy of an earlier week, whose functions of the
+    /// chapters before this week's replace the reference's solutions, once their tests pass in
+    /// the new copy. This runs the student's code, under the grader's limits.
+    #[arg(long, value_name = "PREVIOUS_COPY", conflicts_with = "check")]
+    from: Option<PathBuf>,
+    /// Cargo's target folder for `--check` and `--from`, reused across steps and runs
+    /// [default: <workspace>/target/assignment-check, or assignment-carry].
+    #[arg(long)]
     target_dir: Option<PathBuf>,
     /// With `--check`: write each chapter's `regions.toml` (the tests that fail when each region
     /// alone is a stub) from what the check measures, instead of comparing the two.
@@ -186,9 +192,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.book {
         student_book::check_prerequisites(&root)?;
     }
+    let from = match &args.from {
+        Some(_) if chapter == "all" => {
+            anyhow::bail!("--from carries earlier chapters into a week's copy: give --chapter N")
+        }
+        Some(previous) => Some(Carry {
+            previous: absolute(previous)?,
+            target_dir: match &args.target_dir {
+                Some(dir) => absolute(dir)?,
+                None => root.join("target").join("assignment-carry"),
+            },
+        }),
+        None => None,
+    };
     copy::check_out_is_free(&out)?;
     let existed = out.exists();
-    if let Err(error) = generate(&root, &chapters, &later, &out, args.hints) {
+    if let Err(error) = generate(&root, &chapters, &later, &out, args.hints, from.as_ref()) {
         // Nothing half-written stays: a copy that failed is no hand-out.
         remove_written(&out, existed);
         return Err(error);
@@ -204,15 +223,22 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Writes the copy with every region of `chapters` stubbed with `hints` and without the
-/// chapters of `later`, and its README, the student's; then checks that no file of it holds a
-/// line of their solutions.
+/// Where `--from` carries the student's earlier chapters from, and where their tests build.
+struct Carry {
+    previous: PathBuf,
+    target_dir: PathBuf,
+}
+
+/// Writes the copy with every region of `chapters` stubbed with `hints`, without the chapters
+/// of `later` and, with `from`, with the student's own earlier chapters; and its README, the
+/// student's. Then checks that no file of it holds a line of their solutions.
 fn generate(
     root: &Path,
     chapters: &[Chapter],
     later: &[Chapter],
     out: &Path,
     hints: Hints,
+    from: Option<&Carry>,
 ) -> anyhow::Result<()> {
     copy_workspace(root, out)?;
     leave_out_held_back(out)?;
@@ -222,6 +248,27 @@ fn generate(
     }
     student_book::copy_figures(root, out)?;
     week::cut(out, later)?;
+    if let Some(from) = from {
+        let week = chapters
+            .first()
+            .map(|c| c.number.clone())
+            .unwrap_or_default();
+        let earlier: Vec<Chapter> = select_chapters(root, "all")?
+            .into_iter()
+            .filter(|c| c.number < week)
+            .collect();
+        let carried = carry::carry_over(&from.previous, out, &earlier, &from.target_dir)?;
+        let numbers: Vec<&str> = carried.iter().map(|c| c.number.as_str()).collect();
+        println!(
+            "carried over the student's chapters {} from {}: their tests pass",
+            if numbers.is_empty() {
+                "(none held)".to_owned()
+            } else {
+                numbers.join(", ")
+            },
+            from.previous.display()
+        );
+    }
     let handout = Handout::of(root, chapters, hints)?;
     let marker = out.join(HANDOUT_MARKER);
     std::fs::write(&marker, handout.to_toml()?)

@@ -77,6 +77,16 @@ fn token_ends<'t>(text: &'t str, number: &str) -> Vec<&'t str> {
         .collect()
 }
 
+/// Whether every bracket that `line` opens it also closes, as a whole entry of a list does.
+fn balanced(line: &str) -> bool {
+    ["()", "[]", "{}"].iter().all(|pair| {
+        let mut chars = pair.chars();
+        let (open, close) = (chars.next(), chars.next());
+        line.chars().filter(|c| Some(*c) == open).count()
+            == line.chars().filter(|c| Some(*c) == close).count()
+    })
+}
+
 fn names_any(text: &str, later: &[Chapter]) -> bool {
     later.iter().any(|c| names_chapter(text, &c.number))
 }
@@ -91,7 +101,7 @@ pub fn cut(out: &Path, later: &[Chapter]) -> anyhow::Result<()> {
     if later.is_empty() {
         return Ok(());
     }
-    for chapter in later {
+    for chapter in later.iter().filter(|c| out.join(&c.folder).exists()) {
         remove(&out.join(&chapter.folder))?;
     }
     leave_out_interactive_figures(out)?;
@@ -99,10 +109,19 @@ pub fn cut(out: &Path, later: &[Chapter]) -> anyhow::Result<()> {
         let path = out.join(list);
         if path.is_file() {
             let text = read(&path)?;
-            let kept: String = text
-                .split_inclusive('\n')
-                .filter(|line| !names_any(line, later))
-                .collect();
+            let mut kept = String::new();
+            for (index, line) in text.split_inclusive('\n').enumerate() {
+                if !names_any(line, later) {
+                    kept.push_str(line);
+                } else if !list.ends_with(".md") && !balanced(line) {
+                    bail!(
+                        "{list}:{}: a line that names a later chapter must be one whole entry \
+                         of a list, which a week's copy can leave out: `{}`",
+                        index + 1,
+                        line.trim()
+                    );
+                }
+            }
             write(&path, &kept)?;
         }
     }
@@ -471,6 +490,26 @@ mod tests {
         ] {
             assert!(!names_chapter(not_named, "42"), "{not_named}");
         }
+    }
+
+    #[test]
+    fn a_list_line_that_is_not_a_whole_entry_is_refused_where_it_stands() {
+        let (_root, chapters) = two_chapters();
+        let copy = tempfile::tempdir().unwrap();
+        fs::create_dir_all(copy.path().join("src")).unwrap();
+        let list = "const ALL: &[&str] = &[\n    \"ch01-a\",\n    \"ch02-b\",\n];\n";
+        fs::write(copy.path().join("src/chapters.rs"), list).unwrap();
+        cut(copy.path(), &chapters[1..]).unwrap();
+        let kept = fs::read_to_string(copy.path().join("src/chapters.rs")).unwrap();
+        assert_eq!(kept, "const ALL: &[&str] = &[\n    \"ch01-a\",\n];\n");
+
+        let test = "fn t() {\n    for bad in [\"ch02\", \"x\"] {\n        f(bad);\n    }\n}\n";
+        fs::write(copy.path().join("src/chapters.rs"), test).unwrap();
+        let error = cut(copy.path(), &chapters[1..]).unwrap_err().to_string();
+        assert!(
+            error.starts_with("src/chapters.rs:2: a line that names a later chapter"),
+            "{error}"
+        );
     }
 
     #[test]
