@@ -742,6 +742,12 @@ fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() 
     let panics = submission("panics", "    panic!(\"no\")", "    x + x", false);
     let cheats = submission("cheats", &todo[0], "    x + x", true);
     let loops = submission("loops", "    loop {}", "    x + x", false);
+    let hog = submission(
+        "hog",
+        "    std::hint::black_box(vec![1u8; 1 << 34]).len() as u32",
+        "    x + x",
+        false,
+    );
     let out = dir.path().join("grades");
     let target = dir.path().join("target");
     let mut args = vec![
@@ -751,11 +757,15 @@ fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() 
         "--out",
         out.to_str().unwrap(),
         "--timeout",
-        "20",
+        "60",
+        "--test-timeout",
+        "5",
+        "--memory",
+        "1",
         "--target-dir",
         target.to_str().unwrap(),
     ];
-    let folders = [&ws, &fresh, &wrong, &broken, &panics, &cheats, &loops];
+    let folders = [&ws, &fresh, &wrong, &broken, &panics, &cheats, &loops, &hog];
     let names: Vec<&str> = folders.iter().map(|f| f.to_str().unwrap()).collect();
     args.extend(names);
     let before = fs::read_to_string(wrong.join(lib)).unwrap();
@@ -768,7 +778,7 @@ fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() 
     assert_eq!(
         class,
         "submission,score,max_score,answer,twice\nws,2,2,1,1\nfresh,0,2,0,0\nwrong,1,2,0,1\n\
-         broken,1,2,0,1\npanics,1,2,0,1\ncheats,1,2,0,1\nloops,0,2,0,0\n",
+         broken,1,2,0,1\npanics,1,2,0,1\ncheats,1,2,0,1\nloops,1,2,0,1\nhog,1,2,0,1\n",
         "{said}"
     );
     let broken_results = fs::read_to_string(out.join("broken/results.json")).unwrap();
@@ -782,10 +792,17 @@ fn grading_scores_each_function_on_its_own_tests_and_survives_bad_submissions() 
             && wrong_results.contains("\"max_score\": 1.0"),
         "{wrong_results}"
     );
+    // A loop and a huge allocation fail the test that reaches them, and no other: each test
+    // runs alone, under its own limits.
     let loops_results = fs::read_to_string(out.join("loops/results.json")).unwrap();
     assert!(
-        loops_results.contains("did not finish within 20 s"),
+        loops_results.contains("failing: tests::answer_is_42\\ndid not finish within 5 s"),
         "{loops_results}"
+    );
+    let hog_results = fs::read_to_string(out.join("hog/results.json")).unwrap();
+    assert!(
+        hog_results.contains("failing: tests::answer_is_42\\nended with signal: 6 (SIGABRT)"),
+        "{hog_results}"
     );
     // A submission is only read.
     assert_eq!(fs::read_to_string(wrong.join(lib)).unwrap(), before);
@@ -1023,4 +1040,102 @@ fn a_week_carries_the_student_s_earlier_chapters_over_once_their_tests_pass() {
         "{}",
         text(&run.stderr)
     );
+}
+
+#[test]
+fn each_wrong_solution_costs_its_own_function_s_point_and_no_other_s() {
+    let dir = fixture(false);
+    let ws = dir.path().join("ws");
+    let lib = "chapters/01-demo/src/lib.rs";
+    // `twice`'s test goes through `answer`: graded on the reference's `answer`, a wrong
+    // `answer` costs `twice` nothing.
+    let through = TWO_REGIONS.replace(
+        "assert_eq!(super::twice(4), 8);",
+        "assert_eq!(super::twice(super::answer()), 84);",
+    );
+    fs::write(ws.join(lib), &through).unwrap();
+    fs::write(ws.join("chapters/01-demo/regions.toml"), TWO_REGIONS_TESTS).unwrap();
+    let wrong_file = |twice: &str| {
+        format!(
+            "[[wrong]]\nfunction = \"answer\"\nfile = \"{lib}\"\nmistake = \"six squared\"\n\
+             body = '''\n    6 * 6\n'''\n\n[[wrong]]\nfunction = \"twice\"\nfile = \"{lib}\"\n\
+             mistake = \"squared\"\nbody = '''\n{twice}\n'''\n"
+        )
+    };
+    let wrong = ws.join("chapters/01-demo/wrong.toml");
+    let target = dir.path().join("target");
+    let check = |name: &str| {
+        let out = dir.path().join(name);
+        let args = [
+            "grade",
+            "--chapter",
+            "01",
+            "--wrong",
+            "--target-dir",
+            target.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        drt(&ws, &args)
+    };
+
+    fs::write(&wrong, wrong_file("    x * x")).unwrap();
+    let run = check("caught");
+    let said = text(&run.stdout);
+    assert!(run.status.success(), "{said}{}", text(&run.stderr));
+    assert!(
+        said.contains("ch01-demo  answer: six squared  caught  (failing: tests::answer_is_42)")
+            && said.contains("each of the 2 wrong solutions costs its own function's point"),
+        "{said}"
+    );
+
+    // A submission wrong in `answer` alone keeps `twice`'s point.
+    let submission = dir.path().join("only-answer");
+    fs::create_dir_all(submission.join("chapters/01-demo/src")).unwrap();
+    fs::write(
+        submission.join(lib),
+        through.replace("    6 * 7\n", "    6 * 6\n"),
+    )
+    .unwrap();
+    let out = dir.path().join("grades");
+    let args = [
+        "grade",
+        "--chapter",
+        "01",
+        "--target-dir",
+        target.to_str().unwrap(),
+    ];
+    let run = drt(
+        &ws,
+        &[
+            &args[..],
+            &["--out", out.to_str().unwrap(), submission.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    let class = fs::read_to_string(out.join("class.csv")).unwrap();
+    assert!(class.ends_with("only-answer,1,2,0,1\n"), "{class}");
+
+    // A "wrong" solution that passes, and one that does not compile, are each named.
+    fs::write(&wrong, wrong_file("    x + x")).unwrap();
+    let run = check("passes");
+    let said = text(&run.stderr);
+    assert!(!run.status.success(), "{}", text(&run.stdout));
+    assert!(
+        said.contains("twice (squared): VIOLATED: its tests pass"),
+        "{said}"
+    );
+    fs::write(&wrong, wrong_file("    x * \"x\"")).unwrap();
+    let said = text(&check("broken").stderr);
+    assert!(
+        said.contains("twice (squared): VIOLATED: does not compile"),
+        "{said}"
+    );
+
+    // No hand-out holds them.
+    let copy = dir.path().join("copy");
+    let run = drt(&ws, &["--chapter", "01", "--out", copy.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", text(&run.stderr));
+    assert!(!copy.join("chapters/01-demo/wrong.toml").exists());
 }

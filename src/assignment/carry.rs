@@ -56,6 +56,8 @@ pub fn carry_over(
     }
     let limits = Limits {
         seconds: 600,
+        test_seconds: 120,
+        until_first_failure: false,
         memory_gib: 8,
     };
     for chapter in &held {

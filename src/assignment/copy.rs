@@ -126,8 +126,9 @@ fn keep_modified(from: &Path, to: &Path) -> anyhow::Result<()> {
 /// `tests/main.rs` by a line that starts `mod held_back;`.
 pub const HELD_BACK: &str = "held_back";
 
-/// Removes every chapter's held-back tests from the copy at `out`: the module's file and the
-/// line that declares it. The grader and the check run them; a student never sees them.
+/// Removes every chapter's held-back tests from the copy at `out` (the module's file and the
+/// line that declares it) and its plausible wrong solutions (`wrong.toml`). The grader and the
+/// check run them; a student never sees them.
 ///
 /// # Errors
 /// When a file cannot be read, written or removed.
@@ -137,10 +138,16 @@ pub fn leave_out_held_back(out: &Path) -> anyhow::Result<()> {
         return Ok(());
     };
     for entry in entries {
-        let tests = entry
+        let folder = entry
             .with_context(|| format!("cannot list {}", chapters.display()))?
-            .path()
-            .join("tests");
+            .path();
+        // The plausible wrong solutions, close to the right ones, are the grader's too.
+        let wrong = folder.join(super::wrong::WRONG);
+        if wrong.is_file() {
+            fs::remove_file(&wrong)
+                .with_context(|| format!("cannot remove {}", wrong.display()))?;
+        }
+        let tests = folder.join("tests");
         let module = tests.join(format!("{HELD_BACK}.rs"));
         if module.is_file() {
             fs::remove_file(&module)

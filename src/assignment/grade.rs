@@ -16,16 +16,26 @@ use std::time::{Duration, Instant};
 use anyhow::{Context, bail};
 use serde::Serialize;
 
-use super::copy::copy_workspace;
-use super::coverage::{Coverage, failed_tests};
+use drt_common::output::LinearImage;
+
+use super::copy::{Stubs, copy_workspace, write_chapter};
+use super::coverage::Coverage;
+use super::each_test::{TestLimits, TestOutcome, list_all, read_all, run_each, test_binaries};
 use super::markers::Region;
+use super::markers::{switch_all, switch_value};
+use super::renders;
 use super::workspace::{Chapter, MarkedFile, read};
 
 /// The limits a submission's tests run under.
 #[derive(Debug, Clone, Copy)]
 pub struct Limits {
-    /// Wall-clock seconds for the whole test run.
+    /// Wall-clock seconds for the build, and then for the whole test run.
     pub seconds: u64,
+    /// Wall-clock seconds for one test (and as much processor time per core).
+    pub test_seconds: u64,
+    /// Whether a function's tests stop at its first failure: enough to score it 0, and what
+    /// the check of the wrong solutions needs (a student is told every failure).
+    pub until_first_failure: bool,
     /// Memory (address space) of each test process, in GiB.
     pub memory_gib: u64,
 }
@@ -50,21 +60,28 @@ pub(super) enum Written {
     Missing(String),
 }
 
-/// One function's grade.
+/// One function's grade, or a render's comparison (worth no points).
 #[derive(Debug, Clone, Serialize)]
-struct Graded {
-    name: String,
-    score: f64,
-    max_score: f64,
-    output: String,
+pub(super) struct Graded {
+    /// The function and its file, or the render's scene.
+    pub name: String,
+    /// The points scored.
+    pub score: f64,
+    /// The points it could score: 1 for a function, 0 for a render.
+    pub max_score: f64,
+    /// Why: the failing tests and the first one's message, or the render's RMSE.
+    pub output: String,
 }
 
 /// A submission's grade, in Gradescope's format.
 #[derive(Debug, Clone, Serialize)]
-struct Results {
-    score: f64,
-    output: String,
-    tests: Vec<Graded>,
+pub(super) struct Results {
+    /// The points scored.
+    pub score: f64,
+    /// What was ignored of the submission.
+    pub output: String,
+    /// Each function's grade, then each render's comparison.
+    pub tests: Vec<Graded>,
 }
 
 /// Grades every submission in `submissions` for `chapter`, writing `out/NAME/results.json` and
@@ -74,17 +91,20 @@ struct Results {
 /// When a submission is not a folder, the reference cannot be copied, cargo cannot be run, or a
 /// result cannot be written. A submission that does not build, loops or panics is graded, not
 /// an error.
-pub fn run(
+pub(super) fn run(
     places: &Places,
     chapter: &Chapter,
     submissions: &[PathBuf],
     limits: Limits,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<Results>> {
+    let mut all = Vec::new();
     let coverage = Coverage::kept(&places.root, chapter)?.unwrap_or_default();
     std::fs::create_dir_all(&places.out)
         .with_context(|| format!("cannot create {}", places.out.display()))?;
-    let functions: Vec<String> = regions(chapter).map(|(_, r)| r.function.clone()).collect();
-    let mut class = format!("submission,score,max_score,{}\n", functions.join(","));
+    let references = render_references(places, chapter, limits)?;
+    let mut columns: Vec<String> = regions(chapter).map(|(_, r)| r.function.clone()).collect();
+    columns.extend(references.iter().map(|r| format!("rmse {}", r.stem)));
+    let mut class = format!("submission,score,max_score,{}\n", columns.join(","));
     for submission in submissions {
         if !submission.is_dir() {
             bail!("{} is not a folder of a submission", submission.display());
@@ -93,27 +113,48 @@ pub fn run(
             || "submission".to_owned(),
             |n| n.to_string_lossy().into_owned(),
         );
-        let results = grade_one(places, chapter, &coverage, submission, limits)?;
         let folder = places.out.join(&name);
         std::fs::create_dir_all(&folder)
             .with_context(|| format!("cannot create {}", folder.display()))?;
+        let results = grade_one(
+            places,
+            chapter,
+            &coverage,
+            &references,
+            submission,
+            &folder,
+            limits,
+        )?;
         let json = serde_json::to_string_pretty(&results).context("cannot write the results")?;
         let path = folder.join("results.json");
         std::fs::write(&path, json).with_context(|| format!("cannot write {}", path.display()))?;
-        let marks: Vec<String> = results.tests.iter().map(|t| t.score.to_string()).collect();
+        all.push(results.clone());
+        let graded: Vec<&Graded> = results.tests.iter().filter(|t| t.max_score > 0.0).collect();
+        let rendered: Vec<String> = results
+            .tests
+            .iter()
+            .filter(|t| t.max_score == 0.0)
+            .map(|t| rmse_of(&t.output))
+            .collect();
+        let mut cells: Vec<String> = graded.iter().map(|t| t.score.to_string()).collect();
+        cells.extend(rendered.iter().cloned());
         let _ = writeln!(
             class,
             "{name},{},{},{}",
             results.score,
-            results.tests.len(),
-            marks.join(",")
+            graded.len(),
+            cells.join(",")
         );
+        let renders = if rendered.is_empty() {
+            String::new()
+        } else {
+            format!("  RMSE {}", rendered.join(" "))
+        };
         println!(
-            "{name}  {}/{}  {}",
+            "{name}  {}/{}  {}{renders}",
             results.score,
-            results.tests.len(),
-            results
-                .tests
+            graded.len(),
+            graded
                 .iter()
                 .map(|t| if t.score > 0.0 { "+" } else { "-" })
                 .collect::<String>()
@@ -122,7 +163,16 @@ pub fn run(
     let path = places.out.join("class.csv");
     std::fs::write(&path, class).with_context(|| format!("cannot write {}", path.display()))?;
     println!("wrote {}", path.display());
-    Ok(())
+    Ok(all)
+}
+
+/// The RMSE that a render's entry states, or `-` for a scene not rendered.
+fn rmse_of(output: &str) -> String {
+    output
+        .strip_prefix("RMSE ")
+        .and_then(|rest| rest.split(' ').next())
+        .unwrap_or("-")
+        .to_owned()
 }
 
 /// Every region of `chapter` with its file.
@@ -133,12 +183,136 @@ pub(super) fn regions(chapter: &Chapter) -> impl Iterator<Item = (&MarkedFile, &
         .flat_map(|file| file.regions.iter().map(move |r| (file, r)))
 }
 
-/// Grades one submission.
+/// A shipped scene of the chapter as the reference renders it.
+struct Reference {
+    /// The scene file, relative to the workspace.
+    scene: PathBuf,
+    /// Its name without `.toml`, which names the pictures.
+    stem: String,
+    /// The reference's render.
+    image: LinearImage,
+}
+
+/// Renders every shipped scene of `chapter` with the reference's build, into
+/// `places.out/reference/` and for the submissions to be compared with.
+fn render_references(
+    places: &Places,
+    chapter: &Chapter,
+    limits: Limits,
+) -> anyhow::Result<Vec<Reference>> {
+    let scenes = renders::scenes(&places.root, &chapter.folder)?;
+    if scenes.is_empty() {
+        return Ok(Vec::new());
+    }
+    let copy = tempfile::tempdir().context("cannot create a temporary folder")?;
+    copy_workspace(&places.root, copy.path())?;
+    // Written afresh: the copy keeps the sources' times, older than the last submission's build
+    // in the shared target folder, which cargo would then take as the reference's.
+    write_chapter(copy.path(), chapter, Stubs::None)?;
+    let build = cargo(&places.target_dir, copy.path(), chapter, true, limits)?;
+    let program = renders::chapter_program(&build.output).filter(|_| build.success);
+    let Some(program) = program else {
+        bail!(
+            "the reference's chapter does not build:\n{}",
+            first_error(&build.output)
+        );
+    };
+    let folder = places.out.join("reference");
+    std::fs::create_dir_all(&folder)
+        .with_context(|| format!("cannot create {}", folder.display()))?;
+    let mut references = Vec::new();
+    for scene in scenes {
+        let stem = scene
+            .file_stem()
+            .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+        let exr = copy.path().join(format!("{stem}.exr"));
+        if let Some(why) = renders::render(
+            &program,
+            copy.path(),
+            &scene,
+            &exr,
+            &[],
+            test_limits(limits),
+        )? {
+            bail!("the reference does not render {}: {why}", scene.display());
+        }
+        let image = LinearImage::read_exr(&exr)?;
+        image.write(&folder.join(format!("{stem}.png")))?;
+        references.push(Reference { scene, stem, image });
+    }
+    Ok(references)
+}
+
+fn test_limits(limits: Limits) -> TestLimits {
+    TestLimits {
+        seconds: limits.test_seconds,
+        memory_gib: limits.memory_gib,
+    }
+}
+
+/// Renders each scene of `references` with the submission's `program` in its `copy`, every
+/// function of the chapter `package` the submission's, and writes its picture and error map
+/// into `folder`: one entry of the results each, worth no points.
+fn render_submission(
+    program: Option<&Path>,
+    package: &str,
+    copy: &Path,
+    references: &[Reference],
+    folder: &Path,
+    limits: Limits,
+) -> anyhow::Result<Vec<Graded>> {
+    let mut entries = Vec::new();
+    for reference in references {
+        let name = format!("render {}", reference.scene.display()).replace('\\', "/");
+        let output = match program {
+            None => "not rendered: the chapter does not build".to_owned(),
+            Some(program) => {
+                let exr = copy.join(format!("{}.exr", reference.stem));
+                let all = switch_all(package);
+                let env = [(SUBMISSION_SWITCH, all.as_str())];
+                match renders::render(
+                    program,
+                    copy,
+                    &reference.scene,
+                    &exr,
+                    &env,
+                    test_limits(limits),
+                )? {
+                    Some(why) => format!("not rendered: {why}"),
+                    None => {
+                        let theirs = LinearImage::read_exr(&exr)?;
+                        let pictures = folder.join("renders");
+                        std::fs::create_dir_all(&pictures)
+                            .with_context(|| format!("cannot create {}", pictures.display()))?;
+                        let picture = format!("renders/{}.png", reference.stem);
+                        let map = format!("renders/{}-error.png", reference.stem);
+                        theirs.write(&folder.join(&picture))?;
+                        let rmse = renders::compare(&reference.image, &theirs, &folder.join(&map))?;
+                        format!(
+                            "RMSE {rmse:.6} against the reference's render; {picture}, error map {map}"
+                        )
+                    }
+                }
+            }
+        };
+        entries.push(Graded {
+            name,
+            score: 0.0,
+            max_score: 0.0,
+            output,
+        });
+    }
+    Ok(entries)
+}
+
+/// Grades one submission, its renders written into `folder`.
 fn grade_one(
     places: &Places,
     chapter: &Chapter,
     coverage: &Coverage,
+    references: &[Reference],
     submission: &Path,
+    folder: &Path,
     limits: Limits,
 ) -> anyhow::Result<Results> {
     let mut notes = Vec::new();
@@ -160,18 +334,40 @@ fn grade_one(
     // A body that does not compile is stubbed out, so that the others are still graded.
     let mut broken: Vec<Option<String>> = vec![None; written.len()];
     let outcome = loop {
-        let spans = graft(copy.path(), chapter, &written, &broken)?;
+        let spans = graft_beside(copy.path(), chapter, &written, &broken)?;
         let build = cargo(&places.target_dir, copy.path(), chapter, true, limits)?;
         if !build.finished {
             break Outcome::TimedOut;
         }
         if build.success {
-            let tests = cargo(&places.target_dir, copy.path(), chapter, false, limits)?;
-            break if tests.finished {
-                Outcome::Ran(tests.output)
-            } else {
-                Outcome::TimedOut
-            };
+            let deadline = Instant::now() + Duration::from_secs(limits.seconds);
+            let package = copy.path().join(&chapter.folder);
+            let tests = list_all(&test_binaries(&build.output), &package)?;
+            // Each function's tests, with its body the submission's and the others the
+            // reference's.
+            let mut each = Vec::new();
+            for (index, (file, region)) in regions(chapter).enumerate() {
+                let path = file.path.display().to_string().replace('\\', "/");
+                let own = coverage
+                    .tests_of(&region.function, &path)
+                    .unwrap_or_default();
+                let chosen: Vec<(&Path, &str)> = tests
+                    .iter()
+                    .filter(|(_, name)| own.is_empty() || own.contains(name))
+                    .map(|(binary, name)| (binary.as_path(), name.as_str()))
+                    .collect();
+                let switch = switch_value(&chapter.package, index + 1);
+                let env = [(SUBMISSION_SWITCH, switch.as_str())];
+                each.push(run_each(
+                    &chosen,
+                    &package,
+                    &env,
+                    test_limits(limits),
+                    deadline,
+                    limits.until_first_failure,
+                )?);
+            }
+            break Outcome::Ran(each, renders::chapter_program(&build.output));
         }
         match blamed(&build.output, &spans) {
             Some(index) if broken[index].is_none() => {
@@ -196,28 +392,17 @@ fn grade_one(
             (_, _, Outcome::DoesNotBuild(error)) => {
                 (0.0, format!("the chapter does not build:\n{error}"))
             }
-            (_, _, Outcome::Ran(output)) => {
-                let failed = failed_tests(output);
-                let own = coverage
-                    .tests_of(&region.function, &path)
-                    .unwrap_or_default();
-                let failing: Vec<&String> = if own.is_empty() {
-                    failed.iter().collect()
-                } else {
-                    own.iter().filter(|t| failed.contains(t)).collect()
-                };
-                if failing.is_empty() {
-                    (1.0, "its tests pass".to_owned())
-                } else {
-                    let names: Vec<&str> = failing.iter().map(|s| s.as_str()).collect();
-                    (
-                        0.0,
-                        format!(
-                            "failing: {}\n{}",
-                            names.join(", "),
-                            message_of(output, failing[0])
-                        ),
-                    )
+            (_, _, Outcome::Ran(each, _)) => {
+                let failing: Vec<&TestOutcome> = each[index].iter().filter(|t| !t.passed).collect();
+                match failing.first() {
+                    None => (1.0, "its tests pass".to_owned()),
+                    Some(first) => {
+                        let names: Vec<&str> = failing.iter().map(|t| t.name.as_str()).collect();
+                        (
+                            0.0,
+                            format!("failing: {}\n{}", names.join(", "), first.message),
+                        )
+                    }
                 }
             }
         };
@@ -228,6 +413,18 @@ fn grade_one(
             output,
         });
     }
+    let program = match &outcome {
+        Outcome::Ran(_, program) => program.as_deref(),
+        _ => None,
+    };
+    tests.extend(render_submission(
+        program,
+        &chapter.package,
+        copy.path(),
+        references,
+        folder,
+        limits,
+    )?);
     let output = if notes.is_empty() {
         String::new()
     } else {
@@ -245,8 +442,9 @@ fn grade_one(
 
 /// How a submission's build and run ended.
 enum Outcome {
-    /// The tests ran; their output.
-    Ran(String),
+    /// The tests ran, one by one: how each function's tests ended (each with that function
+    /// the submission's), and the chapter's program they built.
+    Ran(Vec<Vec<TestOutcome>>, Option<PathBuf>),
     /// The build or the tests ran out of time.
     TimedOut,
     /// The chapter does not build, for a reason no one body is blamed for.
@@ -352,6 +550,75 @@ pub(super) fn graft(
     Ok(spans)
 }
 
+/// The environment variable that makes region `package:number` (or `package:all`) run the
+/// submission's body in a copy that [`graft_beside`] wrote; every other region runs the
+/// reference's.
+pub const SUBMISSION_SWITCH: &str = "DRT_GRADE_SUBMISSION";
+
+/// Writes the chapter's marked files into `copy` with the submission's body of each region
+/// beside the reference's, ahead of it and behind a switch ([`SUBMISSION_SWITCH`]): one build
+/// grades each function alone, on the reference's others, so that a mistake costs its own
+/// function's point and no other's. A body missing or `broken` is a stub. Returns each region's
+/// file and the line range of the submission's body in the copy.
+fn graft_beside(
+    copy: &Path,
+    chapter: &Chapter,
+    written: &[Written],
+    broken: &[Option<String>],
+) -> anyhow::Result<Vec<(PathBuf, usize, usize)>> {
+    let mut spans = Vec::new();
+    let mut index = 0;
+    for file in &chapter.files {
+        let mut out = String::new();
+        let mut line_number = 0;
+        let push = |out: &mut String, line: &str, count: &mut usize| {
+            out.push_str(line);
+            out.push('\n');
+            *count += 1;
+        };
+        for (n, line) in file.text.lines().enumerate() {
+            let number = n + 1;
+            if let Some(region) = file.regions.iter().find(|r| r.open_line == number) {
+                let stub = vec![format!("{}todo!(\"not graded\")", region.indent)];
+                let body = match (&written[index], &broken[index]) {
+                    (Written::Body(body), None) => body,
+                    _ => &stub,
+                };
+                index += 1;
+                let id = switch_value(&chapter.package, index);
+                let all = switch_all(&chapter.package);
+                let indent = &region.indent;
+                push(
+                    &mut out,
+                    &format!(
+                        "{indent}if {{ static THEIRS: ::std::sync::OnceLock<bool> = \
+                         ::std::sync::OnceLock::new(); *THEIRS.get_or_init(|| \
+                         ::std::env::var_os(\"{SUBMISSION_SWITCH}\")\
+                         .is_some_and(|v| v == \"{id}\" || v == \"{all}\")) }} {{"
+                    ),
+                    &mut line_number,
+                );
+                push(
+                    &mut out,
+                    &format!("{indent}    return {{"),
+                    &mut line_number,
+                );
+                let first = line_number + 1;
+                for l in body {
+                    push(&mut out, l, &mut line_number);
+                }
+                spans.push((file.path.clone(), first, line_number));
+                push(&mut out, &format!("{indent}    }};"), &mut line_number);
+                push(&mut out, &format!("{indent}}}"), &mut line_number);
+            }
+            push(&mut out, line, &mut line_number);
+        }
+        let path = copy.join(&file.path);
+        std::fs::write(&path, out).with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(spans)
+}
+
 /// The region a build's first error lies in, by its ` --> file:line:column`.
 fn blamed(output: &str, spans: &[(PathBuf, usize, usize)]) -> Option<usize> {
     let location = output
@@ -376,23 +643,6 @@ pub(super) fn first_error(output: &str) -> String {
     lines.join("\n")
 }
 
-/// The first lines of the failure message of `test` in `output`.
-fn message_of(output: &str, test: &str) -> String {
-    let header = format!("---- {test} stdout ----");
-    let lines: Vec<&str> = output
-        .lines()
-        .skip_while(|l| *l != header)
-        .skip(1)
-        .skip_while(|l| !l.contains("panicked at"))
-        .skip(1)
-        .take_while(|l| {
-            !l.is_empty() && !l.starts_with("note:") && !l.starts_with("stack backtrace")
-        })
-        .take(6)
-        .collect();
-    lines.join("\n")
-}
-
 /// How one cargo run ended.
 pub(super) struct CargoRun {
     /// Whether it ended within its time.
@@ -413,8 +663,9 @@ pub(super) fn cargo(
 ) -> anyhow::Result<CargoRun> {
     let cargo = std::env::var_os("CARGO")
         .map_or_else(|| "cargo".to_owned(), |c| c.to_string_lossy().into_owned());
+    // The build names its test binaries in JSON, its diagnostics still as text.
     let mode = if build_only {
-        "--no-run"
+        "--no-run --message-format json-render-diagnostics"
     } else {
         "--no-fail-fast"
     };
@@ -467,15 +718,6 @@ pub(super) fn cargo(
         finished: status.is_some(),
         success: status.is_some_and(|s| s.success()),
         output,
-    })
-}
-
-/// Reads a child's pipe to the end on a thread of its own.
-fn read_all(mut pipe: impl std::io::Read + Send + 'static) -> std::thread::JoinHandle<String> {
-    std::thread::spawn(move || {
-        let mut bytes = Vec::new();
-        let _ = pipe.read_to_end(&mut bytes);
-        String::from_utf8_lossy(&bytes).into_owned()
     })
 }
 

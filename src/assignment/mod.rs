@@ -11,13 +11,16 @@ mod check;
 mod classroom;
 mod copy;
 mod coverage;
+mod each_test;
 mod grade;
 mod handout;
 mod markers;
 mod readme;
+mod renders;
 mod student_book;
 mod week;
 mod workspace;
+mod wrong;
 
 use std::path::{Path, PathBuf};
 
@@ -94,11 +97,19 @@ enum AssignmentCommand {
         #[arg(long)]
         out: PathBuf,
         /// The submissions: folders, each a hand-out with the student's work.
-        #[arg(required = true)]
+        #[arg(required_unless_present = "wrong")]
         submissions: Vec<PathBuf>,
-        /// Seconds a submission's build, and then its tests, may take.
+        /// Instead of submissions, grade the chapter's plausible wrong solutions (its
+        /// `wrong.toml`), and fail unless each compiles and costs its own function's point.
+        #[arg(long, conflicts_with = "submissions")]
+        wrong: bool,
+        /// Seconds a submission's build, and then all its tests, may take.
         #[arg(long, default_value_t = 600)]
         timeout: u64,
+        /// Seconds one test may take (and as many seconds of processor time per core): a test
+        /// past it fails, and the others still run.
+        #[arg(long, default_value_t = 120)]
+        test_timeout: u64,
         /// GiB of memory each test process may use.
         #[arg(long, default_value_t = 8)]
         memory: u64,
@@ -122,7 +133,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             chapter,
             out,
             submissions,
+            wrong,
             timeout,
+            test_timeout,
             memory,
             target_dir,
         }) => {
@@ -145,9 +158,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 .collect::<anyhow::Result<_>>()?;
             let limits = grade::Limits {
                 seconds: timeout,
+                test_seconds: test_timeout,
+                until_first_failure: false,
                 memory_gib: memory,
             };
-            return grade::run(&places, &chosen.remove(0), &submissions, limits);
+            if wrong {
+                return self::wrong::check(&places, &chosen.remove(0), limits);
+            }
+            return grade::run(&places, &chosen.remove(0), &submissions, limits).map(|_| ());
         }
         None => {}
     }
