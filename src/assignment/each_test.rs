@@ -8,6 +8,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::Context;
@@ -63,7 +65,7 @@ pub fn list_all(binaries: &[PathBuf], folder: &Path) -> anyhow::Result<Vec<(Path
 
 /// Runs each of `tests` (a binary and a test's name) alone, in `folder`, with the environment
 /// variables `env`, each under `limits`, until `deadline`: the tests left then are failed as not
-/// run. With `until_failure`, the first failure ends the run.
+/// run. With `until_failure`, no test starts after the first failure.
 ///
 /// # Errors
 /// When a binary cannot be run.
@@ -75,21 +77,46 @@ pub fn run_each(
     deadline: Instant,
     until_failure: bool,
 ) -> anyhow::Result<Vec<TestOutcome>> {
+    // As many tests at a time as there are cores, as `cargo test` runs them: most are
+    // single-threaded.
+    let workers = std::thread::available_parallelism().map_or(1, usize::from);
+    let next = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let slots: Vec<Mutex<Option<anyhow::Result<TestOutcome>>>> =
+        tests.iter().map(|_| Mutex::new(None)).collect();
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|| {
+                loop {
+                    let index = next.fetch_add(1, Ordering::Relaxed);
+                    if index >= tests.len() || (until_failure && failed.load(Ordering::Relaxed)) {
+                        break;
+                    }
+                    let (binary, name) = tests[index];
+                    let outcome = if Instant::now() >= deadline {
+                        Ok(TestOutcome {
+                            name: name.to_owned(),
+                            passed: false,
+                            message: "not run: the submission's time for its tests ran out"
+                                .to_owned(),
+                        })
+                    } else {
+                        run_one(binary, folder, name, env, limits, deadline)
+                    };
+                    if outcome.as_ref().map_or(true, |o| !o.passed) {
+                        failed.store(true, Ordering::Relaxed);
+                    }
+                    if let Ok(mut slot) = slots[index].lock() {
+                        *slot = Some(outcome);
+                    }
+                }
+            });
+        }
+    });
     let mut outcomes = Vec::new();
-    for (binary, name) in tests {
-        let outcome = if Instant::now() >= deadline {
-            TestOutcome {
-                name: (*name).to_owned(),
-                passed: false,
-                message: "not run: the submission's time for its tests ran out".to_owned(),
-            }
-        } else {
-            run_one(binary, folder, name, env, limits, deadline)?
-        };
-        let failed = !outcome.passed;
-        outcomes.push(outcome);
-        if failed && until_failure {
-            break;
+    for slot in slots {
+        if let Some(outcome) = slot.into_inner().ok().flatten() {
+            outcomes.push(outcome?);
         }
     }
     Ok(outcomes)
