@@ -14,7 +14,8 @@ use std::process::Command;
 
 use anyhow::{Context, bail};
 
-use crate::assignment::{HANDOUT_MARKER, find_root};
+use crate::assignment::handout::HANDOUT_MARKER;
+use crate::assignment::workspace::find_root;
 use crate::{gallery, report};
 
 /// The options of `drt book`.

@@ -126,6 +126,10 @@ fn keep_modified(from: &Path, to: &Path) -> anyhow::Result<()> {
 /// `tests/main.rs` by a line that starts `mod held_back;`.
 pub const HELD_BACK: &str = "held_back";
 
+/// The file of a chapter's plausible wrong solutions, in its folder, which hand-outs leave out
+/// too (see [`super::wrong`]).
+pub const WRONG: &str = "wrong.toml";
+
 /// Removes every chapter's held-back tests from the copy at `out` (the module's file and the
 /// line that declares it) and its plausible wrong solutions (`wrong.toml`). The grader and the
 /// check run them; a student never sees them.
@@ -142,7 +146,7 @@ pub fn leave_out_held_back(out: &Path) -> anyhow::Result<()> {
             .with_context(|| format!("cannot list {}", chapters.display()))?
             .path();
         // The plausible wrong solutions, close to the right ones, are the grader's too.
-        let wrong = folder.join(super::wrong::WRONG);
+        let wrong = folder.join(WRONG);
         if wrong.is_file() {
             fs::remove_file(&wrong)
                 .with_context(|| format!("cannot remove {}", wrong.display()))?;

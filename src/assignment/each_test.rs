@@ -157,7 +157,8 @@ fn run_one(
         limits.seconds * cores,
         1024 * 1024
     );
-    let mut child = Command::new("sh")
+    let mut command = Command::new("sh");
+    command
         .args(["-c", &script])
         .arg(binary)
         .arg(name)
@@ -166,32 +167,10 @@ fn run_one(
         // A failure's message, not the frames of the panic; snapshots are compared, never written.
         .env("RUST_BACKTRACE", "0")
         .env("INSTA_UPDATE", "no")
-        .envs(env.iter().copied())
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .with_context(|| format!("cannot run {}", binary.display()))?;
-    let readers = [
-        child.stdout.take().map(read_all),
-        child.stderr.take().map(read_all),
-    ];
+        .envs(env.iter().copied());
     let stop = deadline.min(Instant::now() + Duration::from_secs(limits.seconds));
-    let status = loop {
-        if let Some(status) = child.try_wait().context("cannot wait for a test")? {
-            break Some(status);
-        }
-        if Instant::now() > stop {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let mut output = String::new();
-    for reader in readers.into_iter().flatten() {
-        output.push_str(&reader.join().unwrap_or_default());
-    }
+    let (status, output) =
+        run_until(command, stop).with_context(|| format!("cannot run {}", binary.display()))?;
     let (passed, message) = match status {
         None => (false, format!("did not finish within {} s", limits.seconds)),
         Some(status) if status.success() => (true, String::new()),
@@ -233,8 +212,44 @@ pub fn panic_message(output: &str, test: &str) -> String {
     lines.join("\n")
 }
 
+/// Runs `command` with its standard output and error read together, and kills it at `stop`.
+/// Returns its status, none when it was killed, and what it wrote.
+///
+/// # Errors
+/// When it cannot be started or waited for.
+pub fn run_until(
+    mut command: Command,
+    stop: Instant,
+) -> std::io::Result<(Option<std::process::ExitStatus>, String)> {
+    let mut child = command
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()?;
+    let readers = [
+        child.stdout.take().map(read_all),
+        child.stderr.take().map(read_all),
+    ];
+    let status = loop {
+        if let Some(status) = child.try_wait()? {
+            break Some(status);
+        }
+        if Instant::now() > stop {
+            let _ = child.kill();
+            let _ = child.wait();
+            break None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let mut output = String::new();
+    for reader in readers.into_iter().flatten() {
+        output.push_str(&reader.join().unwrap_or_default());
+    }
+    Ok((status, output))
+}
+
 /// Reads a child's pipe to the end on a thread of its own.
-pub fn read_all(mut pipe: impl std::io::Read + Send + 'static) -> std::thread::JoinHandle<String> {
+fn read_all(mut pipe: impl std::io::Read + Send + 'static) -> std::thread::JoinHandle<String> {
     std::thread::spawn(move || {
         let mut text = String::new();
         let mut bytes = Vec::new();

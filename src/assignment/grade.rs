@@ -10,7 +10,7 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, bail};
@@ -20,7 +20,7 @@ use drt_common::output::LinearImage;
 
 use super::copy::{Stubs, copy_workspace, write_chapter};
 use super::coverage::Coverage;
-use super::each_test::{TestLimits, TestOutcome, list_all, read_all, run_each, test_binaries};
+use super::each_test::{TestLimits, TestOutcome, list_all, run_each, run_until, test_binaries};
 use super::markers::Region;
 use super::markers::{switch_all, switch_value};
 use super::renders;
@@ -690,30 +690,11 @@ pub(super) fn cargo(
         .current_dir(copy)
         .env("CARGO_TARGET_DIR", target_dir)
         // A failure's message, not the frames of the panic.
-        .env("RUST_BACKTRACE", "0")
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    let mut child = command.spawn().context("cannot run cargo")?;
-    let (stdout, stderr) = (child.stdout.take(), child.stderr.take());
-    let readers = [stdout.map(read_all), stderr.map(read_all)];
+        .env("RUST_BACKTRACE", "0");
     let deadline = Instant::now() + Duration::from_secs(limits.seconds);
-    let status = loop {
-        if let Some(status) = child.try_wait().context("cannot wait for cargo")? {
-            break Some(status);
-        }
-        if Instant::now() > deadline {
-            // Cargo itself; a test binary it started ends at its processor-time limit.
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
-    let mut output = String::new();
-    for reader in readers.into_iter().flatten() {
-        output.push_str(&reader.join().unwrap_or_default());
-    }
+    // At the deadline cargo itself is killed; a test binary it started ends at its
+    // processor-time limit.
+    let (status, output) = run_until(command, deadline).context("cannot run cargo")?;
     Ok(CargoRun {
         finished: status.is_some(),
         success: status.is_some_and(|s| s.success()),

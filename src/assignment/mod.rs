@@ -13,13 +13,13 @@ mod copy;
 mod coverage;
 mod each_test;
 mod grade;
-mod handout;
+pub(crate) mod handout;
 mod markers;
 mod readme;
 mod renders;
 mod student_book;
 mod week;
-mod workspace;
+pub(crate) mod workspace;
 mod wrong;
 
 use std::path::{Path, PathBuf};
@@ -27,10 +27,10 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 
 use self::copy::{Stubs, copy_workspace, leave_out_held_back, write_chapter};
-pub use self::handout::HANDOUT_MARKER;
+use self::handout::HANDOUT_MARKER;
 use self::handout::Handout;
 use self::markers::Hints;
-pub use self::workspace::find_root;
+use self::workspace::find_root;
 use self::workspace::{Chapter, check_root, select_chapters};
 
 /// The options of `drt assignment`.

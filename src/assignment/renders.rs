@@ -8,14 +8,14 @@
 //! grey from black (equal) to white (the reference image's mean value, or more).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::{Duration, Instant};
 
 use anyhow::Context;
 use drt_common::glam::Vec3;
 use drt_common::output::LinearImage;
 
-use super::each_test::TestLimits;
+use super::each_test::{TestLimits, run_until};
 
 /// The renders' size and samples per pixel (a square, as the stratified pattern needs), and
 /// their seed: small, so that a class's renders take seconds.
@@ -84,33 +84,18 @@ pub fn render(
         limits.memory_gib * 1024 * 1024,
         limits.seconds * cores
     );
-    let mut child = Command::new("sh")
+    let mut command = Command::new("sh");
+    command
         .args(["-c", &script])
         .arg(program)
         .arg(copy.join(scene))
         .arg(out)
         .current_dir(copy)
         .env("RUST_BACKTRACE", "0")
-        .envs(env.iter().copied())
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .with_context(|| format!("cannot run {}", program.display()))?;
-    let stderr = child.stderr.take().map(super::each_test::read_all);
+        .envs(env.iter().copied());
     let stop = Instant::now() + Duration::from_secs(limits.seconds);
-    let status = loop {
-        if let Some(status) = child.try_wait().context("cannot wait for a render")? {
-            break Some(status);
-        }
-        if Instant::now() > stop {
-            let _ = child.kill();
-            let _ = child.wait();
-            break None;
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
-    let said = stderr.and_then(|r| r.join().ok()).unwrap_or_default();
+    let (status, said) =
+        run_until(command, stop).with_context(|| format!("cannot run {}", program.display()))?;
     Ok(match status {
         None => Some(format!("did not finish within {} s", limits.seconds)),
         Some(status) if status.success() => None,

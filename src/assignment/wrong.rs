@@ -11,11 +11,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, bail};
 use serde::Deserialize;
 
+use super::copy::WRONG;
 use super::grade::{Limits, Places, regions};
 use super::workspace::{Chapter, read};
-
-/// The file of a chapter's plausible wrong solutions, in its folder.
-pub const WRONG: &str = "wrong.toml";
 
 /// One plausible wrong solution.
 #[derive(Debug, Clone, Deserialize)]
