@@ -17,9 +17,17 @@ pub fn assignment_readme(chapters: &[Chapter], hints: Hints) -> String {
     page.push_str(
         "This is a copy of the distribution ray tracing workspace in which some of the lecture's \
          key functions have lost their bodies. Each one now holds a `// TODO:` hint and a \
-         `todo!()` that panics when called; replace both with your code. Everything else, \
-         including the other chapters, works as before. The workspace's own README is \
-         `WORKSPACE.md`; the book's chapter on each topic explains the idea.\n",
+         `todo!()` that panics when called; replace both with your code. ",
+    );
+    page.push_str(if chapters.len() == 1 {
+        "Everything else works as before: the chapters before this week's hold their \
+         solutions, and the chapters after it are not in this copy yet. "
+    } else {
+        "Everything else works as before. "
+    });
+    page.push_str(
+        "The workspace's own README is `WORKSPACE.md`; the book's chapter on each topic \
+         explains the idea.\n",
     );
     for chapter in chapters {
         let _ = write!(
