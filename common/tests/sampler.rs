@@ -396,3 +396,28 @@ fn every_draw_lies_in_the_unit_square_and_counts_its_dimension() {
         }
     }
 }
+
+#[test]
+fn skipping_to_a_dimension_draws_what_drawing_up_to_it_would() {
+    // Sobol′ points depend on the dimension and the sample alone, not on the pixel's stream, so
+    // a stream that skips to dimension 5 must draw exactly what one that drew 1 to 4 draws next.
+    let s = sampler(4, Dimensions::Sobol);
+    let pixel = UVec2::new(3, 7);
+    let drawn = draw(&s, pixel, |st| {
+        for _ in 1..5 {
+            st.next_2d();
+        }
+        st.next_2d()
+    });
+    let skipped = draw(&s, pixel, |st| {
+        st.skip_to(5);
+        let at_five = st.dimension();
+        // Back to an earlier dimension changes nothing: dimension 5 is still the next.
+        st.skip_to(2);
+        (at_five, st.dimension(), st.next_2d())
+    });
+    for ((_, a), (_, (at_five, after_back, b))) in drawn.iter().zip(&skipped) {
+        assert_eq!((*at_five, *after_back), (5, 5), "the next dimension after skipping");
+        assert_eq!(a, b, "dimension 5 drawn directly and after dimensions 1 to 4");
+    }
+}

@@ -97,6 +97,18 @@ impl AreaLight {
         self.two_sided
     }
 
+    /// How a sphere's points are drawn (the shape of any other light ignores it).
+    #[must_use]
+    pub fn sphere_sampling(&self) -> SphereSampling {
+        self.sphere_sampling
+    }
+
+    /// The area of the shape, whose reciprocal is the density of a point drawn uniformly on it.
+    #[must_use]
+    pub fn area(&self) -> f32 {
+        self.area
+    }
+
     // ANCHOR: light_sample
     /// The light sample toward `x` of the surface point `y` drawn with density `area_density`
     /// per unit area; `None` where it sends nothing to `x`.

@@ -17,7 +17,8 @@ use ch07_fuzzy::scene_file::{build_tracer, with_wrong_side};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
 use drt_common::scene::{
-    Described, DescriptionError, Scene, SceneDescription, SceneFormat, SceneShape, build_lights,
+    Described, DescriptionError, Kind, Scene, SceneDescription, SceneFormat, SceneShape,
+    build_lights,
 };
 
 use crate::AreaLights;
@@ -70,6 +71,20 @@ fn emitter_name(index: usize) -> String {
 pub fn with_light_surfaces(
     description: &SceneDescription<AreaLights>,
 ) -> SceneDescription<AreaLights> {
+    with_light_surfaces_of(description, |_, light| light.emitter())
+}
+
+/// The same for any format whose lights include area lights: the `index`-th light's surface of
+/// the material kind `surface(index, light)`, which a later chapter chooses (one that knows
+/// which light it is, say).
+#[must_use]
+pub fn with_light_surfaces_of<F: SceneFormat, K: Kind>(
+    description: &SceneDescription<F>,
+    surface: impl Fn(usize, &AreaLightDescription) -> K,
+) -> SceneDescription<F>
+where
+    F::Material: From<K::Built>,
+{
     let mut described = with_wrong_side(description);
     for (index, light) in description.lights.iter().enumerate() {
         if let Some(area) = light.get::<AreaLightDescription>() {
@@ -80,7 +95,7 @@ pub fn with_light_surfaces(
             });
             described
                 .materials
-                .insert(name, Described::new(area.emitter()));
+                .insert(name, Described::new(surface(index, area)));
         }
     }
     described

@@ -237,6 +237,15 @@ impl<'a> SampleStream<'a> {
         self.dimension
     }
 
+    /// Goes on from dimension `dimension`, skipping those before it; a dimension already handed
+    /// out is never handed out again, so an earlier `dimension` changes nothing. A consumer that
+    /// draws a varying number of dimensions (a path's vertex, say) starts each part of its work
+    /// at a fixed dimension this way, so that a dimension means the same draw in every sample of
+    /// the pixel (pbrt-v4's `Sampler::StartPixelSample` takes the dimension to start from).
+    pub fn skip_to(&mut self, dimension: u32) {
+        self.dimension = self.dimension.max(dimension);
+    }
+
     /// The number of the dimension handed out next, and its key (what shuffles its strata and
     /// scrambles its points), computed only for the strategies that use one.
     fn take_dimension(&mut self) -> u64 {
