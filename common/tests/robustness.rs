@@ -7,8 +7,10 @@
 //! Wächter & Binder's offset and, for comparison, with a fixed epsilon of 1e-4 along the normal;
 //! any hit on the primitive the ray left is a self-intersection.
 
-use drt_common::geometry::{Hit, Ray, offset_ray_origin, spawn_ray, spawn_ray_to};
-use drt_common::glam::Vec3;
+use drt_common::geometry::{
+    Hit, Ray, offset_ray_origin, spawn_ray, spawn_ray_to, spawn_ray_to_surface,
+};
+use drt_common::glam::{Vec2, Vec3};
 use drt_common::rng::{StreamRng, UnitInterval, stream_rng};
 use drt_common::shapes::{Disc, Parallelogram, Plane, Primitive, Sphere, Triangle};
 
@@ -186,6 +188,88 @@ fn every_ray_from_inside_a_sphere_hits_it_once_from_behind() {
             "{ray:?}"
         );
     }
+}
+
+/// Shadow rays between points of a sphere's inside, among them grazing ones (the two points
+/// close together), and from points above a parallelogram to points on it at grazing angles:
+/// how many the target's own surface occludes, with the target on it and with the target
+/// offset off it.
+fn grazing_shadow_rays_occluded(centre: Vec3) -> (usize, usize) {
+    let sphere = Sphere::new(centre, 2.0).expect("sphere");
+    let (e1, e2) = (Vec3::new(1.0, 0.3, 0.0), Vec3::new(0.0, 0.7, 1.0));
+    let square = Parallelogram::new(centre, centre + e1, centre + e2).expect("square");
+    let normal = e1.cross(e2).normalize();
+    let (tangent, bitangent) = normal.any_orthonormal_pair();
+    let mut rng = stream_rng(SEED, &[8, centre.x.to_bits().into()]);
+    let (mut on, mut off) = (0, 0);
+    let mut count = |occluded: [bool; 2]| {
+        on += usize::from(occluded[0]);
+        off += usize::from(occluded[1]);
+    };
+    for _ in 0..20_000 {
+        // From the centre out to the sphere twice: the second point near the first.
+        let d = uniform_direction(&mut rng);
+        let near = (d + 0.02 * uniform_direction(&mut rng)).normalize();
+        let from = Ray::new(centre, d);
+        let hit = sphere.hit(&from, sphere.intersect(&from).expect("from inside"));
+        let hit = hit.oriented_towards(-d);
+        let to = Ray::new(centre, near);
+        let target = sphere.hit(&to, sphere.intersect(&to).expect("from inside"));
+        count([
+            sphere
+                .intersect(&spawn_ray_to(&hit, target.point))
+                .is_some(),
+            sphere
+                .intersect(&spawn_ray_to_surface(
+                    &hit,
+                    target.point,
+                    target.geometric_normal,
+                ))
+                .is_some(),
+        ]);
+        // A point of the tilted square seen from 1 to 3 away, 0.001° to 0.1° above its plane.
+        let on_square = square.point_at(Vec2::new(rng.unit_f32(), rng.unit_f32()));
+        let elevation = (0.001 + 0.099 * rng.unit_f32()).to_radians();
+        let azimuth = std::f32::consts::TAU * rng.unit_f32();
+        let along = azimuth.cos() * tangent + azimuth.sin() * bitangent;
+        let away = elevation.cos() * along + elevation.sin() * normal;
+        let origin = on_square + (1.0 + 2.0 * rng.unit_f32()) * away;
+        let above = Hit {
+            t: 1.0,
+            point: origin,
+            geometric_normal: -away,
+            shading_normal: -away,
+            uv: Default::default(),
+            primitive: 0,
+            material: 0,
+        };
+        count([
+            square.intersect(&spawn_ray_to(&above, on_square)).is_some(),
+            square
+                .intersect(&spawn_ray_to_surface(&above, on_square, normal))
+                .is_some(),
+        ]);
+    }
+    (on, off)
+}
+
+#[test]
+fn a_shadow_ray_ending_off_the_lights_surface_is_never_occluded_by_it() {
+    let mut on = Vec::new();
+    for distance in DISTANCES {
+        let (target_on, target_off) = grazing_shadow_rays_occluded(Vec3::new(distance, 0.0, 0.0));
+        assert_eq!(
+            target_off, 0,
+            "at {distance}: shadow rays to an offset target occluded by its own surface"
+        );
+        on.push(target_on);
+    }
+    // The margin of SHADOW_EPSILON alone does not do: grazing rays cross the target's surface
+    // before it. (That the test can fail.)
+    assert!(
+        on.iter().sum::<usize>() > 0,
+        "expected the un-offset targets' surfaces to occlude some grazing rays, got {on:?}"
+    );
 }
 
 #[test]

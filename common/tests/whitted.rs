@@ -741,6 +741,7 @@ impl Light for CountingLight {
             direction: Vec3::Y,
             radiance: Vec3::splat(xi),
             pdf: 1.0,
+            normal: None,
         })
     }
 }

@@ -137,6 +137,7 @@ impl AreaLight {
             direction,
             radiance: self.radiance,
             pdf,
+            normal: Some(y.normal),
         })
         // END SOLUTION
     }
@@ -162,6 +163,7 @@ impl Light for AreaLight {
                 direction,
                 radiance: self.radiance,
                 pdf: cone.density,
+                normal: Some(cone.normal),
             });
         }
         self.toward(x, self.shape.sample(u), 1.0 / self.area)

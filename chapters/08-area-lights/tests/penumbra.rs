@@ -8,7 +8,7 @@
 use ch08_area_lights::area_light::{AreaLight, SphereSampling};
 use ch08_area_lights::area_shape::AreaShape;
 use drt_common::accel::{Geometry, GeometryBuilder};
-use drt_common::geometry::{Hit, spawn_ray_to};
+use drt_common::geometry::Hit;
 use drt_common::light::Light;
 use drt_common::rng::stream_rng;
 use drt_common::sampler::SampleStream;
@@ -75,7 +75,7 @@ fn unblocked(x: f32, seed: u64) -> u32 {
         let sample = light
             .sample_incident(hit.point, &mut samples)
             .expect("the light faces the floor");
-        if !geometry.occluded(&spawn_ray_to(&hit, sample.point)) {
+        if !geometry.occluded(&sample.shadow_ray(&hit)) {
             through += 1;
         }
     }

@@ -12,6 +12,8 @@ mod unit;
 
 pub use bounds::Bounds3;
 pub use hit::{Hit, Intersection};
-pub use offset::{SHADOW_EPSILON, offset_ray_origin, spawn_ray, spawn_ray_to};
+pub use offset::{
+    SHADOW_EPSILON, offset_ray_origin, spawn_ray, spawn_ray_to, spawn_ray_to_surface,
+};
 pub use ray::Ray;
 pub use unit::unit_vector;

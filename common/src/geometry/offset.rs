@@ -70,6 +70,27 @@ pub fn spawn_ray_to(hit: &Hit, target: Vec3) -> Ray {
     Ray::new(origin, target - origin).with_t_max(1.0 - SHADOW_EPSILON)
 }
 
+/// A ray from `hit` toward `target`, a point of a surface whose unit normal there is
+/// `target_normal` (on either side), for the occlusion test of a shadow ray toward a light with
+/// an area: both ends are offset (pbrt-v4's `SpawnRayTo` between two surface points), the target
+/// toward the origin's side of its surface, and `t_max = 1 − SHADOW_EPSILON`.
+///
+/// Stopping short of the target alone does not keep a grazing ray off the target's own surface:
+/// where the ray meets it at an angle `θ` from the tangent plane, the rounding of the target's
+/// position across the surface moves the crossing along the ray by that rounding over `sin θ`,
+/// past the margin of [`SHADOW_EPSILON`]. A target moved off the surface leaves no crossing.
+#[must_use]
+pub fn spawn_ray_to_surface(hit: &Hit, target: Vec3, target_normal: Vec3) -> Ray {
+    let origin = offset_ray_origin(hit.point, normal_on_side_of(hit, target - hit.point));
+    let toward_origin = if (origin - target).dot(target_normal) < 0.0 {
+        -target_normal
+    } else {
+        target_normal
+    };
+    let end = offset_ray_origin(target, toward_origin);
+    Ray::new(origin, end - origin).with_t_max(1.0 - SHADOW_EPSILON)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

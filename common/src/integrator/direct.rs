@@ -4,7 +4,7 @@
 use glam::Vec3;
 
 use crate::accel::RayQueries;
-use crate::geometry::{Hit, spawn_ray_to};
+use crate::geometry::Hit;
 use crate::light::Light;
 use crate::material::Material;
 use crate::sampler::SampleStream;
@@ -43,7 +43,7 @@ pub fn direct_light<M: Material, L: Light, G: RayQueries>(
             if brdf == Vec3::ZERO {
                 continue;
             }
-            let shadow = spawn_ray_to(hit, sample.point).with_time(time);
+            let shadow = sample.shadow_ray(hit).with_time(time);
             if !geometry.occluded(&shadow) {
                 light_sum += brdf * sample.radiance * (cos_theta / sample.pdf);
             }

@@ -16,6 +16,7 @@ pub use point::PointLight;
 
 use glam::Vec3;
 
+use crate::geometry::{Hit, Ray, spawn_ray_to, spawn_ray_to_surface};
 use crate::sampler::SampleStream;
 
 /// The light one sample of a light brings to a surface point.
@@ -31,6 +32,21 @@ pub struct LightSample {
     /// The density the sample was drawn with, per unit solid angle; 1 for a point light, which
     /// has a single direction.
     pub pdf: f32,
+    /// The unit normal of the light's surface at `point` (either side), for a light with an
+    /// area; `None` for a point light.
+    pub normal: Option<Vec3>,
+}
+
+impl LightSample {
+    /// The shadow ray from `hit` to the sample's point, at time 0: it ends just off the light's
+    /// surface, so that the light never occludes its own point, even seen at a grazing angle.
+    #[must_use]
+    pub fn shadow_ray(&self, hit: &Hit) -> Ray {
+        match self.normal {
+            Some(normal) => spawn_ray_to_surface(hit, self.point, normal),
+            None => spawn_ray_to(hit, self.point),
+        }
+    }
 }
 
 /// A light that can be sampled from a surface point.

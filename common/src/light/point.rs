@@ -63,6 +63,7 @@ impl Light for PointLight {
             direction: to_light / distance_squared.sqrt(),
             radiance,
             pdf: 1.0,
+            normal: None,
         })
     }
 }
