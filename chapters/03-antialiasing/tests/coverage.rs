@@ -97,6 +97,22 @@ fn coverage_matches_hand_computed_shapes() {
         "pixel (3, 7) clipped by a line through its corner"
     );
     assert_eq!(polygon_area(&polygon), 0.0, "area of a one-point polygon");
+    // A diagonal through two opposite corners keeps them once each: an edge that ends on the
+    // line (or starts on it) adds no crossing, which would repeat its corner.
+    let diagonal = HalfPlane {
+        normal: DVec2::new(1.0, -1.0),
+        offset: -4.0,
+    };
+    let polygon = clip_square(&diagonal, DVec2::new(3.0, 7.0), 1.0);
+    assert_eq!(
+        polygon,
+        [
+            DVec2::new(3.0, 7.0),
+            DVec2::new(4.0, 8.0),
+            DVec2::new(3.0, 8.0)
+        ],
+        "pixel (3, 7) clipped by its diagonal through (3, 7) and (4, 8)"
+    );
 }
 
 #[test]
