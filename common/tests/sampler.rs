@@ -417,7 +417,14 @@ fn skipping_to_a_dimension_draws_what_drawing_up_to_it_would() {
         (at_five, st.dimension(), st.next_2d())
     });
     for ((_, a), (_, (at_five, after_back, b))) in drawn.iter().zip(&skipped) {
-        assert_eq!((*at_five, *after_back), (5, 5), "the next dimension after skipping");
-        assert_eq!(a, b, "dimension 5 drawn directly and after dimensions 1 to 4");
+        assert_eq!(
+            (*at_five, *after_back),
+            (5, 5),
+            "the next dimension after skipping"
+        );
+        assert_eq!(
+            a, b,
+            "dimension 5 drawn directly and after dimensions 1 to 4"
+        );
     }
 }

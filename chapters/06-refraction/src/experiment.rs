@@ -6,7 +6,6 @@
 //! slow the timed ones.
 
 use std::path::Path;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 use ch03_antialiasing::scene_file::{RenderOverrides, render_world};
@@ -16,7 +15,7 @@ use drt_common::rng::stream_rng;
 use glam::UVec2;
 use rand_core::Rng;
 
-use crate::counting::CountingGeometry;
+use crate::counting::{CountingGeometry, RayCount};
 use crate::fresnel::{fresnel_exact, fresnel_schlick};
 use crate::integrator::GlassIntegrator;
 use ch03_antialiasing::scene_file::IntegratorDescription;
@@ -113,13 +112,13 @@ pub fn rays_per_camera_ray(
     plan: &Plan,
     spp: u32,
 ) -> anyhow::Result<f64> {
-    let rays = AtomicU64::new(0);
+    let rays = RayCount::default();
     let MotionWorld::Still(world) = &scene.world else {
         anyhow::bail!("the glass scene has no moving shapes");
     };
     let counting = world.with_geometry(CountingGeometry {
         geometry: world.geometry(),
-        rays: &rays,
+        count: &rays,
     })?;
     let GlassTracer {
         tracing,
@@ -138,7 +137,7 @@ pub fn rays_per_camera_ray(
         &Progress::hidden(),
     )?;
     let camera_rays = f64::from(plan.size.x * plan.size.y * spp);
-    Ok(rays.load(Ordering::Relaxed) as f64 / camera_rays)
+    Ok(rays.total() as f64 / camera_rays)
 }
 
 /// Each strategy's rays per camera ray.

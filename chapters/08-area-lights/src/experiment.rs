@@ -93,10 +93,26 @@ pub fn samples_per_pixel(
         ..strategy
     }
     .scene()?;
+    refined_samples_per_pixel(&plain, scene, spp, seed, most)
+}
+
+/// The camera samples per pixel that `refined`, refined to at most `most` times `spp`, traces
+/// at `spp` and `seed`: its two pilots' (renders of `plain`, the same scene unrefined) and `spp`
+/// times the mean factor of the map they make.
+///
+/// # Errors
+/// When a pilot's render fails.
+pub fn refined_samples_per_pixel<F: SceneFormat>(
+    plain: &Scene<F>,
+    refined: &Scene<F>,
+    spp: u32,
+    seed: u64,
+    most: u32,
+) -> anyhow::Result<f64> {
     let pilot_spp = refine::pilot_spp(spp);
     let [a, b] = refine::pilot_seeds(seed)
         .map(|seed| plain.render(&overrides(pilot_spp, seed), &Progress::hidden()));
-    let filter = scene
+    let filter = refined
         .description
         .required::<FilmDescription>()
         .filter()
@@ -130,6 +146,22 @@ pub fn away_from_light(reference: &LinearImage) -> Vec<bool> {
         }
     }
     away
+}
+
+/// Which `side × side` blocks of `reference` (row of blocks by row) lie wholly away from the
+/// visible light, by [`away_from_light`].
+#[must_use]
+pub fn blocks_away_from_light(reference: &LinearImage, side: u32) -> Vec<bool> {
+    let away = away_from_light(reference);
+    let width = reference.width();
+    let (columns, rows) = (width / side, reference.height() / side);
+    (0..rows * columns)
+        .map(|index| {
+            let (bx, by) = (index % columns, index / columns);
+            (by * side..(by + 1) * side)
+                .all(|y| (bx * side..(bx + 1) * side).all(|x| away[(y * width + x) as usize]))
+        })
+        .collect()
 }
 
 /// The summed squared error of `image` against `reference` over the pixels `keep` selects.

@@ -14,6 +14,7 @@ use ch03_antialiasing::scene_file::RenderOverrides;
 use drt_common::cli::Progress;
 use drt_common::output::{LinearImage, write_text};
 use drt_common::sampler::Dimensions;
+use drt_common::scene::{Scene, SceneFormat};
 use serde::{Deserialize, Serialize};
 
 use crate::strategy::Strategy;
@@ -67,8 +68,21 @@ pub fn strategy() -> Strategy {
 /// # Errors
 /// When the scene is refused or a render fails.
 pub fn render(half_spp: u32, progress: &Progress) -> anyhow::Result<Reference> {
-    let scene = strategy().scene()?;
-    let halves = SEEDS.map(|seed| {
+    render_halves(&strategy().scene()?, half_spp, SEEDS, progress)
+}
+
+/// The reference of any scene: two renders of `half_spp` samples per pixel with the two `seeds`,
+/// averaged, and its own RMSE from their difference.
+///
+/// # Errors
+/// When a render fails.
+pub fn render_halves<F: SceneFormat>(
+    scene: &Scene<F>,
+    half_spp: u32,
+    seeds: [u64; 2],
+    progress: &Progress,
+) -> anyhow::Result<Reference> {
+    let halves = seeds.map(|seed| {
         let overrides = RenderOverrides {
             spp: Some(half_spp),
             seed: Some(seed),
@@ -92,7 +106,7 @@ pub fn render(half_spp: u32, progress: &Progress) -> anyhow::Result<Reference> {
         image,
         info: ReferenceInfo {
             half_spp,
-            seeds: SEEDS,
+            seeds,
             own_rmse,
         },
     })
@@ -103,12 +117,26 @@ pub fn render(half_spp: u32, progress: &Progress) -> anyhow::Result<Reference> {
 /// # Errors
 /// When a file cannot be written.
 pub fn write(reference: &Reference, dir: &Path) -> anyhow::Result<()> {
-    reference.image.write(&dir.join("cornell-box.exr"))?;
+    write_named(reference, dir, "cornell-box", "ch08-area-lights reference")
+}
+
+/// Writes `reference` as `STEM.exr` and `STEM.toml` into `dir`, the latter saying it was made
+/// by `command`.
+///
+/// # Errors
+/// When a file cannot be written.
+pub fn write_named(
+    reference: &Reference,
+    dir: &Path,
+    stem: &str,
+    command: &str,
+) -> anyhow::Result<()> {
+    reference.image.write(&dir.join(format!("{stem}.exr")))?;
     let text = format!(
-        "# How cornell-box.exr was made: `ch08-area-lights reference`.\n{}",
+        "# How {stem}.exr was made: `{command}`.\n{}",
         toml::to_string(&reference.info)?
     );
-    write_text(&dir.join("cornell-box.toml"), &text)?;
+    write_text(&dir.join(format!("{stem}.toml")), &text)?;
     Ok(())
 }
 
@@ -117,9 +145,16 @@ pub fn write(reference: &Reference, dir: &Path) -> anyhow::Result<()> {
 /// # Errors
 /// When its files are missing or malformed.
 pub fn load() -> anyhow::Result<Reference> {
-    let dir = folder();
-    let image = LinearImage::read_exr(&dir.join("cornell-box.exr"))?;
-    let path = dir.join("cornell-box.toml");
+    load_named(&folder(), "cornell-box")
+}
+
+/// The reference shipped in `dir` as `STEM.exr` and `STEM.toml`.
+///
+/// # Errors
+/// When its files are missing or malformed.
+pub fn load_named(dir: &Path, stem: &str) -> anyhow::Result<Reference> {
+    let image = LinearImage::read_exr(&dir.join(format!("{stem}.exr")))?;
+    let path = dir.join(format!("{stem}.toml"));
     let text = std::fs::read_to_string(&path)
         .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
     let info = drt_common::scene::parse_toml(&path, &text)?;

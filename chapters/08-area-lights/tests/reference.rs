@@ -4,27 +4,11 @@
 //! until the reference is made again.
 
 use ch03_antialiasing::scene_file::RenderOverrides;
-use ch08_area_lights::experiment::away_from_light;
+use ch08_area_lights::experiment::{away_from_light, blocks_away_from_light};
 use ch08_area_lights::reference::{self, HALF_SPP, SEEDS};
 use drt_common::cli::Progress;
 use drt_common::output::LinearImage;
-
-/// The mean of each 16 × 16 block of pixels, all three channels together.
-fn block_means(image: &LinearImage) -> Vec<f64> {
-    let mut means = Vec::new();
-    for by in (0..image.height()).step_by(16) {
-        for bx in (0..image.width()).step_by(16) {
-            let mut sum = 0.0;
-            for y in by..by + 16 {
-                for x in bx..bx + 16 {
-                    sum += f64::from(image.get(x, y).element_sum());
-                }
-            }
-            means.push(sum / (16.0 * 16.0 * 3.0));
-        }
-    }
-    means
-}
+use drt_common::stats::{block_disagreement, block_means, mean_difference_t};
 
 /// The box at 16 samples per pixel with `seed`, as the reference strategy renders it.
 fn fresh(seed: u64) -> LinearImage {
@@ -62,15 +46,9 @@ fn the_shipped_reference_is_the_box_rendered_today() {
     // The blocks' differences are nearly independent (the filter couples only their rims) and,
     // 256 of them, nearly normal: their mean over its standard error is a t statistic, which
     // exceeds 4 by chance with probability about 1e-4.
-    let differences: Vec<f64> = block_means(&fresh)
-        .iter()
-        .zip(block_means(&shipped.image))
-        .map(|(a, b)| a - b)
-        .collect();
-    let n = differences.len() as f64;
-    let mean = differences.iter().sum::<f64>() / n;
-    let variance = differences.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0);
-    let t = mean / (variance / n).sqrt();
+    let (fresh, shipped) = (block_means(&fresh, 16), block_means(&shipped.image, 16));
+    let t = mean_difference_t(&fresh, &shipped);
+    let mean = fresh.iter().zip(&shipped).map(|(a, b)| a - b).sum::<f64>() / fresh.len() as f64;
     assert!(
         t.abs() < 4.0,
         "a fresh render against the reference: expected |t| below 4, got t = {t:.2} (a mean \
@@ -79,39 +57,12 @@ fn the_shipped_reference_is_the_box_rendered_today() {
 }
 
 /// Where two fresh renders `a` and `b` (independent seeds) disagree with `reference`, block by
-/// block away from the light: the statistic and the bound it must stay under.
-///
-/// Per block, `D = (a + b)/2 − reference` and `N = (a − b)/2`. When the renderer renders the
-/// reference's image, both are zero-mean with the same variance (the reference's own error is
-/// neglected: it has a thousand times the samples of a 16-spp render) and independent,
-/// so `S = ΣD² / ΣN²` is close to F-distributed with ν degrees of freedom each side, ν the
-/// Satterthwaite count of the blocks' variances. A change of the image's expectation in some
-/// blocks adds to ΣD² alone. The bound is F's upper quantile at 1e-4. The blocks that see the
-/// light through the filter are left out: their noise would swamp every other block's.
+/// block away from the light (the blocks that see the light through the filter are left out:
+/// their noise would swamp every other block's): the statistic and its bound at 1e-4.
 fn local_disagreement(a: &LinearImage, b: &LinearImage, reference: &LinearImage) -> (f64, f64) {
-    use statrs::distribution::{ContinuousCDF, FisherSnedecor};
-    let away = away_from_light(reference);
-    let width = reference.width() as usize;
-    let block_away = |index: usize| {
-        let blocks_per_row = width / 16;
-        let (bx, by) = (index % blocks_per_row, index / blocks_per_row);
-        (by * 16..by * 16 + 16).all(|y| (bx * 16..bx * 16 + 16).all(|x| away[y * width + x]))
-    };
-    let (ma, mb, mr) = (block_means(a), block_means(b), block_means(reference));
-    let (mut signal, mut noise, mut variances) = (0.0, 0.0, Vec::new());
-    for index in (0..mr.len()).filter(|&i| block_away(i)) {
-        let d = (ma[index] + mb[index]) / 2.0 - mr[index];
-        let n = (ma[index] - mb[index]) / 2.0;
-        signal += d * d;
-        noise += n * n;
-        variances.push((d * d + n * n) / 2.0);
-    }
-    // Each block's variance estimate has 2 degrees of freedom: E[v²] = 2σ⁴.
-    let total: f64 = variances.iter().sum();
-    let squares: f64 = variances.iter().map(|v| v * v).sum();
-    let nu = 2.0 * total * total / squares;
-    let f = FisherSnedecor::new(nu, nu).expect("positive degrees of freedom");
-    (signal / noise, f.inverse_cdf(1.0 - 1e-4))
+    let away = blocks_away_from_light(reference, 16);
+    let [a, b, reference] = [a, b, reference].map(|image| block_means(image, 16));
+    block_disagreement(&a, &b, &reference, |i| away[i], 1e-4)
 }
 
 #[test]
