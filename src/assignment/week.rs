@@ -1,7 +1,8 @@
 //! A week's hand-out: the workspace cut after the week's chapter. The chapters after it are not
 //! in the copy at all, so that no line of their solutions can be: their folders, the lines that
 //! name them in the files that list the chapters (one line each), the root's tests and the
-//! book's pages that name them, and their figures and report sections are left out. So are the
+//! book's sections about them (an appendix's `## Chapter NN` section) and the pages that still
+//! name them, and their figures and report sections are left out. So are the
 //! interactive figures, compiled from every chapter's solutions: a hand-out's book is the
 //! student's edition, which has none.
 //!
@@ -205,8 +206,26 @@ fn cut_root_tests(out: &Path, later: &[Chapter]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Leaves out the book's pages that name a later chapter, and the lines of the lists that link
-/// to them.
+/// `page` without its sections about a later chapter: those whose `## ` heading starts with
+/// `Chapter NN` (an appendix's section per chapter), each up to the next heading of its level.
+fn without_later_sections(page: &str, later: &[Chapter]) -> String {
+    let mut kept = String::new();
+    let mut skipping = false;
+    for line in page.split_inclusive('\n') {
+        if let Some(heading) = line.strip_prefix("## ") {
+            skipping = later
+                .iter()
+                .any(|c| heading.starts_with(&format!("Chapter {}", c.number)));
+        }
+        if !skipping {
+            kept.push_str(line);
+        }
+    }
+    kept
+}
+
+/// Leaves out the book's sections about a later chapter, then the pages that still name one,
+/// and the lines of the lists that link to them.
 fn cut_pages(out: &Path, later: &[Chapter]) -> anyhow::Result<()> {
     let pages = out.join(PAGES);
     let mut left_out = Vec::new();
@@ -215,9 +234,16 @@ fn cut_pages(out: &Path, later: &[Chapter]) -> anyhow::Result<()> {
         let listed = CHAPTER_LISTS
             .iter()
             .any(|list| Path::new(PAGES).join(&name) == Path::new(list));
-        if page.is_file() && name.ends_with(".md") && !listed && names_any(&read(&page)?, later) {
+        if !page.is_file() || !name.ends_with(".md") || listed {
+            continue;
+        }
+        let text = read(&page)?;
+        let kept = without_later_sections(&text, later);
+        if names_any(&kept, later) {
             remove(&page)?;
             left_out.push(name.trim_end_matches(".md").to_owned());
+        } else if kept != text {
+            write(&page, &kept)?;
         }
     }
     for list in CHAPTER_LISTS.iter().filter(|l| l.starts_with(PAGES)) {
@@ -510,6 +536,30 @@ mod tests {
             error.starts_with("src/chapters.rs:2: a line that names a later chapter"),
             "{error}"
         );
+    }
+
+    #[test]
+    fn a_pages_section_about_a_later_chapter_goes_and_the_page_stays() {
+        let (_root, chapters) = two_chapters();
+        let page = "# Format\n\nIntro.\n\n## Chapter 01: a\n\nKeys of `chapters/01-a`.\n\n\
+                    ## Chapter 02: b\n\nKeys of `chapters/02-b`.\n\n### Its table\n\nMore.\n\n\
+                    ## Errors\n\nNone.\n";
+        let kept = without_later_sections(page, &chapters[1..]);
+        assert_eq!(
+            kept,
+            "# Format\n\nIntro.\n\n## Chapter 01: a\n\nKeys of `chapters/01-a`.\n\n\
+             ## Errors\n\nNone.\n"
+        );
+        // A page that names the later chapter outside such a section goes whole.
+        let copy = tempfile::tempdir().unwrap();
+        fs::create_dir_all(copy.path().join("book/src")).unwrap();
+        fs::write(copy.path().join("book/src/format.md"), page).unwrap();
+        let elsewhere = format!("{page}\nSee `ch02-b`.\n");
+        fs::write(copy.path().join("book/src/map.md"), elsewhere).unwrap();
+        cut_pages(copy.path(), &chapters[1..]).unwrap();
+        let format = fs::read_to_string(copy.path().join("book/src/format.md")).unwrap();
+        assert_eq!(format, kept);
+        assert!(!copy.path().join("book/src/map.md").exists());
     }
 
     #[test]
