@@ -13,6 +13,7 @@ pub const CHAPTERS: &[&dyn Chapter] = &[
     &ch06_refraction::Refraction,
     &ch07_fuzzy::Fuzzy,
     &ch08_area_lights::AreaLights,
+    &ch09_path_tracing::PathTracing,
 ];
 
 /// The chapters that `names` choose, in lecture order: each name is a chapter's number (`01` or
@@ -86,7 +87,7 @@ mod tests {
     #[test]
     fn a_name_that_chooses_nothing_is_refused_with_the_known_names() {
         // No later chapter is named: a week's copy leaves out every line of this file that does.
-        for bad in ["09", "ch01", "antialiasing", ""] {
+        for bad in ["10", "ch01", "antialiasing", ""] {
             let message = select(&[bad.into()]).err().unwrap().to_string();
             assert!(message.contains("ch01-random"), "{bad}: {message}");
         }

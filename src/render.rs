@@ -1,8 +1,8 @@
 //! `drt render SCENE.toml`: a scene file rendered into a PNG or EXR image.
 //!
-//! It reads the newest chapter's scene format (in the workspace, chapter 08's: chapter 03's with
-//! a lens, a sampler, a shutter, moving shapes, glass, fuzzy surfaces and area lights; see the
-//! book's appendix on the scene format). The same file, overrides and seed give a bit-identical
+//! It reads the newest chapter's scene format (in the workspace, chapter 09's: chapter 03's with
+//! a lens, a sampler, a shutter, moving shapes, glass, fuzzy surfaces, area lights and path
+//! tracing; see the book's appendix on the scene format). The same file, overrides and seed give a bit-identical
 //! image on any number of threads; the image is written atomically, so a failed render leaves no
 //! file.
 

@@ -201,6 +201,10 @@ fn every_scene_chapter_renders_a_scene_file_of_its_own_with_the_same_options() {
         ("refraction", "06-refraction/scenes/glass.toml"),
         ("fuzzy", "07-fuzzy/scenes/metals.toml"),
         ("area-lights", "08-area-lights/scenes/cornell-box.toml"),
+        (
+            "path-tracing",
+            "09-path-tracing/scenes/cornell-box-path.toml",
+        ),
     ];
     let root = env!("CARGO_MANIFEST_DIR");
     // A week's hand-out holds the chapters up to its own; the workspace holds every one.

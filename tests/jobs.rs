@@ -142,14 +142,14 @@ fn a_chapter_that_does_not_exist_is_refused_and_nothing_is_written() {
                 "--out",
                 out.to_str().unwrap(),
                 "--chapter",
-                "09",
+                "10",
             ])
             .output()
             .expect("the drt binary runs");
-        assert!(!status.status.success(), "{name} accepted chapter 09");
+        assert!(!status.status.success(), "{name} accepted chapter 10");
         let message = String::from_utf8_lossy(&status.stderr);
         assert!(
-            message.contains("\"09\" names no chapter"),
+            message.contains("\"10\" names no chapter"),
             "{name}: {message}"
         );
         assert!(!out.exists(), "{name} wrote {}", out.display());

@@ -21,6 +21,7 @@ mod ch05;
 mod ch06;
 mod ch07;
 mod ch08;
+mod ch09;
 mod exports;
 mod figure;
 mod picture;
@@ -42,5 +43,6 @@ pub fn figures() -> Vec<Figure> {
         ch06::figure(),
         ch07::figure(),
         ch08::figure(),
+        ch09::figure(),
     ]
 }
