@@ -4,6 +4,7 @@
 mod densities;
 mod depth_zero;
 mod estimators;
+mod finite;
 mod furnace;
 mod held_back; // held back from hand-outs: drt assignment leaves this module out
 mod reference;
