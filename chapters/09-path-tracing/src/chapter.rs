@@ -34,9 +34,10 @@ impl Chapter for PathTracing {
         let plan = Plan::default();
         let reference = reference::load()?;
         let rows = experiment::measure(&plan, &reference.image, progress)?;
+        let mitsuba = experiment::mitsuba_rows(&plan, &reference.image);
         Ok(Experiment {
             description: experiment::description(&reference.info),
-            notes: experiment::notes(&plan, &rows),
+            notes: experiment::notes(&plan, &rows, &mitsuba),
             measurements: rows.into_iter().map(|row| row.measurement).collect(),
         })
     }

@@ -20,6 +20,7 @@ use std::sync::atomic::Ordering;
 
 use crate::PathTracing;
 use crate::integrator::PathIntegrator;
+use crate::mitsuba;
 use crate::scene_file::path_tracer;
 use crate::strategy::{REFINE, Strategy};
 
@@ -177,10 +178,42 @@ pub fn measure(
 /// The box's pixels, 256 × 256.
 const BOX_PIXELS: f64 = 256.0 * 256.0;
 
+/// Mitsuba 3's box at the most samples of `plan`, by each of its samplers, against
+/// `reference`: the sampler, the RMSE and the seconds.
+///
+/// # Errors
+/// Why it could not be measured (Python or Mitsuba missing, its render failed), for the notes.
+pub fn mitsuba_rows(
+    plan: &Plan,
+    reference: &LinearImage,
+) -> Result<Vec<(String, f64, f64)>, String> {
+    let most = plan.spp.iter().copied().max().unwrap_or(1);
+    let pixels = f64::from(reference.width() * reference.height());
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+    mitsuba::SAMPLERS
+        .iter()
+        .map(|&sampler| {
+            let render = mitsuba::render(sampler, most, plan.seed, dir.path())
+                .map_err(|e| format!("{e:#}"))?;
+            if (render.image.width(), render.image.height())
+                != (reference.width(), reference.height())
+            {
+                return Err("Mitsuba's image is not the box's size".to_owned());
+            }
+            let rmse = (render.image.squared_error(reference) / pixels).sqrt();
+            Ok((sampler.to_owned(), rmse, render.seconds))
+        })
+        .collect()
+}
+
 /// The report's notes: at the most samples, each strategy's error, efficiency, camera samples
-/// and path vertices per second, and its rays per sample.
+/// and path vertices per second, and its rays per sample; then Mitsuba 3's box in the same run.
 #[must_use]
-pub fn notes(plan: &Plan, rows: &[Row]) -> String {
+pub fn notes(
+    plan: &Plan,
+    rows: &[Row],
+    mitsuba: &Result<Vec<(String, f64, f64)>, String>,
+) -> String {
     let most = plan.spp.iter().copied().max().unwrap_or(1);
     let mut text = format!(
         "At {most} samples per pixel, on both cores: the error, the efficiency 1/(MSE × s), the \
@@ -204,6 +237,43 @@ pub fn notes(plan: &Plan, rows: &[Row]) -> String {
             row.vertices_per_sample,
             row.shadow_rays_per_sample,
         ));
+    }
+    let at_most: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.measurement.n == u64::from(most))
+        .collect();
+    let shipped = at_most
+        .iter()
+        .find(|r| r.strategy == Strategy::shipped())
+        .map(|r| r.measurement.efficiency());
+    let best = at_most
+        .iter()
+        .map(|r| r.measurement.efficiency())
+        .fold(f64::NAN, f64::max);
+    text.push_str(&format!(
+        "\nThe standard to beat, in the same run: Mitsuba 3's `path` integrator (its vectorised \
+         CPU variant, `llvm_ad_rgb`) on its own Cornell box, the scene this one's was copied \
+         from, its light's surface black as this one's, paths of at most 8 segments, roulette \
+         from the fifth vertex, the same 256² film and Gaussian filter, {most} samples per pixel \
+         by each of its samplers, timed after a first render that compiles its kernels:\n\n"
+    ));
+    match mitsuba {
+        Ok(renders) => {
+            text.push_str(
+                "| Mitsuba's sampler | RMSE | seconds | efficiency | the shipped strategy's over it | the best strategy's over it |\n\
+                 |---|---:|---:|---:|---:|---:|\n",
+            );
+            for (sampler, rmse, seconds) in renders {
+                let efficiency = 1.0 / (rmse * rmse * seconds);
+                let shipped = shipped.map_or(f64::NAN, |e| e / efficiency);
+                text.push_str(&format!(
+                    "| {sampler} | {rmse:.3e} | {seconds:.3e} | {efficiency:.3e} | {shipped:.2} | \
+                     {:.2} |\n",
+                    best / efficiency
+                ));
+            }
+        }
+        Err(why) => text.push_str(&format!("Not measured in this run: {why}.\n")),
     }
     text
 }

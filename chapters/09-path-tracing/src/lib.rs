@@ -31,6 +31,7 @@ pub mod light_surface;
 pub mod lobes;
 pub mod material;
 pub mod mis;
+pub mod mitsuba;
 pub mod next_event;
 pub mod reference;
 pub mod roulette;
