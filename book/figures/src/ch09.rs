@@ -13,7 +13,7 @@ use crate::figure::{Control, Figure, Values};
 use crate::scene_text::overrides;
 
 /// The depth caps of the menu.
-const DEPTHS: [u32; 6] = [0, 1, 2, 3, 4, 6];
+const DEPTHS: [u32; 7] = [0, 1, 2, 3, 4, 6, 8];
 
 /// The samples per pixel.
 const SPP: u32 = 4;

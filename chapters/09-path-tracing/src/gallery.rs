@@ -2,7 +2,7 @@
 //!
 //! - `colour-bleeding.png`: the Cornell box lit directly (chapter 08) and path traced: the
 //!   walls' colours on the boxes and the ceiling lit.
-//! - `depths.png`: the box path traced with the depth cap at 0, 1, 2 and 6 bounces.
+//! - `depths.png`: the box path traced with the depth cap at 0 to 8 bounces.
 //! - `estimators.png`: Veach's scene by the lobe's rays alone, by light samples, and by both
 //!   weighed (MIS), at equal samples per pixel.
 //! - `capstone-path.png`: chapter 08's capstone, path traced.
@@ -36,7 +36,7 @@ pub const FIGURES: [&str; 4] = [
 ];
 
 /// The depth caps of `depths.png`.
-pub const DEPTHS: [u32; 4] = [0, 1, 2, 6];
+pub const DEPTHS: [u32; 9] = [0, 1, 2, 3, 4, 5, 6, 7, 8];
 
 fn render(scene: &Scene<PathTracing>, size: UVec2, spp: u32) -> anyhow::Result<LinearImage> {
     let overrides = RenderOverrides {
@@ -104,9 +104,9 @@ pub fn write_figures(dir: &Path, progress: &Progress) -> anyhow::Result<Vec<Path
     progress.step();
     let depths = DEPTHS
         .iter()
-        .map(|&depth| render(&capped_at(&traced, depth)?, UVec2::splat(160), 64))
+        .map(|&depth| render(&capped_at(&traced, depth)?, UVec2::splat(128), 49))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let labels = DEPTHS.map(|depth| format!("max_depth {depth}"));
+    let labels = DEPTHS.map(|depth| format!("depth {depth}"));
     side_by_side(&depths, &labels, 4).write(&paths[1])?;
     progress.step();
     let file = Path::new(VEACH_SCENE_PATH);
