@@ -30,6 +30,7 @@ pub mod light_density;
 pub mod light_surface;
 pub mod lobes;
 pub mod material;
+pub mod material_description;
 pub mod mis;
 pub mod mitsuba;
 pub mod next_event;
